@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.21)
+project(HeaveLab VERSION 0.1.0 LANGUAGES CXX)
+
+# HeaveLab: drill string + active heave compensator simulator (Hatleskog & Dunnigan model).
+# Layers: model/ (Qt-free library) <- ui/ (Qt Widgets + Charts) <- app/ (GUI and CLI mains).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEAVELAB_BUILD_GUI "Build the Qt desktop application (ui/, heavelab)" ON)
+option(HEAVELAB_BUILD_TESTS "Build the test suite" ON)
+option(HEAVELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HEAVELAB_WERROR "Treat warnings as errors" OFF)
+
+include(cmake/warnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(resources)
+add_subdirectory(model)
+if(HEAVELAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(HEAVELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

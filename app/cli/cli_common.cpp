@@ -1,0 +1,123 @@
+#include "cli_common.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#if defined(_WIN32)
+#include <io.h>
+#else
+#include <unistd.h>
+#endif
+
+#include "model/params.h"
+
+namespace heavelab::cli {
+
+void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
+    // one source, exactly: an option group is CLI11's way to say "one of these"
+    auto* source = app.add_option_group("source", "Scenario source (exactly one)");
+    source->add_option("--preset", opts.preset, "Preset id (see `heavelab-cli presets`)");
+    source->add_option("--scenario", opts.scenarioFile, "Scenario JSON file")
+        ->check(CLI::ExistingFile);
+    source->require_option(1);
+    app.add_option("--set", opts.sets,
+                   "Override a parameter, key=value (repeatable; see `heavelab-cli params`). "
+                   "Values: numbers, true/false, choice names, null for derived keys")
+        ->take_all()
+        ->allow_extra_args(false)
+        ->check(CLI::Validator(
+            [](std::string& s) -> std::string {
+                const auto eq = s.find('=');
+                if (eq == std::string::npos || eq == 0)
+                    return "expected key=value, got '" + s + "'";
+                return {};
+            },
+            "KEY=VALUE"));
+    if (withTEnd)
+        app.add_option("--t-end", opts.tEnd, "Simulated time, s (overrides t_end)");
+}
+
+std::pair<std::string, std::string> splitKeyValue(const std::string& text, const char* option) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw CliError(ExitCode::kBadInput,
+                       std::string(option) + ": expected key=value, got '" + text + "'");
+    return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+namespace {
+
+Scenario loadSource(const ScenarioOptions& opts) {
+    try {
+        if (!opts.preset.empty()) return presetById(opts.preset);
+        return loadScenarioFile(opts.scenarioFile);
+    } catch (const CliError&) {
+        throw;
+    } catch (const std::exception& e) {
+        // the model's message names the file/key; keep it, classify it as bad input
+        throw CliError(ExitCode::kBadInput, e.what());
+    }
+}
+
+}  // namespace
+
+Scenario resolveScenario(const ScenarioOptions& opts) {
+    Scenario sc = loadSource(opts);
+    std::string applied;
+    for (const auto& s : opts.sets) {
+        const auto [key, value] = splitKeyValue(s, "--set");
+        try {
+            sc.params.setFromString(key, value);
+        } catch (const std::invalid_argument& e) {
+            throw CliError(ExitCode::kBadInput, e.what());
+        }
+        applied += " --set " + s;
+    }
+    if (opts.tEnd) {
+        try {
+            sc.params.set(P::t_end, *opts.tEnd);
+        } catch (const std::invalid_argument& e) {
+            throw CliError(ExitCode::kBadInput, std::string("--t-end: ") + e.what());
+        }
+        applied += " --t-end " + formatNumber(*opts.tEnd);
+    }
+    // whole-set checks (dt_out <= t_end, tau_d gap, ...) before any work starts
+    try {
+        sc.params.validate();
+    } catch (const std::invalid_argument& e) {
+        throw CliError(ExitCode::kBadInput, e.what());
+    }
+    if (!applied.empty()) {
+        sc.description += (sc.description.empty() ? "" : "\n") +
+                          std::string("Resolved by heavelab-cli from ") +
+                          (opts.preset.empty() ? "'" + opts.scenarioFile + "'"
+                                               : "preset " + opts.preset) +
+                          " with" + applied + ".";
+    }
+    return sc;
+}
+
+std::string formatNumber(double v) { return formatValue(v); }
+
+std::string csvField(const std::string& text) {
+    return text.find_first_of(",\"\n\r") == std::string::npos ? text : csvQuote(text);
+}
+
+std::string csvQuote(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+bool stderrIsTerminal() {
+#if defined(_WIN32)
+    return _isatty(_fileno(stderr)) != 0;
+#else
+    return isatty(fileno(stderr)) != 0;
+#endif
+}
+
+}  // namespace heavelab::cli

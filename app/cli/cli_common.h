@@ -1,0 +1,72 @@
+// Shared pieces of the heavelab-cli subcommands: exit codes, the error type that carries one,
+// the scenario-source options (--preset | --scenario, --set, --t-end) and number formatting.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "model/scenario.h"
+
+namespace heavelab::cli {
+
+// Process exit codes (documented in `heavelab-cli --help`).
+enum class ExitCode : int {
+    kOk = 0,
+    kInternal = 1,    // unexpected exception
+    kBadInput = 2,    // command line, parameters, scenario files, impossible balance
+    kSolver = 3,      // CVODE failure or non-finite state
+    kIo = 4,          // an output file could not be written
+};
+
+// An error with a chosen exit code; the message is printed as "heavelab-cli: error: <what>".
+class CliError : public std::runtime_error {
+public:
+    CliError(ExitCode code, const std::string& what) : std::runtime_error(what), code_(code) {}
+    ExitCode code() const { return code_; }
+private:
+    ExitCode code_;
+};
+
+// A registered subcommand and what to do when it was the one parsed. Execution happens after
+// CLI11 has finished parsing, so parse errors and run errors are reported separately.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<void()> execute;
+};
+
+// Where a command's parameter set comes from, in the order it is applied:
+// preset or scenario file, then every --set in command-line order, then --t-end.
+struct ScenarioOptions {
+    std::string preset;
+    std::string scenarioFile;
+    std::vector<std::string> sets;  // "key=value"
+    std::optional<double> tEnd;
+};
+
+// Adds --preset/--scenario (exactly one required) and --set; --t-end only if withTEnd.
+void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd);
+
+// Loads the source and applies the overrides through the validated Params setters. The
+// description records the overrides so a saved scenario says where it came from.
+// Throws CliError(kBadInput) naming the offending option.
+Scenario resolveScenario(const ScenarioOptions& opts);
+
+// Splits "key=value" at the first '='; throws CliError(kBadInput) if malformed.
+std::pair<std::string, std::string> splitKeyValue(const std::string& text, const char* option);
+
+// Shortest round-trip representation (std::to_chars), "nan"/"inf" as such.
+std::string formatNumber(double v);
+// CSV field double-quoted with inner quotes doubled (RFC 4180).
+std::string csvQuote(const std::string& text);
+// CSV field: as is when safe, else csvQuote(text).
+std::string csvField(const std::string& text);
+
+// True when stderr is an interactive terminal (progress then redraws one line).
+bool stderrIsTerminal();
+
+}  // namespace heavelab::cli

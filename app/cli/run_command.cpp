@@ -1,0 +1,152 @@
+#include "run_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.h"
+#include "model/csv_writer.h"
+#include "model/metrics.h"
+#include "model/simulation.h"
+#include "progress.h"
+
+namespace heavelab::cli {
+namespace {
+
+// Simulated time per advanceTo() call: short enough for live progress, long enough that the
+// per-call overhead is negligible. Fixed (not tied to the terminal) so output never depends
+// on how the run was watched.
+constexpr double kChunkSeconds = 2.0;
+
+struct RunOptions {
+    ScenarioOptions source;
+    std::string csvFile;
+    std::string metricsFile;
+    std::string saveScenarioFile;
+    bool stats = false;
+    bool quiet = false;
+};
+
+// Feeds every sample to the CSV writer (if any) and the metrics recorder.
+class TeeSink : public SampleSink {
+public:
+    TeeSink(SampleSink* csv, SampleSink& metrics) : csv_(csv), metrics_(metrics) {}
+    void onSample(const Sample& s) override {
+        if (csv_ != nullptr) csv_->onSample(s);
+        metrics_.onSample(s);
+    }
+    void onEvent(const ContactEvent& e) override {
+        if (csv_ != nullptr) csv_->onEvent(e);
+        metrics_.onEvent(e);
+    }
+private:
+    SampleSink* csv_;
+    SampleSink& metrics_;
+};
+
+nlohmann::ordered_json metricsJson(const MetricList& metrics) {
+    auto j = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : metrics) j[name] = value;
+    return j;
+}
+
+void printStats(const SolverStats& s, double wallSeconds, double simSeconds) {
+    std::fprintf(stderr,
+                 "solver: steps %ld, rhs evals %ld, jacobians %ld, lin setups %ld, "
+                 "err test fails %ld, nonlin conv fails %ld, roots %ld "
+                 "(lift-offs %ld, touch-downs %ld), reinits %ld\n"
+                 "wall time %.3f s (%.1fx real time)\n",
+                 s.steps, s.rhsEvals, s.jacEvals, s.linSetups, s.errTestFails, s.nonlinConvFails,
+                 s.roots, s.liftOffs, s.touchDowns, s.reinits, wallSeconds,
+                 wallSeconds > 0 ? simSeconds / wallSeconds : 0.0);
+}
+
+// Chunk ends on the output grid (k * dt_out), the last one exactly t_end.
+double chunkEnd(long chunk, long samplesPerChunk, double dtOut, double tEnd) {
+    const double t = static_cast<double>(chunk * samplesPerChunk) * dtOut;
+    return std::min(t, tEnd);
+}
+
+void execute(const RunOptions& o) {
+    Scenario sc = resolveScenario(o.source);
+    const Params& p = sc.params;
+
+    // saved first: a run that fails can still be reproduced from the file
+    if (!o.saveScenarioFile.empty()) writeFileAtomically(o.saveScenarioFile, scenarioToJson(sc));
+
+    std::unique_ptr<Simulation> sim;
+    try {
+        sim = std::make_unique<Simulation>(p);
+    } catch (const std::invalid_argument& e) {  // includes BalanceError
+        throw CliError(ExitCode::kBadInput, e.what());
+    }
+
+    // outputs opened before the run, so an unwritable path fails in milliseconds, not after it
+    std::unique_ptr<AtomicFile> csvFile;
+    std::unique_ptr<CsvSink> csv;
+    if (!o.csvFile.empty()) {
+        csvFile = std::make_unique<AtomicFile>(o.csvFile);
+        csv = std::make_unique<CsvSink>(csvFile->stream());
+    }
+    std::unique_ptr<AtomicFile> metricsFile;
+    if (!o.metricsFile.empty()) metricsFile = std::make_unique<AtomicFile>(o.metricsFile);
+    MetricsRecorder recorder(p);
+    TeeSink sink(csv.get(), recorder);
+
+    const double tEnd = p[P::t_end];
+    const double dtOut = p[P::dt_out];
+    const long perChunk = std::max(1L, std::lround(kChunkSeconds / dtOut));
+    RunProgress progress("run " + sc.id, tEnd, o.quiet);
+    const auto wall0 = std::chrono::steady_clock::now();
+    try {
+        for (long chunk = 1;; ++chunk) {
+            const double t = chunkEnd(chunk, perChunk, dtOut, tEnd);
+            sim->advanceTo(t, sink);
+            progress.update(t);
+            if (t >= tEnd) break;
+        }
+    } catch (const SimulationError& e) {
+        progress.finish();
+        throw CliError(ExitCode::kSolver, "simulation failed at t = " + formatNumber(e.time()) +
+                                              " s: " + e.what());
+    }
+    progress.finish();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (o.stats) printStats(sim->stats(), wall, tEnd);
+
+    if (csvFile) csvFile->commit();
+    const std::string json = metricsJson(recorder.metrics()).dump(2) + "\n";
+    if (metricsFile) {
+        metricsFile->stream() << json;
+        metricsFile->commit();
+    } else {
+        std::cout << json << std::flush;
+        if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the metrics to stdout");
+    }
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+    auto opts = std::make_shared<RunOptions>();
+    auto* sub = app.add_subcommand("run", "Run one scenario to t_end; metrics JSON to stdout "
+                                          "(or --metrics), trajectory CSV with --csv");
+    addScenarioOptions(*sub, opts->source, true);
+    sub->add_option("--csv", opts->csvFile, "Write the spec 12.1 signals (header with units)");
+    sub->add_option("--metrics", opts->metricsFile,
+                    "Write the spec 12.3 metrics JSON here instead of stdout");
+    sub->add_option("--save-scenario", opts->saveScenarioFile,
+                    "Write the fully resolved scenario (every key) that reproduces this run");
+    sub->add_flag("--stats", opts->stats, "Print solver statistics and wall time on stderr");
+    sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
+    sub->footer("Example: heavelab-cli run --preset A3 --set k6=3.6e6 --t-end 120 --csv a3.csv");
+    return {sub, [opts] { execute(*opts); }};
+}
+
+}  // namespace heavelab::cli

@@ -1,0 +1,10 @@
+// `heavelab-cli run`: one simulation to t_end, CSV trajectory and spec 12.3 metrics as JSON.
+#pragma once
+
+#include "cli_common.h"
+
+namespace heavelab::cli {
+
+Command addRunCommand(CLI::App& app);
+
+}  // namespace heavelab::cli

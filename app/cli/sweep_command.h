@@ -1,0 +1,11 @@
+// `heavelab-cli sweep`: a one- or two-parameter grid of runs in parallel, one CSV row of spec
+// 12.3 metrics per case, in case order; --shard splits the case list across jobs or hosts.
+#pragma once
+
+#include "cli_common.h"
+
+namespace heavelab::cli {
+
+Command addSweepCommand(CLI::App& app);
+
+}  // namespace heavelab::cli

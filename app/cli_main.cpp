@@ -1,0 +1,87 @@
+// heavelab-cli: the headless front end of the HeaveLab model (no Qt). Subcommands run one
+// scenario, sweep a parameter grid, list presets and parameters, and print the linear modes.
+// Argument parsing is CLI11's; each subcommand lives in app/cli/.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/cli_common.h"
+#include "cli/info_commands.h"
+#include "cli/run_command.h"
+#include "cli/sweep_command.h"
+#include "model/simulation.h"
+
+#ifndef HEAVELAB_VERSION
+#define HEAVELAB_VERSION "unknown"
+#endif
+
+namespace {
+
+using heavelab::cli::ExitCode;
+
+int fail(ExitCode code, const std::string& what) {
+    std::cerr << "heavelab-cli: error: " << what << '\n';
+    return static_cast<int>(code);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    namespace hc = heavelab::cli;
+    CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps "
+                 "and modal analysis",
+                 "heavelab-cli");
+    app.set_version_flag("--version", "heavelab-cli " HEAVELAB_VERSION);
+    app.require_subcommand(1);
+    app.footer("Exit codes: 0 ok, 2 bad input (options, parameters, scenario file, impossible "
+               "balance),\n3 solver failure, 4 output file not writable, 1 internal error.\n"
+               "Run `heavelab-cli <command> --help` for the options of a command.");
+    const std::vector<hc::Command> commands{
+        hc::addRunCommand(app), hc::addSweepCommand(app), hc::addModesCommand(app),
+        hc::addPresetsCommand(app), hc::addParamsCommand(app)};
+
+    // CLI11 says only "A subcommand is required" for a mistyped command; name it instead
+    if (argc > 1 && argv[1][0] != '-') {
+        std::string names;
+        bool known = false;
+        for (const auto& c : commands) {
+            names += (names.empty() ? "" : ", ") + c.app->get_name();
+            known = known || c.app->check_name(argv[1]);
+        }
+        if (!known)
+            return fail(ExitCode::kBadInput,
+                        std::string("unknown command '") + argv[1] + "' (commands: " + names + ")");
+    }
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(ExitCode::kBadInput, std::string(e.what()) + " (see --help)");
+    }
+
+    try {
+        for (const auto& c : commands)
+            if (c.app->parsed()) c.execute();
+        return 0;
+    } catch (const hc::CliError& e) {
+        return fail(e.code(), e.what());
+    } catch (const heavelab::SimulationError& e) {
+        return fail(ExitCode::kSolver, "simulation failed at t = " +
+                                           hc::formatNumber(e.time()) + " s: " + e.what());
+    } catch (const std::invalid_argument& e) {  // parameter and balance errors from the model
+        return fail(ExitCode::kBadInput, e.what());
+    } catch (const std::exception& e) {
+        return fail(ExitCode::kInternal, e.what());
+    }
+}

@@ -1,0 +1,20 @@
+# heavelab_model: the Qt-free model library (Eigen, SUNDIALS CVODE, nlohmann-json only).
+add_library(heavelab_model STATIC
+  params.cpp
+  model_setup.cpp
+  feedforward.cpp
+  heave.cpp
+  dynamics.cpp
+  cvode_integrator.cpp
+  simulation.cpp
+  metrics.cpp
+  modal.cpp
+  scenario.cpp
+  csv_writer.cpp
+)
+target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(heavelab_model
+  PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+          nlohmann_json::nlohmann_json heavelab_preset_data)
+heavelab_warnings(heavelab_model)

@@ -1,0 +1,56 @@
+// Metrics of model-spec section 12.3 over a window of output samples (12.2).
+//   mean, peak-to-peak (max - min), population std (divide by N), min, max;
+//   off_bottom_frac = #(F_c <= 0)/N; liftoffs = #{k : F_c,k > 0 and F_c,k+1 <= 0};
+//   HF RMS: DFT of the mean-removed window, bins with f_m = m/(N dt) >= f_hf kept (and their
+//   mirrors), RMS of the inverse transform; by Parseval
+//   HF_rms = sqrt( (2/N^2) sum_{m in M} |Y_m|^2 + (1/N^2)|Y_{N/2}|^2 ), M = {f_hf <= f_m, 1 <= m < N/2}.
+// Names are exactly those of 12.3; units kN for forces, m for the stroke, mm for displacements.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "params.h"
+#include "signals.h"
+
+namespace heavelab {
+
+// The per-sample values the metrics need (SI units).
+struct MetricSample {
+    double bitLoad, ropeLoad, stroke, actForce, bitPos, comp, block, subZ;
+};
+
+using MetricList = std::vector<std::pair<std::string, double>>;  // spec 12.3 order
+
+// Window of spec 12.2 as sample indices [k0, k1) for a run of params.
+struct MetricWindow {
+    long k0 = 0;
+    long k1 = 0;
+};
+MetricWindow metricWindow(const Params& p);
+
+MetricList computeMetrics(const std::vector<MetricSample>& window, double dtOut, double fHf,
+                          bool withSub);
+// High-frequency RMS of y (same units as y), spec 12.3.
+double highFrequencyRms(const std::vector<double>& y, double dtOut, double fHf);
+double metricValue(const MetricList& m, const std::string& name);  // throws if absent
+
+// A sink that keeps the spec 12.2 window of a run and computes its metrics.
+class MetricsRecorder : public SampleSink {
+public:
+    explicit MetricsRecorder(const Params& p);
+    void onSample(const Sample& sample) override;
+    MetricList metrics() const;
+    std::size_t count() const { return window_.size(); }
+private:
+    MetricWindow win_;
+    double dtOut_, fHf_;
+    bool withSub_;
+    std::vector<MetricSample> window_;
+};
+
+MetricSample toMetricSample(const Signals& s);
+
+}  // namespace heavelab

@@ -1,0 +1,115 @@
+// HeaveLab model parameters: the single parameter table of model-spec section 7.
+//
+// Every model input is one entry of kParamTable: JSON key (as in the spec), unit, description,
+// default, allowed range, kind and slider scale. The table drives validation, scenario files,
+// `heavelab-cli --set key=value`, `heavelab-cli params` and the GUI sliders, so a new parameter
+// is added in exactly one place. All values are SI (m, s, kg, N, Pa).
+//
+// Derived quantities (spec sections 8 and 9: k3, k4, m3..m6, F4, F5, c3, c4, rho_mud, p0) are
+// "derivable": unset (JSON null) means "compute from the formulas", a number overrides them.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace heavelab {
+
+enum class ParamKind { kReal, kInt, kBool, kChoice };
+enum class SliderScale { kLinear, kLog };
+// Scenario-file section a key lives in.
+enum class ParamGroup { kModel, kHeave, kSolver, kMetrics, kRun };
+
+// Index of every parameter in the table. Order matches kParamTable.
+enum class P : int {
+    // 7.1 environment, well and drill string
+    g, D_sea, D_drill, B, rho_steel, rho_mud, EA_string, mu_dp, do_dp, di_dp,
+    L_hw, mu_hw, do_hw, di_hw, L_dc, mu_dc, do_dc, di_dc, C_in, Cf_drag, c_mud,
+    // 8.2 depth-dependent (derivable)
+    k3, k4, m3, m4, m5, m6, F4, F5, c3, c4,
+    // 7.2 compensator, rope, block
+    A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
+    // 7.3 active subsystem
+    active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune,
+    // 7.4 formation, bit weight, impedance sub
+    k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
+    // 7.5 heave input
+    heave_type, heave_amp, heave_T, heave_ramp, Hs, Tp, gamma, n_comp, w_min, w_max, seed,
+    // 7.6 numerics and metrics
+    v_eps, rtol, atol, max_step, dt_out, t_win0, f_hf, t_end,
+    kCount
+};
+inline constexpr std::size_t kParamCount = static_cast<std::size_t>(P::kCount);
+
+struct ParamSpec {
+    P id;
+    std::string_view key;    // JSON / CLI key, spelled as in the spec
+    std::string_view unit;   // SI unit, "-" for dimensionless
+    std::string_view label;  // short human label (GUI)
+    std::string_view doc;    // what it is physically, and its source
+    double def;              // default (ignored for derivable keys: default is "derived")
+    double min;              // allowed range, inclusive
+    double max;
+    ParamKind kind = ParamKind::kReal;
+    ParamGroup group = ParamGroup::kModel;
+    SliderScale scale = SliderScale::kLinear;
+    bool derivable = false;  // may be left unset (null) = computed by spec sections 8/9
+};
+
+// The table, in P order. Defined in params.cpp.
+std::span<const ParamSpec> paramTable();
+const ParamSpec& paramSpec(P id);
+// Look up a key; nullptr if unknown.
+const ParamSpec* findParam(std::string_view key);
+// Allowed choice names for kChoice keys (heave_type: "regular", "jonswap").
+std::span<const std::string_view> paramChoices(P id);
+std::string_view groupName(ParamGroup group);
+
+enum class HeaveType : int { kRegular = 0, kJonswap = 1 };
+
+// A complete, validated-on-entry set of parameter values. Cheap to copy (value type): it is what
+// crosses the UI/worker thread boundary.
+class Params {
+public:
+    Params();  // all defaults, derivable keys unset
+
+    double operator[](P id) const { return values_[idx(id)]; }
+    // Unchecked raw set (used by the parser after validation). Prefer set().
+    void setRaw(P id, double v) { values_[idx(id)] = v; isSet_[idx(id)] = true; }
+    // Validated set: throws std::invalid_argument naming key, value and allowed range.
+    void set(P id, double v);
+    void set(std::string_view key, double v);
+    // Parse a CLI/GUI text value ("1.2e6", "true", "jonswap", "null" for derivable keys).
+    void setFromString(std::string_view key, std::string_view text);
+    // Derivable keys only: back to "computed".
+    void unset(P id);
+    bool isSet(P id) const { return isSet_[idx(id)]; }
+    // Override value of a derivable key, if the user gave one.
+    std::optional<double> overrideOf(P id) const {
+        return isSet(id) ? std::optional<double>(values_[idx(id)]) : std::nullopt;
+    }
+    bool flag(P id) const { return values_[idx(id)] != 0.0; }
+    HeaveType heaveType() const { return static_cast<HeaveType>(static_cast<int>((*this)[P::heave_type])); }
+
+    // Whole-set checks that no single range can express (tau_d in (0, 0.01), dt_out > t_end, ...).
+    // Throws std::invalid_argument.
+    void validate() const;
+
+    bool operator==(const Params& o) const = default;
+
+private:
+    static std::size_t idx(P id) { return static_cast<std::size_t>(id); }
+    std::array<double, kParamCount> values_{};
+    std::array<bool, kParamCount> isSet_{};
+};
+
+// Range/NaN/type check of one value against its spec; throws std::invalid_argument with
+// "key = value is outside the allowed range [min, max] unit" style messages.
+void checkParamValue(const ParamSpec& spec, double v);
+// Formats a value for messages and files (shortest round-trip representation).
+std::string formatValue(double v);
+
+}  // namespace heavelab

@@ -1,0 +1,46 @@
+// Scenario files (JSON, nlohmann-json): metadata + the parameter set of model-spec section 7.
+//
+//   { "schema_version": 1, "id": "A3", "title": "...", "description": "...",
+//     "model":   { "D_sea": 1200, "k6": 3.6e6, "k3": null, ... },   // 7.1-7.4, SI units
+//     "heave":   { "heave_type": "regular", "heave_amp": 0.6, ... }, // 7.5
+//     "solver":  { "rtol": 1e-8, "atol": 1e-9, "max_step": 0.05, "dt_out": 0.005, "v_eps": 1e-3 },
+//     "metrics": { "t_win0": 100, "f_hf": 1.0 },
+//     "t_end": 300 }
+//
+// Keys that are absent take the defaults of the schema version; saved files list every key so a
+// run reproduces bit for bit. Unknown keys, wrong types, NaN and out-of-range values are refused
+// with a message naming the key, the value and the allowed range.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "params.h"
+
+namespace heavelab {
+
+inline constexpr int kSchemaVersion = 1;
+
+struct Scenario {
+    std::string id;           // preset id or file stem
+    std::string title;        // one line: "A3 - active compensation, 1200 m, very hard (Fig. 7)"
+    std::string description;  // what it shows
+    Params params;
+};
+
+// Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.
+Scenario parseScenario(std::string_view json, const std::string& sourceName = "scenario");
+Scenario loadScenarioFile(const std::filesystem::path& path);
+// Every key written (derivable keys as null when computed). Deterministic output.
+std::string scenarioToJson(const Scenario& scenario);
+// Writes atomically (temporary file + rename). Throws std::runtime_error on I/O failure.
+void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path);
+
+// Presets of spec section 11, shipped as resources/scenarios/*.json and compiled in.
+std::span<const Scenario> presets();
+const Scenario& presetById(std::string_view id);  // throws std::invalid_argument listing ids
+
+}  // namespace heavelab

@@ -1,0 +1,91 @@
+// Simulation: one run of the model of model-spec sections 3-13, integrated by SUNDIALS CVODE
+// (BDF, Newton, dense linear solver, analytic Jacobian), with CVODE root functions locating bit
+// lift-off and touch-down (spec 13.2).
+//
+// Threading: a Simulation is not thread-safe and owns its SUNDIALS context. Create, use and
+// destroy it on one thread (the GUI's worker thread, or the CLI's). Params, Scenario, Sample and
+// SolverStats are value types and may be copied across threads.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "model_setup.h"
+#include "params.h"
+#include "signals.h"
+
+namespace heavelab {
+
+// A solver failure or a non-finite state: says what failed and at what simulated time.
+class SimulationError : public std::runtime_error {
+public:
+    SimulationError(const std::string& what, double t) : std::runtime_error(what), t_(t) {}
+    double time() const { return t_; }
+private:
+    double t_;
+};
+
+struct SolverStats {
+    long steps = 0;         // CVODE internal steps
+    long rhsEvals = 0;      // RHS evaluations (excluding Jacobian)
+    long jacEvals = 0;      // analytic Jacobian evaluations
+    long linSetups = 0;     // Newton matrix factorisations
+    long errTestFails = 0;
+    long nonlinConvFails = 0;
+    long roots = 0;         // root-function returns
+    long liftOffs = 0;      // contact -> no contact
+    long touchDowns = 0;    // no contact -> contact
+    long reinits = 0;       // CVodeReInit calls (roots, parameter edits)
+};
+
+enum class EditEffect {
+    kNone,        // nothing changed
+    kContinued,   // integration continues from the current state with the new constants
+    kRestarted    // static balance changed (depths, bit weight, masses, sub...): restarted at t = 0
+};
+
+class Simulation {
+public:
+    // Validates the parameters and balances the string (spec 9); throws std::invalid_argument /
+    // BalanceError with a message naming the key and the allowed range or the failed condition.
+    explicit Simulation(const Params& params);
+    ~Simulation();
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    // Back to t = 0 at the balanced equilibrium, with new or current parameters.
+    void reset(const Params& params);
+    void reset();
+
+    // Integrate up to time tEnd (s), handing every output sample t_k = k*dt_out <= tEnd (and
+    // contact events) to sink in time order. The sample at t = 0 is emitted by the first call.
+    // Throws SimulationError on solver failure or a non-finite state; the Simulation then stays
+    // at the last good sample and must be reset before advancing again.
+    void advanceTo(double tEnd, SampleSink& sink);
+
+    // Apply a parameter edit between advances (spec 9: depth, bit-weight and other edits that
+    // move the static balance restart from the new equilibrium at t = 0; others re-initialise
+    // CVODE at the current time and continue). Throws std::invalid_argument on bad values,
+    // leaving the run unchanged.
+    EditEffect setParams(const Params& params);
+
+    double time() const;                 // time of the last emitted sample, s
+    long sampleIndex() const;            // k of the last emitted sample (-1 before the first)
+    double endTime() const;              // params t_end, s
+    const Params& params() const;
+    const ModelConstants& constants() const;
+    const StateArray& state() const;     // state at time()
+    bool inContact() const;
+    bool failed() const;
+    SolverStats stats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Convenience: run params to t_end and return nothing but what the sink saw.
+void runToEnd(const Params& params, SampleSink& sink);
+
+}  // namespace heavelab

@@ -1,0 +1,21 @@
+# Writes OUT: a C++ file defining heavelab::detail::presetFiles() with the text of each DIR/*.json.
+set(_body "")
+file(GLOB FILES ${DIR}/*.json)
+list(SORT FILES)
+foreach(f IN LISTS FILES)
+  file(READ ${f} _txt)
+  get_filename_component(_name ${f} NAME)
+  string(APPEND _body "    {\"${_name}\", R\"hljson(${_txt})hljson\"},\n")
+endforeach()
+file(WRITE ${OUT} "// Generated from resources/scenarios/*.json by embed_scenarios.cmake. Do not edit.
+#include <string_view>
+#include <utility>
+#include <vector>
+namespace heavelab::detail {
+const std::vector<std::pair<std::string_view, std::string_view>>& presetFiles() {
+  static const std::vector<std::pair<std::string_view, std::string_view>> files{
+${_body}  };
+  return files;
+}
+}  // namespace heavelab::detail
+")

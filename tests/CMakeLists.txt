@@ -1,0 +1,10 @@
+# ctest entry point. Labels: unit (model), behaviour (spec 15.5), cli, ui, slow.
+find_package(GTest REQUIRED)
+add_subdirectory(model)
+add_subdirectory(cli)
+if(HEAVELAB_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(HEAVELAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

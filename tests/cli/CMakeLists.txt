@@ -1,0 +1,17 @@
+# heavelab-cli tests (ctest label "cli"): the built executable is run as a user would run it,
+# and its files and messages are checked; sweep_grid is also unit-tested directly.
+include(GoogleTest)
+
+add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_test.cpp
+               cli_info_test.cpp sweep_grid_test.cpp)
+target_link_libraries(heavelab_cli_tests PRIVATE heavelab_cli_core heavelab_model
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(heavelab_cli_tests PRIVATE
+  HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>")
+add_dependencies(heavelab_cli_tests heavelab-cli)
+heavelab_warnings(heavelab_cli_tests)
+gtest_discover_tests(heavelab_cli_tests PROPERTIES LABELS cli TIMEOUT 120)
+
+# smoke: the binary runs a preset end to end (Drake-style demo-as-test)
+add_test(NAME cli_smoke_run_A3 COMMAND heavelab-cli run --preset A3 --t-end 5 --quiet)
+set_tests_properties(cli_smoke_run_A3 PROPERTIES LABELS cli)

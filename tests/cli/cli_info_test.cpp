@@ -1,0 +1,126 @@
+// `heavelab-cli modes`, `params` and `presets`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_util.h"
+#include "model/params.h"
+#include "model/scenario.h"
+
+namespace heavelab::cli::test {
+namespace {
+
+using nlohmann::json;
+
+TEST(CliModes, A1MatchesSpec154) {
+    TempDir tmp;
+    const auto r = runCli({"modes", "--preset", "A1", "--json"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = json::parse(r.out);
+    const std::vector<double> fSpec{0.601, 1.192, 1.924, 4.319};
+    const std::vector<double> zSpec{0.111, 0.042, 0.017, 0.045};
+    ASSERT_EQ(j["modes"].size(), fSpec.size()) << r.out;
+    ASSERT_EQ(j["dofs"].size(), 4u);
+    for (std::size_t i = 0; i < fSpec.size(); ++i) {
+        const auto& m = j["modes"][i];
+        EXPECT_NEAR(m["freq_hz"].get<double>(), fSpec[i], 0.01 * fSpec[i]) << "mode " << i;
+        EXPECT_NEAR(m["damping"].get<double>(), zSpec[i], 0.05 * zSpec[i] + 0.0005);
+        ASSERT_EQ(m["shape"].size(), 4u);
+        double maxAbs = 0;
+        for (const auto& v : m["shape"]) maxAbs = std::max(maxAbs, std::abs(v.get<double>()));
+        EXPECT_NEAR(maxAbs, 1.0, 1e-12);
+    }
+    EXPECT_FALSE(j["sub_on"].get<bool>());
+    EXPECT_FALSE(j.contains("omega_bs_rad_s"));
+}
+
+TEST(CliModes, SubAddsFifthModeAndOmegaBs) {
+    TempDir tmp;
+    auto r = runCli({"modes", "--preset", "I1", "--json"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = json::parse(r.out);
+    ASSERT_EQ(j["modes"].size(), 5u);
+    EXPECT_NEAR(j["modes"][4]["freq_hz"].get<double>(), 8.753, 0.01 * 8.753);
+    // eq. (10): sqrt((k_bs + k6)/m_bs) with I1's k6 = 3.6e6, k_bs = 3e4, m_bs = 1200
+    EXPECT_NEAR(j["omega_bs_rad_s"].get<double>(), std::sqrt((3e4 + 3.6e6) / 1200.0), 1e-9);
+
+    r = runCli({"modes", "--preset", "I1"}, tmp);  // text table
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("f_n [Hz]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("omega_bs"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("8.75"), std::string::npos) << r.out;
+}
+
+TEST(CliModes, SetOverridesApply) {
+    TempDir tmp;
+    // active_on=0 turns A1 into P0 (spec 11), so the P0 modes of 15.4 appear
+    const auto r = runCli({"modes", "--preset", "A1", "--set", "active_on=false", "--json"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = json::parse(r.out);
+    EXPECT_NEAR(j["modes"][0]["freq_hz"].get<double>(), 0.337, 0.01 * 0.337);
+}
+
+TEST(CliParams, ListsEveryKeyInEveryFormat) {
+    TempDir tmp;
+    auto r = runCli({"params", "--json"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = json::parse(r.out);
+    const auto table = paramTable();
+    ASSERT_EQ(j.size(), table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        EXPECT_EQ(j[i]["key"], std::string(table[i].key));
+        EXPECT_EQ(j[i]["unit"], std::string(table[i].unit));
+        if (table[i].derivable) {
+            EXPECT_TRUE(j[i]["default"].is_null());
+        }
+    }
+    EXPECT_EQ(j[static_cast<int>(P::k6)]["default"].get<double>(), 1.2e6);
+    EXPECT_EQ(j[static_cast<int>(P::heave_type)]["default"], "regular");
+
+    r = runCli({"params"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = splitLines(r.out);
+    ASSERT_EQ(lines.size(), table.size() + 1);
+    for (std::size_t i = 0; i < table.size(); ++i)
+        EXPECT_TRUE(lines[i + 1].starts_with(std::string(table[i].key) + " ")) << lines[i + 1];
+    EXPECT_NE(r.out.find("derived"), std::string::npos);
+
+    r = runCli({"params", "--markdown"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto md = splitLines(r.out);
+    ASSERT_EQ(md.size(), table.size() + 2);
+    EXPECT_TRUE(md[0].starts_with("| key | unit | default |"));
+    for (std::size_t i = 0; i < table.size(); ++i)
+        EXPECT_TRUE(md[i + 2].starts_with("| `" + std::string(table[i].key) + "` |")) << md[i + 2];
+
+    r = runCli({"params", "--markdown", "--json"}, tmp);
+    EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST(CliPresets, ListsEveryPreset) {
+    TempDir tmp;
+    auto r = runCli({"presets"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = splitLines(r.out);
+    const auto all = presets();
+    ASSERT_GE(all.size(), 12u);  // spec 11
+    ASSERT_EQ(lines.size(), all.size() + 1);
+    for (std::size_t i = 0; i < all.size(); ++i)
+        EXPECT_TRUE(lines[i + 1].starts_with(all[i].id + " ")) << lines[i + 1];
+
+    r = runCli({"presets", "--json"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = json::parse(r.out);
+    ASSERT_EQ(j.size(), all.size());
+    std::set<std::string> ids;
+    for (const auto& p : j) ids.insert(p["id"].get<std::string>());
+    for (const char* id : {"P0", "A1", "A2", "A3", "A4", "A5", "A6", "I1", "I2", "L1", "K0", "J1"})
+        EXPECT_TRUE(ids.count(id)) << id;
+}
+
+}  // namespace
+}  // namespace heavelab::cli::test

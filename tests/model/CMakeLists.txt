@@ -1,0 +1,29 @@
+# Model tests (GoogleTest, no Qt). Unit tests are discovered one ctest entry per test; the
+# preset-behaviour suites run as one process each so every preset is simulated once.
+include(GoogleTest)
+
+add_executable(heavelab_model_tests
+  test_params.cpp
+  test_setup.cpp
+  test_heave_and_feedforward.cpp
+  test_modal.cpp
+  test_dynamics.cpp
+  test_simulation.cpp
+  test_metrics.cpp
+  test_scenario.cpp
+)
+target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
+heavelab_warnings(heavelab_model_tests)
+gtest_discover_tests(heavelab_model_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(heavelab_behaviour_tests test_behaviour.cpp)
+target_link_libraries(heavelab_behaviour_tests PRIVATE heavelab_model GTest::gtest_main)
+heavelab_warnings(heavelab_behaviour_tests)
+add_test(NAME spec_15_5_behaviour COMMAND heavelab_behaviour_tests)
+set_tests_properties(spec_15_5_behaviour PROPERTIES LABELS behaviour TIMEOUT 600)
+
+add_executable(heavelab_convergence_tests test_convergence.cpp)
+target_link_libraries(heavelab_convergence_tests PRIVATE heavelab_model GTest::gtest_main)
+heavelab_warnings(heavelab_convergence_tests)
+add_test(NAME convergence COMMAND heavelab_convergence_tests)
+set_tests_properties(convergence PROPERTIES LABELS behaviour TIMEOUT 900)

@@ -1,0 +1,18 @@
+// Chart exports of the four live charts: PNG (raster, the panel's size), SVG (QSvgGenerator)
+// and PDF (QPdfWriter, A4 landscape), both vector. Every file is written through a QSaveFile,
+// so a failed export never leaves a half-written file behind.
+// Each function returns an empty string on success, else a message naming the file and cause.
+// Thread: UI thread (renders widgets).
+#pragma once
+
+#include <QString>
+
+namespace heavelab::ui {
+
+class PlotPanel;
+
+QString exportChartsPng(PlotPanel& panel, const QString& path);
+QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& title);
+QString exportChartsPdf(PlotPanel& panel, const QString& path, const QString& title);
+
+}  // namespace heavelab::ui

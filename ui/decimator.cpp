@@ -1,0 +1,74 @@
+#include "ui/decimator.h"
+
+#include <cmath>
+
+namespace heavelab::ui {
+namespace {
+
+struct Bucket {
+    double minV = 0, maxV = 0, minT = 0, maxT = 0;
+};
+
+}  // namespace
+
+void decimateMinMax(const HistoryBuffer& h, std::size_t i0, std::size_t i1, double bucketWidth,
+                    double t0, double t1, std::span<const DecimationField> fields,
+                    std::vector<QList<QPointF>>& out, std::vector<FieldRange>& ranges) {
+    const std::size_t nf = fields.size();
+    out.resize(nf);
+    ranges.assign(nf, FieldRange{});
+    for (auto& o : out) o.clear();
+    if (i1 <= i0 || nf == 0) return;
+
+    const std::size_t expected = std::min<std::size_t>(
+        i1 - i0, 2 * static_cast<std::size_t>((h.at(i1 - 1).t - h.at(i0).t) / bucketWidth + 2));
+    for (auto& o : out) o.reserve(static_cast<qsizetype>(expected));
+
+    std::vector<Bucket> b(nf);
+    long long col = 0;
+    std::size_t count = 0;
+    auto flush = [&] {
+        for (std::size_t f = 0; f < nf; ++f) {
+            const Bucket& k = b[f];
+            if (count == 1 || k.minT == k.maxT) {
+                out[f].append(QPointF(k.minT, k.minV));
+                if (k.maxV != k.minV) out[f].append(QPointF(k.maxT, k.maxV));
+            } else if (k.minT < k.maxT) {
+                out[f].append(QPointF(k.minT, k.minV));
+                out[f].append(QPointF(k.maxT, k.maxV));
+            } else {
+                out[f].append(QPointF(k.maxT, k.maxV));
+                out[f].append(QPointF(k.minT, k.minV));
+            }
+        }
+    };
+    for (std::size_t i = i0; i < i1; ++i) {
+        const PlotSample& s = h.at(i);
+        const auto c = static_cast<long long>(std::floor(s.t / bucketWidth));
+        if (count > 0 && c != col) {
+            flush();
+            count = 0;
+        }
+        col = c;
+        const bool inView = s.t >= t0 && s.t <= t1;
+        for (std::size_t f = 0; f < nf; ++f) {
+            const double v = s.*(fields[f].field) * fields[f].scale;
+            Bucket& k = b[f];
+            if (count == 0) {
+                k = {v, v, s.t, s.t};
+            } else {
+                if (v < k.minV) { k.minV = v; k.minT = s.t; }
+                if (v > k.maxV) { k.maxV = v; k.maxT = s.t; }
+            }
+            if (inView) {
+                FieldRange& r = ranges[f];
+                if (!r.valid) r = {v, v, true};
+                else { r.min = std::min(r.min, v); r.max = std::max(r.max, v); }
+            }
+        }
+        ++count;
+    }
+    if (count > 0) flush();
+}
+
+}  // namespace heavelab::ui

@@ -1,0 +1,55 @@
+#include "ui/kpi_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace heavelab::ui {
+
+double kpiPeriod(const Params& p) {
+    return p.heaveType() == HeaveType::kJonswap ? p[P::Tp] : p[P::heave_T];
+}
+
+void KpiWindow::configure(double periods, double period, double dtOut) {
+    periods_ = periods;
+    period_ = period;
+    dtOut_ = dtOut;
+    const double n = std::round(periods * period / dtOut);
+    capacity_ = static_cast<std::size_t>(std::max(1.0, n));
+    while (samples_.size() > capacity_) {
+        samples_.pop_front();
+        ++firstK_;
+    }
+}
+
+void KpiWindow::clear() {
+    samples_.clear();
+    firstK_ = 0;
+}
+
+void KpiWindow::push(long k, const MetricSample& m) {
+    if (samples_.empty()) firstK_ = k;
+    samples_.push_back(m);
+    if (samples_.size() > capacity_) {
+        samples_.pop_front();
+        ++firstK_;
+    }
+}
+
+KpiResult KpiWindow::compute(std::uint64_t runId, double fHf, bool withSub) const {
+    KpiResult r;
+    r.runId = runId;
+    r.periods = periods_;
+    r.period = period_;
+    r.k0 = firstK_;
+    r.k1 = firstK_ + static_cast<long>(samples_.size());
+    r.t0 = static_cast<double>(r.k0) * dtOut_;
+    r.t1 = static_cast<double>(r.k1 - 1) * dtOut_;
+    r.partial = samples_.size() < capacity_;
+    if (samples_.empty()) return r;
+    const std::vector<MetricSample> window(samples_.begin(), samples_.end());
+    r.metrics = computeMetrics(window, dtOut_, fHf, withSub);
+    return r;
+}
+
+}  // namespace heavelab::ui

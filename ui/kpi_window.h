@@ -1,0 +1,38 @@
+// The sliding KPI window of the worker: the latest samples of the run, as MetricSample, over
+// N heave periods (N * heave_T, or N * Tp for an irregular sea). compute() hands exactly these
+// samples to the model's computeMetrics(), so the numbers are those heavelab-cli would report
+// for the same samples.
+// Thread: owned by the SimWorker (worker thread).
+#pragma once
+
+#include <cstddef>
+#include <deque>
+
+#include "ui/sim_types.h"
+
+namespace heavelab::ui {
+
+class KpiWindow {
+public:
+    // periods: N; period: heave period in s; dtOut: sample interval in s.
+    void configure(double periods, double period, double dtOut);
+    void clear();
+    void push(long k, const MetricSample& m);
+    std::size_t size() const { return samples_.size(); }
+    std::size_t capacity() const { return capacity_; }
+    double periods() const { return periods_; }
+    double period() const { return period_; }
+
+    KpiResult compute(std::uint64_t runId, double fHf, bool withSub) const;
+
+private:
+    std::deque<MetricSample> samples_;
+    long firstK_ = 0;
+    std::size_t capacity_ = 1;
+    double periods_ = 5, period_ = 10, dtOut_ = 0.005;
+};
+
+// Heave period the KPI window is measured in: heave_T, or Tp for JONSWAP.
+double kpiPeriod(const Params& p);
+
+}  // namespace heavelab::ui

@@ -1,0 +1,630 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSaveFile>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "ui/chart_export.h"
+#include "ui/display_units.h"
+#include "ui/kpi_panel.h"
+#include "ui/parameter_panel.h"
+#include "ui/plot_panel.h"
+#include "ui/sim_controller.h"
+#include "ui/sim_worker.h"
+
+namespace heavelab::ui {
+namespace {
+
+struct SpeedChoice {
+    double factor;
+    const char* label;
+};
+const SpeedChoice kSpeeds[] = {
+    {0.1, QT_TRANSLATE_NOOP("MainWindow", "0.1\u00d7")},
+    {1.0, QT_TRANSLATE_NOOP("MainWindow", "1\u00d7 (real time)")},
+    {10.0, QT_TRANSLATE_NOOP("MainWindow", "10\u00d7")},
+    {kAsFastAsPossible, QT_TRANSLATE_NOOP("MainWindow", "As fast as possible")},
+};
+
+QString paramLabel(const QString& key) {
+    const ParamSpec* s = findParam(key.toStdString());
+    return s != nullptr ? qstr(s->label).toLower() : key;
+}
+
+QString describeKeys(const QStringList& keys) {
+    QStringList labels;
+    for (const QString& k : keys) labels << paramLabel(k);
+    return labels.join(QStringLiteral(", "));
+}
+
+}  // namespace
+
+MainWindow::MainWindow() : MainWindow(Options{}) {}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+    setObjectName(QStringLiteral("HeaveLabMainWindow"));
+    try {
+        scenario_ = presetById("A1");
+    } catch (const std::exception&) {
+        scenario_ = Scenario{"default", "Defaults", "All parameters at their spec defaults.", Params()};
+    }
+    controller_ = std::make_unique<SimController>(scenario_.params);
+
+    plot_ = new PlotPanel(this);
+    setCentralWidget(plot_);
+    buildActions();
+    buildMenus();
+    buildToolBar();
+    buildDocks();
+    buildStatusBar();
+    connectController();
+    resize(1600, 1000);
+    if (options_.useSettings) restoreSettings();
+    updateTitle();
+    updateRunActions();
+}
+
+MainWindow::~MainWindow() {
+    // join the worker before the widgets it reports to go away
+    controller_->shutdown();
+}
+
+// ---- construction
+
+void MainWindow::buildActions() {
+    QStyle* st = style();
+    actStart_ = new QAction(st->standardIcon(QStyle::SP_MediaPlay), tr("&Start"), this);
+    actStart_->setShortcut(Qt::Key_F5);
+    actStart_->setStatusTip(tr("Run the simulation at the selected speed (F5)"));
+    connect(actStart_, &QAction::triggered, this, &MainWindow::start);
+
+    actPause_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("&Pause"), this);
+    actPause_->setShortcut(Qt::Key_F6);
+    actPause_->setStatusTip(tr("Pause the simulation (F6)"));
+    connect(actPause_, &QAction::triggered, this, &MainWindow::pause);
+
+    actStep_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), tr("S&tep"), this);
+    actStep_->setShortcut(Qt::Key_F7);
+    actStep_->setStatusTip(tr("Advance %1 s of simulated time, then pause (F7)").arg(0.1));
+    connect(actStep_, &QAction::triggered, this, &MainWindow::step);
+
+    actReset_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipBackward), tr("&Reset"), this);
+    actReset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    actReset_->setStatusTip(tr("Back to t = 0 at the balanced equilibrium (Ctrl+R)"));
+    connect(actReset_, &QAction::triggered, this, &MainWindow::reset);
+
+    actFollow_ = new QAction(tr("&Follow live"), this);
+    actFollow_->setCheckable(true);
+    actFollow_->setChecked(true);
+    actFollow_->setShortcut(Qt::Key_End);
+    actFollow_->setStatusTip(tr("Show the latest window of the run (End); wheel/drag on a chart "
+                                "to zoom or pan into the past"));
+    connect(actFollow_, &QAction::toggled, plot_, &PlotPanel::setFollowLive);
+    connect(plot_, &PlotPanel::followLiveChanged, actFollow_, &QAction::setChecked);
+
+    actZoomIn_ = new QAction(tr("Zoom &in"), this);
+    actZoomIn_->setShortcut(QKeySequence::ZoomIn);
+    connect(actZoomIn_, &QAction::triggered, this, [this] {
+        plot_->zoom(0.5, 0.5 * (plot_->viewStart() + plot_->viewEnd()));
+    });
+    actZoomOut_ = new QAction(tr("Zoom &out"), this);
+    actZoomOut_->setShortcut(QKeySequence::ZoomOut);
+    connect(actZoomOut_, &QAction::triggered, this, [this] {
+        plot_->zoom(2.0, 0.5 * (plot_->viewStart() + plot_->viewEnd()));
+    });
+
+    auto* group = new QActionGroup(this);
+    for (const SpeedChoice& s : kSpeeds) {
+        auto* a = new QAction(tr(s.label), group);
+        a->setCheckable(true);
+        a->setChecked(s.factor == speed_);
+        const double f = s.factor;
+        connect(a, &QAction::triggered, this, [this, f] { setSpeed(f); });
+        speedActions_ << a;
+    }
+}
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open scenario\u2026"), this, &MainWindow::openScenarioDialog);
+    open->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    QAction* save = file->addAction(tr("&Save scenario as\u2026"), this, &MainWindow::saveScenarioDialog);
+    save->setShortcut(QKeySequence::Save);
+    file->addSeparator();
+    file->addAction(tr("Export charts as &PNG\u2026"), this, [this] { exportDialog(QStringLiteral("png")); });
+    file->addAction(tr("Export charts as S&VG\u2026"), this, [this] { exportDialog(QStringLiteral("svg")); });
+    file->addAction(tr("Export charts as P&DF\u2026"), this, [this] { exportDialog(QStringLiteral("pdf")); });
+    QAction* csv = file->addAction(tr("Export run data as &CSV\u2026"), this,
+                                   [this] { exportDialog(QStringLiteral("csv")); });
+    csv->setStatusTip(tr("The whole run since t = 0, in the heavelab-cli CSV format"));
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* presetsMenu = menuBar()->addMenu(tr("&Presets"));
+    presetsMenu->setToolTipsVisible(true);
+    for (const Scenario& s : presets()) {
+        QAction* a = presetsMenu->addAction(QString::fromStdString(s.title));
+        a->setToolTip(QString::fromStdString(s.description));
+        a->setStatusTip(QString::fromStdString(s.description));
+        const QString id = QString::fromStdString(s.id);
+        connect(a, &QAction::triggered, this, [this, id] { loadPreset(id); });
+    }
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    run->addAction(actStart_);
+    run->addAction(actPause_);
+    run->addAction(actStep_);
+    run->addAction(actReset_);
+    run->addSeparator();
+    QMenu* speed = run->addMenu(tr("Speed"));
+    speed->addActions(speedActions_);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(actFollow_);
+    view->addAction(actZoomIn_);
+    view->addAction(actZoomOut_);
+    view->addSeparator();
+    view->setObjectName(QStringLiteral("viewMenu"));
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About HeaveLab"), this, [this] {
+        QMessageBox::about(this, tr("About HeaveLab"),
+                           tr("<b>HeaveLab</b> %1<br>Drill string with active heave compensation "
+                              "and impedance sub (Hatleskog &amp; Dunnigan model).<br>Qt %2, "
+                              "SUNDIALS CVODE.")
+                               .arg(QApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+    });
+    updateRecentMenu();
+}
+
+void MainWindow::buildToolBar() {
+    QToolBar* tb = addToolBar(tr("Run"));
+    tb->setObjectName(QStringLiteral("runToolBar"));
+    tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    tb->addAction(actStart_);
+    tb->addAction(actPause_);
+    tb->addAction(actStep_);
+    tb->addAction(actReset_);
+    tb->addSeparator();
+
+    tb->addWidget(new QLabel(tr(" Speed "), tb));
+    speedBox_ = new QComboBox(tb);
+    for (const SpeedChoice& s : kSpeeds) speedBox_->addItem(tr(s.label));
+    speedBox_->setCurrentIndex(1);
+    speedBox_->setToolTip(tr("Simulated seconds per wall-clock second"));
+    connect(speedBox_, &QComboBox::activated, this,
+            [this](int i) { setSpeed(kSpeeds[i].factor); });
+    tb->addWidget(speedBox_);
+
+    tb->addWidget(new QLabel(tr("  Window "), tb));
+    windowBox_ = new QSpinBox(tb);
+    windowBox_->setRange(10, 600);
+    windowBox_->setValue(60);
+    windowBox_->setSuffix(tr(" s"));
+    windowBox_->setSingleStep(10);
+    windowBox_->setToolTip(tr("Length of the rolling time window shown while following live"));
+    connect(windowBox_, &QSpinBox::valueChanged, this,
+            [this](int s) { plot_->setWindowSeconds(static_cast<double>(s)); });
+    tb->addWidget(windowBox_);
+
+    tb->addWidget(new QLabel(tr("  Stop at "), tb));
+    stopBox_ = new QDoubleSpinBox(tb);
+    stopBox_->setRange(0, SimWorker::kOpenEndTime);
+    stopBox_->setDecimals(1);
+    stopBox_->setSuffix(tr(" s"));
+    stopBox_->setSpecialValueText(tr("never"));
+    stopBox_->setKeyboardTracking(false);
+    stopBox_->setToolTip(tr("Pause automatically when the simulated time reaches this value "
+                            "(e.g. the scenario's t_end)"));
+    connect(stopBox_, &QDoubleSpinBox::valueChanged, this,
+            [this](double t) { controller_->setStopTime(t > 0 ? t : kNoStopTime); });
+    tb->addWidget(stopBox_);
+    tb->addSeparator();
+    tb->addAction(actFollow_);
+    tb->addAction(actZoomIn_);
+    tb->addAction(actZoomOut_);
+}
+
+void MainWindow::buildDocks() {
+    params_ = new ParameterPanel;
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(params_);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(params_->sizeHint().width() + 24);
+    auto* pd = new QDockWidget(tr("Parameters"), this);
+    pd->setObjectName(QStringLiteral("parametersDock"));
+    pd->setWidget(scroll);
+    pd->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+    addDockWidget(Qt::RightDockWidgetArea, pd);
+
+    kpi_ = new KpiPanel;
+    auto* kd = new QDockWidget(tr("KPIs over the last N heave periods"), this);
+    kd->setObjectName(QStringLiteral("kpiDock"));
+    kd->setWidget(kpi_);
+    addDockWidget(Qt::RightDockWidgetArea, kd);
+    resizeDocks({pd, kd}, {640, 300}, Qt::Vertical);
+
+    if (auto* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"))) {
+        view->addAction(pd->toggleViewAction());
+        view->addAction(kd->toggleViewAction());
+    }
+    connect(params_, &ParameterPanel::editRequested, this, [this](P id, double v) {
+        controller_->postEdit(id, v);
+        modified_ = true;
+        updateTitle();
+    });
+    connect(params_, &ParameterPanel::message, this, &MainWindow::showInfo);
+    connect(kpi_, &KpiPanel::periodsChanged, this,
+            [this](int n) { controller_->setKpiPeriods(static_cast<double>(n)); });
+}
+
+void MainWindow::buildStatusBar() {
+    stateLabel_ = new QLabel(this);
+    timeLabel_ = new QLabel(this);
+    rtfLabel_ = new QLabel(this);
+    for (QLabel* l : {stateLabel_, timeLabel_, rtfLabel_}) {
+        l->setMinimumWidth(110);
+        statusBar()->addPermanentWidget(l);
+    }
+    timeLabel_->setMinimumWidth(150);
+    timeLabel_->setToolTip(tr("Simulated time"));
+    rtfLabel_->setToolTip(tr("Real-time factor: simulated seconds per wall-clock second"));
+}
+
+void MainWindow::connectController() {
+    SimController* c = controller_.get();
+    connect(c, &SimController::batchReady, plot_, &PlotPanel::appendBatch);
+    connect(c, &SimController::statusChanged, this, &MainWindow::onStatus);
+    connect(c, &SimController::kpiReady, this, [this](const KpiResult& r) {
+        if (r.runId == status_.runId || status_.runId == 0) kpi_->setResult(r);
+    });
+    connect(c, &SimController::paramsApplied, this, &MainWindow::onParamsApplied);
+    connect(c, &SimController::paramsRejected, this, &MainWindow::onParamsRejected);
+    connect(c, &SimController::runFailed, this, &MainWindow::onRunFailed);
+    connect(c, &SimController::stopTimeReached, this, [this](double t) {
+        showInfo(tr("Paused at the stop time t = %1 s").arg(t, 0, 'f', 3));
+    });
+    connect(c, &SimController::csvExported, this,
+            [this](const QString& path, bool ok, const QString& message) {
+                if (ok) {
+                    showInfo(message.isEmpty() ? tr("Run data saved to %1").arg(path)
+                                               : tr("Run data saved to %1 (%2)").arg(path, message));
+                } else {
+                    showError(tr("CSV export failed"), tr("Could not export the run data: %1").arg(message));
+                }
+                emit csvExportFinished(ok, message);
+            });
+    controller_->setKpiPeriods(kpi_->periods());
+}
+
+// ---- run control
+
+void MainWindow::start() { controller_->start(); }
+void MainWindow::pause() { controller_->pause(); }
+void MainWindow::step() { controller_->step(); }
+void MainWindow::reset() {
+    controller_->reset();
+    showInfo(tr("Reset to t = 0 at the balanced equilibrium"));
+}
+
+void MainWindow::setSpeed(double speed) {
+    speed_ = speed;
+    controller_->setSpeed(speed);
+    for (int i = 0; i < static_cast<int>(std::size(kSpeeds)); ++i) {
+        const bool match = kSpeeds[i].factor == speed;
+        speedActions_[i]->setChecked(match);
+        if (match) {
+            const QSignalBlocker b(speedBox_);
+            speedBox_->setCurrentIndex(i);
+        }
+    }
+}
+
+void MainWindow::setStopTime(double t) {
+    const QSignalBlocker b(stopBox_);
+    stopBox_->setValue(std::isinf(t) ? 0.0 : t);
+    controller_->setStopTime(t);
+}
+
+void MainWindow::onStatus(const RunStatus& st) {
+    status_ = st;
+    timeLabel_->setText(tr("t = %1 s").arg(st.simTime, 0, 'f', 2));
+    if (st.state == RunState::kRunning && st.realTimeFactor > 0)
+        rtfLabel_->setText(tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f',
+                                                   st.realTimeFactor < 10 ? 2 : 0));
+    else
+        rtfLabel_->setText(tr("RTF \u2013"));
+    switch (st.state) {
+        case RunState::kRunning: stateLabel_->setText(tr("\u25b6 running")); break;
+        case RunState::kPaused: stateLabel_->setText(tr("\u23f8 paused")); break;
+        case RunState::kFailed: stateLabel_->setText(tr("\u26a0 solver failed")); break;
+    }
+    if (!stopBox_->hasFocus()) {
+        const QSignalBlocker b(stopBox_);
+        stopBox_->setValue(std::isinf(st.stopTime) ? 0.0 : st.stopTime);
+    }
+    updateRunActions();
+}
+
+void MainWindow::updateRunActions() {
+    const bool running = status_.state == RunState::kRunning;
+    const bool failed = status_.state == RunState::kFailed;
+    actStart_->setEnabled(!running && !failed);
+    actPause_->setEnabled(running);
+    actStep_->setEnabled(!failed);
+}
+
+void MainWindow::onParamsApplied(const ParamsReport& r) {
+    params_->setParams(r.params);
+    if (!r.message.isEmpty()) showInfo(r.message);
+    const bool whole = r.keys.contains(QStringLiteral("*"));
+    if (whole) return;  // scenario loads announce themselves
+    if (r.effect == EditEffect::kRestarted) {
+        showInfo(tr("Changed %1: the string was re-balanced and the run restarted from the new "
+                    "equilibrium at t = 0 s")
+                     .arg(describeKeys(r.keys)));
+    } else if (r.effect == EditEffect::kContinued) {
+        showInfo(tr("Applied %1 at t = %2 s").arg(describeKeys(r.keys)).arg(status_.simTime, 0, 'f', 2));
+    } else if (status_.state == RunState::kFailed) {
+        showInfo(tr("Changed %1; it takes effect at Reset").arg(describeKeys(r.keys)));
+    }
+}
+
+void MainWindow::onParamsRejected(const ParamsReport& r) {
+    params_->setParams(r.params);  // controls back to what the model runs with
+    showError(tr("Parameter refused"), r.message);
+}
+
+void MainWindow::onRunFailed(const QString& message, double t) {
+    status_.state = RunState::kFailed;
+    updateRunActions();
+    showError(tr("Simulation stopped"),
+              tr("The simulation stopped at t = %1 s: %2\n\nThe run is paused and the data up to "
+                 "that time stays on screen. Change parameters if needed and press Reset.")
+                  .arg(t, 0, 'f', 3)
+                  .arg(message));
+}
+
+// ---- messages
+
+void MainWindow::showError(const QString& title, const QString& text) {
+    lastError_ = text;
+    statusBar()->showMessage(text.section(QLatin1Char('\n'), 0, 0), 15000);
+    emit errorReported(text);
+    if (!options_.interactive) {
+        std::fprintf(stderr, "heavelab: %s: %s\n", qPrintable(title), qPrintable(text));
+        return;
+    }
+    // non-modal: never blocks the event loop (tests find and close it)
+    auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+void MainWindow::showInfo(const QString& text) { statusBar()->showMessage(text, 10000); }
+
+// ---- scenarios
+
+bool MainWindow::loadPreset(const QString& id) {
+    try {
+        scenario_ = presetById(id.toStdString());
+    } catch (const std::exception& e) {
+        showError(tr("Unknown preset"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    controller_->loadParams(scenario_.params);
+    modified_ = false;
+    updateTitle();
+    showInfo(tr("Preset %1 loaded: %2").arg(id, QString::fromStdString(scenario_.description)));
+    return true;
+}
+
+bool MainWindow::openScenario(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        showError(tr("Open scenario"), tr("Cannot open %1: %2").arg(path, f.errorString()));
+        return false;
+    }
+    const QByteArray data = f.readAll();
+    Scenario s;
+    try {
+        s = parseScenario(std::string_view(data.constData(), static_cast<std::size_t>(data.size())),
+                          QFileInfo(path).fileName().toStdString());
+    } catch (const std::exception& e) {
+        showError(tr("Open scenario"),
+                  tr("%1 is not a valid scenario file:\n%2").arg(path, QString::fromUtf8(e.what())));
+        return false;
+    }
+    if (s.id.empty()) s.id = QFileInfo(path).completeBaseName().toStdString();
+    if (s.title.empty()) s.title = s.id;
+    scenario_ = s;
+    controller_->loadParams(s.params);
+    modified_ = false;
+    lastDir_ = QFileInfo(path).absolutePath();
+    addRecent(path);
+    updateTitle();
+    showInfo(tr("Opened %1").arg(path));
+    return true;
+}
+
+bool MainWindow::saveScenario(const QString& path) {
+    Scenario s = scenario_;
+    s.params = params_->desired();
+    std::string json;
+    try {
+        json = scenarioToJson(s);
+    } catch (const std::exception& e) {
+        showError(tr("Save scenario"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(json.data(), static_cast<qint64>(json.size())) != static_cast<qint64>(json.size()) ||
+        !f.commit()) {
+        showError(tr("Save scenario"), tr("Cannot save %1: %2").arg(path, f.errorString()));
+        return false;
+    }
+    scenario_ = s;
+    modified_ = false;
+    lastDir_ = QFileInfo(path).absolutePath();
+    addRecent(path);
+    updateTitle();
+    showInfo(tr("Scenario saved to %1").arg(path));
+    return true;
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(tr("HeaveLab \u2014 %1%2")
+                       .arg(QString::fromStdString(scenario_.title), modified_ ? tr(" (modified)") : QString()));
+}
+
+// ---- exports
+
+bool MainWindow::finishExport(const QString& what, const QString& path, const QString& err) {
+    if (!err.isEmpty()) {
+        showError(tr("Export failed"), tr("Could not export the %1: %2").arg(what, err));
+        return false;
+    }
+    lastDir_ = QFileInfo(path).absolutePath();
+    showInfo(tr("%1 saved to %2").arg(what, path));
+    return true;
+}
+
+bool MainWindow::exportChartsPng(const QString& path) {
+    plot_->refreshNow();
+    return finishExport(tr("charts"), path, ui::exportChartsPng(*plot_, path));
+}
+
+bool MainWindow::exportChartsSvg(const QString& path) {
+    plot_->refreshNow();
+    return finishExport(tr("charts"), path,
+                        ui::exportChartsSvg(*plot_, path, QString::fromStdString(scenario_.title)));
+}
+
+bool MainWindow::exportChartsPdf(const QString& path) {
+    plot_->refreshNow();
+    return finishExport(tr("charts"), path,
+                        ui::exportChartsPdf(*plot_, path, QString::fromStdString(scenario_.title)));
+}
+
+void MainWindow::exportCsv(const QString& path) {
+    showInfo(tr("Exporting the run data to %1 \u2026").arg(path));
+    controller_->exportCsv(path);
+}
+
+QString MainWindow::exportBaseName() const {
+    const QString dir = lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
+    return dir + QStringLiteral("/heavelab-") + QString::fromStdString(scenario_.id);
+}
+
+void MainWindow::exportDialog(const QString& kind) {
+    const QString filters[] = {tr("PNG image (*.png)"), tr("SVG drawing (*.svg)"),
+                               tr("PDF document (*.pdf)"), tr("CSV table (*.csv)")};
+    const int i = kind == QLatin1String("png") ? 0 : kind == QLatin1String("svg") ? 1
+                : kind == QLatin1String("pdf") ? 2 : 3;
+    const QString suggested = exportBaseName() + (i == 3 ? QStringLiteral("-run.") : QStringLiteral("-charts.")) + kind;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export"), suggested, filters[i]);
+    if (path.isEmpty()) return;
+    switch (i) {
+        case 0: exportChartsPng(path); break;
+        case 1: exportChartsSvg(path); break;
+        case 2: exportChartsPdf(path); break;
+        default: exportCsv(path); break;
+    }
+}
+
+void MainWindow::openScenarioDialog() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open scenario"), lastDir_.isEmpty() ? QDir::homePath() : lastDir_,
+        tr("Scenario files (*.json);;All files (*)"));
+    if (!path.isEmpty()) openScenario(path);
+}
+
+void MainWindow::saveScenarioDialog() {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save scenario"), exportBaseName() + QStringLiteral(".json"),
+        tr("Scenario files (*.json)"));
+    if (!path.isEmpty()) saveScenario(path);
+}
+
+// ---- settings
+
+void MainWindow::addRecent(const QString& path) {
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    recent_.removeAll(abs);
+    recent_.prepend(abs);
+    while (recent_.size() > kMaxRecentFiles) recent_.removeLast();
+    updateRecentMenu();
+    if (options_.useSettings) QSettings().setValue(QStringLiteral("recentFiles"), recent_);
+}
+
+void MainWindow::updateRecentMenu() {
+    if (recentMenu_ == nullptr) return;
+    recentMenu_->clear();
+    for (const QString& path : recent_) {
+        QAction* a = recentMenu_->addAction(QFileInfo(path).fileName());
+        a->setStatusTip(path);
+        a->setToolTip(path);
+        connect(a, &QAction::triggered, this, [this, path] { openScenario(path); });
+    }
+    recentMenu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::restoreSettings() {
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("mainWindow/state")).toByteArray());
+    recent_ = s.value(QStringLiteral("recentFiles")).toStringList();
+    lastDir_ = s.value(QStringLiteral("lastDir")).toString();
+    windowBox_->setValue(s.value(QStringLiteral("view/windowSeconds"), 60).toInt());
+    kpi_->setPeriods(s.value(QStringLiteral("kpi/periods"), KpiPanel::kDefaultPeriods).toInt());
+    updateRecentMenu();
+}
+
+void MainWindow::saveSettings() {
+    QSettings s;
+    s.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("mainWindow/state"), saveState());
+    s.setValue(QStringLiteral("recentFiles"), recent_);
+    s.setValue(QStringLiteral("lastDir"), lastDir_);
+    s.setValue(QStringLiteral("view/windowSeconds"), windowBox_->value());
+    s.setValue(QStringLiteral("kpi/periods"), kpi_->periods());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (options_.useSettings) saveSettings();
+    controller_->shutdown();  // stop and join the worker (bounded by one integration chunk)
+    e->accept();
+}
+
+}  // namespace heavelab::ui

@@ -1,0 +1,75 @@
+// PlotPanel: four stacked live charts sharing one time axis (spec 12.1 signals):
+//   1 displacements x1, x7, x9, x_b [m]   2 stroke x7 - x1 [m] + actuator force [kN] (right axis)
+//   3 bit load [kN] (lift-offs marked)    4 wire-rope load [kN]
+// Stroke reversals are marked on chart 2, bit lift-offs on chart 3.
+//
+// Data path (UI thread only; every object here is GUI-thread-only):
+//   appendBatch() -> HistoryBuffer (bounded ring, 600 s at full rate)
+//   refresh QTimer (25 Hz, only when something changed) -> one min/max-per-pixel-column pass
+//   over the visible samples -> one QXYSeries::replace() per series (never append()).
+// Interaction: follow live (rolling window), or wheel = zoom time, drag = pan into the past,
+// double-click = follow live again; hovering shows a cursor line and the exact sample values.
+// The Qt Charts types stay in plot_panel.cpp (pimpl), so no other file includes <QtCharts>.
+#pragma once
+
+#include <QWidget>
+
+#include <memory>
+
+#include "ui/sim_types.h"
+
+class QPainter;
+
+namespace heavelab::ui {
+
+class HistoryBuffer;
+
+class PlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kRefreshIntervalMs = 40;
+    static constexpr int kChartCount = 4;
+
+    explicit PlotPanel(QWidget* parent = nullptr);
+    ~PlotPanel() override;
+
+    void appendBatch(const SimBatch& batch);
+    void clear();
+    const HistoryBuffer& history() const;
+
+    void setWindowSeconds(double seconds);  // rolling window, 10-600 s
+    double windowSeconds() const;
+    bool followLive() const;
+    void setFollowLive(bool follow);
+    void setView(double t0, double t1);    // leaves follow mode
+    double viewStart() const;
+    double viewEnd() const;
+    void zoom(double factor, double anchorTime);
+    void pan(double seconds);
+
+    // Decimates and replaces the series data now (what the refresh timer does when dirty).
+    void refreshNow();
+    // Synchronous repaint of the chart viewports (benchmarks).
+    void repaintNow();
+    int pointCount() const;           // line points handed to the series by the last refresh
+    QString cursorText() const;       // the cursor read-out line
+    void setCursorTime(double t);     // show the cursor at simulated time t (also for tests)
+    void clearCursor();
+    QString axisTitle(int chart, int axis) const;  // axis 0 = left y, 1 = right y, 2 = time
+    // Paints the four charts (vector output on SVG/PDF devices) into target.
+    void renderCharts(QPainter& painter, const QRectF& target);
+    QSize chartsSize() const;
+
+signals:
+    void followLiveChanged(bool follow);
+
+    struct Impl;  // opaque (Qt Charts objects); public only so plot_panel.cpp helpers can use it
+
+protected:
+    void showEvent(QShowEvent* e) override;
+
+private:
+    std::unique_ptr<Impl> d_;
+};
+
+}  // namespace heavelab::ui
