@@ -8,12 +8,74 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace heavelab {
+namespace {
+
+// Direct linear solver for CVODE's Newton matrix M = I - gamma J, factorised with Eigen's
+// partial-pivoting LU. Same algorithm as SUNLinSol_Dense, but a fixed-size 18x18 kernel that the
+// compiler vectorises: Debian's generic SUNDIALS GETRS/GETRF took ~22 % of a run, this ~5 %.
+class EigenLuBase {
+public:
+    virtual ~EigenLuBase() = default;
+    virtual int setup(const double* colMajor) = 0;
+    virtual void solve(const double* b, double* x) const = 0;
+};
+
+template <int N>
+class EigenLu final : public EigenLuBase {
+public:
+    explicit EigenLu(int n) : n_(n) {}
+    int setup(const double* a) override {
+        using Mat = Eigen::Matrix<double, N, N>;
+        lu_.compute(Eigen::Map<const Mat>(a, n_, n_));
+        // a singular Newton matrix is recoverable: CVODE retries with a smaller step
+        const double d = lu_.matrixLU().diagonal().cwiseAbs().minCoeff();
+        return d > 0.0 && std::isfinite(d) ? 0 : 1;
+    }
+    void solve(const double* b, double* x) const override {
+        using Vec = Eigen::Matrix<double, N, 1>;
+        Eigen::Map<Vec>(x, n_) = lu_.solve(Eigen::Map<const Vec>(b, n_));
+    }
+
+private:
+    int n_;
+    Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu_;
+};
+
+EigenLuBase* content(SUNLinearSolver s) { return static_cast<EigenLuBase*>(s->content); }
+
+SUNLinearSolver makeEigenLinearSolver(std::size_t n, SUNContext ctx) {
+    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+    if (s == nullptr) return nullptr;
+    s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    s->ops->initialize = [](SUNLinearSolver) { return 0; };
+    s->ops->setup = [](SUNLinearSolver ls, SUNMatrix a) { return content(ls)->setup(SM_DATA_D(a)); };
+    s->ops->solve = [](SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+        content(ls)->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+        return 0;
+    };
+    s->ops->free = [](SUNLinearSolver ls) {
+        if (ls == nullptr) return 0;
+        delete content(ls);
+        ls->content = nullptr;
+        SUNLinSolFreeEmpty(ls);
+        return 0;
+    };
+    const int ni = static_cast<int>(n);
+    if (n == 18) s->content = new EigenLu<18>(ni);
+    else s->content = new EigenLu<Eigen::Dynamic>(ni);
+    return s;
+}
+
+}  // namespace
 
 struct CvodeIntegrator::Impl {
     std::size_t n;
@@ -76,7 +138,7 @@ CvodeIntegrator::CvodeIntegrator(std::size_t size, int numRoots, OdeSystem& syst
     const auto n = static_cast<sunindextype>(size);
     m.y = N_VNew_Serial(n, m.ctx);
     m.mat = SUNDenseMatrix(n, n, m.ctx);
-    m.ls = SUNLinSol_Dense(m.y, m.mat, m.ctx);
+    m.ls = makeEigenLinearSolver(size, m.ctx);
     m.mem = CVodeCreate(CV_BDF, m.ctx);
     if (m.y == nullptr || m.mat == nullptr || m.ls == nullptr || m.mem == nullptr)
         throw std::runtime_error("CVODE allocation failed");

@@ -41,7 +41,7 @@ private:
     void flushBuffer();
 
     QTemporaryFile file_;
-    std::ostringstream buffer_;
+    mutable std::ostringstream buffer_;  // mutable: tellp() is not const
     std::int64_t limit_;
     std::int64_t written_ = 0;  // bytes already in file_
     std::int64_t rows_ = 0;

@@ -6,6 +6,28 @@
 
 namespace heavelab::ui {
 
+namespace {
+
+std::size_t largestPrimeFactor(std::size_t n) {
+    std::size_t largest = 1;
+    for (std::size_t f = 2; f * f <= n; ++f)
+        while (n % f == 0) {
+            largest = f;
+            n /= f;
+        }
+    return n > 1 ? std::max(largest, n) : largest;
+}
+
+}  // namespace
+
+std::size_t fftFriendlyCount(std::size_t n) {
+    constexpr std::size_t kMaxFactor = 50;  // up to here the FFT stays within a few n log n
+    if (n < 2 || largestPrimeFactor(n) <= kMaxFactor) return n;
+    std::size_t m = n;
+    while (m > 1 && largestPrimeFactor(m) > 7) --m;
+    return m;
+}
+
 double kpiPeriod(const Params& p) {
     return p.heaveType() == HeaveType::kJonswap ? p[P::Tp] : p[P::heave_T];
 }
@@ -41,13 +63,16 @@ KpiResult KpiWindow::compute(std::uint64_t runId, double fHf, bool withSub) cons
     r.runId = runId;
     r.periods = periods_;
     r.period = period_;
-    r.k0 = firstK_;
+    const std::size_t n = fftFriendlyCount(samples_.size());
+    const std::size_t skip = samples_.size() - n;
+    r.k0 = firstK_ + static_cast<long>(skip);
     r.k1 = firstK_ + static_cast<long>(samples_.size());
     r.t0 = static_cast<double>(r.k0) * dtOut_;
     r.t1 = static_cast<double>(r.k1 - 1) * dtOut_;
     r.partial = samples_.size() < capacity_;
     if (samples_.empty()) return r;
-    const std::vector<MetricSample> window(samples_.begin(), samples_.end());
+    const std::vector<MetricSample> window(samples_.begin() + static_cast<std::ptrdiff_t>(skip),
+                                           samples_.end());
     r.metrics = computeMetrics(window, dtOut_, fHf, withSub);
     return r;
 }

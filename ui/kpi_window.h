@@ -2,6 +2,10 @@
 // N heave periods (N * heave_T, or N * Tp for an irregular sea). compute() hands exactly these
 // samples to the model's computeMetrics(), so the numbers are those heavelab-cli would report
 // for the same samples.
+// The high-frequency RMS uses an FFT whose cost grows with the largest prime factor of the
+// sample count; when that factor is large (a prime count while the window fills, or an odd
+// heave period), the window is shortened to the nearest 7-smooth count (at most a few percent
+// fewer samples). The result always states the exact sample range [k0, k1) it covers.
 // Thread: owned by the SimWorker (worker thread).
 #pragma once
 
@@ -31,6 +35,9 @@ private:
     std::size_t capacity_ = 1;
     double periods_ = 5, period_ = 10, dtOut_ = 0.005;
 };
+
+// Number of samples actually used for a window of n samples (see above).
+std::size_t fftFriendlyCount(std::size_t n);
 
 // Heave period the KPI window is measured in: heave_T, or Tp for JONSWAP.
 double kpiPeriod(const Params& p);

@@ -455,10 +455,10 @@ bool MainWindow::openScenario(const QString& path) {
         showError(tr("Open scenario"), tr("Cannot open %1: %2").arg(path, f.errorString()));
         return false;
     }
-    const QByteArray data = f.readAll();
+    const QByteArray bytes = f.readAll();
     Scenario s;
     try {
-        s = parseScenario(std::string_view(data.constData(), static_cast<std::size_t>(data.size())),
+        s = parseScenario(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
                           QFileInfo(path).fileName().toStdString());
     } catch (const std::exception& e) {
         showError(tr("Open scenario"),

@@ -15,6 +15,7 @@
 #include "model/params.h"
 
 class QCheckBox;
+class QFormLayout;
 class QLabel;
 class QPushButton;
 
@@ -50,7 +51,7 @@ signals:
     void message(const QString& text);
 
 private:
-    ParamControl* add(class QFormLayout* form, P id, double min = 0, double max = 0, int decimals = -1);
+    ParamControl* add(QFormLayout* form, P id, double min = 0, double max = 0, int decimals = -1);
     void onEdited(P id, double si);
     void updateEnabled();
     void updateDelayWidgets();

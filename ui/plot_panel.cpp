@@ -9,6 +9,7 @@
 #include <QtCharts/QValueAxis>
 
 #include <QElapsedTimer>
+#include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QLabel>
 #include <QMouseEvent>
@@ -86,7 +87,7 @@ struct PlotPanel::Impl {
         QChart* chart = nullptr;  // owned by the view (its scene)
         QValueAxis* x = nullptr;
         std::array<QValueAxis*, 2> y{};
-        std::array<AxisScaler, 2> scaler{};
+        std::array<AxisScaler, 2> scaler{AxisScaler(1e-3), AxisScaler(1e-3)};
         QGraphicsLineItem* cursor = nullptr;
         QLineSeries* anchor = nullptr;  // a series for value <-> position mapping
         bool bottom = false;
@@ -315,7 +316,7 @@ void PlotPanel::Impl::build() {
                 s->setVisible(!s->isVisible());
                 m->setVisible(true);
                 QColor c = m->labelBrush().color();
-                c.setAlphaF(s->isVisible() ? 1.0 : 0.4);
+                c.setAlphaF(s->isVisible() ? 1.0f : 0.4f);
                 m->setLabelBrush(c);
                 for (ChartBox& cb : charts)
                     for (auto& sc : cb.scaler) sc.reset();

@@ -60,10 +60,10 @@ public:
     void renderCharts(QPainter& painter, const QRectF& target);
     QSize chartsSize() const;
 
+    struct Impl;  // opaque (Qt Charts objects); public only so plot_panel.cpp helpers can use it
+
 signals:
     void followLiveChanged(bool follow);
-
-    struct Impl;  // opaque (Qt Charts objects); public only so plot_panel.cpp helpers can use it
 
 protected:
     void showEvent(QShowEvent* e) override;

@@ -16,9 +16,11 @@ namespace heavelab::cli {
 void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
     // one source, exactly: an option group is CLI11's way to say "one of these"
     auto* source = app.add_option_group("source", "Scenario source (exactly one)");
-    source->add_option("--preset", opts.preset, "Preset id (see `heavelab-cli presets`)");
+    source->add_option("--preset", opts.preset, "Preset id (see `heavelab-cli presets`)")
+        ->type_name("ID");
     source->add_option("--scenario", opts.scenarioFile, "Scenario JSON file")
-        ->check(CLI::ExistingFile);
+        ->check(CLI::ExistingFile)
+        ->type_name("FILE");
     source->require_option(1);
     app.add_option("--set", opts.sets,
                    "Override a parameter, key=value (repeatable; see `heavelab-cli params`). "
@@ -32,9 +34,10 @@ void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
                     return "expected key=value, got '" + s + "'";
                 return {};
             },
-            "KEY=VALUE"));
+            ""))
+        ->type_name("KEY=VALUE");
     if (withTEnd)
-        app.add_option("--t-end", opts.tEnd, "Simulated time, s (overrides t_end)");
+        app.add_option("--t-end", opts.tEnd, "Simulated time, s (overrides t_end)")->type_name("S");
 }
 
 std::pair<std::string, std::string> splitKeyValue(const std::string& text, const char* option) {

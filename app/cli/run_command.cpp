@@ -138,14 +138,17 @@ Command addRunCommand(CLI::App& app) {
     auto* sub = app.add_subcommand("run", "Run one scenario to t_end; metrics JSON to stdout "
                                           "(or --metrics), trajectory CSV with --csv");
     addScenarioOptions(*sub, opts->source, true);
-    sub->add_option("--csv", opts->csvFile, "Write the spec 12.1 signals (header with units)");
+    sub->add_option("--csv", opts->csvFile, "Write the spec 12.1 signals (header with units)")
+        ->type_name("FILE");
     sub->add_option("--metrics", opts->metricsFile,
-                    "Write the spec 12.3 metrics JSON here instead of stdout");
+                    "Write the spec 12.3 metrics JSON here instead of stdout")
+        ->type_name("FILE");
     sub->add_option("--save-scenario", opts->saveScenarioFile,
-                    "Write the fully resolved scenario (every key) that reproduces this run");
+                    "Write the fully resolved scenario (every key) that reproduces this run")
+        ->type_name("FILE");
     sub->add_flag("--stats", opts->stats, "Print solver statistics and wall time on stderr");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
-    sub->footer("Example: heavelab-cli run --preset A3 --set k6=3.6e6 --t-end 120 --csv a3.csv");
+    sub->footer("Example: heavelab-cli run --preset A1 --set k6=2e6 --t-end 120 --csv a1.csv --stats");
     return {sub, [opts] { execute(*opts); }};
 }
 

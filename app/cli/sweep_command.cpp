@@ -227,14 +227,18 @@ Command addSweepCommand(CLI::App& app) {
                     "Swept parameter key=SPEC, SPEC = a:b:n (linear), a:b:n:log or v1,v2,... "
                     "(once or twice; the first is the outer loop)")
         ->required()
-        ->allow_extra_args(false);
+        ->allow_extra_args(false)
+        ->type_name("KEY=SPEC");
     sub->add_option("--jobs,-j", opts->jobs, "Parallel runs (default: all cores)")
-        ->check(CLI::Range(1u, 4096u));
+        ->check(CLI::Range(1u, 4096u))
+        ->type_name("N");
     sub->add_option("--shard", opts->shard,
                     "Run only the i-th of N contiguous slices of the case list (i/N, 1-based); "
-                    "case indices stay global, the header is written by shard 1 only");
+                    "case indices stay global, the header is written by shard 1 only")
+        ->type_name("I/N");
     sub->add_flag("--header", opts->header, "Write the CSV header whatever the shard");
-    sub->add_option("--out,-o", opts->outFile, "Write the table here instead of stdout");
+    sub->add_option("--out,-o", opts->outFile, "Write the table here instead of stdout")
+        ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
     sub->footer(
         "Columns: case (0-based global index), the swept keys, every spec 12.3 metric, status\n"

@@ -1,1 +1,5 @@
-# benchmarks
+# Benchmarks (Google Benchmark); not part of ctest: run build/tests/bench/heavelab_model_bench.
+find_package(benchmark REQUIRED)
+add_executable(heavelab_model_bench model_bench.cpp)
+target_link_libraries(heavelab_model_bench PRIVATE heavelab_model benchmark::benchmark)
+heavelab_warnings(heavelab_model_bench)

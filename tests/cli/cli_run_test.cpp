@@ -104,6 +104,25 @@ TEST(CliRun, SavedScenarioReproducesTheCsvByteForByte) {
     EXPECT_TRUE(ca == readFile(b)) << "CSV differs after the scenario round trip";
 }
 
+TEST(CliRun, SetAcceptsBooleansChoicesAndNullAppliedInOrder) {
+    TempDir tmp;
+    const auto saved = tmp.path("s.json");
+    const auto r = runCli({"run", "--preset", "A1", "--set", "sub_on=true", "--set",
+                           "heave_type=jonswap", "--set", "k3=5e6", "--set", "k3=null", "--set",
+                           "Hs=2", "--set", "Hs=1.5", "--t-end", "2", "-q", "--save-scenario",
+                           saved.string()},
+                          tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(keysOf(ordered_json::parse(r.out)), specMetricNames(true));
+    const auto j = json::parse(readFile(saved));
+    EXPECT_EQ(j["model"]["sub_on"], true);
+    EXPECT_EQ(j["heave"]["heave_type"], "jonswap");
+    EXPECT_TRUE(j["model"]["k3"].is_null());  // back to derived: the later --set wins
+    EXPECT_EQ(j["heave"]["Hs"].get<double>(), 1.5);
+    EXPECT_EQ(j["id"], "A1");
+    EXPECT_NE(j["description"].get<std::string>().find("--set sub_on=true"), std::string::npos);
+}
+
 struct BadInput {
     const char* name;
     std::vector<std::string> args;
@@ -179,4 +198,17 @@ TEST(CliRun, VersionAndHelp) {
 }
 
 }  // namespace
+// Solver failure: 100 000 steps of at most 1 us cannot cover a 1 s output interval, so CVODE
+// gives up (CV_TOO_MUCH_WORK) at t = 0.1 s; the CLI exits 3 with one line naming it and the time.
+TEST(CliRun, SolverFailureExitsThreeWithWhatAndWhen) {
+    TempDir tmp;
+    const auto r = runCli({"run", "--preset", "A1", "--t-end", "5", "--set", "max_step=1e-6",
+                           "--set", "dt_out=1", "--quiet"},
+                          tmp);
+    EXPECT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("t = 0.1"), std::string::npos) << r.err;
+    EXPECT_EQ(countNewlines(r.err), 1) << r.err;
+}
+
 }  // namespace heavelab::cli::test

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_test_util.h"
 
 namespace heavelab::cli::test {
@@ -70,6 +72,23 @@ TEST(CliSweep, FormationSweepRowsInOrderAndShardsConcatenate) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(countNewlines(shard1), 2);  // header + case 0
     EXPECT_EQ(shard1 + readFile(s2), table);
+}
+
+TEST(CliSweep, RowEqualsTheMetricsOfTheSameRun) {
+    TempDir tmp;
+    auto r = runCli({"sweep", "--preset", "A1", "--param", "k6=1.2e6", "--t-end", "30", "-q"},
+                    tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = splitLines(r.out);
+    ASSERT_EQ(lines.size(), 2u);
+    const auto header = splitCsv(lines[0]);
+    const auto row = splitCsv(lines[1]);
+    r = runCli({"run", "--preset", "A1", "--set", "k6=1.2e6", "--t-end", "30", "-q"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto m = nlohmann::json::parse(r.out);
+    // both print shortest round-trip numbers, so equality is exact
+    for (const auto& name : specMetricNames(false))
+        EXPECT_EQ(std::stod(row[column(header, name)]), m[name].get<double>()) << name;
 }
 
 TEST(CliSweep, FailingCaseIsReportedAndDoesNotStopTheSweep) {

@@ -2,7 +2,11 @@
 // metric window [100, 300) s with the default parameters.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -131,5 +135,30 @@ TEST(Spec155, Item9ActiveMeanAtWAndOnBottom) {
         EXPECT_NEAR(m(id, "bit_mean_kN"), 60.0, 0.05) << id;
         EXPECT_EQ(m(id, "off_bottom_frac"), 0.0) << id;
         EXPECT_EQ(m(id, "liftoffs"), 0.0) << id;
+    }
+}
+
+// Golden metrics: every shipped preset's spec 12.3 metrics against tests/model/golden/metrics.json
+// (tolerance 1e-6 relative + 1e-6 absolute: far above run-to-run and compiler noise, far below
+// any real model change). Regenerate after a reviewed model change with
+//   HEAVELAB_UPDATE_GOLDEN=1 build/tests/model/heavelab_behaviour_tests --gtest_filter=Golden*
+TEST(GoldenMetrics, EveryPresetMatchesTheReviewedFile) {
+    const std::string path = HEAVELAB_GOLDEN_DIR "/metrics.json";
+    nlohmann::ordered_json all;
+    for (const Scenario& sc : presets())
+        for (const auto& [k, v] : presetRun(sc.id).metrics) all[sc.id][k] = v;
+    if (std::getenv("HEAVELAB_UPDATE_GOLDEN") != nullptr) {
+        std::ofstream(path) << all.dump(2) << "\n";
+        GTEST_SKIP() << "golden file rewritten: " << path;
+    }
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << "missing " << path;
+    const nlohmann::json golden = nlohmann::json::parse(in);
+    for (const Scenario& sc : presets()) {
+        ASSERT_TRUE(golden.contains(sc.id)) << sc.id;
+        for (const auto& [k, v] : presetRun(sc.id).metrics) {
+            const double g = golden[sc.id][k].get<double>();
+            EXPECT_NEAR(v, g, 1e-6 + 1e-6 * std::abs(g)) << sc.id << " " << k;
+        }
     }
 }

@@ -1,0 +1,158 @@
+// heavelab: the desktop application (Qt Widgets + Qt Charts) over the heavelab model.
+//   heavelab [--preset ID | --scenario FILE] [--speed 0.1|1|10|max] [--run-for S] [--paused]
+//   heavelab --preset A3 --run-for 60 --screenshot shot.png [--size 1600x1000]   (headless)
+// --help and --version work without a display. Without a display, a screenshot run switches
+// to the offscreen platform by itself; an interactive start explains what to do instead.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QRegularExpression>
+#include <QScreen>
+#include <QTimer>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+
+#include "ui/headless_run.h"
+#include "ui/main_window.h"
+#include "ui/sim_types.h"
+
+namespace {
+
+void setAppInfo() {
+    QCoreApplication::setOrganizationName(QStringLiteral("HeaveLab"));
+    QCoreApplication::setApplicationName(QStringLiteral("heavelab"));
+    QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+}
+
+struct Cli {
+    QCommandLineOption preset{QStringLiteral("preset"),
+                              QStringLiteral("Load preset ID (P0, A1..A6, I1, I2, L1, K0, J1)."),
+                              QStringLiteral("ID")};
+    QCommandLineOption scenario{QStringLiteral("scenario"), QStringLiteral("Open a scenario JSON file."),
+                                QStringLiteral("FILE")};
+    QCommandLineOption speed{QStringLiteral("speed"),
+                             QStringLiteral("Run speed: 0.1, 1 (real time), 10 or max (default 1)."),
+                             QStringLiteral("SPEED"), QStringLiteral("1")};
+    QCommandLineOption runFor{QStringLiteral("run-for"),
+                              QStringLiteral("Pause (or, with --screenshot, exit) at this simulated time."),
+                              QStringLiteral("SECONDS")};
+    QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                  QStringLiteral("Run as fast as possible to --run-for (default 60 s), "
+                                                 "save the whole window as PNG and exit."),
+                                  QStringLiteral("FILE")};
+    QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size (default 1600x1000)."),
+                            QStringLiteral("WxH"), QStringLiteral("1600x1000")};
+    QCommandLineOption paused{QStringLiteral("paused"), QStringLiteral("Do not start running at launch.")};
+
+    void addTo(QCommandLineParser& p) {
+        p.setApplicationDescription(QStringLiteral(
+            "HeaveLab: offshore drilling with active heave compensation and impedance sub, "
+            "simulated live (Hatleskog & Dunnigan model)."));
+        p.addHelpOption();
+        p.addVersionOption();
+        p.addOptions({preset, scenario, speed, runFor, screenshot, size, paused});
+    }
+};
+
+bool argPresent(int argc, char** argv, std::initializer_list<const char*> names) {
+    for (int i = 1; i < argc; ++i)
+        for (const char* n : names)
+            if (std::strcmp(argv[i], n) == 0) return true;
+    return false;
+}
+
+bool hasDisplay() {
+    return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") ||
+           !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+}
+
+int fail(const QString& text) {
+    std::fprintf(stderr, "heavelab: %s\n", qPrintable(text));
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // --help / --version need no display: answer them before any GUI platform is loaded
+    if (argPresent(argc, argv, {"-h", "--help", "-?", "--help-all", "-v", "--version"})) {
+        QCoreApplication app(argc, argv);
+        setAppInfo();
+        QCommandLineParser parser;
+        Cli cli;
+        cli.addTo(parser);
+        parser.process(app);  // prints and exits 0
+        return 0;
+    }
+    const bool wantsScreenshot = argPresent(argc, argv, {"--screenshot"});
+    if (!hasDisplay() && !argPresent(argc, argv, {"-platform"})) {
+        if (wantsScreenshot) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        } else {
+            return fail(QStringLiteral(
+                "no display (DISPLAY / WAYLAND_DISPLAY are not set).\n"
+                "  Headless: heavelab --preset A3 --run-for 60 --screenshot shot.png\n"
+                "  (or QT_QPA_PLATFORM=offscreen), xvfb-run -a heavelab, or heavelab-cli for "
+                "CSV output."));
+        }
+    }
+
+    QApplication app(argc, argv);
+    setAppInfo();
+    QCommandLineParser parser;
+    Cli cli;
+    cli.addTo(parser);
+    parser.process(app);
+
+    using heavelab::ui::kAsFastAsPossible;
+    double speed = 1.0;
+    const QString speedText = parser.value(cli.speed).toLower();
+    if (speedText == QLatin1String("max")) speed = kAsFastAsPossible;
+    else {
+        bool ok = false;
+        speed = speedText.toDouble(&ok);
+        if (!ok || !(speed == 0.1 || speed == 1.0 || speed == 10.0))
+            return fail(QStringLiteral("--speed must be 0.1, 1, 10 or max"));
+    }
+    double runFor = heavelab::ui::kNoStopTime;
+    if (parser.isSet(cli.runFor)) {
+        bool ok = false;
+        runFor = parser.value(cli.runFor).toDouble(&ok);
+        if (!ok || !(runFor > 0)) return fail(QStringLiteral("--run-for needs a positive number of seconds"));
+    } else if (parser.isSet(cli.screenshot)) {
+        runFor = 60.0;
+    }
+    const auto sizeMatch = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(cli.size));
+    if (!sizeMatch.hasMatch()) return fail(QStringLiteral("--size must look like 1600x1000"));
+    const QSize size(sizeMatch.captured(1).toInt(), sizeMatch.captured(2).toInt());
+
+    const bool headless = parser.isSet(cli.screenshot);
+    heavelab::ui::MainWindow::Options options;
+    options.useSettings = !headless;  // screenshots are reproducible: no remembered layout
+    options.interactive = !headless;
+    heavelab::ui::MainWindow window(options);
+    if (headless || parser.isSet(cli.size)) window.resize(size);
+
+    if (parser.isSet(cli.preset) && !window.loadPreset(parser.value(cli.preset)))
+        return fail(window.lastError());
+    if (parser.isSet(cli.scenario) && !window.openScenario(parser.value(cli.scenario))) {
+        if (headless) return fail(window.lastError());
+    }
+    window.show();
+
+    if (headless) {
+        heavelab::ui::HeadlessRun run(window, runFor, parser.value(cli.screenshot));
+        QObject::connect(&run, &heavelab::ui::HeadlessRun::finished, &app,
+                         [](int code) { QCoreApplication::exit(code); });
+        QTimer::singleShot(0, &run, &heavelab::ui::HeadlessRun::begin);
+        return app.exec();
+    }
+    window.setSpeed(speed);
+    if (!std::isinf(runFor)) window.setStopTime(runFor);
+    if (!parser.isSet(cli.paused)) window.start();
+    return app.exec();
+}
