@@ -90,3 +90,9 @@ void SimController::exportCsv(const QString& path) {
 }
 
 }  // namespace heavelab::ui
+
+namespace heavelab::ui {
+void SimController::failAtForTesting(double t) {
+    post([w = worker_, t] { w->setFailAtForTesting(t); });
+}
+}  // namespace heavelab::ui

@@ -344,6 +344,10 @@ bool SimWorker::advanceUntil(double target, qint64 deadlineNs) {
 }
 
 void SimWorker::onSample(const Sample& s) {
+    if (s.t >= failAt_) {
+        failAt_ = kNoStopTime;
+        throw SimulationError("injected test failure (setFailAtForTesting)", s.t);
+    }
     if (spool_) spool_->write(s);
     ++samples_;
     pending_.samples.push_back(toPlotSample(s));
