@@ -8,6 +8,7 @@ add_library(heavelab_model STATIC
   cvode_integrator.cpp
   simulation.cpp
   metrics.cpp
+  plausibility.cpp
   modal.cpp
   scenario.cpp
   csv_writer.cpp

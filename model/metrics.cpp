@@ -139,6 +139,13 @@ double metricValue(const MetricList& m, const std::string& name) {
     throw std::out_of_range("no metric named '" + name + "'");
 }
 
+std::vector<std::string> metricNames(bool withSub) {
+    std::vector<std::string> names;
+    for (auto& [k, v] : computeMetrics(std::vector<MetricSample>(2, MetricSample{}), 1.0, 0.1, withSub))
+        names.push_back(k);
+    return names;
+}
+
 MetricSample toMetricSample(const Signals& s) {
     return {s.bitLoad, s.ropeLoad, s.stroke, s.actForce, s.bitPos, s.comp, s.block, s.subZ};
 }

@@ -36,6 +36,8 @@ MetricList computeMetrics(const std::vector<MetricSample>& window, double dtOut,
 // High-frequency RMS of y (same units as y), spec 12.3.
 double highFrequencyRms(const std::vector<double>& y, double dtOut, double fHf);
 double metricValue(const MetricList& m, const std::string& name);  // throws if absent
+// The spec 12.3 names in output order (sub_z_* only withSub).
+std::vector<std::string> metricNames(bool withSub);
 
 // A sink that keeps the spec 12.2 window of a run and computes its metrics.
 class MetricsRecorder : public SampleSink {

@@ -146,6 +146,8 @@ ModelConstants buildModelConstants(const Params& p) {
     c.mbs = p[P::m_bs];
     c.Fpre = p[P::F_pre];
     c.vEps = p[P::v_eps];
+    c.strokeMax = p[P::stroke_max];
+    c.capacity = p[P::capacity];
     c.invM1 = 1.0 / c.m1;
     c.invM2 = 1.0 / c.m2;
     c.invMUpper = 1.0 / (d.m3 + d.m5);

@@ -59,6 +59,7 @@ struct ModelConstants {
     double k6 = 0, c6 = 0, W = 0, yRef = 0;
     double kbs = 0, Fbs = 0, mbs = 0, Fpre = 0;
     double vEps = 1e-3;
+    double strokeMax = 7.6, capacity = 4.41e6;  // warnings only (spec 13.3)
     // inverse masses (mass equations of spec 3.6)
     double invM1 = 0, invM2 = 0, invMUpper = 0, invMLower = 0, invMbs = 0;
 };

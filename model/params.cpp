@@ -165,7 +165,11 @@ void checkParamValue(const ParamSpec& spec, double v) {
         throw std::invalid_argument("parameter '" + key + "': value " + formatValue(v) +
                                     " is not a finite number");
     if (v < spec.min || v > spec.max) {
-        std::string range = "[" + formatValue(spec.min) + ", " + formatValue(spec.max) + "]";
+        std::string range("[");  // built by appending: GCC 12 -Wrestrict false positive on "x" + str
+        range += formatValue(spec.min);
+        range += ", ";
+        range += formatValue(spec.max);
+        range += "]";
         if (spec.kind == ParamKind::kBool) range = "0 or 1 (false/true)";
         if (spec.kind == ParamKind::kChoice) range = "\"regular\" or \"jonswap\"";
         throw std::invalid_argument("parameter '" + key + "' = " + formatValue(v) +

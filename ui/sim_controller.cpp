@@ -89,10 +89,8 @@ void SimController::exportCsv(const QString& path) {
     post([w = worker_, path] { w->exportCsv(path); });
 }
 
-}  // namespace heavelab::ui
-
-namespace heavelab::ui {
 void SimController::failAtForTesting(double t) {
     post([w = worker_, t] { w->setFailAtForTesting(t); });
 }
+
 }  // namespace heavelab::ui

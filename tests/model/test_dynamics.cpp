@@ -197,7 +197,7 @@ TEST(ReducedCase, SubAndBitRingAtTheEq10Frequency) {
         if (a - xEq < 0 && b - xEq >= 0) upCrossings.push_back(t0 + (t1 - t0) * (xEq - a) / (b - a));
     }
     ASSERT_GE(upCrossings.size(), 10u);
-    const double period = (upCrossings.back() - upCrossings.front()) / (upCrossings.size() - 1);
+    const double period = (upCrossings.back() - upCrossings.front()) / static_cast<double>(upCrossings.size() - 1);
     const double omega = 2 * std::numbers::pi / period;
     EXPECT_NEAR(omega, std::sqrt((3.0e4 + 3.6e6) / 1200.0), 0.02);  // 55.0 rad/s
 }

@@ -16,7 +16,7 @@ namespace {
 std::vector<double> sines(std::size_t n, double dt, std::vector<std::pair<double, double>> comps) {
     std::vector<double> y(n);
     for (std::size_t k = 0; k < n; ++k)
-        for (auto [a, f] : comps) y[k] += a * std::sin(2 * std::numbers::pi * f * k * dt);
+        for (auto [a, f] : comps) y[k] += a * std::sin(2 * std::numbers::pi * f * static_cast<double>(k) * dt);
     return y;
 }
 }  // namespace
@@ -56,7 +56,7 @@ TEST(HighFrequencyRms, AgreesWithDirectDftFilterOnAnOddLengthNoisySignal) {
             Y[m] += (y[k] - mean) * std::polar(1.0, -2 * std::numbers::pi * double(m * k % n) / n);
     for (std::size_t m = 0; m < n; ++m) {
         const std::size_t mm = std::min(m, n - m);
-        if (mm / (n * dt) < 5.0) Y[m] = 0;
+        if (static_cast<double>(mm) / (static_cast<double>(n) * dt) < 5.0) Y[m] = 0;
     }
     double acc = 0;
     for (std::size_t k = 0; k < n; ++k) {
@@ -108,4 +108,10 @@ TEST(MetricWindow, ShortRunUsesTheSecondHalf) {
     const MetricWindow w = metricWindow(p);
     EXPECT_EQ(w.k0, 6000);
     EXPECT_EQ(w.k1, 12000);
+}
+
+TEST(Metrics, NameListMatchesComputedMetrics) {
+    EXPECT_EQ(metricNames(false).size(), 18u);
+    EXPECT_EQ(metricNames(true).size(), 20u);
+    EXPECT_EQ(metricNames(true).back(), "sub_z_pp_mm");
 }

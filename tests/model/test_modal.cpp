@@ -45,7 +45,7 @@ INSTANTIATE_TEST_SUITE_P(
         ModalRow{"A6", {{1.027, 0.081}, {1.640, 0.030}, {4.311, 0.045}, {12.837, 0.002}}},
         ModalRow{"I1", {{0.387, 0.044}, {1.155, 0.019}, {1.923, 0.017}, {4.319, 0.045}, {8.753, 0.792}}},
         ModalRow{"I2", {{0.500, 0.036}, {1.601, 0.022}, {4.311, 0.045}, {8.753, 0.792}, {12.837, 0.002}}}),
-    [](const auto& info) { return std::string(info.param.id); });
+    [](const auto& row) { return std::string(row.param.id); });
 
 TEST(SubLocalFrequency, Eq10GivesFiftyFiveRadPerSecondOnVeryHardRock) {
     const Params p = presetById("I1").params;

@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
         BalanceRow{"A4", 3.862169, 1197.272, 952.022, 559.622, 532.182, -0.317341, -0.337840, -0.630247, 0, -0.580247, 39.491},
         BalanceRow{"I1", 4.865371, 1508.265, 1263.015, 870.615, 541.329, -0.421005, -0.803693, -1.101126, 0.093979, 0.110645, 49.749},
         BalanceRow{"I2", 3.891675, 1206.419, 961.169, 568.769, 541.329, -0.320390, -0.341224, -0.638657, 0.556448, 0.573115, 39.793}),
-    [](const auto& info) { return std::string(info.param.id); });
+    [](const auto& row) { return std::string(row.param.id); });
 
 TEST(Balance, OtherFormationsOnlyMoveYRefByWOverK6) {
     const ModelConstants a1 = buildModelConstants(preset("A1"));

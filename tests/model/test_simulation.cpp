@@ -52,7 +52,7 @@ TEST(Simulation, OutputGridIsExact) {
     Collect c;
     sim.advanceTo(1.0, c);
     ASSERT_EQ(c.samples.size(), 201u);
-    for (std::size_t k = 0; k < c.samples.size(); ++k) EXPECT_EQ(c.samples[k].t, k * 0.005);
+    for (std::size_t k = 0; k < c.samples.size(); ++k) EXPECT_EQ(c.samples[k].t, static_cast<double>(k) * 0.005);
     EXPECT_EQ(sim.sampleIndex(), 200);
     EXPECT_DOUBLE_EQ(sim.time(), 1.0);
 }

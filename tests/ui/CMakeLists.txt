@@ -1,2 +1,41 @@
-# UI tests (QtTest, headless: QT_QPA_PLATFORM=offscreen) and the UI benchmark.
+# UI tests (QtTest, ctest label "ui"), run headless with QT_QPA_PLATFORM=offscreen, plus the
+# UI benchmark (Google Benchmark) and a manual performance probe (not part of ctest).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Svg)
+
+set(_ui_test_env
+  "QT_QPA_PLATFORM=offscreen"
+  "XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime"
+  "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime ${CMAKE_CURRENT_BINARY_DIR}/xdg-config)
+
+function(heavelab_ui_test name timeout)
+  add_executable(${name} ${name}.cpp ui_test_util.h)
+  target_link_libraries(${name} PRIVATE heavelab_ui Qt6::Test Qt6::Svg)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_compile_definitions(${name} PRIVATE HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>")
+  heavelab_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT ${timeout}
+                       ENVIRONMENT "${_ui_test_env}")
+endfunction()
+
+# pure logic of the UI layer: decimation, axis scaling, buffers, detectors, KPI window, spool
+heavelab_ui_test(ui_logic_test 60)
+# the window end to end: edits, run control, exports, CSV = heavelab-cli, KPIs, errors, shutdown
+heavelab_ui_test(ui_window_test 120)
+add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI
+# responsiveness while the model runs as fast as possible
+heavelab_ui_test(ui_latency_test 60)
+
+if(HEAVELAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  # one refresh of the four charts (decimate + replace, and with the repaint)
+  add_executable(heavelab_ui_bench ui_bench.cpp)
+  target_link_libraries(heavelab_ui_bench PRIVATE heavelab_ui benchmark::benchmark)
+  heavelab_warnings(heavelab_ui_bench)
+endif()
+
+# manual probe: CPU at 1x, UI latency at full speed, RSS over a long 10x run (see --help)
+add_executable(heavelab_ui_perf ui_perf.cpp)
+target_link_libraries(heavelab_ui_perf PRIVATE heavelab_ui)
+heavelab_warnings(heavelab_ui_perf)
