@@ -5,13 +5,12 @@
 
 namespace heavelab::ui {
 
-NiceRange niceRange(double lo, double hi, int maxTicks) {
+NiceRange niceRange(double lo, double hi, int maxTicks, double pad) {
     if (!(hi >= lo)) std::swap(lo, hi);
-    double span = hi - lo;
-    const double pad = 0.04 * span;
-    lo -= pad;
-    hi += pad;
-    span = hi - lo;
+    const double margin = pad * (hi - lo);
+    lo -= margin;
+    hi += margin;
+    const double span = hi - lo;
     const double raw = span / std::max(1, maxTicks);
     const double mag = std::pow(10.0, std::floor(std::log10(raw)));
     double step = 10 * mag;
@@ -45,23 +44,26 @@ bool AxisScaler::update(double dataMin, double dataMax, double now) {
         dataMin = mid - 0.5 * minSpan_;
         dataMax = mid + 0.5 * minSpan_;
     }
+    // the data plus its margin must fit; the axis is never padded twice
+    const double margin = kAxisPadding * (dataMax - dataMin);
+    const double lo = dataMin - margin, hi = dataMax + margin;
+    const NiceRange fit = niceRange(lo, hi, kAxisTicks, 0.0);
     if (!valid_) {
-        range_ = niceRange(dataMin, dataMax);
+        range_ = fit;
         valid_ = true;
         smallSince_ = -1;
         return true;
     }
-    // grow at once, never clip
-    if (dataMin < range_.lo || dataMax > range_.hi) {
-        range_ = niceRange(std::min(dataMin, range_.lo), std::max(dataMax, range_.hi));
-        // re-fit if the union is much larger than the data (a jump rather than growth)
-        const NiceRange fit = niceRange(dataMin, dataMax);
+    // grow at once, never clip (nor touch the frame): the union of the current range and the
+    // data with its margin
+    if (lo < range_.lo || hi > range_.hi) {
+        range_ = niceRange(std::min(lo, range_.lo), std::max(hi, range_.hi), kAxisTicks, 0.0);
+        // a jump rather than growth: refit to the data
         if ((fit.hi - fit.lo) < kShrinkFraction * (range_.hi - range_.lo)) range_ = fit;
         smallSince_ = -1;
         return true;
     }
     // shrink only after the data has stayed small for a while
-    const NiceRange fit = niceRange(dataMin, dataMax);
     const bool small = (dataMax - dataMin) < kShrinkFraction * (range_.hi - range_.lo) &&
                        (fit.hi - fit.lo) < (range_.hi - range_.lo);
     if (!small) {

@@ -12,8 +12,11 @@ struct NiceRange {
     double lo = 0, hi = 1, step = 0.25;
 };
 
-// Nice range covering [lo, hi] (padded by a few percent) with at most ~maxTicks intervals.
-NiceRange niceRange(double lo, double hi, int maxTicks = 6);
+inline constexpr double kAxisPadding = 0.04;  // data margin inside the axis, fraction of span
+inline constexpr int kAxisTicks = 7;          // at most this many tick intervals
+
+// Nice range covering [lo, hi] padded by pad x span, with at most ~maxTicks intervals.
+NiceRange niceRange(double lo, double hi, int maxTicks = kAxisTicks, double pad = kAxisPadding);
 // Decimals needed to print multiples of step exactly (0.25 -> 2, 5 -> 0).
 int decimalsForStep(double step);
 

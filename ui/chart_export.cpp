@@ -51,6 +51,7 @@ QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& ti
     svg.setOutputDevice(&f);
     svg.setSize(size);
     svg.setViewBox(QRect(QPoint(0, 0), size));
+    svg.setResolution(96);  // CSS pixels: viewers show it at the on-screen size
     svg.setTitle(title);
     svg.setDescription(QStringLiteral("HeaveLab live charts"));
     {

@@ -71,4 +71,41 @@ void decimateMinMax(const HistoryBuffer& h, std::size_t i0, std::size_t i1, doub
     if (count > 0) flush();
 }
 
+void simplifyPolyline(QList<QPointF>& points, double sx, double sy, double tolPx) {
+    const qsizetype n = points.size();
+    if (n < 3 || !(sx > 0) || !(sy > 0)) return;
+    std::vector<char> keep(static_cast<std::size_t>(n), 0);
+    keep.front() = keep.back() = 1;
+    std::vector<std::pair<qsizetype, qsizetype>> stack{{0, n - 1}};
+    const double tol2 = tolPx * tolPx;
+    while (!stack.empty()) {
+        const auto [i0, i1] = stack.back();
+        stack.pop_back();
+        const double ax = points[i0].x() * sx, ay = points[i0].y() * sy;
+        const double dx = points[i1].x() * sx - ax, dy = points[i1].y() * sy - ay;
+        const double len2 = dx * dx + dy * dy;
+        double worst = -1;
+        qsizetype at = -1;
+        for (qsizetype i = i0 + 1; i < i1; ++i) {
+            const double px = points[i].x() * sx - ax, py = points[i].y() * sy - ay;
+            // squared perpendicular distance to the chord (distance to i0 if degenerate)
+            const double cross = px * dy - py * dx;
+            const double d2 = len2 > 0 ? cross * cross / len2 : px * px + py * py;
+            if (d2 > worst) {
+                worst = d2;
+                at = i;
+            }
+        }
+        if (at >= 0 && worst > tol2) {
+            keep[static_cast<std::size_t>(at)] = 1;
+            stack.emplace_back(i0, at);
+            stack.emplace_back(at, i1);
+        }
+    }
+    qsizetype w = 0;
+    for (qsizetype i = 0; i < n; ++i)
+        if (keep[static_cast<std::size_t>(i)]) points[w++] = points[i];
+    points.resize(w);
+}
+
 }  // namespace heavelab::ui

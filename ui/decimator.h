@@ -32,4 +32,10 @@ void decimateMinMax(const HistoryBuffer& h, std::size_t i0, std::size_t i1, doub
                     double t0, double t1, std::span<const DecimationField> fields,
                     std::vector<QList<QPointF>>& out, std::vector<FieldRange>& ranges);
 
+// Douglas-Peucker simplification in pixel space, in place: drops every point that lies within
+// tolPx of the line through its kept neighbours, with (x, y) scaled by (sx, sy) px per unit.
+// Smooth traces (heave, stroke) shrink to a few dozen points; spiky ones keep their extremes.
+// The result deviates from the input polyline by at most tolPx pixels.
+void simplifyPolyline(QList<QPointF>& points, double sx, double sy, double tolPx);
+
 }  // namespace heavelab::ui

@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "model/plausibility.h"
 #include "ui/chart_export.h"
 #include "ui/display_units.h"
 #include "ui/kpi_panel.h"
@@ -288,6 +289,11 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::buildStatusBar() {
+    warningLabel_ = new QLabel(this);
+    warningLabel_->setStyleSheet(QStringLiteral("color: #b03a2e;"));
+    warningLabel_->setToolTip(tr("Plausibility checks of the model (spec 13.3), over the last 0.1 s"));
+    statusBar()->addPermanentWidget(warningLabel_);
+    warningLabel_->hide();
     stateLabel_ = new QLabel(this);
     timeLabel_ = new QLabel(this);
     rtfLabel_ = new QLabel(this);
@@ -358,15 +364,35 @@ void MainWindow::setStopTime(double t) {
 void MainWindow::onStatus(const RunStatus& st) {
     status_ = st;
     timeLabel_->setText(tr("t = %1 s").arg(st.simTime, 0, 'f', 2));
+    timeLabel_->setToolTip(tr("Simulated time. CVODE: %1 steps, %2 RHS evaluations, %3 Jacobians; "
+                              "%4 bit lift-offs, %5 touch-downs")
+                               .arg(st.stats.steps)
+                               .arg(st.stats.rhsEvals)
+                               .arg(st.stats.jacEvals)
+                               .arg(st.stats.liftOffs)
+                               .arg(st.stats.touchDowns));
+    // a warning shown while it persists (a running run reports every 0.1 s; keep it while paused)
+    if (st.state == RunState::kRunning || st.warnings != 0) {
+        QStringList w;
+        for (const std::string& d : describePlausibility(st.warnings)) w << QString::fromStdString(d);
+        warningLabel_->setText(w.join(QStringLiteral("; ")));
+        warningLabel_->setVisible(!w.isEmpty());
+    }
+    if (st.spoolFull && !spoolWarned_) {
+        spoolWarned_ = true;
+        showInfo(tr("The run's CSV spool reached its size limit at t = %1 s; a CSV export ends there")
+                     .arg(st.simTime, 0, 'f', 1));
+    }
+    if (!st.spoolFull) spoolWarned_ = false;
     if (st.state == RunState::kRunning && st.realTimeFactor > 0)
         rtfLabel_->setText(tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f',
                                                    st.realTimeFactor < 10 ? 2 : 0));
     else
         rtfLabel_->setText(tr("RTF \u2013"));
     switch (st.state) {
-        case RunState::kRunning: stateLabel_->setText(tr("\u25b6 running")); break;
-        case RunState::kPaused: stateLabel_->setText(tr("\u23f8 paused")); break;
-        case RunState::kFailed: stateLabel_->setText(tr("\u26a0 solver failed")); break;
+        case RunState::kRunning: stateLabel_->setText(tr("Running")); break;
+        case RunState::kPaused: stateLabel_->setText(tr("Paused")); break;
+        case RunState::kFailed: stateLabel_->setText(tr("<b>Solver failed</b>")); break;
     }
     if (!stopBox_->hasFocus()) {
         const QSignalBlocker b(stopBox_);
@@ -385,6 +411,7 @@ void MainWindow::updateRunActions() {
 
 void MainWindow::onParamsApplied(const ParamsReport& r) {
     params_->setParams(r.params);
+    plot_->drawPromptly();  // the edit's effect is on screen within ~100 ms
     if (!r.message.isEmpty()) showInfo(r.message);
     const bool whole = r.keys.contains(QStringLiteral("*"));
     if (whole) return;  // scenario loads announce themselves

@@ -113,6 +113,7 @@ private:
     KpiPanel* kpi_ = nullptr;
     Scenario scenario_;
     bool modified_ = false;
+    bool spoolWarned_ = false;
     double speed_ = 1.0;
     RunStatus status_;
     QString lastError_;
@@ -133,6 +134,7 @@ private:
     QDoubleSpinBox* stopBox_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;
+    QLabel* warningLabel_ = nullptr;
     QLabel* stateLabel_ = nullptr;
 };
 

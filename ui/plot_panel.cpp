@@ -1,5 +1,6 @@
 #include "ui/plot_panel.h"
 
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <cmath>
 
 #include "ui/axis_scaler.h"
@@ -31,6 +33,16 @@ namespace heavelab::ui {
 namespace {
 
 constexpr double kMinViewSpan = 0.05;  // s: 10 samples
+// min/max bucket width and simplification tolerance, in pixels: a 2 px column keeps every
+// visible extreme, 0.3 px is below what antialiased lines can show
+constexpr double kBucketPx = 2.0;
+constexpr double kSimplifyTolerancePx = 0.3;
+constexpr double kPenWidth = 1.2;
+// Adaptive frame rate: a data-only change is drawn once it moves the picture by >= 1 px (at 1x
+// with a 60 s window that is ~12 Hz, at 10x and faster every tick); view changes, resets and
+// the period after a parameter edit are drawn at the next tick.
+constexpr double kMinScrollPx = 1.0;
+constexpr qint64 kPromptPeriodMs = 150;
 // Fixed plot-area margins: identical left/right edges on all four charts keep the shared time
 // axis aligned, and a fixed layout avoids relayout jitter when tick labels change width.
 constexpr int kLeftMargin = 78;
@@ -86,7 +98,7 @@ struct PlotPanel::Impl {
         LiveChartView* view = nullptr;
         QChart* chart = nullptr;  // owned by the view (its scene)
         QValueAxis* x = nullptr;
-        std::array<QValueAxis*, 2> y{};
+        std::array<QCategoryAxis*, 2> y{};  // category axis: labels we format ourselves
         std::array<AxisScaler, 2> scaler{AxisScaler(1e-3), AxisScaler(1e-3)};
         QGraphicsLineItem* cursor = nullptr;
         QLineSeries* anchor = nullptr;  // a series for value <-> position mapping
@@ -101,7 +113,9 @@ struct PlotPanel::Impl {
     explicit Impl(PlotPanel* owner) : q(owner) {}
     void build();
     void refresh();
-    void markDirty() { dirty = true; }
+    void markDirty() { dirty = viewDirty = true; }
+    void markData() { dirty = true; }
+    void tick();
     void viewRange(double& a, double& b) const;
     void updateXAxes(double a, double b);
     void updateYAxes();
@@ -132,12 +146,16 @@ struct PlotPanel::Impl {
     QTimer timer;
     QElapsedTimer wall;
 
-    bool dirty = true;
+    bool dirty = true;       // something to draw
+    bool viewDirty = true;   // more than appended data changed: draw at the next tick
+    double drawnLast = 0;    // history().lastTime() at the last refresh
+    qint64 promptUntil = 0;  // wall ms until which every tick draws (after edits)
     bool follow = true;
     double window = 60;
     double t0 = 0, t1 = 60;  // view when not following
     std::uint64_t runId = 0;
     int lastPoints = 0;
+    bool profile = qEnvironmentVariableIsSet("HEAVELAB_PROFILE_CHARTS");  // timings on stderr
     double lastXStep = -1;
 
     enum class CursorMode { kNone, kPixel, kTime } cursorMode = CursorMode::kNone;
@@ -212,8 +230,9 @@ private:
     bool bottom_;
 };
 
-QValueAxis* makeAxis(const QString& title, bool labels, bool grid) {
-    auto* a = new QValueAxis;
+template <typename Axis>
+Axis* makeAxis(const QString& title, bool labels, bool grid) {
+    auto* a = new Axis;
     QFont tf = a->titleFont();
     tf.setPointSizeF(8.5);
     tf.setBold(false);
@@ -225,10 +244,31 @@ QValueAxis* makeAxis(const QString& title, bool labels, bool grid) {
     a->setTitleVisible(!title.isEmpty());
     a->setLabelsVisible(labels);
     a->setGridLineVisible(grid);
+    // the fixed plot-area margins leave room for every label; never elide them to "..."
+    a->setTruncateLabels(false);
     a->setMinorGridLineVisible(false);
-    a->setTickType(QValueAxis::TicksDynamic);
-    a->setTickAnchor(0.0);
+    if constexpr (std::is_same_v<Axis, QCategoryAxis>) {
+        a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    } else {
+        a->setTickType(QValueAxis::TicksDynamic);
+        a->setTickAnchor(0.0);
+    }
     return a;
+}
+
+// Ticks at lo + i*step, labelled exactly (Qt's own tick labels accumulate rounding and print
+// "-0.0" for zero).
+void setNiceAxis(QCategoryAxis* axis, const NiceRange& r) {
+    for (const QString& label : axis->categoriesLabels()) axis->remove(label);
+    const int n = static_cast<int>(std::lround((r.hi - r.lo) / r.step));
+    const int decimals = decimalsForStep(r.step);
+    axis->setStartValue(r.lo - r.step);
+    for (int i = 0; i <= n; ++i) {
+        double v = r.lo + i * r.step;
+        if (std::abs(v) < 1e-9 * r.step) v = 0.0;
+        axis->append(QString::number(v, 'f', decimals), v);
+    }
+    axis->setRange(r.lo, r.hi);
 }
 
 }  // namespace
@@ -248,6 +288,10 @@ void PlotPanel::Impl::build() {
         b.chart = new QChart;
         b.chart->setAnimationOptions(QChart::NoAnimation);
         b.chart->setBackgroundRoundness(0);
+        // the theme's gradient background costs ~1 ms per chart and frame: plain white instead
+        b.chart->setBackgroundBrush(QBrush(Qt::white));
+        b.chart->setBackgroundPen(Qt::NoPen);
+        b.chart->setDropShadowEnabled(false);
         b.chart->setMargins(QMargins(0, 0, 0, 0));
         b.chart->layout()->setContentsMargins(0, 0, 0, 0);
         QLegend* legend = b.chart->legend();
@@ -257,12 +301,13 @@ void PlotPanel::Impl::build() {
         legend->setFont(lf);
         legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
 
-        b.x = makeAxis(b.bottom ? QString::fromUtf8(kTimeTitle) : QString(), b.bottom, true);
+
+        b.x = makeAxis<QValueAxis>(b.bottom ? QString::fromUtf8(kTimeTitle) : QString(), b.bottom, true);
         b.chart->addAxis(b.x, Qt::AlignBottom);
         for (int a = 0; a < 2; ++a) {
             const AxisDef& def = kAxisDefs[c][a];
             if (def.title[0] == '\0') continue;
-            b.y[static_cast<std::size_t>(a)] = makeAxis(QString::fromUtf8(def.title), true, a == 0);
+            b.y[static_cast<std::size_t>(a)] = makeAxis<QCategoryAxis>(QString::fromUtf8(def.title), true, a == 0);
             b.chart->addAxis(b.y[static_cast<std::size_t>(a)], a == 0 ? Qt::AlignLeft : Qt::AlignRight);
             b.scaler[static_cast<std::size_t>(a)] = AxisScaler(def.minSpan);
         }
@@ -275,7 +320,7 @@ void PlotPanel::Impl::build() {
         auto* s = new QLineSeries;
         s->setName(QString::fromUtf8(def.name));
         QPen pen(def.color);
-        pen.setWidthF(1.4);
+        pen.setWidthF(kPenWidth);
         s->setPen(pen);
         b.chart->addSeries(s);
         s->attachAxis(b.x);
@@ -315,6 +360,8 @@ void PlotPanel::Impl::build() {
                 QAbstractSeries* s = m->series();
                 s->setVisible(!s->isVisible());
                 m->setVisible(true);
+                // a hidden series is not refreshed; empty it so axis changes need not re-map it
+                if (auto* xy = qobject_cast<QXYSeries*>(s); xy != nullptr && !s->isVisible()) xy->clear();
                 QColor c = m->labelBrush().color();
                 c.setAlphaF(s->isVisible() ? 1.0f : 0.4f);
                 m->setLabelBrush(c);
@@ -347,9 +394,7 @@ void PlotPanel::Impl::build() {
 
     wall.start();
     timer.setInterval(kRefreshIntervalMs);
-    QObject::connect(&timer, &QTimer::timeout, q, [this] {
-        if (dirty && q->isVisible()) refresh();
-    });
+    QObject::connect(&timer, &QTimer::timeout, q, [this] { tick(); });
     timer.start();
     updateCursor();
 }
@@ -369,32 +414,66 @@ void PlotPanel::Impl::viewRange(double& a, double& b) const {
     }
 }
 
+void PlotPanel::Impl::tick() {
+    if (!dirty || !q->isVisible()) return;
+    if (!viewDirty && follow && wall.elapsed() >= promptUntil) {
+        double a = 0, b = 0;
+        viewRange(a, b);
+        const double px = (history.lastTime() - drawnLast) * plotWidth() / (b - a);
+        if (px < kMinScrollPx) return;
+    }
+    refresh();
+}
+
 void PlotPanel::Impl::refresh() {
-    dirty = false;
+    dirty = viewDirty = false;
+    drawnLast = history.lastTime();
     double a = 0, b = 0;
     viewRange(a, b);
-    const double bucket = (b - a) / plotWidth();
+    const double bucket = kBucketPx * (b - a) / plotWidth();
 
     std::size_t i0 = history.lowerBound(a);
     std::size_t i1 = history.lowerBound(b);
     if (i0 > 0) --i0;                  // one sample either side: lines reach the edges
     if (i1 < history.size()) ++i1;
+    QElapsedTimer prof;
+    prof.start();
     decimateMinMax(history, i0, i1, bucket, a, b, fields, points, ranges);
-
-    lastPoints = 0;
-    for (std::size_t i = 0; i < traces.size(); ++i) {
-        if (!traces[i].series->isVisible()) continue;
-        traces[i].series->replace(points[i]);  // one replace per series and refresh
-        lastPoints += static_cast<int>(points[i].size());
-    }
+    const qint64 tDec = prof.nsecsElapsed();
+    // Axes before data: the simplification needs the pixel scale of the final ranges. Qt
+    // Charts re-maps (and re-strokes) every attached series on each axis change, so empty the
+    // series first: the axis changes are then free and each series is mapped once, by replace().
+    for (const Trace& tr : traces)
+        if (tr.series->isVisible()) tr.series->clear();
     updateXAxes(a, b);
     updateYAxes();
+    const qint64 tAxes = prof.nsecsElapsed();
+
+    lastPoints = 0;
+    const double sx = plotWidth() / (b - a);
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+        const Trace& tr = traces[i];
+        if (!tr.series->isVisible()) continue;
+        const ChartBox& cb = charts[static_cast<std::size_t>(tr.chart)];
+        const QCategoryAxis* y = cb.y[static_cast<std::size_t>(tr.axis)];
+        const double sy = cb.chart->plotArea().height() / std::max(1e-12, y->max() - y->min());
+        simplifyPolyline(points[i], sx, sy, kSimplifyTolerancePx);
+        tr.series->replace(points[i]);  // one replace per series and refresh
+        lastPoints += static_cast<int>(points[i].size());
+    }
+    const qint64 tRep = prof.nsecsElapsed();
     updateMarkers(a, b);
     updateCursor();
+    if (profile)
+        qInfo("refresh: decimate %.2f ms, axes %.2f ms, simplify+replace %.2f ms (%d points), "
+              "markers+cursor %.2f ms",
+              static_cast<double>(tDec) * 1e-6, static_cast<double>(tAxes - tDec) * 1e-6,
+              static_cast<double>(tRep - tAxes) * 1e-6, lastPoints,
+              static_cast<double>(prof.nsecsElapsed() - tRep) * 1e-6);
 }
 
 void PlotPanel::Impl::updateXAxes(double a, double b) {
-    const NiceRange nr = niceRange(a, b, 10);
+    const NiceRange nr = niceRange(a, b, 10, 0.0);
     for (ChartBox& c : charts) {
         c.x->setRange(a, b);
         if (nr.step != lastXStep) {
@@ -409,7 +488,7 @@ void PlotPanel::Impl::updateYAxes() {
     const double now = static_cast<double>(wall.elapsed()) * 1e-3;
     for (std::size_t c = 0; c < charts.size(); ++c) {
         for (std::size_t a = 0; a < 2; ++a) {
-            QValueAxis* axis = charts[c].y[a];
+            QCategoryAxis* axis = charts[c].y[a];
             if (axis == nullptr) continue;
             FieldRange r;
             for (std::size_t i = 0; i < traces.size(); ++i) {
@@ -423,12 +502,7 @@ void PlotPanel::Impl::updateYAxes() {
                 r.min = std::min(r.min, 0.0);  // keep the lift-off markers on the axis
             if (!r.valid) continue;
             AxisScaler& s = charts[c].scaler[a];
-            if (s.update(r.min, r.max, now) || axis->tickInterval() != s.range().step) {
-                const NiceRange& nr = s.range();
-                axis->setRange(nr.lo, nr.hi);
-                axis->setTickInterval(nr.step);
-                axis->setLabelFormat(labelFormat(decimalsForStep(nr.step)));
-            }
+            if (s.update(r.min, r.max, now)) setNiceAxis(axis, s.range());
         }
     }
 }
@@ -442,8 +516,8 @@ void PlotPanel::Impl::updateMarkers(double a, double b) {
         if (it->kind == MarkerKind::kStrokeReversal) rev.append(QPointF(it->t, it->value));
         else lift.append(QPointF(it->t, it->value * 1e-3));
     }
-    reversals->replace(rev);
-    liftOffs->replace(lift);
+    if (reversals->isVisible()) reversals->replace(rev);
+    if (liftOffs->isVisible()) liftOffs->replace(lift);
 }
 
 double PlotPanel::Impl::timeAt(int chart, const QPointF& chartPos) const {
@@ -550,7 +624,9 @@ void PlotPanel::appendBatch(const SimBatch& batch) {
     }
     d_->history.append(batch.samples);
     d_->history.appendMarkers(batch.markers);
-    d_->markDirty();
+    d_->markData();
+    // right after an edit: draw its first samples now instead of at the next tick
+    if (d_->wall.elapsed() < d_->promptUntil && isVisible()) d_->refresh();
 }
 
 void PlotPanel::clear() {
@@ -614,11 +690,21 @@ void PlotPanel::pan(double seconds) { setView(viewStart() + seconds, viewEnd() +
 
 void PlotPanel::refreshNow() { d_->refresh(); }
 
+void PlotPanel::drawPromptly() {
+    d_->promptUntil = d_->wall.elapsed() + kPromptPeriodMs;
+    d_->viewDirty = true;
+}
+
 void PlotPanel::repaintNow() {
     for (auto& c : d_->charts) c.view->viewport()->repaint();
 }
 
 int PlotPanel::pointCount() const { return d_->lastPoints; }
+
+QList<QPointF> PlotPanel::seriesPoints(int series) const {
+    if (series < 0 || series >= static_cast<int>(d_->traces.size())) return {};
+    return d_->traces[static_cast<std::size_t>(series)].series->points();
+}
 QString PlotPanel::cursorText() const { return d_->readout->text(); }
 
 void PlotPanel::setCursorTime(double t) {
@@ -636,7 +722,7 @@ QString PlotPanel::axisTitle(int chart, int axis) const {
     if (chart < 0 || chart >= kChartCount) return {};
     const auto& b = d_->charts[static_cast<std::size_t>(chart)];
     if (axis == 2) return b.x->titleText();
-    QValueAxis* y = (axis == 0 || axis == 1) ? b.y[static_cast<std::size_t>(axis)] : nullptr;
+    QCategoryAxis* y = (axis == 0 || axis == 1) ? b.y[static_cast<std::size_t>(axis)] : nullptr;
     return y != nullptr ? y->titleText() : QString();
 }
 

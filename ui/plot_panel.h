@@ -5,8 +5,9 @@
 //
 // Data path (UI thread only; every object here is GUI-thread-only):
 //   appendBatch() -> HistoryBuffer (bounded ring, 600 s at full rate)
-//   refresh QTimer (25 Hz, only when something changed) -> one min/max-per-pixel-column pass
-//   over the visible samples -> one QXYSeries::replace() per series (never append()).
+//   refresh QTimer (25 Hz ticks; draws only when something changed, and data-only changes once
+//   they scroll the picture by a pixel) -> one min/max pass per 2-px column over the visible
+//   samples -> sub-pixel Douglas-Peucker -> one QXYSeries::replace() per series (never append()).
 // Interaction: follow live (rolling window), or wheel = zoom time, drag = pan into the past,
 // double-click = follow live again; hovering shows a cursor line and the exact sample values.
 // The Qt Charts types stay in plot_panel.cpp (pimpl), so no other file includes <QtCharts>.
@@ -49,9 +50,15 @@ public:
 
     // Decimates and replaces the series data now (what the refresh timer does when dirty).
     void refreshNow();
+    // Draw every refresh tick for a short while (after a parameter edit, so its effect shows
+    // within ~100 ms even when the adaptive frame rate would wait for a full pixel of scroll).
+    void drawPromptly();
     // Synchronous repaint of the chart viewports (benchmarks).
     void repaintNow();
     int pointCount() const;           // line points handed to the series by the last refresh
+    // The points a line series currently shows (display units), series in legend order:
+    // 0 x1, 1 x7, 2 x9, 3 x_b, 4 stroke, 5 F_act [kN], 6 bit load [kN], 7 rope load [kN].
+    QList<QPointF> seriesPoints(int series) const;
     QString cursorText() const;       // the cursor read-out line
     void setCursorTime(double t);     // show the cursor at simulated time t (also for tests)
     void clearCursor();

@@ -73,6 +73,7 @@ struct RunStatus {
     double stopTime = kNoStopTime;
     long samples = 0;            // samples in this run
     bool spoolFull = false;      // CSV spool reached its size cap (export is truncated)
+    unsigned warnings = 0;       // spec 13.3 PlausibilityFlag bits seen since the last status
     SolverStats stats;
 };
 

@@ -7,7 +7,10 @@
 #include <exception>
 
 #include "ui/csv_spool.h"
+#include "ui/display_units.h"
 #include "ui/edit_mailbox.h"
+
+#include "model/plausibility.h"
 
 namespace heavelab::ui {
 namespace {
@@ -25,8 +28,7 @@ double gridFloor(double t, double dt) { return std::floor(t / dt + 1e-9) * dt; }
 
 QString keyList(const std::vector<std::pair<P, double>>& edits) {
     QStringList keys;
-    for (const auto& e : edits) keys << QString::fromUtf8(paramSpec(e.first).key.data(),
-                                                           static_cast<qsizetype>(paramSpec(e.first).key.size()));
+    for (const auto& e : edits) keys << qstr(paramSpec(e.first).key);
     return keys.join(QStringLiteral(", "));
 }
 
@@ -57,7 +59,7 @@ void SimWorker::initialize(const Params& params) {
     connect(timer_, &QTimer::timeout, this, &SimWorker::tick);
     spool_ = std::make_unique<CsvSpool>();
     sink_ = std::make_unique<Sink>(*this);
-    if (!spool_->isOpen()) emit runFailed(spool_->errorString(), 0.0);
+    // a spool that cannot be created only disables the CSV export, which then says why
     try {
         params_ = params;
         sim_ = std::make_unique<Simulation>(runParams(params_));
@@ -219,8 +221,7 @@ void SimWorker::drainEdits() {
     for (const auto& [id, value] : edits) {
         try {
             next.set(id, value);
-            keys << QString::fromUtf8(paramSpec(id).key.data(),
-                                      static_cast<qsizetype>(paramSpec(id).key.size()));
+            keys << qstr(paramSpec(id).key);
         } catch (const std::exception& e) {
             refused += QString::fromUtf8(e.what()) + QLatin1Char('\n');
         }
@@ -260,6 +261,7 @@ void SimWorker::drainEdits() {
     } else if (periodChanged) {
         configureKpi();
     }
+    flushSoon_ = true;  // the first samples with the edit go out at the next tick
     emit paramsApplied({effect, keys, params_, refused.trimmed()});
     emitStatus();
 }
@@ -309,7 +311,8 @@ void SimWorker::tick() {
         emit stopTimeReached(sim_->time());
         return;
     }
-    if (after - lastBatchNs_ >= kBatchPeriodNs) flushBatch();
+    if (flushSoon_ || after - lastBatchNs_ >= kBatchPeriodNs) flushBatch();
+    flushSoon_ = false;
     if (after - lastStatusNs_ >= kStatusPeriodNs) emitStatus();
     if (kpiDirty_ && after - lastKpiNs_ >= kKpiPeriodNs) emitKpi();
 }
@@ -354,6 +357,7 @@ void SimWorker::onSample(const Sample& s) {
     if (auto m = reversals_.feed(s.t, s.s.stroke)) pending_.markers.push_back(*m);
     if (auto m = liftOffs_.feed(s.t, s.s.bitLoad)) pending_.markers.push_back(*m);
     kpi_.push(std::lround(s.t / params_[P::dt_out]), toMetricSample(s.s));
+    warnings_ |= checkPlausibility(sim_->constants(), s.s);
     kpiDirty_ = true;
 }
 
@@ -393,6 +397,8 @@ void SimWorker::emitStatus() {
     st.stopTime = stopTime_;
     st.samples = samples_;
     st.spoolFull = spool_ && spool_->full();
+    st.warnings = warnings_;
+    warnings_ = 0;
     if (sim_) st.stats = sim_->stats();
     emit statusChanged(st);
 }

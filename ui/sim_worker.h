@@ -9,8 +9,9 @@
 //  * Every public member function below must run on the worker thread: the controller calls
 //    them through QMetaObject::invokeMethod(worker, lambda, Qt::QueuedConnection).
 //  * Driving: a worker QTimer (15 ms; 0 ms in "as fast as possible") advances the model by
-//    speed * wall-dt, spending at most kTickBudget of wall time per tick, then returns to the
-//    event loop so queued commands (pause, reset, edits) are delivered between chunks.
+//    speed * wall-dt, spending at most kTickBudgetNs of wall time per tick (12 ms; 15 ms as fast
+//    as possible), then returns to the event loop so queued commands (pause, reset, edits) are
+//    delivered between chunks.
 //  * UI -> worker parameter edits: the shared EditMailbox (latest value per key), drained at
 //    the start of every tick and on a queued drainEdits() nudge. The worker is the only writer
 //    of the model's Params.
@@ -118,6 +119,8 @@ private:
     double rtfSimTime_ = 0;
     double rtf_ = 0;
     bool kpiDirty_ = false;
+    bool flushSoon_ = false;
+    unsigned warnings_ = 0;   // plausibility flags (spec 13.3) since the last status  // an edit was applied: send its first samples without delay
 
     SimBatch pending_;
     StrokeReversalDetector reversals_;

@@ -185,8 +185,8 @@ void UiLogicTest::decimationIsStableWhileScrolling() {
     decimateMinMax(h, h.lowerBound(5.5), h.lowerBound(25.5), bucket, 5.5, 25.5, fields, b, r);
     // buckets are aligned to absolute time: the overlap is drawn identically
     QList<QPointF> aTail, bHead;
-    for (const QPointF& p : a) if (p.x() >= 6.0 && p.x() < 24.0) aTail << p;
-    for (const QPointF& p : b) if (p.x() >= 6.0 && p.x() < 24.0) bHead << p;
+    for (const QPointF& p : a[0]) if (p.x() >= 6.0 && p.x() < 24.0) aTail << p;
+    for (const QPointF& p : b[0]) if (p.x() >= 6.0 && p.x() < 24.0) bHead << p;
     QCOMPARE(aTail, bHead);
 }
 
@@ -203,8 +203,8 @@ void UiLogicTest::strokeReversalsOncePerExtremumDespiteChatter() {
             times.push_back(m->t);
         }
     }
-    // 100 s of a 10 s period: extremes at 2.5, 7.5, ..., 97.5 (the last is not yet confirmed)
-    QCOMPARE(count, 19);
+    // 100 s of a 10 s period: extremes at 2.5, 7.5, ..., 97.5
+    QCOMPARE(count, 20);
     for (std::size_t i = 0; i < times.size(); ++i)
         QVERIFY(std::abs(times[i] - (2.5 + 5.0 * static_cast<double>(i))) < 0.05);
 }

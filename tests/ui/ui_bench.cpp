@@ -1,0 +1,90 @@
+// heavelab_ui_bench: cost of one refresh of the four live charts (Google Benchmark).
+//   Refresh/<window>        : decimation (min/max per pixel column) + one replace() per series
+//                             + axis updates, i.e. what the 25 Hz UI timer does per frame
+//   RefreshPaint/<window>   : the same plus a synchronous repaint of the four chart viewports
+// The history holds 600 s of a real A3 run (full 200 Hz); each iteration scrolls the view by
+// 40 ms, as following live does. Run with QT_QPA_PLATFORM=offscreen (the default here when no
+// platform is set) or under Xvfb; use --benchmark_repetitions=5 for medians.
+#include <QApplication>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <vector>
+
+#include "model/scenario.h"
+#include "model/simulation.h"
+#include "ui/event_detectors.h"
+#include "ui/history_buffer.h"
+#include "ui/plot_panel.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+
+namespace {
+
+PlotPanel* gPanel = nullptr;
+
+void fillHistory(PlotPanel& panel, double seconds) {
+    struct Collect : SampleSink {
+        SimBatch batch;
+        StrokeReversalDetector rev;
+        LiftOffDetector lift;
+        void onSample(const Sample& s) override {
+            batch.samples.push_back(toPlotSample(s));
+            if (auto m = rev.feed(s.t, s.s.stroke)) batch.markers.push_back(*m);
+            if (auto m = lift.feed(s.t, s.s.bitLoad)) batch.markers.push_back(*m);
+        }
+    } sink;
+    sink.batch.runId = 1;
+    Params p = presetById("A3").params;
+    p.set(P::t_end, seconds);
+    runToEnd(p, sink);
+    panel.appendBatch(sink.batch);
+}
+
+void scrollingRefresh(benchmark::State& state, bool paint) {
+    const double window = static_cast<double>(state.range(0));
+    const double tLast = gPanel->history().lastTime();
+    double t1 = tLast - 60.0;  // leave room to scroll forward
+    if (t1 - window < gPanel->history().firstTime()) t1 = gPanel->history().firstTime() + window;
+    const double tStart = t1;
+    long points = 0;
+    for (auto _ : state) {
+        gPanel->setView(t1 - window, t1);
+        gPanel->refreshNow();
+        if (paint) gPanel->repaintNow();
+        points += gPanel->pointCount();
+        t1 += 0.04;
+        if (t1 > tLast) t1 = tStart;
+    }
+    state.counters["points"] =
+        benchmark::Counter(static_cast<double>(points), benchmark::Counter::kAvgIterations);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+
+    PlotPanel panel;
+    panel.resize(1180, 900);  // the chart area of the 1600x1000 window
+    panel.show();
+    QApplication::processEvents();
+    fillHistory(panel, 600.0);
+    QApplication::processEvents();
+    gPanel = &panel;
+
+    for (int w : {10, 60, 600}) {
+        benchmark::RegisterBenchmark("Refresh", [](benchmark::State& s) { scrollingRefresh(s, false); })
+            ->Arg(w)->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark("RefreshPaint", [](benchmark::State& s) { scrollingRefresh(s, true); })
+            ->Arg(w)->Unit(benchmark::kMillisecond);
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,581 @@
+// End-to-end tests of the HeaveLab window (offscreen): parameter edits reach the model and
+// change its output, run control, exports (PNG/SVG/PDF/CSV), the exported CSV equals
+// heavelab-cli's, the KPI panel equals computeMetrics on the same window, bad files, refused
+// edits and solver failures give messages rather than crashes, and closing while the model runs
+// at full speed is quick.
+#include <QAction>
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QSettings>
+#include <QSlider>
+#include <QStatusBar>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "model/csv_writer.h"
+#include "model/feedforward.h"
+#include "model/metrics.h"
+#include "model/scenario.h"
+#include "model/simulation.h"
+#include "ui/display_units.h"
+#include "ui/history_buffer.h"
+#include "ui/kpi_panel.h"
+#include "ui/main_window.h"
+#include "ui/param_control.h"
+#include "ui/parameter_panel.h"
+#include "ui/plot_panel.h"
+#include "ui/sim_controller.h"
+#include "ui_test_util.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+using heavelab::ui::test::waitUntil;
+
+namespace {
+
+constexpr double kDt = 0.005;
+
+std::unique_ptr<MainWindow> makeWindow() {
+    MainWindow::Options o;
+    o.useSettings = false;
+    auto w = std::make_unique<MainWindow>(o);
+    w->resize(1600, 1000);
+    w->show();
+    return w;
+}
+
+// Loads a preset and waits until the worker runs it (new run, its parameters applied).
+bool loadAndWait(MainWindow& w, const char* id) {
+    const auto before = w.controller().status().runId;
+    if (!w.loadPreset(QString::fromLatin1(id))) return false;
+    const Params want = presetById(id).params;
+    return waitUntil([&] {
+        return w.controller().status().runId > before && w.controller().params() == want;
+    });
+}
+
+// Runs as fast as possible to t and waits until the run paused there.
+bool runTo(MainWindow& w, double t, int timeoutMs = 30000) {
+    w.setStopTime(t);
+    w.setSpeed(kAsFastAsPossible);
+    w.start();
+    return waitUntil([&] {
+        const RunStatus& st = w.controller().status();
+        return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
+               std::abs(w.plotPanel()->history().lastTime() - t) < 0.5 * kDt;
+    }, timeoutMs);
+}
+
+QList<QMessageBox*> openBoxes(MainWindow& w) {
+    QList<QMessageBox*> boxes;
+    for (QMessageBox* b : w.findChildren<QMessageBox*>())
+        if (b->isVisible()) boxes << b;
+    return boxes;
+}
+
+void closeBoxes(MainWindow& w) {
+    for (QMessageBox* b : openBoxes(w)) b->close();
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+std::string referenceCsv(const char* preset, double tEnd) {
+    Params p = presetById(preset).params;
+    p.set(P::t_end, tEnd);
+    std::ostringstream out;
+    CsvSink sink(out);
+    runToEnd(p, sink);  // what `heavelab-cli run --preset ID --t-end T --csv F` does
+    return out.str();
+}
+
+}  // namespace
+
+class UiWindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    // settings go to XDG_CONFIG_HOME (set by ctest to the build tree) under a test-only name
+    void initTestCase() { QCoreApplication::setOrganizationName(QStringLiteral("HeaveLabTest")); }
+    void controlsAndChartsCarryUnits();
+    void sliderEditReachesTheModelAndChangesTheOutput();
+    void rebalancingEditRestartsAndShowsQuickly();
+    void continuedEditShowsInTheChartWithin100ms();
+    void refusedEditRevertsTheControl();
+    void startPauseStepReset();
+    void exportsProduceValidFiles();
+    void exportFailureGivesAMessage();
+    void csvOfA3Run60sEqualsHeavelabCli();
+    void kpiPanelEqualsComputeMetricsOnTheSameWindow();
+    void corruptScenarioGivesErrorTextNotCrash();
+    void scenarioSaveOpenRoundTrip();
+    void solverFailurePausesAndKeepsTheData();
+    void retuneFeedForwardSetsDesignGains();
+    void cursorReadsExactValuesAndZoomLeavesFollow();
+    void settingsRememberRecentFilesAndLayout();
+    void closingWhileRunningFullSpeedIsQuick();
+};
+
+void UiWindowTest::controlsAndChartsCarryUnits() {
+    auto w = makeWindow();
+    ParameterPanel* pp = w->parameterPanel();
+    struct Expect { P id; const char* unit; };
+    for (const Expect& e : {Expect{P::D_sea, "[m]"}, Expect{P::D_drill, "[m]"}, Expect{P::k6, "[kN/m]"},
+                            Expect{P::W_bit, "[kN]"}, Expect{P::F_pre, "[kN]"}, Expect{P::heave_T, "[s]"},
+                            Expect{P::m_bs, "[kg]"}, Expect{P::Hs, "[m]"}}) {
+        ParamControl* c = pp->control(e.id);
+        QVERIFY(c != nullptr);
+        QVERIFY2(c->labelText().contains(QString::fromLatin1(e.unit)), qPrintable(c->labelText()));
+        QVERIFY(c->labelText().contains(qstr(paramSpec(e.id).label)));
+        QVERIFY(c->toolTipText().contains(qstr(paramSpec(e.id).doc).toHtmlEscaped().left(30)));
+    }
+    // every switch of the issue has a control
+    for (P id : {P::active_on, P::sub_on, P::k_bs, P::F_bs, P::m_bs, P::heave_amp, P::heave_type,
+                 P::gamma, P::seed, P::Tp, P::tau_d, P::linear_seal})
+        QVERIFY(pp->control(id) != nullptr);
+    // chart axes: titles with units
+    PlotPanel* plot = w->plotPanel();
+    QVERIFY(plot->axisTitle(0, 0).contains(QStringLiteral("[m]")));
+    QVERIFY(plot->axisTitle(1, 0).contains(QStringLiteral("[m]")));
+    QVERIFY(plot->axisTitle(1, 1).contains(QStringLiteral("[kN]")));
+    QVERIFY(plot->axisTitle(2, 0).contains(QStringLiteral("[kN]")));
+    QVERIFY(plot->axisTitle(3, 0).contains(QStringLiteral("[kN]")));
+    QVERIFY(plot->axisTitle(3, 2).contains(QStringLiteral("[s]")));
+    // presets menu: every preset with its description
+    QMenu* presetsMenu = nullptr;
+    for (QAction* a : w->menuBar()->actions())
+        if (a->text().contains(QStringLiteral("Presets"))) presetsMenu = a->menu();
+    QVERIFY(presetsMenu != nullptr);
+    QCOMPARE(presetsMenu->actions().size(), static_cast<qsizetype>(presets().size()));
+    for (QAction* a : presetsMenu->actions()) QVERIFY(!a->toolTip().isEmpty() && a->toolTip() != a->text());
+}
+
+void UiWindowTest::sliderEditReachesTheModelAndChangesTheOutput() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    ParamControl* amp = w->parameterPanel()->control(P::heave_amp);
+    QSignalSpy applied(&w->controller(), &SimController::paramsApplied);
+    amp->slider()->setValue(0);  // as a user drags it to the left end
+    QCOMPARE(amp->value(), 0.0);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::heave_amp] == 0.0; }, 2000));
+    QVERIFY(!applied.isEmpty());
+    QVERIFY(applied.last().at(0).value<ParamsReport>().effect == EditEffect::kContinued);
+
+    QVERIFY(runTo(*w, 40.0));
+    // the sea cross-fades to calm over one period: no heave left after it
+    const HistoryBuffer& h = w->plotPanel()->history();
+    double maxHeave = 0;
+    for (std::size_t i = h.lowerBound(20.0); i < h.size(); ++i)
+        maxHeave = std::max(maxHeave, std::abs(h.at(i).heave));
+    // (x1 is integrated from the heave acceleration: only solver-tolerance residue remains)
+    QVERIFY2(maxHeave < 1e-5, qPrintable(QString::number(maxHeave)));
+}
+
+void UiWindowTest::rebalancingEditRestartsAndShowsQuickly() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    w->setSpeed(1.0);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().status().simTime > 0.5; }));
+    const HistoryBuffer& h = w->plotPanel()->history();
+    QElapsedTimer clock;
+    clock.start();
+    w->parameterPanel()->control(P::W_bit)->spinBox()->setValue(80.0);  // kN
+    QVERIFY(waitUntil([&] {
+        return !h.empty() && h.at(0).t == 0.0 && std::abs(h.at(0).bitLoad - 80e3) < 1e-3;
+    }, 2000));
+    const qint64 buffered = clock.elapsed();
+    // ... and on the bit-load chart (series 6, kN): its line now starts at (0, 80 kN)
+    QVERIFY(waitUntil([&] {
+        const QList<QPointF> pts = w->plotPanel()->seriesPoints(6);
+        return !pts.isEmpty() && pts.first().x() == 0.0 && std::abs(pts.first().y() - 80.0) < 1e-6;
+    }, 2000));
+    const qint64 shown = clock.elapsed();
+    qInfo("re-balancing edit at 1x: new equilibrium in the chart buffer after %lld ms, in the "
+          "chart series after %lld ms", buffered, shown);
+    QVERIFY(shown < 100);
+    QVERIFY(waitUntil([&] { return w->statusBar()->currentMessage().contains(QStringLiteral("re-balanced")); }, 2000));
+    QVERIFY(w->controller().status().state == RunState::kRunning);  // still running, from t = 0
+    QCOMPARE(w->controller().params()[P::W_bit], 80e3);
+}
+
+void UiWindowTest::continuedEditShowsInTheChartWithin100ms() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    w->setSpeed(1.0);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().status().simTime > 2.0; }));
+    const double tEdit = w->controller().status().simTime;
+    QElapsedTimer clock;
+    clock.start();
+    w->parameterPanel()->control(P::active_on)->checkBox()->setChecked(false);  // passive
+    // the actuator-force line (series 5) ends in a zero drawn after the edit
+    QVERIFY(waitUntil([&] {
+        const QList<QPointF> pts = w->plotPanel()->seriesPoints(5);
+        return !pts.isEmpty() && pts.last().x() > tEdit && pts.last().y() == 0.0;
+    }, 2000));
+    const qint64 shown = clock.elapsed();
+    qInfo("continued edit (active -> passive) at 1x: visible in the chart after %lld ms", shown);
+    QVERIFY(shown < 100);
+    QVERIFY(w->controller().params()[P::active_on] == 0.0);
+}
+
+void UiWindowTest::refusedEditRevertsTheControl() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    ParamControl* wb = w->parameterPanel()->control(P::W_bit);
+    wb->edit(900e3);  // more than the buoyed weight of the lower string: cannot be balanced
+    QVERIFY(waitUntil([&] { return !w->lastError().isEmpty(); }, 2000));
+    QVERIFY2(w->lastError().contains(QStringLiteral("W_bit")) || w->lastError().contains(QStringLiteral("T4")),
+             qPrintable(w->lastError()));
+    QVERIFY(waitUntil([&] { return wb->value() == 60e3; }, 2000));
+    QCOMPARE(w->controller().params()[P::W_bit], 60e3);
+    QVERIFY(!openBoxes(*w).isEmpty());
+    closeBoxes(*w);
+}
+
+void UiWindowTest::startPauseStepReset() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    const RunStatus& st = w->controller().status();
+    w->setSpeed(10.0);
+    w->start();
+    QVERIFY(waitUntil([&] { return st.state == RunState::kRunning && st.simTime > 1.0; }));
+    w->pause();
+    QVERIFY(waitUntil([&] { return st.state == RunState::kPaused; }));
+    const double t1 = st.simTime;
+    QTest::qWait(200);
+    QCOMPARE(st.simTime, t1);
+    QVERIFY(waitUntil([&] { return w->plotPanel()->history().lastTime() == t1; }));
+
+    w->step();
+    QVERIFY(waitUntil([&] { return st.simTime > t1; }));
+    QVERIFY(std::abs(st.simTime - (t1 + 0.1)) < 0.5 * kDt);
+    QVERIFY(st.state == RunState::kPaused);
+
+    w->reset();
+    QVERIFY(waitUntil([&] { return st.simTime == 0.0 && w->plotPanel()->history().size() == 1; }));
+    QCOMPARE(w->plotPanel()->history().at(0).t, 0.0);
+    // and it runs again after the reset
+    w->start();
+    QVERIFY(waitUntil([&] { return st.simTime > 0.5; }));
+}
+
+void UiWindowTest::exportsProduceValidFiles() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 20.0));
+    QTemporaryDir dir;
+    const QSize size = w->plotPanel()->chartsSize();
+    QVERIFY(size.width() > 400 && size.height() > 400);
+
+    const QString png = dir.filePath(QStringLiteral("charts.png"));
+    QVERIFY(w->exportChartsPng(png));
+    const QImage img(png);
+    QVERIFY(!img.isNull());
+    QCOMPARE(img.size(), size);
+    int inked = 0;
+    for (int y = 0; y < img.height(); y += 4)
+        for (int x = 0; x < img.width(); x += 4)
+            if (qGray(img.pixel(x, y)) < 200) ++inked;
+    QVERIFY2(inked > img.width() * img.height() / 16 / 100, "the PNG is blank");
+
+    const QString svg = dir.filePath(QStringLiteral("charts.svg"));
+    QVERIFY(w->exportChartsSvg(svg));
+    QSvgRenderer renderer(svg);
+    QVERIFY(renderer.isValid());
+    QCOMPARE(renderer.viewBox(), QRect(QPoint(0, 0), size));
+    QVERIFY(readAll(svg).contains("<path"));
+
+    const QString pdf = dir.filePath(QStringLiteral("charts.pdf"));
+    QVERIFY(w->exportChartsPdf(pdf));
+    const QByteArray pdfBytes = readAll(pdf);
+    QVERIFY(pdfBytes.startsWith("%PDF-"));
+    QVERIFY(pdfBytes.contains("%%EOF"));
+    QCOMPARE(static_cast<int>(pdfBytes.count("/Type /Page\n") + pdfBytes.count("/Type /Page ") +
+                              pdfBytes.count("/Type /Page/") + pdfBytes.count("/Type /Page>")) >= 1,
+             true);
+
+    const QString csv = dir.filePath(QStringLiteral("run.csv"));
+    QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+    w->exportCsv(csv);
+    QVERIFY(done.wait(10000));
+    QCOMPARE(done.last().at(0).toBool(), true);
+    const QList<QByteArray> lines = readAll(csv).trimmed().split('\n');
+    QStringList header;
+    for (const std::string& c : csvColumns()) header << QString::fromStdString(c);
+    QCOMPARE(QString::fromUtf8(lines.first()), header.join(QLatin1Char(',')));
+    QCOMPARE(lines.size() - 1, static_cast<qsizetype>(20.0 / kDt) + 1);  // t = 0 ... 20 s
+    for (qsizetype i = 1; i < lines.size(); i += 997) {
+        const QList<QByteArray> cells = lines[i].split(',');
+        QCOMPARE(cells.size(), header.size());
+        QVERIFY(std::abs(cells[0].toDouble() - static_cast<double>(i - 1) * kDt) < 1e-9);
+    }
+}
+
+void UiWindowTest::exportFailureGivesAMessage() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    QVERIFY(!w->exportChartsPng(QStringLiteral("/nonexistent-dir/x/charts.png")));
+    QVERIFY(w->lastError().contains(QStringLiteral("charts.png")));
+    QVERIFY(!openBoxes(*w).isEmpty());
+    closeBoxes(*w);
+    QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+    w->exportCsv(QStringLiteral("/nonexistent-dir/x/run.csv"));
+    QVERIFY(done.wait(10000));
+    QCOMPARE(done.last().at(0).toBool(), false);
+    QVERIFY(w->lastError().contains(QStringLiteral("run.csv")));
+    closeBoxes(*w);
+}
+
+void UiWindowTest::csvOfA3Run60sEqualsHeavelabCli() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 60.0));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("ui.csv"));
+    QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+    w->exportCsv(path);
+    QVERIFY(done.wait(10000));
+    QVERIFY(done.last().at(0).toBool());
+    const QByteArray ui = readAll(path);
+    QCOMPARE(ui.count('\n'), qsizetype{1 + 12001});
+    // the model run exactly as heavelab-cli runs it: byte for byte
+    const std::string ref = referenceCsv("A3", 60.0);
+    QVERIFY2(ui.toStdString() == ref, "UI CSV differs from the in-process CLI run");
+    // and the real CLI binary, when it has been built
+    const QString cli = QStringLiteral(HEAVELAB_CLI_PATH);
+    if (!QFile::exists(cli)) QSKIP("heavelab-cli is not built; compared with the in-process run only");
+    const QString cliCsv = dir.filePath(QStringLiteral("cli.csv"));
+    QProcess proc;
+    proc.start(cli, {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"),
+                     QStringLiteral("--t-end"), QStringLiteral("60"), QStringLiteral("--csv"), cliCsv,
+                     QStringLiteral("--quiet")});
+    QVERIFY(proc.waitForFinished(60000));
+    QCOMPARE(proc.exitCode(), 0);
+    QVERIFY2(readAll(cliCsv) == ui, "UI CSV differs from heavelab-cli's");
+}
+
+void UiWindowTest::kpiPanelEqualsComputeMetricsOnTheSameWindow() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    w->kpiPanel()->setPeriods(3);
+    QVERIFY(runTo(*w, 45.0));
+    QVERIFY(waitUntil([&] {
+        const KpiResult& r = w->kpiPanel()->result();
+        return r.runId == w->controller().status().runId && r.k1 == 9001 && r.periods == 3.0;
+    }));
+    const KpiResult r = w->kpiPanel()->result();
+    QCOMPARE(r.k1 - r.k0, 6000L);  // 3 periods of 10 s at 200 Hz
+    QVERIFY(!r.partial);
+
+    // the same samples from an independent model run
+    struct Collect : SampleSink {
+        long k0, k1, k = 0;
+        std::vector<MetricSample> window;
+        void onSample(const Sample& s) override {
+            if (k >= k0 && k < k1) window.push_back(toMetricSample(s.s));
+            ++k;
+        }
+    } sink;
+    sink.k0 = r.k0;
+    sink.k1 = r.k1;
+    Params p = presetById("A3").params;
+    p.set(P::t_end, 45.0);
+    runToEnd(p, sink);
+    const MetricList ref = computeMetrics(sink.window, p[P::dt_out], p[P::f_hf], false);
+    QCOMPARE(r.metrics.size(), ref.size());
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        QCOMPARE(QString::fromStdString(r.metrics[i].first), QString::fromStdString(ref[i].first));
+        QCOMPARE(r.metrics[i].second, ref[i].second);
+    }
+    QCOMPARE(w->kpiPanel()->shownText("bit_pp_kN"),
+             QString::number(metricValue(ref, "bit_pp_kN"), 'f', 3) + QStringLiteral(" kN"));
+    QCOMPARE(w->kpiPanel()->shownText("rope_hf_rms_kN"),
+             QString::number(metricValue(ref, "rope_hf_rms_kN"), 'f', 3) + QStringLiteral(" kN"));
+}
+
+void UiWindowTest::corruptScenarioGivesErrorTextNotCrash() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    QTemporaryDir dir;
+    auto write = [&](const char* name, const QByteArray& text) {
+        const QString p = dir.filePath(QString::fromLatin1(name));
+        QFile f(p);
+        f.open(QIODevice::WriteOnly);
+        f.write(text);
+        return p;
+    };
+    const QString broken = write("broken.json", "{ \"schema_version\": 1, \"model\": { \"D_sea\": ");
+    QVERIFY(!w->openScenario(broken));
+    QVERIFY(w->lastError().contains(QStringLiteral("broken.json")));
+    QList<QMessageBox*> boxes = openBoxes(*w);
+    QCOMPARE(boxes.size(), 1);
+    QVERIFY(boxes.first()->text().contains(QStringLiteral("not a valid scenario")));
+    closeBoxes(*w);
+
+    const QString range = write("range.json", "{ \"schema_version\": 1, \"model\": { \"D_sea\": 99999 } }");
+    QVERIFY(!w->openScenario(range));
+    QVERIFY2(w->lastError().contains(QStringLiteral("D_sea")), qPrintable(w->lastError()));
+    closeBoxes(*w);
+
+    QVERIFY(!w->openScenario(dir.filePath(QStringLiteral("missing.json"))));
+    QVERIFY(w->lastError().contains(QStringLiteral("missing.json")));
+    closeBoxes(*w);
+
+    // the window is unharmed: the old scenario still runs
+    QVERIFY(w->controller().params() == presetById("A1").params);
+    w->setSpeed(10.0);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().status().simTime > 0.5; }));
+}
+
+void UiWindowTest::scenarioSaveOpenRoundTrip() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    w->parameterPanel()->formationButton(2)->click();  // very hard
+    w->parameterPanel()->control(P::D_sea)->edit(800.0);
+    QVERIFY(waitUntil([&] {
+        return w->controller().params()[P::k6] == ParameterPanel::kVeryHardK6 &&
+               w->controller().params()[P::D_sea] == 800.0;
+    }));
+    const Params saved = w->controller().params();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("mine.json"));
+    QVERIFY(w->saveScenario(path));
+    QVERIFY(loadAndWait(*w, "A2"));
+    QVERIFY(w->openScenario(path));
+    QVERIFY(waitUntil([&] { return w->controller().params() == saved; }));
+    QVERIFY(w->recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+    QCOMPARE(w->parameterPanel()->control(P::D_sea)->value(), 800.0);
+    QVERIFY(parseScenario(readAll(path).toStdString()).params == saved);
+}
+
+void UiWindowTest::solverFailurePausesAndKeepsTheData() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    QSignalSpy failed(&w->controller(), &SimController::runFailed);
+    w->controller().failAtForTesting(12.0);
+    w->setSpeed(kAsFastAsPossible);
+    w->start();
+    QVERIFY(failed.wait(10000));
+    const RunStatus& st = w->controller().status();
+    QVERIFY(waitUntil([&] { return st.state == RunState::kFailed; }));
+    QVERIFY2(w->lastError().contains(QStringLiteral("t = 12.000 s")), qPrintable(w->lastError()));
+    QVERIFY(!openBoxes(*w).isEmpty());
+    // the last good data stays on screen
+    QVERIFY(waitUntil([&] { return std::abs(w->plotPanel()->history().lastTime() - (12.0 - kDt)) < 1e-9; }));
+    closeBoxes(*w);
+    // start is refused until reset; reset brings back a working run
+    w->start();
+    QVERIFY(waitUntil([&] { return openBoxes(*w).size() == 1; }, 2000));
+    closeBoxes(*w);
+    QVERIFY(st.state == RunState::kFailed);
+    w->reset();
+    QVERIFY(waitUntil([&] { return st.state == RunState::kPaused && st.simTime == 0.0; }));
+    w->start();
+    QVERIFY(waitUntil([&] { return st.simTime > 1.0; }));
+}
+
+void UiWindowTest::retuneFeedForwardSetsDesignGains() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    ParameterPanel* pp = w->parameterPanel();
+    pp->control(P::tau_d)->edit(0.09);
+    pp->retuneButton()->click();
+    Params expect = presetById("A1").params;
+    expect.set(P::tau_d, 0.09);
+    const FeedForwardGains g = designFeedForward(expect);
+    QVERIFY(waitUntil([&] {
+        return w->controller().params()[P::ks2] == g.ks2 && w->controller().params()[P::ks3] == g.ks3;
+    }));
+    QVERIFY(g.ks3 > presetById("A1").params[P::ks3]);  // more delay, more phase lead
+    // delay off: tau_d = 0 reaches the model
+    pp->delayCheck()->setChecked(false);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::tau_d] == 0.0; }));
+}
+
+void UiWindowTest::cursorReadsExactValuesAndZoomLeavesFollow() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 30.0));
+    PlotPanel* plot = w->plotPanel();
+    plot->refreshNow();
+    QVERIFY(plot->pointCount() > 200);
+    QVERIFY(plot->followLive());
+    plot->zoom(0.1, 25.0);
+    QVERIFY(!plot->followLive());
+    QVERIFY(plot->viewStart() < 25.0 && plot->viewEnd() > 25.0);
+    QVERIFY(plot->viewEnd() - plot->viewStart() < 6.5);
+    plot->setCursorTime(25.0012);
+    const PlotSample& s = plot->history().at(plot->history().nearest(25.0012));
+    QCOMPARE(s.t, 25.0);
+    QVERIFY2(plot->cursorText().contains(QStringLiteral("t = 25.000 s")), qPrintable(plot->cursorText()));
+    QVERIFY(plot->cursorText().contains(QString::number(s.bitLoad * 1e-3, 'f', 3)));
+    plot->setFollowLive(true);
+    QVERIFY(plot->followLive());
+    QCOMPARE(plot->viewEnd(), 60.0);  // the 60 s window, run shorter than it
+}
+
+void UiWindowTest::settingsRememberRecentFilesAndLayout() {
+    QSettings().clear();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("remembered.json"));
+    MainWindow::Options o;  // useSettings = true
+    {
+        MainWindow w(o);
+        w.resize(1500, 950);
+        w.show();
+        QVERIFY(waitUntil([&] { return w.controller().status().runId > 0; }));
+        QVERIFY(w.saveScenario(path));
+        w.findChild<QDockWidget*>(QStringLiteral("kpiDock"))->hide();
+        w.kpiPanel()->setPeriods(7);
+        w.close();
+    }
+    MainWindow again(o);
+    again.show();
+    QVERIFY(again.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+    QCOMPARE(again.size(), QSize(1500, 950));
+    QVERIFY(!again.findChild<QDockWidget*>(QStringLiteral("kpiDock"))->isVisible());
+    QCOMPARE(again.kpiPanel()->periods(), 7);
+    again.close();
+    QSettings().clear();
+}
+
+void UiWindowTest::closingWhileRunningFullSpeedIsQuick() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    w->setSpeed(kAsFastAsPossible);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().status().simTime > 20.0; }));
+    QTest::qWait(300);
+    QVERIFY(w->controller().isRunning());
+    QElapsedTimer clock;
+    clock.start();
+    w->close();
+    w.reset();
+    const qint64 ms = clock.elapsed();
+    qInfo("close + destroy while running as fast as possible: %lld ms", ms);
+    QVERIFY(ms < 2000);
+}
+
+QTEST_MAIN(UiWindowTest)
+#include "ui_window_test.moc"
