@@ -89,8 +89,4 @@ void SimController::exportCsv(const QString& path) {
     post([w = worker_, path] { w->exportCsv(path); });
 }
 
-void SimController::failAtForTesting(double t) {
-    post([w = worker_, t] { w->setFailAtForTesting(t); });
-}
-
 }  // namespace heavelab::ui

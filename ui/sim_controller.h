@@ -45,8 +45,6 @@ public:
     void loadParams(const Params& params);
     // Asynchronous: csvExported() reports the result.
     void exportCsv(const QString& path);
-    // Test hook: makes the run fail as a solver failure would once it reaches t.
-    void failAtForTesting(double t);
 
     // UI-side mirrors of the latest reports (updated before the signals are re-emitted).
     const RunStatus& status() const { return status_; }

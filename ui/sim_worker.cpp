@@ -133,8 +133,8 @@ void SimWorker::step() {
     if (!sim_ || state_ == RunState::kFailed) return;
     if (state_ == RunState::kRunning) pause();
     drainEdits();
-    const double target = gridFloor(std::min(sim_->time() + kStepSeconds, stopTime_),
-                                    params_[P::dt_out]);
+    const double dt = params_[P::dt_out];
+    const double target = gridFloor(std::min(sim_->time() + std::max(kStepSeconds, dt), stopTime_), dt);
     advanceUntil(target, wall_.nsecsElapsed() + 1'000'000'000);
     flushBatch();
     emitStatus();
@@ -334,7 +334,8 @@ bool SimWorker::advanceUntil(double target, qint64 deadlineNs) {
     for (;;) {
         const double t = sim_->time();
         if (sim_->sampleIndex() >= 0 && t >= target - 0.5 * dt) return true;
-        double next = std::min(target, t + kMaxChunk);
+        // a chunk always covers at least one output interval, or a coarse dt_out would stall
+        double next = std::min(target, t + std::max(kMaxChunk, dt));
         next = std::max(gridFloor(next, dt), 0.0);
         if (sim_->sampleIndex() >= 0 && next <= t) return true;
         if (next > kOpenEndTime) {
@@ -347,10 +348,6 @@ bool SimWorker::advanceUntil(double target, qint64 deadlineNs) {
 }
 
 void SimWorker::onSample(const Sample& s) {
-    if (s.t >= failAt_) {
-        failAt_ = kNoStopTime;
-        throw SimulationError("injected test failure (setFailAtForTesting)", s.t);
-    }
     if (spool_) spool_->write(s);
     ++samples_;
     pending_.samples.push_back(toPlotSample(s));

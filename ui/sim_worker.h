@@ -67,7 +67,6 @@ public:
     void exportCsv(const QString& path);
     // Test hook: the sample sink throws a SimulationError once the run reaches t, exercising
     // the same path as a real solver failure (kNoStopTime = off).
-    void setFailAtForTesting(double t) { failAt_ = t; }
 
 signals:
     void batchReady(const heavelab::ui::SimBatch& batch);
@@ -127,7 +126,6 @@ private:
     LiftOffDetector liftOffs_;
     KpiWindow kpi_;
     double kpiPeriods_ = 5;
-    double failAt_ = kNoStopTime;
 };
 
 }  // namespace heavelab::ui

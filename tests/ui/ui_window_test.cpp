@@ -472,24 +472,31 @@ void UiWindowTest::scenarioSaveOpenRoundTrip() {
 void UiWindowTest::solverFailurePausesAndKeepsTheData() {
     auto w = makeWindow();
     QVERIFY(loadAndWait(*w, "A1"));
+    // a real solver failure: 100 000 steps of at most 1 us cannot cover one 1 s output
+    // interval, so CVODE gives up (CV_TOO_MUCH_WORK) at t = 0.1 s
+    Params bad = presetById("A1").params;
+    bad.set(P::max_step, 1e-6);
+    bad.set(P::dt_out, 1.0);
     QSignalSpy failed(&w->controller(), &SimController::runFailed);
-    w->controller().failAtForTesting(12.0);
+    w->controller().loadParams(bad);
+    QVERIFY(waitUntil([&] { return w->controller().params() == bad; }));
     w->setSpeed(kAsFastAsPossible);
     w->start();
     QVERIFY(failed.wait(10000));
     const RunStatus& st = w->controller().status();
     QVERIFY(waitUntil([&] { return st.state == RunState::kFailed; }));
-    QVERIFY2(w->lastError().contains(QStringLiteral("t = 12.000 s")), qPrintable(w->lastError()));
+    QVERIFY2(w->lastError().contains(QStringLiteral("CV_TOO_MUCH_WORK")), qPrintable(w->lastError()));
+    QVERIFY2(w->lastError().contains(QStringLiteral("t = 0.1")), qPrintable(w->lastError()));
     QVERIFY(!openBoxes(*w).isEmpty());
-    // the last good data stays on screen
-    QVERIFY(waitUntil([&] { return std::abs(w->plotPanel()->history().lastTime() - (12.0 - kDt)) < 1e-9; }));
+    // the last good data (the t = 0 sample) stays on screen
+    QVERIFY(waitUntil([&] { return w->plotPanel()->history().lastTime() == 0.0; }));
     closeBoxes(*w);
-    // start is refused until reset; reset brings back a working run
+    // start is refused until reset; a working scenario brings back a working run
     w->start();
     QVERIFY(waitUntil([&] { return openBoxes(*w).size() == 1; }, 2000));
     closeBoxes(*w);
     QVERIFY(st.state == RunState::kFailed);
-    w->reset();
+    QVERIFY(loadAndWait(*w, "A1"));
     QVERIFY(waitUntil([&] { return st.state == RunState::kPaused && st.simTime == 0.0; }));
     w->start();
     QVERIFY(waitUntil([&] { return st.simTime > 1.0; }));
