@@ -207,6 +207,11 @@ EditEffect Simulation::setParams(const Params& params) {
         m.start(params, std::move(nc));
         return EditEffect::kRestarted;
     }
+    if (m.k < 0) {
+        // nothing emitted yet: start cleanly with the new parameters (no cross-fade needed)
+        m.start(params, std::move(nc));
+        return EditEffect::kContinued;
+    }
 
     auto& x = m.x;
     if (nc.active && !m.c.active) {

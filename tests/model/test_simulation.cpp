@@ -203,3 +203,17 @@ TEST(Simulation, LiftOffAndTouchDownAreLocatedByRootFinding) {
         }
     }
 }
+
+// An edit before anything was emitted is the same as starting with the new parameters.
+TEST(Simulation, EditBeforeTheFirstSampleEqualsAFreshRun) {
+    Params p = presetById("A1").params;
+    Params q = p;
+    q.set(P::heave_amp, 0.9);
+    q.set(P::k6, 2e6);
+    Simulation edited(p);
+    EXPECT_EQ(edited.setParams(q), EditEffect::kContinued);
+    Collect a, b;
+    edited.advanceTo(20.0, a);
+    Simulation(q).advanceTo(20.0, b);
+    EXPECT_TRUE(sameSamples(a.samples, b.samples));
+}
