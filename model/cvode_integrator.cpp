@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -18,40 +19,91 @@
 namespace heavelab {
 namespace {
 
-// Direct linear solver for CVODE's Newton matrix M = I - gamma J, factorised with Eigen's
-// partial-pivoting LU. Same algorithm as SUNLinSol_Dense, but a fixed-size 18x18 kernel that the
-// compiler vectorises: Debian's generic SUNDIALS GETRS/GETRF took ~22 % of a run, this ~5 %.
-class EigenLuBase {
+// Direct linear solver for CVODE's Newton matrix M = I - gamma J: LU with partial pivoting
+// (the algorithm of SUNLinSol_Dense), written for a size fixed at compile time so the loops
+// unroll and vectorise. Debian's generic GETRF/GETRS took ~22 % of a run, Eigen's dynamic
+// kernels ~16 %; this takes a few percent.
+class LuBase {
 public:
-    virtual ~EigenLuBase() = default;
+    virtual ~LuBase() = default;
     virtual int setup(const double* colMajor) = 0;
-    virtual void solve(const double* b, double* x) const = 0;
+    virtual void solve(double* bx) const = 0;  // in place: b in, x out
 };
 
 template <int N>
-class EigenLu final : public EigenLuBase {
+class FixedLu final : public LuBase {
 public:
-    explicit EigenLu(int n) : n_(n) {}
     int setup(const double* a) override {
-        using Mat = Eigen::Matrix<double, N, N>;
-        lu_.compute(Eigen::Map<const Mat>(a, n_, n_));
-        // a singular Newton matrix is recoverable: CVODE retries with a smaller step
+        std::copy(a, a + N * N, lu_);
+        for (int k = 0; k < N; ++k) {
+            // pivot: largest |entry| in column k at or below the diagonal
+            int p = k;
+            double best = std::abs(at(k, k));
+            for (int i = k + 1; i < N; ++i)
+                if (std::abs(at(i, k)) > best) best = std::abs(at(i, k)), p = i;
+            piv_[k] = p;
+            if (!(best > 0.0) || !std::isfinite(best)) return k + 1;  // singular: recoverable
+            if (p != k)
+                for (int j = 0; j < N; ++j) std::swap(at(k, j), at(p, j));
+            const double inv = 1.0 / at(k, k);
+            for (int i = k + 1; i < N; ++i) at(i, k) *= inv;
+            for (int j = k + 1; j < N; ++j) {
+                const double akj = at(k, j);
+                if (akj == 0.0) continue;
+                double* col = &lu_[j * N];
+                const double* colk = &lu_[k * N];
+                for (int i = k + 1; i < N; ++i) col[i] -= colk[i] * akj;
+            }
+        }
+        return 0;
+    }
+    void solve(double* b) const override {
+        double v[N];  // local copy: no aliasing with lu_, so the loops vectorise
+        std::copy(b, b + N, v);
+        for (int k = 0; k < N; ++k)
+            if (piv_[k] != k) std::swap(v[k], v[piv_[k]]);
+        for (int j = 0; j < N; ++j) {  // L y = P b (unit diagonal), column oriented
+            const double vj = v[j];
+            const double* col = &lu_[j * N];
+            for (int i = j + 1; i < N; ++i) v[i] -= col[i] * vj;
+        }
+        for (int j = N - 1; j >= 0; --j) {  // U x = y
+            const double* col = &lu_[j * N];
+            v[j] /= col[j];
+            const double vj = v[j];
+            for (int i = 0; i < j; ++i) v[i] -= col[i] * vj;
+        }
+        std::copy(v, v + N, b);
+    }
+
+private:
+    double& at(int i, int j) { return lu_[j * N + i]; }
+    double lu_[N * N];
+    int piv_[N];
+};
+
+// Any other size (not used by HeaveLab, kept so the wrapper stays general): Eigen.
+class DynamicLu final : public LuBase {
+public:
+    explicit DynamicLu(int n) : n_(n) {}
+    int setup(const double* a) override {
+        lu_.compute(Eigen::Map<const Eigen::MatrixXd>(a, n_, n_));
         const double d = lu_.matrixLU().diagonal().cwiseAbs().minCoeff();
         return d > 0.0 && std::isfinite(d) ? 0 : 1;
     }
-    void solve(const double* b, double* x) const override {
-        using Vec = Eigen::Matrix<double, N, 1>;
-        Eigen::Map<Vec>(x, n_) = lu_.solve(Eigen::Map<const Vec>(b, n_));
+    void solve(double* b) const override {
+        Eigen::Map<Eigen::VectorXd> v(b, n_);
+        v = lu_.solve(Eigen::VectorXd(v));
     }
 
 private:
     int n_;
-    Eigen::PartialPivLU<Eigen::Matrix<double, N, N>> lu_;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
-EigenLuBase* content(SUNLinearSolver s) { return static_cast<EigenLuBase*>(s->content); }
+LuBase* content(SUNLinearSolver s) { return static_cast<LuBase*>(s->content); }
 
-SUNLinearSolver makeEigenLinearSolver(std::size_t n, SUNContext ctx) {
+SUNLinearSolver makeLuLinearSolver(std::size_t n, SUNContext ctx) {
     SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
     if (s == nullptr) return nullptr;
     s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
@@ -59,7 +111,8 @@ SUNLinearSolver makeEigenLinearSolver(std::size_t n, SUNContext ctx) {
     s->ops->initialize = [](SUNLinearSolver) { return 0; };
     s->ops->setup = [](SUNLinearSolver ls, SUNMatrix a) { return content(ls)->setup(SM_DATA_D(a)); };
     s->ops->solve = [](SUNLinearSolver ls, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-        content(ls)->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+        std::copy(NV_DATA_S(b), NV_DATA_S(b) + NV_LENGTH_S(b), NV_DATA_S(x));
+        content(ls)->solve(NV_DATA_S(x));
         return 0;
     };
     s->ops->free = [](SUNLinearSolver ls) {
@@ -69,11 +122,90 @@ SUNLinearSolver makeEigenLinearSolver(std::size_t n, SUNContext ctx) {
         SUNLinSolFreeEmpty(ls);
         return 0;
     };
-    const int ni = static_cast<int>(n);
-    if (n == 18) s->content = new EigenLu<18>(ni);
-    else s->content = new EigenLu<Eigen::Dynamic>(ni);
+    if (n == 18) s->content = new FixedLu<18>();
+    else s->content = new DynamicLu(static_cast<int>(n));
     return s;
 }
+
+// CVLS forms M = I - gamma J by copying the saved Jacobian and scaling it in place; the two
+// dense-matrix operations, done as plain loops.
+void installMatrixOps(SUNMatrix m) {
+    m->ops->copy = [](SUNMatrix a, SUNMatrix b) {
+        std::copy(SM_DATA_D(a), SM_DATA_D(a) + SM_LDATA_D(a), SM_DATA_D(b));
+        return 0;
+    };
+    m->ops->scaleaddi = [](sunrealtype c, SUNMatrix a) {
+        const sunindextype rows = SM_ROWS_D(a), cols = SM_COLUMNS_D(a);
+        double* d = SM_DATA_D(a);
+        for (sunindextype k = 0; k < rows * cols; ++k) d[k] *= c;
+        for (sunindextype j = 0; j < std::min(rows, cols); ++j) d[j * rows + j] += 1.0;
+        return 0;
+    };
+}
+
+// Tight replacements for the serial N_Vector operations CVODE uses most per step. Debian's
+// generic library spends ~45 % of a run in them for our 18-entry vector (special-case
+// dispatch, out-of-line helpers); these are the same element-wise formulas in one loop each.
+namespace nv {
+inline double* at(N_Vector v) { return NV_DATA_S(v); }
+inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
+void linearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+    const double* xp = at(x);
+    const double* yp = at(y);
+    double* zp = at(z);
+    const sunindextype n = len(x);
+    if (n == 18) {  // HeaveLab's state: a constant trip count the compiler unrolls
+        for (int i = 0; i < 18; ++i) zp[i] = a * xp[i] + b * yp[i];
+        return;
+    }
+    for (sunindextype i = 0; i < n; ++i) zp[i] = a * xp[i] + b * yp[i];
+}
+void scale(sunrealtype c, N_Vector x, N_Vector z) {
+    const double* xp = at(x);
+    double* zp = at(z);
+    for (sunindextype i = 0, n = len(x); i < n; ++i) zp[i] = c * xp[i];
+}
+void constant(sunrealtype c, N_Vector z) {
+    double* zp = at(z);
+    for (sunindextype i = 0, n = len(z); i < n; ++i) zp[i] = c;
+}
+void inv(N_Vector x, N_Vector z) {
+    const double* xp = at(x);
+    double* zp = at(z);
+    for (sunindextype i = 0, n = len(x); i < n; ++i) zp[i] = 1.0 / xp[i];
+}
+void addConst(N_Vector x, sunrealtype b, N_Vector z) {
+    const double* xp = at(x);
+    double* zp = at(z);
+    for (sunindextype i = 0, n = len(x); i < n; ++i) zp[i] = xp[i] + b;
+}
+void absolute(N_Vector x, N_Vector z) {
+    const double* xp = at(x);
+    double* zp = at(z);
+    for (sunindextype i = 0, n = len(x); i < n; ++i) zp[i] = std::abs(xp[i]);
+}
+sunrealtype wsqrSum(N_Vector x, N_Vector w) {
+    const double* xp = at(x);
+    const double* wp = at(w);
+    double s = 0.0;
+    for (sunindextype i = 0, n = len(x); i < n; ++i) s += (xp[i] * wp[i]) * (xp[i] * wp[i]);
+    return s;
+}
+sunrealtype wrmsNorm(N_Vector x, N_Vector w) {
+    return std::sqrt(wsqrSum(x, w) / static_cast<double>(len(x)));
+}
+void install(N_Vector v) {
+    v->ops->nvlinearsum = linearSum;
+    v->ops->nvscale = scale;
+    v->ops->nvconst = constant;
+    v->ops->nvinv = inv;
+    v->ops->nvaddconst = addConst;
+    v->ops->nvabs = absolute;
+    v->ops->nvwrmsnorm = wrmsNorm;
+    v->ops->nvwsqrsumlocal = wsqrSum;
+}
+}  // namespace nv
+
 
 }  // namespace
 
@@ -137,8 +269,10 @@ CvodeIntegrator::CvodeIntegrator(std::size_t size, int numRoots, OdeSystem& syst
     if (SUNContext_Create(nullptr, &m.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
     const auto n = static_cast<sunindextype>(size);
     m.y = N_VNew_Serial(n, m.ctx);
+    if (m.y != nullptr) nv::install(m.y);  // clones made by CVODE inherit the ops
     m.mat = SUNDenseMatrix(n, n, m.ctx);
-    m.ls = makeEigenLinearSolver(size, m.ctx);
+    if (m.mat != nullptr) installMatrixOps(m.mat);
+    m.ls = makeLuLinearSolver(size, m.ctx);
     m.mem = CVodeCreate(CV_BDF, m.ctx);
     if (m.y == nullptr || m.mat == nullptr || m.ls == nullptr || m.mem == nullptr)
         throw std::runtime_error("CVODE allocation failed");

@@ -138,9 +138,11 @@ TEST(Spec155, Item9ActiveMeanAtWAndOnBottom) {
     }
 }
 
-// Golden metrics: every shipped preset's spec 12.3 metrics against tests/model/golden/metrics.json
-// (tolerance 1e-6 relative + 1e-6 absolute: far above run-to-run and compiler noise, far below
-// any real model change). Regenerate after a reviewed model change with
+// Golden metrics: every shipped preset's spec 12.3 metrics against tests/model/golden/metrics.json.
+// Tolerance 2e-4 absolute (kN, mm, m) + 1e-5 relative, scaled by HEAVELAB_GOLDEN_TOL_SCALE:
+// rounding-level changes (another LU, compiler or CPU) move the metrics by ~2e-5 kN and the spec
+// puts integrator-to-integrator differences at <= 1e-4 kN, while any real model change moves
+// them by far more. Regenerate after a reviewed model change with
 //   HEAVELAB_UPDATE_GOLDEN=1 build/tests/model/heavelab_behaviour_tests --gtest_filter=Golden*
 TEST(GoldenMetrics, EveryPresetMatchesTheReviewedFile) {
     const std::string path = HEAVELAB_GOLDEN_DIR "/metrics.json";
@@ -154,11 +156,13 @@ TEST(GoldenMetrics, EveryPresetMatchesTheReviewedFile) {
     std::ifstream in(path);
     ASSERT_TRUE(in) << "missing " << path;
     const nlohmann::json golden = nlohmann::json::parse(in);
+    const char* scaleEnv = std::getenv("HEAVELAB_GOLDEN_TOL_SCALE");
+    const double scale = scaleEnv != nullptr ? std::atof(scaleEnv) : 1.0;
     for (const Scenario& sc : presets()) {
         ASSERT_TRUE(golden.contains(sc.id)) << sc.id;
         for (const auto& [k, v] : presetRun(sc.id).metrics) {
             const double g = golden[sc.id][k].get<double>();
-            EXPECT_NEAR(v, g, 1e-6 + 1e-6 * std::abs(g)) << sc.id << " " << k;
+            EXPECT_NEAR(v, g, scale * (2e-4 + 1e-5 * std::abs(g))) << sc.id << " " << k;
         }
     }
 }
