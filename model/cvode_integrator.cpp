@@ -21,8 +21,8 @@ namespace {
 
 // Direct linear solver for CVODE's Newton matrix M = I - gamma J: LU with partial pivoting
 // (the algorithm of SUNLinSol_Dense), written for a size fixed at compile time so the loops
-// unroll and vectorise. Debian's generic GETRF/GETRS took ~22 % of a run, Eigen's dynamic
-// kernels ~16 %; this takes a few percent.
+// unroll and vectorise. Debian's generic GETRF/GETRS took ~55 ms of a 250 ms A3 run; this
+// setup + solve ~22 ms of an 85 ms one, with the same step counts (same arithmetic).
 class LuBase {
 public:
     virtual ~LuBase() = default;

@@ -1,5 +1,6 @@
 // RAII wrapper around SUNDIALS CVODE (6.x): BDF, Newton iteration, dense direct linear solver
-// with a user Jacobian, and root finding. Spec 13.1: rtol 1e-8, atol 1e-9, max step 0.05 s,
+// (our own SUNLinearSolver: LU with partial pivoting) with a user Jacobian, and root finding.
+// The hot serial N_Vector and dense-matrix operations are replaced by plain loops (speed only). Spec 13.1: rtol 1e-8, atol 1e-9, max step 0.05 s,
 // mxstep >= 1e5 per output interval. Owns the SUNContext, so one instance per thread.
 #pragma once
 
