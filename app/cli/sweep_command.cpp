@@ -40,14 +40,6 @@ struct CaseResult {
 
 using Clock = std::chrono::steady_clock;
 
-// The 12.3 names in order, including the sub-only ones, so every case and every shard has
-// the same columns. The model has no name list, so ask computeMetrics on a dummy window.
-std::vector<std::string> metricNames() {
-    std::vector<std::string> names;
-    for (const auto& [name, value] : computeMetrics(std::vector<MetricSample>(8), 0.005, 1.0, true))
-        names.push_back(name);
-    return names;
-}
 
 std::string columnText(const Params& p, const ParamSpec& spec) {
     if (spec.kind == ParamKind::kChoice)
@@ -141,7 +133,8 @@ void execute(const SweepOptions& o) {
     const std::size_t total = caseCount(axes);
     const CaseRange range = shardRange(total, shard);
     const std::size_t count = range.end - range.begin;
-    const auto names = metricNames();
+    // every 12.3 name, sub-only ones included, so every case and every shard has the same columns
+    const auto names = metricNames(true);
 
     std::unique_ptr<AtomicFile> file;
     if (!o.outFile.empty()) file = std::make_unique<AtomicFile>(o.outFile);
