@@ -1,6 +1,8 @@
 // heavelab: the desktop application (Qt Widgets + Qt Charts) over the heavelab model.
-//   heavelab [--preset ID | --scenario FILE] [--speed 0.1|1|10|max] [--run-for S] [--paused]
+//   heavelab [--preset ID | --scenario FILE] [--speed 0.1|1|10|max] [--run-for S [--quit]] [--start]
 //   heavelab --preset A3 --run-for 60 --screenshot shot.png [--size 1600x1000]   (headless)
+// The window opens paused (press Start, F5); --start runs at once. --run-for S --quit runs the
+// real window to S at --speed and exits 0 (for timing the live speed from outside).
 // --help and --version work without a display. Without a display, a screenshot run switches
 // to the offscreen platform by itself; an interactive start explains what to do instead.
 #include <QApplication>
@@ -16,9 +18,9 @@
 #include <cstring>
 #include <memory>
 
-#include "ui/headless_run.h"
-#include "ui/main_window.h"
-#include "ui/sim_types.h"
+#include "ui/views/headless_run.h"
+#include "ui/views/main_window.h"
+#include "ui/session/session_types.h"
 
 namespace {
 
@@ -46,7 +48,12 @@ struct Cli {
                                   QStringLiteral("FILE")};
     QCommandLineOption size{QStringLiteral("size"), QStringLiteral("Window size (default 1600x1000)."),
                             QStringLiteral("WxH"), QStringLiteral("1600x1000")};
-    QCommandLineOption paused{QStringLiteral("paused"), QStringLiteral("Do not start running at launch.")};
+    QCommandLineOption paused{QStringLiteral("paused"),
+                              QStringLiteral("Open paused (the default; kept for old scripts).")};
+    QCommandLineOption startNow{QStringLiteral("start"), QStringLiteral("Start running at launch.")};
+    QCommandLineOption quit{QStringLiteral("quit"),
+                            QStringLiteral("With --run-for: run to that time at --speed, print the "
+                                           "wall time and exit.")};
 
     void addTo(QCommandLineParser& p) {
         p.setApplicationDescription(QStringLiteral(
@@ -54,7 +61,7 @@ struct Cli {
             "simulated live (Hatleskog & Dunnigan model)."));
         p.addHelpOption();
         p.addVersionOption();
-        p.addOptions({preset, scenario, speed, runFor, screenshot, size, paused});
+        p.addOptions({preset, scenario, speed, runFor, screenshot, size, paused, startNow, quit});
     }
 };
 
@@ -131,6 +138,8 @@ int main(int argc, char** argv) {
     const QSize size(sizeMatch.captured(1).toInt(), sizeMatch.captured(2).toInt());
 
     const bool headless = parser.isSet(cli.screenshot);
+    const bool quitAtStop = parser.isSet(cli.quit);
+    if (quitAtStop && !parser.isSet(cli.runFor)) return fail(QStringLiteral("--quit needs --run-for SECONDS"));
     heavelab::ui::MainWindow::Options options;
     options.useSettings = !headless;  // screenshots are reproducible: no remembered layout
     options.interactive = !headless;
@@ -144,8 +153,9 @@ int main(int argc, char** argv) {
     }
     window.show();
 
-    if (headless) {
-        heavelab::ui::HeadlessRun run(window, runFor, parser.value(cli.screenshot));
+    if (headless || quitAtStop) {
+        heavelab::ui::HeadlessRun run(window, runFor, parser.value(cli.screenshot),
+                                      headless && !parser.isSet(cli.speed) ? kAsFastAsPossible : speed);
         QObject::connect(&run, &heavelab::ui::HeadlessRun::finished, &app,
                          [](int code) { QCoreApplication::exit(code); });
         QTimer::singleShot(0, &run, &heavelab::ui::HeadlessRun::begin);
@@ -153,6 +163,6 @@ int main(int argc, char** argv) {
     }
     window.setSpeed(speed);
     if (!std::isinf(runFor)) window.setStopTime(runFor);
-    if (!parser.isSet(cli.paused)) window.start();
+    if (parser.isSet(cli.startNow)) window.start();
     return app.exec();
 }

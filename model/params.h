@@ -57,6 +57,11 @@ struct ParamSpec {
     ParamGroup group = ParamGroup::kModel;
     SliderScale scale = SliderScale::kLinear;
     bool derivable = false;  // may be left unset (null) = computed by spec sections 8/9
+    // GUI slider: the useful part of the allowed range (both 0 = [min, max]) and the decimals
+    // shown in the GUI's display unit (-1 = automatic)
+    double sliderMin = 0;
+    double sliderMax = 0;
+    int displayDecimals = -1;
 };
 
 // The table, in P order. Defined in params.cpp.

@@ -24,6 +24,8 @@ heavelab_ui_test(ui_logic_test 60)
 # the window end to end: edits, run control, exports, CSV = heavelab-cli, KPIs, errors, shutdown
 heavelab_ui_test(ui_window_test 120)
 add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI
+# issue "charts that hold up": resize = fresh, wheel without focus, KPI reset, record, identity
+heavelab_ui_test(ui_layout_test 120)
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
 

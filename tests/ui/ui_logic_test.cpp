@@ -1,23 +1,30 @@
 // Unit tests of the UI layer's logic (no window): min/max decimation, nice axis ranges with
 // hysteresis, the bounded history ring, marker detectors, the KPI window, the edit mailbox and
 // the CSV spool.
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
 #include "model/csv_writer.h"
 #include "model/metrics.h"
-#include "ui/axis_scaler.h"
-#include "ui/csv_spool.h"
-#include "ui/decimator.h"
-#include "ui/edit_mailbox.h"
-#include "ui/event_detectors.h"
-#include "ui/history_buffer.h"
-#include "ui/kpi_window.h"
+#include "model/scenario.h"
+#include "model/simulation.h"
+#include "ui/session/edit_mailbox.h"
+#include "ui/session/event_detectors.h"
+#include "ui/session/kpi_window.h"
+#include "ui/session/messages.h"
+#include "ui/session/run_recipe.h"
+#include "ui/session/run_record.h"
+#include "ui/session/run_store.h"
+#include "ui/views/axis_scaler.h"
+#include "ui/views/decimator.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
@@ -26,22 +33,38 @@ namespace {
 
 constexpr double kDt = 0.005;
 
-PlotSample synthetic(long k) {
+Sample synthetic(long k) {
     const double t = static_cast<double>(k) * kDt;
-    PlotSample s;
+    Sample s;
     s.t = t;
-    s.heave = 0.6 * std::sin(2 * std::numbers::pi * t / 10);
-    s.stroke = s.heave;
-    s.bitLoad = 60e3 + 3e3 * std::sin(2 * std::numbers::pi * 1.9 * t);
-    s.ropeLoad = 1.25e6 + 5e3 * std::cos(2 * std::numbers::pi * 0.7 * t);
+    s.s.heave = 0.6 * std::sin(2 * std::numbers::pi * t / 10);
+    s.s.stroke = s.s.heave;
+    s.s.bitLoad = 60e3 + 3e3 * std::sin(2 * std::numbers::pi * 1.9 * t);
+    s.s.ropeLoad = 1.25e6 + 5e3 * std::cos(2 * std::numbers::pi * 0.7 * t);
     return s;
 }
 
-std::vector<PlotSample> batch(long k0, long n) {
-    std::vector<PlotSample> v;
-    for (long k = k0; k < k0 + n; ++k) v.push_back(synthetic(k));
-    return v;
-}
+double f32(double v) { return static_cast<double>(static_cast<float>(v)); }
+
+// n synthetic samples written through a real RecordWriter and read back through a RunStore.
+struct Recorded {
+    QTemporaryDir dir;
+    std::unique_ptr<RecordWriter> writer;
+    std::unique_ptr<RunStore> store;
+    explicit Recorded(long n, std::int64_t cap = kDefaultRecordCapBytes) {
+        writer = std::make_unique<RecordWriter>(dir.path(), cap);
+        writer->begin(1);
+        for (long k = 0; k < n; ++k) writer->append(synthetic(k));
+        writer->flush();
+        store = std::make_unique<RunStore>(dir.path());
+        SimBatch b;
+        b.runId = 1;
+        b.dt = kDt;
+        b.firstRow = writer->firstRow();
+        b.rows = writer->writtenRows();
+        store->apply(b);
+    }
+};
 
 Sample modelSample(long k) {
     Sample s;
@@ -60,7 +83,10 @@ class UiLogicTest : public QObject {
 private slots:
     void niceRangesAreRoundAndCover();
     void axisGrowsAtOnceAndShrinksWithHysteresis();
-    void historyIsBoundedAndOrdered();
+    void recordIsCompactExactAndRemoved();
+    void recordCapDropsOnlyTheOldestHistory();
+    void recipeCsvEqualsTheCliWithAndWithoutEdits();
+    void messagesAreShortAndEscaped();
     void decimationKeepsEveryExtremum();
     void decimationIsRawWhenZoomedIn();
     void decimationIsStableWhileScrolling();
@@ -68,8 +94,6 @@ private slots:
     void liftOffsFollowTheSpecDefinition();
     void kpiWindowEqualsComputeMetricsOnTheSameSamples();
     void mailboxKeepsLatestValuePerKey();
-    void spoolEqualsCsvSinkAndTruncates();
-    void spoolStopsAtItsLimit();
 };
 
 void UiLogicTest::niceRangesAreRoundAndCover() {
@@ -108,50 +132,131 @@ void UiLogicTest::axisGrowsAtOnceAndShrinksWithHysteresis() {
     QVERIFY(flat.range().hi - flat.range().lo >= 0.01);
 }
 
-void UiLogicTest::historyIsBoundedAndOrdered() {
-    HistoryBuffer h(600.0, 125'000);
-    // one hour at 200 Hz in batches of 40 samples
+void UiLogicTest::recordIsCompactExactAndRemoved() {
+    // one simulated hour at 200 Hz: every sample of every signal, at most 60 MB on disk
     const long total = 3600 * 200;
-    for (long k = 0; k < total; k += 40) h.append(batch(k, 40));
-    QVERIFY(h.size() <= h.capacity());
-    QVERIFY(h.lastTime() - h.firstTime() <= 600.0 + 1e-9);
-    QCOMPARE(h.lastTime(), static_cast<double>(total - 1) * kDt);
-    for (std::size_t i = 1; i < h.size(); i += 997) QVERIFY(h.at(i).t > h.at(i - 1).t);
-    const double probe = h.lastTime() - 100.0;
-    const std::size_t lb = h.lowerBound(probe);
-    QVERIFY(h.at(lb).t >= probe && h.at(lb - 1).t < probe);
-    QCOMPARE(h.at(h.nearest(probe + 0.0021)).t, h.at(lb).t);
-    // a huge batch keeps only what fits
-    HistoryBuffer small(600.0, 1000);
-    small.append(batch(0, 5000));
-    QCOMPARE(small.size(), std::size_t{1000});
-    QCOMPARE(small.lastTime(), 4999 * kDt);
+    QString dirPath;
+    {
+        Recorded r(total);
+        dirPath = r.dir.path();
+        QCOMPARE(r.store->rows(), total);
+        QCOMPARE(r.store->firstRow(), 0L);
+        QVERIFY2(r.writer->bytesOnDisk() <= 60'000'000, qPrintable(QString::number(r.writer->bytesOnDisk())));
+        QCOMPARE(r.writer->bytesOnDisk(), static_cast<std::int64_t>(total) * kRowBytes);
+        for (long k = 0; k < total; k += 9973) {
+            const Sample s = synthetic(k);
+            QCOMPARE(static_cast<double>(r.store->value(k, Sig::bit_load)), f32(s.s.bitLoad));
+            QCOMPARE(static_cast<double>(r.store->value(k, Sig::heave)), f32(s.s.heave));
+            QCOMPARE(static_cast<double>(r.store->value(k, Sig::rope_load)), f32(s.s.ropeLoad));
+        }
+        QCOMPARE(r.store->lastTime(), static_cast<double>(total - 1) * kDt);
+        const double probe = 1234.5678;
+        const long lb = r.store->lowerBound(probe);
+        QVERIFY(r.store->time(lb) >= probe && r.store->time(lb - 1) < probe);
+        QCOMPARE(r.store->nearest(probe + 0.0021), lb);
+        QCOMPARE(r.store->row(total), nullptr);
+        QCOMPARE(r.store->lowerBound(-5.0), 0L);
+        r.store->clear();
+        r.writer.reset();  // the writer removes its files
+        QCOMPARE(QDir(dirPath).entryList(QDir::Files).size(), 0);
+    }
+}
+
+void UiLogicTest::recordCapDropsOnlyTheOldestHistory() {
+    // a cap of two segments: the oldest go, the newest stay readable
+    Recorded r(5 * kSegmentRows + 100, 2 * kSegmentRows * kRowBytes);
+    QCOMPARE(r.store->rows(), 5 * kSegmentRows + 100);
+    QCOMPARE(r.store->firstRow(), 4 * kSegmentRows);
+    QCOMPARE(r.store->row(4 * kSegmentRows - 1), nullptr);
+    const long k = 5 * kSegmentRows + 50;
+    QCOMPARE(static_cast<double>(r.store->value(k, Sig::bit_load)), f32(synthetic(k).s.bitLoad));
+    QVERIFY(r.writer->bytesOnDisk() <= 2 * kSegmentRows * kRowBytes);
+}
+
+void UiLogicTest::recipeCsvEqualsTheCliWithAndWithoutEdits() {
+    // no edits: byte for byte what `heavelab-cli run --csv` writes
+    QTemporaryDir dir;
+    Params p = presetById("A3").params;
+    p.set(P::t_end, 20.0);
+    std::ostringstream ref;
+    CsvSink sink(ref);
+    runToEnd(p, sink);
+    RunRecipe recipe{p, {}};
+    recipe.initial.setRaw(P::t_end, 1e6);  // as the live worker runs it: open-ended
+    const QString path = dir.filePath(QStringLiteral("run.csv"));
+    std::atomic<bool> cancel{false};
+    long progressCalls = 0;
+    QCOMPARE(writeRecipeCsv(recipe, 4001, path, [&](long, long) { ++progressCalls; }, cancel), QString());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().toStdString() == ref.str());
+    f.close();
+    QVERIFY(progressCalls > 0);
+
+    // an edit at sample 2000 (t = 10 s): the same as applying it by hand between two advances
+    Params edited = recipe.initial;
+    edited.set(P::heave_amp, 0.9);
+    recipe.edits.push_back({2000, edited});
+    std::ostringstream ref2;
+    {
+        CsvSink s2(ref2);
+        Simulation sim(recipe.initial);
+        sim.advanceTo(10.0, s2);
+        sim.setParams(edited);
+        sim.advanceTo(20.0, s2);
+    }
+    QCOMPARE(writeRecipeCsv(recipe, 4001, path, {}, cancel), QString());
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().toStdString() == ref2.str());
+    f.close();
+    // cancelled: nothing written over the old file
+    cancel = true;
+    QCOMPARE(writeRecipeCsv(recipe, 4001, path, {}, cancel), QStringLiteral("cancelled"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readAll().toStdString() == ref2.str());
+    // an unwritable target gives a message, not a crash
+    cancel = false;
+    QVERIFY(!writeRecipeCsv(recipe, 10, dir.filePath(QStringLiteral("no/such/dir/run.csv")), {}, cancel).isEmpty());
+}
+
+void UiLogicTest::messagesAreShortAndEscaped() {
+    const QString huge = QStringLiteral("scenario: unknown key \"") + QString(10'000'000, QLatin1Char('k')) +
+                         QStringLiteral("\" (allowed: D_sea, ...)");
+    const QString m = shortMessage(huge);
+    QVERIFY(m.size() <= kMaxMessageChars + 1);
+    QVERIFY(m.startsWith(QStringLiteral("scenario: unknown key")));
+    QVERIFY(m.contains(QStringLiteral("\u2026")));
+    const QString ctl = shortMessage(std::string_view("bad\x01value\x1b[31m"));
+    QVERIFY(ctl.contains(QStringLiteral("\\x01")));
+    QVERIFY(!ctl.contains(QChar(0x1b)));
+    QCOMPARE(shortMessage(QStringLiteral("k6 = 5 is outside [1e4, 1e9] N/m")),
+             QStringLiteral("k6 = 5 is outside [1e4, 1e9] N/m"));
 }
 
 void UiLogicTest::decimationKeepsEveryExtremum() {
-    HistoryBuffer h;
-    h.append(batch(0, 60 * 200));
-    const DecimationField fields[] = {{&PlotSample::heave, 1.0}, {&PlotSample::bitLoad, 1e-3}};
+    Recorded r(60 * 200);
+    const RunStore& h = *r.store;
+    const DecimationField fields[] = {{Sig::heave, 1.0, 0.0}, {Sig::bit_load, 1e-3, 0.0}};
     std::vector<QList<QPointF>> out;
     std::vector<FieldRange> ranges;
     const double bucket = 60.0 / 1000;  // 1000 px columns
-    decimateMinMax(h, 0, h.size(), bucket, 0, 60, fields, out, ranges);
+    decimateMinMax(h, 0, h.rows(), bucket, 0, 60, fields, out, ranges);
     QCOMPARE(out.size(), std::size_t{2});
     QVERIFY(out[0].size() <= 2 * 1000 + 2);
     QVERIFY(out[0].size() >= 1000);
     // every point is a real sample, and the global extremes are kept
     double mn = 1e9, mx = -1e9;
     for (const QPointF& p : out[1]) {
-        const PlotSample& s = h.at(h.nearest(p.x()));
-        QCOMPARE(s.t, p.x());
-        QCOMPARE(s.bitLoad * 1e-3, p.y());
+        const long k = h.nearest(p.x());
+        QCOMPARE(h.time(k), p.x());
+        QCOMPARE(static_cast<double>(h.value(k, Sig::bit_load)) * 1e-3, p.y());
         mn = std::min(mn, p.y());
         mx = std::max(mx, p.y());
     }
     double tmn = 1e9, tmx = -1e9;
-    for (std::size_t i = 0; i < h.size(); ++i) {
-        tmn = std::min(tmn, h.at(i).bitLoad * 1e-3);
-        tmx = std::max(tmx, h.at(i).bitLoad * 1e-3);
+    for (long i = 0; i < h.rows(); ++i) {
+        tmn = std::min(tmn, static_cast<double>(h.value(i, Sig::bit_load)) * 1e-3);
+        tmx = std::max(tmx, static_cast<double>(h.value(i, Sig::bit_load)) * 1e-3);
     }
     QCOMPARE(mn, tmn);
     QCOMPARE(mx, tmx);
@@ -162,27 +267,31 @@ void UiLogicTest::decimationKeepsEveryExtremum() {
 }
 
 void UiLogicTest::decimationIsRawWhenZoomedIn() {
-    HistoryBuffer h;
-    h.append(batch(0, 2000));
-    const DecimationField fields[] = {{&PlotSample::ropeLoad, 1.0}};
+    Recorded r(2000);
+    const RunStore& h = *r.store;
+    const DecimationField fields[] = {{Sig::rope_load, 1.0, 0.0}};
     std::vector<QList<QPointF>> out;
     std::vector<FieldRange> ranges;
-    const std::size_t i0 = h.lowerBound(2.0), i1 = h.lowerBound(3.0);
+    const long i0 = h.lowerBound(2.0), i1 = h.lowerBound(3.0);
     decimateMinMax(h, i0, i1, 1.0 / 1000, 2.0, 3.0, fields, out, ranges);  // 1 ms columns
-    QCOMPARE(static_cast<std::size_t>(out[0].size()), i1 - i0);
+    QCOMPARE(static_cast<long>(out[0].size()), i1 - i0);
     for (qsizetype i = 0; i < out[0].size(); ++i)
-        QCOMPARE(out[0][i].y(), h.at(i0 + static_cast<std::size_t>(i)).ropeLoad);
+        QCOMPARE(out[0][i].y(), static_cast<double>(h.value(i0 + static_cast<long>(i), Sig::rope_load)));
+    // "about static": the offset is removed before scaling
+    const DecimationField about[] = {{Sig::rope_load, 1e-3, 1.25e6}};
+    decimateMinMax(h, i0, i1, 1.0 / 1000, 2.0, 3.0, about, out, ranges);
+    QCOMPARE(out[0][0].y(), (static_cast<double>(h.value(i0, Sig::rope_load)) - 1.25e6) * 1e-3);
 }
 
 void UiLogicTest::decimationIsStableWhileScrolling() {
-    HistoryBuffer h;
-    h.append(batch(0, 30 * 200));
-    const DecimationField fields[] = {{&PlotSample::bitLoad, 1.0}};
+    Recorded r(30 * 200);
+    const RunStore& h = *r.store;
+    const DecimationField fields[] = {{Sig::bit_load, 1.0, 0.0}};
     std::vector<QList<QPointF>> a, b;
-    std::vector<FieldRange> r;
+    std::vector<FieldRange> ranges;
     const double bucket = 0.05;
-    decimateMinMax(h, h.lowerBound(5.0), h.lowerBound(25.0), bucket, 5, 25, fields, a, r);
-    decimateMinMax(h, h.lowerBound(5.5), h.lowerBound(25.5), bucket, 5.5, 25.5, fields, b, r);
+    decimateMinMax(h, h.lowerBound(5.0), h.lowerBound(25.0), bucket, 5, 25, fields, a, ranges);
+    decimateMinMax(h, h.lowerBound(5.5), h.lowerBound(25.5), bucket, 5.5, 25.5, fields, b, ranges);
     // buckets are aligned to absolute time: the overlap is drawn identically
     QList<QPointF> aTail, bHead;
     for (const QPointF& p : a[0]) if (p.x() >= 6.0 && p.x() < 24.0) aTail << p;
@@ -261,44 +370,6 @@ void UiLogicTest::mailboxKeepsLatestValuePerKey() {
         else QCOMPARE(v, 500.0);
     }
     QVERIFY(box.empty());
-}
-
-void UiLogicTest::spoolEqualsCsvSinkAndTruncates() {
-    QTemporaryDir dir;
-    CsvSpool spool;
-    QVERIFY2(spool.isOpen(), qPrintable(spool.errorString()));
-    std::ostringstream ref;
-    CsvSink sink(ref);
-    for (long k = 0; k < 5000; ++k) {
-        spool.write(modelSample(k));
-        sink.onSample(modelSample(k));
-    }
-    const QString path = dir.filePath(QStringLiteral("run.csv"));
-    QCOMPARE(spool.copyTo(path), QString());
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QVERIFY(f.readAll().toStdString() == ref.str());
-    f.close();
-
-    spool.truncate();
-    spool.write(modelSample(0));
-    QCOMPARE(spool.copyTo(path), QString());
-    std::ostringstream one;
-    CsvSink s1(one);
-    s1.onSample(modelSample(0));
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    QVERIFY(f.readAll().toStdString() == one.str());
-    // an unwritable target gives a message, not a crash
-    QVERIFY(!spool.copyTo(dir.filePath(QStringLiteral("no/such/dir/run.csv"))).isEmpty());
-}
-
-void UiLogicTest::spoolStopsAtItsLimit() {
-    CsvSpool spool(100'000);
-    for (long k = 0; k < 5000; ++k) spool.write(modelSample(k));
-    QVERIFY(spool.full());
-    QVERIFY(spool.bytes() < 100'000 + (1 << 18));
-    spool.truncate();
-    QVERIFY(!spool.full());
 }
 
 QTEST_GUILESS_MAIN(UiLogicTest)

@@ -1,0 +1,21 @@
+# heavelab_session: the Qt Core half of the desktop app — worker thread, controller, edit
+# mailbox, run record and store, KPI windows, event detectors, run recipe (CSV export), scenario
+# document. No Widgets, no Charts: everything here is testable without a display.
+add_library(heavelab_session STATIC
+  session_types.h
+  messages.h messages.cpp
+  edit_mailbox.h edit_mailbox.cpp
+  event_detectors.h event_detectors.cpp
+  kpi_window.h kpi_window.cpp
+  run_record.h run_record.cpp
+  record_directory.h record_directory.cpp
+  run_store.h run_store.cpp
+  run_recipe.h run_recipe.cpp
+  scenario_document.h scenario_document.cpp
+  sim_worker.h sim_worker.cpp
+  sim_controller.h sim_controller.cpp
+)
+set_target_properties(heavelab_session PROPERTIES AUTOMOC ON)
+target_include_directories(heavelab_session PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(heavelab_session PUBLIC heavelab_model Qt6::Core)
+heavelab_warnings(heavelab_session)

@@ -1,0 +1,37 @@
+// RunRecipe: how to recompute the current run exactly — the parameters it started from and the
+// continued edits with the sample index at which each was applied. The model is deterministic
+// and its output does not depend on where advanceTo() chunks end (tests/model), so replaying
+// the recipe reproduces every sample bit for bit; the CSV export uses it, which keeps the
+// export byte-identical to `heavelab-cli run --csv` without storing doubles while running.
+// Edits that restart the run (re-balancing) start a new recipe.
+// Thread: value type; built by the SimWorker, replayed on a pool thread.
+#pragma once
+
+#include <QString>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+#include "model/params.h"
+
+namespace heavelab::ui {
+
+struct RecipeEdit {
+    long k = 0;       // applied right after sample k
+    Params params;    // the whole parameter set from then on
+};
+
+struct RunRecipe {
+    Params initial;   // as the worker runs it (open-ended t_end)
+    std::vector<RecipeEdit> edits;
+};
+
+// Recomputes samples 0 .. rows-1 of the recipe and writes them as heavelab-cli CSV to path
+// (atomically). progress(done, total) is called now and then; cancel aborts (nothing written).
+// Returns an empty string on success, else a one-line message.
+QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
+                       const std::function<void(long, long)>& progress,
+                       const std::atomic<bool>& cancel);
+
+}  // namespace heavelab::ui

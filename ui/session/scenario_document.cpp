@@ -1,0 +1,92 @@
+#include "ui/session/scenario_document.h"
+
+#include <QFileInfo>
+#include <QSaveFile>
+
+#include <exception>
+
+#include "ui/session/messages.h"
+
+namespace heavelab::ui {
+namespace {
+
+bool sameValue(const Params& a, const Params& b, P id) {
+    return a.isSet(id) == b.isSet(id) && (!a.isSet(id) || a[id] == b[id]);
+}
+
+QString shown(const Params& p, P id) {
+    return p.isSet(id) || !paramSpec(id).derivable ? qstr(formatValue(p[id])) : QStringLiteral("derived");
+}
+
+}  // namespace
+
+ScenarioDocument::ScenarioDocument() {
+    base_ = Scenario{"default", "Defaults", "All parameters at their spec defaults.", Params()};
+    params_ = base_.params;
+}
+
+void ScenarioDocument::setPreset(const Scenario& s) {
+    base_ = s;
+    params_ = s.params;
+    path_.clear();
+}
+
+void ScenarioDocument::setFile(const Scenario& s, const QString& path) {
+    base_ = s;
+    if (base_.id.empty()) base_.id = QFileInfo(path).completeBaseName().toStdString();
+    if (base_.title.empty()) base_.title = base_.id;
+    params_ = s.params;
+    path_ = QFileInfo(path).absoluteFilePath();
+}
+
+QStringList ScenarioDocument::changedKeys() const {
+    QStringList keys;
+    for (const ParamSpec& s : paramTable())
+        if (!sameValue(base_.params, params_, s.id)) keys << qstr(s.key);
+    return keys;
+}
+
+Scenario ScenarioDocument::toSave(const QString& path, const QString& title) const {
+    Scenario s = base_;
+    s.params = params_;
+    const QStringList keys = changedKeys();
+    if (!keys.isEmpty() || !title.isEmpty()) s.id = QFileInfo(path).completeBaseName().toStdString();
+    if (!title.isEmpty()) s.title = title.toStdString();
+    else if (!keys.isEmpty()) s.title = base_.title + " (modified)";
+    if (!keys.isEmpty()) {
+        QStringList changes;
+        for (const QString& k : keys) {
+            const P id = findParam(k.toStdString())->id;
+            changes << QStringLiteral("%1 %2 -> %3").arg(k, shown(base_.params, id), shown(params_, id));
+        }
+        s.description = QStringLiteral("Changed from %1: %2. %1: %3")
+                            .arg(qstr(base_.id), changes.join(QStringLiteral(", ")), qstr(base_.description))
+                            .toStdString();
+    }
+    return s;
+}
+
+QString ScenarioDocument::save(const QString& path, const QString& title) {
+    const Scenario s = toSave(path, title);
+    std::string json;
+    try {
+        json = scenarioToJson(s);
+    } catch (const std::exception& e) {
+        return shortMessage(e.what());
+    }
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(json.data(), static_cast<qint64>(json.size())) != static_cast<qint64>(json.size()) ||
+        !f.commit())
+        return QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
+    setFile(s, path);
+    return {};
+}
+
+QString ScenarioDocument::windowTitle() const {
+    const QString where = path_.isEmpty() ? qstr(base_.id) : QFileInfo(path_).fileName();
+    return QStringLiteral("HeaveLab \u2014 %1 \u2014 %2%3")
+        .arg(where, qstr(base_.title), isModified() ? QStringLiteral(" (modified)") : QString());
+}
+
+}  // namespace heavelab::ui

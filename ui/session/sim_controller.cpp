@@ -1,0 +1,115 @@
+#include "ui/session/sim_controller.h"
+
+#include <QMetaObject>
+#include <QThreadPool>
+
+#include "ui/session/edit_mailbox.h"
+#include "ui/session/sim_worker.h"
+
+namespace heavelab::ui {
+
+template <typename F>
+void SimController::post(F&& f) {
+    if (worker_ != nullptr) QMetaObject::invokeMethod(worker_, std::forward<F>(f), Qt::QueuedConnection);
+}
+
+SimController::SimController(const Params& initial, QObject* parent, const QString& recordBase)
+    : QObject(parent), dir_(recordBase), mailbox_(std::make_shared<EditMailbox>()),
+      store_(dir_.path()), params_(initial) {
+    qRegisterMetaType<SimBatch>();
+    qRegisterMetaType<RunStatus>();
+    qRegisterMetaType<KpiResult>();
+    qRegisterMetaType<ParamsReport>();
+    qRegisterMetaType<Params>();
+
+    worker_ = new SimWorker(mailbox_, dir_.path());
+    worker_->moveToThread(&thread_);
+    thread_.setObjectName(QStringLiteral("heavelab-sim"));
+
+    // worker -> UI: queued (different threads), value types only
+    connect(worker_, &SimWorker::batchReady, this, [this](const SimBatch& b) {
+        store_.apply(b);
+        emit batchReady(b);
+    });
+    connect(worker_, &SimWorker::kpiReady, this, &SimController::kpiReady);
+    connect(worker_, &SimWorker::runFailed, this, &SimController::runFailed);
+    connect(worker_, &SimWorker::stopTimeReached, this, &SimController::stopTimeReached);
+    connect(worker_, &SimWorker::csvProgress, this, &SimController::csvProgress);
+    connect(worker_, &SimWorker::csvExported, this,
+            [this](const QString& path, bool ok, const QString& message) {
+                csvCancel_.reset();
+                emit csvExported(path, ok, message);
+            });
+    connect(worker_, &SimWorker::statusChanged, this, [this](const RunStatus& st) {
+        status_ = st;
+        emit statusChanged(st);
+    });
+    connect(worker_, &SimWorker::paramsApplied, this, [this](const ParamsReport& r) {
+        params_ = r.params;
+        emit paramsApplied(r);
+    });
+    connect(worker_, &SimWorker::paramsRejected, this, [this](const ParamsReport& r) {
+        params_ = r.params;
+        emit paramsRejected(r);
+    });
+
+    thread_.start();
+    // the Simulation is created on the worker thread
+    post([w = worker_, initial] { w->initialize(initial); });
+}
+
+SimController::~SimController() { shutdown(); }
+
+void SimController::shutdown() {
+    if (worker_ == nullptr) return;
+    if (csvCancel_) csvCancel_->store(true);
+    if (thread_.isRunning()) {
+        // runs between two ticks; a tick lasts at most ~15 ms of integration
+        QMetaObject::invokeMethod(worker_, [w = worker_] { w->shutdown(); },
+                                  Qt::BlockingQueuedConnection);
+        thread_.quit();
+        thread_.wait();
+    }
+    QThreadPool::globalInstance()->waitForDone();  // a cancelled export stops within one chunk
+    delete worker_;  // the thread has finished: safe to delete from here
+    worker_ = nullptr;
+    store_.clear();  // unmap before the directory goes
+}
+
+void SimController::start() { post([w = worker_] { w->start(); }); }
+void SimController::pause() { post([w = worker_] { w->pause(); }); }
+void SimController::step() { post([w = worker_] { w->step(); }); }
+void SimController::reset() { post([w = worker_] { w->reset(); }); }
+void SimController::setSpeed(double speed) { post([w = worker_, speed] { w->setSpeed(speed); }); }
+void SimController::setStopTime(double t) { post([w = worker_, t] { w->setStopTime(t); }); }
+void SimController::requestKpi() { post([w = worker_] { w->requestKpi(); }); }
+void SimController::setKpiMode(KpiMode mode) { post([w = worker_, mode] { w->setKpiMode(mode); }); }
+
+void SimController::setKpiPeriods(double periods) {
+    post([w = worker_, periods] { w->setKpiPeriods(periods); });
+}
+
+void SimController::postEdit(P id, double value) {
+    mailbox_->post(id, value);
+    // nudge: applies the edit promptly also while paused (the tick drains it otherwise)
+    post([w = worker_] { w->drainEdits(); });
+}
+
+void SimController::loadParams(const Params& params) {
+    post([w = worker_, params] { w->loadParams(params); });
+}
+
+void SimController::exportCsv(const QString& path) {
+    if (csvCancel_) {
+        emit csvExported(path, false, QStringLiteral("another CSV export is still running"));
+        return;
+    }
+    csvCancel_ = std::make_shared<std::atomic<bool>>(false);
+    post([w = worker_, path, c = csvCancel_] { w->exportCsv(path, c); });
+}
+
+void SimController::cancelCsvExport() {
+    if (csvCancel_) csvCancel_->store(true);
+}
+
+}  // namespace heavelab::ui

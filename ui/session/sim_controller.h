@@ -1,0 +1,91 @@
+// SimController: the UI-thread owner of the simulation thread and of the run store.
+//
+// THREADING:
+//  * SimController lives on the UI (GUI) thread. It owns the record directory, a QThread and a
+//    SimWorker moved onto it (the worker exclusively owns the heavelab::Simulation, see
+//    sim_worker.h), and the RunStore (the UI's view of the run record). The controller never
+//    touches the Simulation: commands are queued calls onto the worker, parameter edits go
+//    through the EditMailbox (coalesced, latest value per key).
+//  * Signals below are emitted on the UI thread (queued from the worker) and carry value
+//    types only. runStore() is updated before batchReady() is re-emitted.
+//  * Shutdown: stops the worker's timer and destroys the Simulation on the worker thread
+//    (blocking queued call, at most one ~15 ms chunk), then quits and waits for the thread; a
+//    running CSV export is cancelled and waited for. The record directory goes last.
+#pragma once
+
+#include <QObject>
+#include <QThread>
+
+#include <atomic>
+#include <memory>
+
+#include "ui/session/record_directory.h"
+#include "ui/session/run_store.h"
+#include "ui/session/session_types.h"
+
+namespace heavelab::ui {
+
+class EditMailbox;
+class SimWorker;
+
+class SimController : public QObject {
+    Q_OBJECT
+public:
+    // recordBase: parent of the record directory; empty = the user's cache location.
+    explicit SimController(const Params& initial = Params(), QObject* parent = nullptr,
+                           const QString& recordBase = QString());
+    ~SimController() override;
+    SimController(const SimController&) = delete;
+    SimController& operator=(const SimController&) = delete;
+
+    void start();
+    void pause();
+    void step();
+    void reset();
+    void setSpeed(double speed);       // factor, or kAsFastAsPossible
+    void setStopTime(double t);        // kNoStopTime = never
+    void setKpiPeriods(double periods);
+    void setKpiMode(KpiMode mode);
+    void requestKpi();
+    // Coalesced: only the latest value per key reaches the model at its next tick.
+    void postEdit(P id, double value);
+    void loadParams(const Params& params);
+    // Asynchronous (recomputes the run on a pool thread): csvProgress(), then csvExported().
+    void exportCsv(const QString& path);
+    void cancelCsvExport();
+    bool csvExportRunning() const { return csvCancel_ != nullptr; }
+
+    const RunStatus& status() const { return status_; }
+    const Params& params() const { return params_; }   // what the model runs with
+    const RunStore& runStore() const { return store_; }
+    QString recordDirectory() const { return dir_.path(); }
+    bool isRunning() const { return status_.state == RunState::kRunning; }
+    // Stops the worker and joins the thread (idempotent; the destructor calls it).
+    void shutdown();
+
+signals:
+    void batchReady(const heavelab::ui::SimBatch& batch);
+    void statusChanged(const heavelab::ui::RunStatus& status);
+    void kpiReady(const heavelab::ui::KpiResult& kpi);
+    void paramsApplied(const heavelab::ui::ParamsReport& report);
+    void paramsRejected(const heavelab::ui::ParamsReport& report);
+    void runFailed(const QString& message, double simTime);
+    void stopTimeReached(double simTime);
+    void csvProgress(long done, long total);
+    void csvExported(const QString& path, bool ok, const QString& message);
+
+private:
+    template <typename F>
+    void post(F&& f);
+
+    RecordDirectory dir_;
+    std::shared_ptr<EditMailbox> mailbox_;
+    QThread thread_;
+    SimWorker* worker_ = nullptr;  // lives on thread_; deleted after the thread has finished
+    RunStore store_;
+    RunStatus status_;
+    Params params_;
+    std::shared_ptr<std::atomic<bool>> csvCancel_;  // non-null while an export runs
+};
+
+}  // namespace heavelab::ui

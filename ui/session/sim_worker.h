@@ -1,0 +1,140 @@
+// SimWorker: drives one heavelab::Simulation on the worker thread.
+//
+// THREADING (the invariants of this layer; see also sim_controller.h):
+//  * A SimWorker is moved to a QThread by SimController. It EXCLUSIVELY owns the
+//    heavelab::Simulation (and with it the SUNDIALS context and CVODE memory), the run record
+//    writer, the run recipe, the KPI windows, the event detectors and its tick QTimer. All are
+//    created in initialize() and destroyed in shutdown(), both on the worker thread.
+//  * Every public member function below must run on the worker thread: the controller calls
+//    them through QMetaObject::invokeMethod(worker, lambda, Qt::QueuedConnection).
+//  * Driving: a worker QTimer (15 ms; 0 ms in "as fast as possible") advances the model by
+//    speed * wall-dt, spending at most kTickBudgetNs of wall time per tick, then returns to the
+//    event loop so queued commands (pause, reset, edits) are delivered between chunks.
+//  * UI -> worker parameter edits: the shared EditMailbox (latest value per key), drained at
+//    the start of every tick and on a queued drainEdits() nudge. The worker is the only writer
+//    of the model's Params.
+//  * Worker -> UI: value types only (session_types.h) through queued signals: record extents
+//    and markers (about every 25 ms), status (about every 100 ms), KPIs (about every 0.5 s).
+//    The samples themselves go to the run record files (run_record.h), not through signals.
+//  * CSV export: a copy of the run recipe is replayed on a QThreadPool thread (its own
+//    Simulation); progress and the result come back as queued signals; cancel is an atomic.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+
+#include "ui/session/event_detectors.h"
+#include "ui/session/kpi_window.h"
+#include "ui/session/run_recipe.h"
+#include "ui/session/session_types.h"
+
+class QTimer;
+
+namespace heavelab::ui {
+
+class EditMailbox;
+class RecordWriter;
+
+class SimWorker : public QObject {
+    Q_OBJECT
+public:
+    static constexpr qint64 kTickIntervalMs = 15;
+    static constexpr qint64 kTickBudgetNs = 12'000'000;   // paced speeds: CPU cap per tick
+    static constexpr qint64 kMaxTickBudgetNs = 15'000'000; // as fast as possible
+    static constexpr double kStepSeconds = 0.1;            // "Step" advances this much
+    // The live run is open-ended: the model runs with this t_end (the scenario's own t_end
+    // is kept for saving and the scenario KPI window); stop times are handled here.
+    static constexpr double kOpenEndTime = 1e6;
+
+    SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir);
+    ~SimWorker() override;
+
+    void initialize(const heavelab::Params& params);
+    void shutdown();
+
+    // Replace all parameters (preset / scenario file) and restart at t = 0 (run state kept).
+    void loadParams(const heavelab::Params& params);
+    void start();
+    void pause();
+    void step();
+    void reset();                  // back to t = 0; a running run keeps running
+    void setSpeed(double speed);   // factor, or kAsFastAsPossible
+    void setStopTime(double t);    // pause when the run reaches t (kNoStopTime = never)
+    void setKpiPeriods(double periods);
+    void setKpiMode(KpiMode mode);
+    void requestKpi();
+    void drainEdits();
+    // Replays the recipe into path on a pool thread; cancel is polled while it runs.
+    void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
+
+signals:
+    void batchReady(const heavelab::ui::SimBatch& batch);
+    void statusChanged(const heavelab::ui::RunStatus& status);
+    void kpiReady(const heavelab::ui::KpiResult& kpi);
+    void paramsApplied(const heavelab::ui::ParamsReport& report);
+    void paramsRejected(const heavelab::ui::ParamsReport& report);
+    void runFailed(const QString& message, double simTime);
+    void stopTimeReached(double simTime);
+    void csvProgress(long done, long total);
+    void csvExported(const QString& path, bool ok, const QString& message);
+
+private:
+    class Sink;
+    void tick();
+    void onSample(const Sample& s);
+    // Advances towards target (s) until the grid point at or below it, or the deadline.
+    // Returns false if the solver failed.
+    bool advanceUntil(double target, qint64 deadlineNs);
+    bool advanceTo(double t);
+    void fail(const QString& what, double t);
+    void newRun();           // fresh runId, empty record/markers/KPI windows, t = 0 sample
+    void updateTimer();
+    void flushBatch();
+    void emitStatus();
+    void emitKpi();
+    void configureKpi();
+    void measureRtf(qint64 now);
+    Params runParams(const Params& p) const;
+
+    std::shared_ptr<EditMailbox> mailbox_;
+    QString recordDir_;
+    std::unique_ptr<Simulation> sim_;
+    std::unique_ptr<Sink> sink_;
+    std::unique_ptr<RecordWriter> record_;
+    QTimer* timer_ = nullptr;  // child of this, lives on the worker thread
+    Params params_;            // user-facing parameters (scenario t_end kept)
+    RunRecipe recipe_;
+
+    RunState state_ = RunState::kPaused;
+    double speed_ = 1.0;
+    double stopTime_ = kNoStopTime;
+    double targetTime_ = 0;     // paced clock: where the run should be now, s
+    std::uint64_t runId_ = 0;
+    long samples_ = 0;
+
+    QElapsedTimer wall_;
+    qint64 lastTickNs_ = 0;
+    qint64 lastBatchNs_ = 0;
+    qint64 lastStatusNs_ = 0;
+    qint64 lastKpiNs_ = 0;
+    qint64 rtfWallNs_ = 0;
+    double rtfSimTime_ = 0;
+    double rtf_ = 0;
+    bool kpiDirty_ = false;
+    bool flushSoon_ = false;   // an edit was applied: send its first samples without delay
+    unsigned warnings_ = 0;    // plausibility flags (spec 13.3) since the last status
+
+    SimBatch pending_;
+    StrokeReversalDetector reversals_;
+    LiftOffDetector liftOffs_;
+    KpiWindow kpi_;
+    ScenarioKpiWindow scenarioKpi_;
+    KpiMode kpiMode_ = KpiMode::kLastPeriods;
+    double kpiPeriods_ = 5;
+};
+
+}  // namespace heavelab::ui

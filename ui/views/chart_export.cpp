@@ -1,0 +1,96 @@
+#include "ui/views/chart_export.h"
+
+#include <QImage>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+
+#include "ui/views/plot_panel.h"
+
+namespace heavelab::ui {
+namespace {
+
+QString openError(const QString& path, const QSaveFile& f) {
+    return QStringLiteral("cannot write %1: %2").arg(path, f.errorString());
+}
+
+QString commit(QSaveFile& f, const QString& path) {
+    if (!f.commit()) return QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
+    return {};
+}
+
+}  // namespace
+
+QString exportChartsPng(PlotPanel& panel, const QString& path) {
+    const QSize size = panel.chartsSize();
+    if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
+    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    {
+        QPainter p(&image);
+        p.setRenderHint(QPainter::Antialiasing);
+        panel.renderCharts(p, QRectF(QPointF(0, 0), QSizeF(size)));
+    }
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
+    if (!image.save(&f, "PNG")) {
+        f.cancelWriting();
+        return QStringLiteral("cannot encode %1 as PNG").arg(path);
+    }
+    return commit(f, path);
+}
+
+QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& title) {
+    const QSize size = panel.chartsSize();
+    if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
+    QSvgGenerator svg;
+    svg.setOutputDevice(&f);
+    svg.setSize(size);
+    svg.setViewBox(QRect(QPoint(0, 0), size));
+    svg.setResolution(96);  // CSS pixels: viewers show it at the on-screen size
+    svg.setTitle(title);
+    svg.setDescription(QStringLiteral("HeaveLab live charts"));
+    {
+        QPainter p;
+        if (!p.begin(&svg)) {
+            f.cancelWriting();
+            return QStringLiteral("cannot start the SVG painter for %1").arg(path);
+        }
+        p.fillRect(QRect(QPoint(0, 0), size), Qt::white);
+        panel.renderCharts(p, QRectF(QPointF(0, 0), QSizeF(size)));
+    }
+    return commit(f, path);
+}
+
+QString exportChartsPdf(PlotPanel& panel, const QString& path, const QString& title) {
+    const QSize size = panel.chartsSize();
+    if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
+    {
+        QPdfWriter pdf(&f);
+        pdf.setTitle(title);
+        pdf.setCreator(QStringLiteral("HeaveLab"));
+        pdf.setPageSize(QPageSize(QPageSize::A4));
+        pdf.setPageOrientation(QPageLayout::Landscape);
+        pdf.setPageMargins(QMarginsF(10, 10, 10, 10), QPageLayout::Millimeter);
+        pdf.setResolution(300);
+        QPainter p;
+        if (!p.begin(&pdf)) {
+            f.cancelWriting();
+            return QStringLiteral("cannot start the PDF painter for %1").arg(path);
+        }
+        // fit the charts into the page, keeping their aspect ratio
+        const double pw = pdf.width(), ph = pdf.height();
+        const double s = std::min(pw / size.width(), ph / size.height());
+        const QRectF target(0, 0, size.width() * s, size.height() * s);
+        panel.renderCharts(p, target);
+    }
+    return commit(f, path);
+}
+
+}  // namespace heavelab::ui

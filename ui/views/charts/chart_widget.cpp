@@ -1,0 +1,416 @@
+#include "ui/views/charts/chart_widget.h"
+
+#include <QtCharts/QCategoryAxis>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+
+#include <QGraphicsLayout>
+#include <QGraphicsLineItem>
+#include <QGraphicsSimpleTextItem>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QResizeEvent>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <type_traits>
+
+namespace heavelab::ui {
+namespace {
+
+constexpr double kPenWidth = 1.2;
+
+template <typename Axis>
+Axis* makeAxis(bool grid) {
+    auto* a = new Axis;
+    QFont tf = a->titleFont();
+    tf.setPointSizeF(8);
+    tf.setBold(false);
+    a->setTitleFont(tf);
+    QFont lf = a->labelsFont();
+    lf.setPointSizeF(7.5);
+    a->setLabelsFont(lf);
+    a->setGridLineVisible(grid);
+    // the fixed plot-area margins leave room for every label; never elide them to "..."
+    a->setTruncateLabels(false);
+    a->setMinorGridLineVisible(false);
+    if constexpr (std::is_same_v<Axis, QCategoryAxis>) {
+        a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    } else {
+        a->setTickType(QValueAxis::TicksDynamic);
+        a->setTickAnchor(0.0);
+    }
+    return a;
+}
+
+// Ticks at lo + i*step, labelled exactly (Qt's own tick labels accumulate rounding and print
+// "-0.0" for zero).
+void setNiceAxis(QCategoryAxis* axis, const NiceRange& r) {
+    for (const QString& label : axis->categoriesLabels()) axis->remove(label);
+    const int n = static_cast<int>(std::lround((r.hi - r.lo) / r.step));
+    const int decimals = decimalsForStep(r.step);
+    axis->setStartValue(r.lo - r.step);
+    for (int i = 0; i <= n; ++i) {
+        double v = r.lo + i * r.step;
+        if (std::abs(v) < 1e-9 * r.step) v = 0.0;
+        axis->append(QString::number(v, 'f', decimals), v);
+    }
+    axis->setRange(r.lo, r.hi);
+}
+
+class View final : public QChartView {
+public:
+    View(QChart* chart, ChartWidget* owner) : QChartView(chart), owner_(owner) {
+        setRenderHint(QPainter::Antialiasing, true);
+        setMouseTracking(true);
+        setRubberBand(QChartView::NoRubberBand);
+        setDragMode(QGraphicsView::NoDrag);
+        setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+        setFrameShape(QFrame::NoFrame);
+        setCursor(Qt::CrossCursor);
+        setMinimumSize(200, 80);
+        setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+        setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    }
+    std::function<void()> onResized;
+    bool dragging = false;
+
+protected:
+    void resizeEvent(QResizeEvent* e) override {
+        QChartView::resizeEvent(e);
+        if (onResized) onResized();
+    }
+    void mouseMoveEvent(QMouseEvent* e) override {
+        const QPointF p = e->position();
+        if (dragging) emit owner_->dragged(p.x());
+        if (owner_->plotArea().contains(p)) emit owner_->hovered(owner_->timeAtX(p.x()));
+        else emit owner_->left();
+    }
+    void mousePressEvent(QMouseEvent* e) override {
+        if (e->button() == Qt::LeftButton && owner_->plotArea().contains(e->position())) {
+            dragging = true;
+            emit owner_->pressed(e->position().x());
+        } else {
+            QChartView::mousePressEvent(e);
+        }
+    }
+    void mouseReleaseEvent(QMouseEvent* e) override {
+        if (dragging) emit owner_->released();
+        dragging = false;
+        QChartView::mouseReleaseEvent(e);
+    }
+    void mouseDoubleClickEvent(QMouseEvent* e) override {
+        if (owner_->plotArea().contains(e->position())) emit owner_->doubleClicked();
+        else QChartView::mouseDoubleClickEvent(e);
+    }
+    void wheelEvent(QWheelEvent* e) override {
+        // zooms time only over the plot area; elsewhere the wheel is the parent's (scrolling)
+        if (!owner_->plotArea().contains(e->position())) {
+            e->ignore();
+            return;
+        }
+        emit owner_->wheeled(owner_->timeAtX(e->position().x()), e->angleDelta().y() / 120.0);
+        e->accept();
+    }
+    void leaveEvent(QEvent* e) override {
+        emit owner_->left();
+        QChartView::leaveEvent(e);
+    }
+
+private:
+    ChartWidget* owner_;
+};
+
+}  // namespace
+
+struct ChartWidget::Impl {
+    QChart* chart = nullptr;
+    View* view = nullptr;
+    QValueAxis* x = nullptr;
+    std::array<QCategoryAxis*, 2> y{};
+    std::array<NiceRange, 2> yRange{};
+    QLineSeries* anchor = nullptr;  // invisible, always attached: value <-> position mapping
+    std::vector<QLineSeries*> lines;
+    std::vector<QScatterSeries*> scatters;
+    QGraphicsLineItem* cursor = nullptr;
+    double cursorT = std::nan("");
+    std::vector<std::pair<double, QString>> events;
+    std::vector<std::pair<QGraphicsLineItem*, QGraphicsSimpleTextItem*>> eventItems;
+    bool timeLabels = false;
+    QWidget* corner = nullptr;
+    double t0 = 0, t1 = 1;
+    double lastStep = -1;
+
+    QRectF wantedArea() const {
+        const QSizeF s = view->size();
+        const double bottom = timeLabels ? kBottomMarginAxis : kBottomMargin;
+        return {static_cast<double>(kLeftMargin), static_cast<double>(kTopMargin),
+                std::max(10.0, s.width() - kLeftMargin - kRightMargin),
+                std::max(10.0, s.height() - kTopMargin - bottom)};
+    }
+    void placeOverlays() {
+        const QRectF area = chart->plotArea();
+        auto xOf = [&](double t) { return chart->mapToPosition(QPointF(t, 0), anchor).x(); };
+        if (std::isfinite(cursorT) && cursorT >= t0 && cursorT <= t1) {
+            const double cx = xOf(cursorT);
+            cursor->setLine(cx, area.top(), cx, area.bottom());
+            cursor->show();
+        } else {
+            cursor->hide();
+        }
+        while (eventItems.size() < events.size()) {
+            auto* line = new QGraphicsLineItem(chart);
+            QPen pen(QColor(120, 40, 160));
+            pen.setStyle(Qt::DashDotLine);
+            line->setPen(pen);
+            line->setZValue(90);
+            auto* text = new QGraphicsSimpleTextItem(chart);
+            QFont f = text->font();
+            f.setPointSizeF(7);
+            text->setFont(f);
+            text->setBrush(QColor(120, 40, 160));
+            text->setZValue(91);
+            eventItems.emplace_back(line, text);
+        }
+        for (std::size_t i = 0; i < eventItems.size(); ++i) {
+            auto [line, text] = eventItems[i];
+            const bool show = i < events.size() && events[i].first >= t0 && events[i].first <= t1;
+            line->setVisible(show);
+            text->setVisible(show);
+            if (!show) continue;
+            const double ex = xOf(events[i].first);
+            line->setLine(ex, area.top(), ex, area.bottom());
+            text->setText(events[i].second);
+            text->setPos(ex + 2, area.top() + 1);
+        }
+    }
+    void relayout() {
+        const QRectF want = wantedArea();
+        // Qt Charts lays out background, legend and axes only when its current geometry equals
+        // the fixed plot area; a new fixed area set while the chart still has the old one left
+        // them at the old size. Back to automatic layout first, then the fixed area again.
+        chart->resize(view->size());
+        chart->setPlotArea(QRectF());
+        chart->layout()->activate();
+        chart->setPlotArea(want);
+        chart->layout()->invalidate();
+        chart->layout()->activate();
+        // the legend is detached and placed here: the fixed layout does not move it reliably
+        if (corner != nullptr) corner->adjustSize();
+        const double cornerW = corner != nullptr ? corner->width() + 4 : 0.0;
+        chart->legend()->setGeometry(QRectF(4, 0, view->width() - cornerW - 8, kTopMargin - 10));
+        if (corner != nullptr) corner->move(view->width() - corner->width() - 2, 1);
+        chart->legend()->update();
+        placeOverlays();
+    }
+};
+
+ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
+    auto* lay = new QVBoxLayout(this);
+    lay->setContentsMargins(0, 0, 0, 0);
+    d_->chart = new QChart;
+    QChart* c = d_->chart;
+    c->setAnimationOptions(QChart::NoAnimation);
+    c->setBackgroundRoundness(0);
+    // the theme's gradient background costs ~1 ms per chart and frame: plain white instead
+    c->setBackgroundBrush(QBrush(Qt::white));
+    c->setBackgroundPen(Qt::NoPen);
+    c->setDropShadowEnabled(false);
+    c->setMargins(QMargins(0, 0, 0, 0));
+    c->layout()->setContentsMargins(0, 0, 0, 0);
+    QLegend* legend = c->legend();
+    legend->setAlignment(Qt::AlignTop);
+    QFont lf = legend->font();
+    lf.setPointSizeF(7.5);
+    legend->setFont(lf);
+    legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
+    legend->detachFromChart();
+    legend->setBackgroundVisible(false);
+
+    d_->x = makeAxis<QValueAxis>(true);
+    c->addAxis(d_->x, Qt::AlignBottom);
+    for (int a = 0; a < 2; ++a) {
+        d_->y[static_cast<std::size_t>(a)] = makeAxis<QCategoryAxis>(a == 0);
+        c->addAxis(d_->y[static_cast<std::size_t>(a)], a == 0 ? Qt::AlignLeft : Qt::AlignRight);
+    }
+    d_->anchor = new QLineSeries;
+    c->addSeries(d_->anchor);
+    d_->anchor->attachAxis(d_->x);
+    d_->anchor->attachAxis(d_->y[0]);
+    c->legend()->markers(d_->anchor).value(0)->setVisible(false);
+
+    d_->cursor = new QGraphicsLineItem(c);
+    QPen pen(QColor(90, 90, 90));
+    pen.setStyle(Qt::DashLine);
+    d_->cursor->setPen(pen);
+    d_->cursor->setZValue(100);
+    d_->cursor->hide();
+
+    d_->view = new View(c, this);
+    d_->view->onResized = [this] {
+        d_->relayout();
+        // and once more after the chart's own posted layout request has run
+        QTimer::singleShot(0, this, [this] {
+            d_->relayout();
+            emit layoutChanged();
+        });
+    };
+    lay->addWidget(d_->view);
+    setTimeAxisLabels(false, {});
+    setYAxis(1, NiceRange{}, {});
+}
+
+ChartWidget::~ChartWidget() = default;
+
+void ChartWidget::resizeEvent(QResizeEvent* e) { QWidget::resizeEvent(e); }
+
+void ChartWidget::setCornerWidget(QWidget* w) {
+    d_->corner = w;
+    w->setParent(this);
+    w->raise();
+    d_->relayout();
+}
+
+void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<ScatterStyle>& scatters) {
+    for (QLineSeries* s : d_->lines) {
+        d_->chart->removeSeries(s);
+        delete s;
+    }
+    for (QScatterSeries* s : d_->scatters) {
+        d_->chart->removeSeries(s);
+        delete s;
+    }
+    d_->lines.clear();
+    d_->scatters.clear();
+    for (const Line& l : lines) {
+        auto* s = new QLineSeries;
+        s->setName(l.name);
+        QPen pen(l.color);
+        pen.setWidthF(kPenWidth);
+        s->setPen(pen);
+        d_->chart->addSeries(s);
+        s->attachAxis(d_->x);
+        s->attachAxis(d_->y[l.axis == 1 ? 1 : 0]);
+        d_->lines.push_back(s);
+    }
+    for (const ScatterStyle& st : scatters) {
+        auto* s = new QScatterSeries;
+        s->setName(st.name);
+        s->setMarkerShape(st.shape == Shape::kCircle ? QScatterSeries::MarkerShapeCircle
+                                                     : QScatterSeries::MarkerShapeTriangle);
+        s->setMarkerSize(st.size);
+        s->setColor(st.color);
+        s->setBorderColor(st.color.darker(140));
+        d_->chart->addSeries(s);
+        s->attachAxis(d_->x);
+        s->attachAxis(d_->y[st.axis == 1 ? 1 : 0]);
+        d_->scatters.push_back(s);
+    }
+}
+
+void ChartWidget::setLinePoints(int line, const QList<QPointF>& points) {
+    if (line >= 0 && line < static_cast<int>(d_->lines.size()))
+        d_->lines[static_cast<std::size_t>(line)]->replace(points);  // one replace per refresh
+}
+
+QList<QPointF> ChartWidget::linePoints(int line) const {
+    if (line < 0 || line >= static_cast<int>(d_->lines.size())) return {};
+    return d_->lines[static_cast<std::size_t>(line)]->points();
+}
+
+void ChartWidget::setScatterPoints(int scatter, const QList<QPointF>& points) {
+    if (scatter >= 0 && scatter < static_cast<int>(d_->scatters.size()))
+        d_->scatters[static_cast<std::size_t>(scatter)]->replace(points);
+}
+
+int ChartWidget::lineCount() const { return static_cast<int>(d_->lines.size()); }
+
+void ChartWidget::setTimeRange(double t0, double t1) {
+    d_->t0 = t0;
+    d_->t1 = t1;
+    // Qt Charts re-maps every attached series on each axis change: callers empty the line
+    // series first (setLinePoints after), so the change is cheap
+    const NiceRange nr = niceRange(t0, t1, 10, 0.0);
+    d_->x->setRange(t0, t1);
+    if (nr.step != d_->lastStep) {
+        d_->x->setTickInterval(nr.step);
+        d_->x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsForStep(nr.step)));
+        d_->lastStep = nr.step;
+    }
+    d_->placeOverlays();
+}
+
+void ChartWidget::setTimeAxisLabels(bool visible, const QString& title) {
+    const bool changed = visible != d_->timeLabels;
+    d_->timeLabels = visible;
+    d_->x->setLabelsVisible(visible);
+    d_->x->setTitleText(title);
+    d_->x->setTitleVisible(visible && !title.isEmpty());
+    if (changed) d_->relayout();
+}
+
+void ChartWidget::setYAxis(int axis, const NiceRange& range, const QString& title) {
+    QCategoryAxis* a = d_->y[axis == 1 ? 1 : 0];
+    const bool visible = !title.isEmpty();
+    a->setVisible(visible);
+    if (a->titleText() != title) a->setTitleText(title);
+    a->setTitleVisible(visible);
+    NiceRange& cur = d_->yRange[axis == 1 ? 1 : 0];
+    if (visible && (cur.lo != range.lo || cur.hi != range.hi || cur.step != range.step ||
+                    a->categoriesLabels().isEmpty())) {
+        setNiceAxis(a, range);
+        cur = range;
+    }
+    d_->placeOverlays();
+}
+
+NiceRange ChartWidget::yRange(int axis) const { return d_->yRange[axis == 1 ? 1 : 0]; }
+
+QString ChartWidget::axisTitle(int axis) const {
+    if (axis == 2) return d_->x->titleText();
+    const QCategoryAxis* a = d_->y[axis == 1 ? 1 : 0];
+    return a->isVisible() ? a->titleText() : QString();
+}
+
+QRectF ChartWidget::plotArea() const {
+    return d_->chart->plotArea().translated(d_->view->pos());
+}
+
+double ChartWidget::timeAtX(double x) const {
+    const QPointF scene = d_->view->mapToScene(QPoint(static_cast<int>(x - d_->view->pos().x()), 0));
+    return d_->chart->mapToValue(d_->chart->mapFromScene(scene), d_->anchor).x();
+}
+
+double ChartWidget::xOfTime(double t) const {
+    return d_->chart->mapToPosition(QPointF(t, 0), d_->anchor).x() + d_->view->pos().x();
+}
+
+void ChartWidget::setEventLines(const std::vector<std::pair<double, QString>>& lines) {
+    d_->events = lines;
+    d_->placeOverlays();
+}
+
+void ChartWidget::setCursorTime(double t) {
+    d_->cursorT = t;
+    d_->placeOverlays();
+}
+
+void ChartWidget::renderTo(QPainter& painter, const QRectF& target) {
+    const bool cursorShown = d_->cursor->isVisible();
+    d_->cursor->hide();
+    d_->view->scene()->render(&painter, target, d_->view->sceneRect(), Qt::IgnoreAspectRatio);
+    d_->cursor->setVisible(cursorShown);
+}
+
+void ChartWidget::repaintNow() { d_->view->viewport()->repaint(); }
+
+}  // namespace heavelab::ui

@@ -1,0 +1,64 @@
+#include "ui/views/headless_run.h"
+
+#include <QPixmap>
+
+#include <cmath>
+#include <cstdio>
+
+#include "ui/views/main_window.h"
+#include "ui/views/plot_panel.h"
+#include "ui/session/sim_controller.h"
+
+namespace heavelab::ui {
+
+HeadlessRun::HeadlessRun(MainWindow& window, double runFor, QString screenshotPath, double speed,
+                         QObject* parent)
+    : QObject(parent), window_(window), runFor_(runFor), path_(std::move(screenshotPath)), speed_(speed) {
+    watchdog_.setSingleShot(true);
+    connect(&watchdog_, &QTimer::timeout, this, [this] {
+        std::fprintf(stderr, "heavelab: the run did not reach t = %g s in time\n", runFor_);
+        capture(3);
+    });
+    connect(&window_.controller(), &SimController::stopTimeReached, this, [this](double) {
+        stopNs_ = wall_.nsecsElapsed();
+        // let the last batch, status and KPIs be painted before grabbing
+        QTimer::singleShot(3 * PlotPanel::kRefreshIntervalMs, this, [this] { capture(0); });
+    });
+    connect(&window_.controller(), &SimController::runFailed, this, [this](const QString&, double) {
+        QTimer::singleShot(3 * PlotPanel::kRefreshIntervalMs, this, [this] { capture(1); });
+    });
+}
+
+void HeadlessRun::begin() {
+    window_.setStopTime(runFor_);
+    window_.setSpeed(speed_);
+    window_.start();
+    wall_.start();
+    const double paced = std::isinf(speed_) ? runFor_ / 100.0 : runFor_ / speed_;
+    watchdog_.start(static_cast<int>((kWatchdogSeconds + paced) * 1000.0));
+}
+
+void HeadlessRun::capture(int exitCode) {
+    if (done_) return;
+    done_ = true;
+    watchdog_.stop();
+    const double wall = static_cast<double>(stopNs_ > 0 ? stopNs_ : wall_.nsecsElapsed()) * 1e-9;
+    const double t = window_.controller().status().simTime;
+    std::fprintf(stdout, "heavelab: t = %.3f s simulated in %.3f s wall (%.0fx real time)\n", t,
+                 wall, wall > 0 ? t / wall : 0.0);
+    if (!path_.isEmpty()) {
+        window_.plotPanel()->refreshNow();
+        const QPixmap shot = window_.grab();
+        if (!shot.save(path_, "PNG")) {
+            std::fprintf(stderr, "heavelab: cannot write the screenshot %s\n", qPrintable(path_));
+            exitCode = 2;
+        } else {
+            std::fprintf(stdout, "heavelab: screenshot %s (%dx%d)\n", qPrintable(path_), shot.width(),
+                         shot.height());
+        }
+    }
+    std::fflush(stdout);
+    emit finished(exitCode);
+}
+
+}  // namespace heavelab::ui

@@ -1,0 +1,151 @@
+#include "ui/views/kpi_panel.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace heavelab::ui {
+namespace {
+
+struct Row {
+    const char* metric;  // spec 12.3 name
+    const char* label;
+    const char* unit;
+    double factor;       // metric value -> shown value
+    int decimals;
+    const char* tip;
+};
+
+const Row kRows[] = {
+    {"bit_mean_kN", "Bit load mean", "kN", 1, 3, "Arithmetic mean of the bit load F_c."},
+    {"bit_pp_kN", "Bit load peak-to-peak", "kN", 1, 3, "max(F_c) - min(F_c)."},
+    {"bit_std_kN", "Bit load \u03c3", "kN", 1, 3, "Population standard deviation of F_c."},
+    {"liftoffs", "Bit lift-offs", "", 1, 0, "Sample pairs with F_c > 0 followed by F_c <= 0."},
+    {"off_bottom_frac", "Time off bottom", "%", 100, 2, "Share of samples with F_c <= 0."},
+    {"rope_pp_kN", "Rope load peak-to-peak", "kN", 1, 3, "max - min of the wire-rope load T2."},
+    {"rope_hf_rms_kN", "Rope load HF RMS", "kN", 1, 3,
+     "RMS of the part of T2 at or above f_hf (1 Hz): the spikes and ringing at stroke reversals."},
+    {"bit_hf_rms_kN", "Bit load HF RMS", "kN", 1, 3, "RMS of the part of F_c at or above f_hf."},
+    {"stroke_pp_m", "Stroke peak-to-peak", "m", 1, 4, "max - min of the stroke x7 - x1."},
+    {"act_force_pp_kN", "Actuator force peak-to-peak", "kN", 1, 2, "max - min of F_act."},
+};
+
+}  // namespace
+
+KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(4, 4, 4, 4);
+    auto* form = new QFormLayout;
+    mode_ = new QComboBox(this);
+    mode_->addItem(tr("Last N heave periods"));
+    mode_->addItem(tr("Scenario window (as heavelab-cli)"));
+    mode_->setToolTip(tr("Last N periods: the latest N x heave_T (or N x Tp) of the run, live.\n"
+                         "Scenario window: [t_win0, t_end) of the scenario, the samples heavelab-cli run "
+                         "uses; it fills while the run passes through it, then stays."));
+    form->addRow(tr("KPIs over"), mode_);
+    periods_ = new QSpinBox(this);
+    periods_->setRange(1, 50);
+    periods_->setValue(kDefaultPeriods);
+    periods_->setSuffix(tr(" heave periods"));
+    periods_->setToolTip(tr("The KPIs cover the latest N heave periods (N x heave_T, or N x Tp "
+                            "for an irregular sea) of the run."));
+    form->addRow(tr("N"), periods_);
+    col->addLayout(form);
+    window_ = new QLabel(this);
+    window_->setWordWrap(true);
+    col->addWidget(window_);
+
+    table_ = new QTableWidget(static_cast<int>(std::size(kRows)), 2, this);
+    table_->setHorizontalHeaderLabels({tr("KPI"), tr("Value")});
+    table_->verticalHeader()->setVisible(false);
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionMode(QAbstractItemView::NoSelection);
+    table_->setFocusPolicy(Qt::NoFocus);
+    table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
+    for (int r = 0; r < table_->rowCount(); ++r) {
+        const Row& row = kRows[r];
+        auto* name = new QTableWidgetItem(tr(row.label));
+        name->setToolTip(tr(row.tip) + QStringLiteral(" (%1)").arg(QString::fromLatin1(row.metric)));
+        table_->setItem(r, 0, name);
+        auto* value = new QTableWidgetItem(QStringLiteral("\u2013"));
+        value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        table_->setItem(r, 1, value);
+    }
+    table_->setMinimumHeight(table_->verticalHeader()->defaultSectionSize() * (table_->rowCount() + 1) + 4);
+    col->addWidget(table_, 1);
+
+    connect(periods_, &QSpinBox::valueChanged, this, &KpiPanel::periodsChanged);
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        periods_->setEnabled(i == 0);
+        emit modeChanged(i == 0 ? KpiMode::kLastPeriods : KpiMode::kScenarioWindow);
+    });
+    setResult(KpiResult{});
+}
+
+int KpiPanel::periods() const { return periods_->value(); }
+void KpiPanel::setPeriods(int n) { periods_->setValue(n); }
+
+KpiMode KpiPanel::mode() const {
+    return mode_->currentIndex() == 0 ? KpiMode::kLastPeriods : KpiMode::kScenarioWindow;
+}
+
+void KpiPanel::setMode(KpiMode m) { mode_->setCurrentIndex(m == KpiMode::kLastPeriods ? 0 : 1); }
+
+void KpiPanel::clear() {
+    KpiResult r;
+    r.unavailable = tr("new run");
+    setResult(r);
+}
+
+void KpiPanel::setResult(const KpiResult& r) {
+    result_ = r;
+    const long n = r.k1 - r.k0;
+    if (r.metrics.empty()) {
+        window_->setText(r.unavailable.isEmpty() ? tr("No samples yet.") : tr("No KPIs: %1.").arg(r.unavailable));
+    } else if (r.mode == KpiMode::kScenarioWindow) {
+        window_->setText(tr("[t_win0, t_end) = [%1, %2) s: t = %3 \u2026 %4 s (%5 samples)%6")
+                             .arg(r.windowStart, 0, 'g', 6)
+                             .arg(r.windowEnd, 0, 'g', 6)
+                             .arg(r.t0, 0, 'f', 2)
+                             .arg(r.t1, 0, 'f', 2)
+                             .arg(n)
+                             .arg(r.partial ? tr(", filling") : tr(", complete: equals heavelab-cli run")));
+    } else {
+        window_->setText(tr("t = %1 \u2026 %2 s (%3 samples)%4")
+                             .arg(r.t0, 0, 'f', 2)
+                             .arg(r.t1, 0, 'f', 2)
+                             .arg(n)
+                             .arg(r.partial ? tr(", filling: %1 of %2 s")
+                                                  .arg(static_cast<double>(n) * (r.t1 - r.t0) /
+                                                           std::max(1.0, static_cast<double>(n - 1)),
+                                                       0, 'f', 1)
+                                                  .arg(r.periods * r.period, 0, 'f', 0)
+                                            : QString()));
+    }
+    for (int row = 0; row < table_->rowCount(); ++row) {
+        const Row& def = kRows[row];
+        QString text = QStringLiteral("\u2013");
+        for (const auto& [name, value] : r.metrics) {
+            if (name != def.metric) continue;
+            text = QString::number(value * def.factor, 'f', def.decimals);
+            if (def.unit[0] != '\0') text += QLatin1Char(' ') + QString::fromUtf8(def.unit);
+        }
+        table_->item(row, 1)->setText(text);
+    }
+}
+
+QString KpiPanel::shownText(const std::string& name) const {
+    for (int row = 0; row < table_->rowCount(); ++row)
+        if (name == kRows[row].metric) return table_->item(row, 1)->text();
+    return {};
+}
+
+}  // namespace heavelab::ui

@@ -1,0 +1,54 @@
+// KpiPanel: live key figures over the last N heave periods, as computed by the worker with the
+// model's computeMetrics() (so they match heavelab-cli on the same samples): bit-load mean,
+// p-p and sigma, lift-offs and % of time off bottom, rope-load p-p and high-frequency RMS,
+// stroke p-p, actuator-force p-p. The window is either the last N heave periods (adjustable)
+// or the scenario's [t_win0, t_end), which is exactly what heavelab-cli run reports; the panel
+// always says which samples it covers. clear() on every restart and scenario load.
+// Thread: UI thread only.
+#pragma once
+
+#include <QWidget>
+
+#include <string>
+
+#include "ui/session/session_types.h"
+
+class QComboBox;
+class QLabel;
+class QSpinBox;
+class QTableWidget;
+
+namespace heavelab::ui {
+
+class KpiPanel : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kDefaultPeriods = 5;
+
+    explicit KpiPanel(QWidget* parent = nullptr);
+
+    void setResult(const KpiResult& r);
+    void clear();  // a new run: nothing shown until its first result
+    KpiMode mode() const;
+    void setMode(KpiMode m);
+    QComboBox* modeBox() const { return mode_; }
+    const KpiResult& result() const { return result_; }
+    int periods() const;
+    void setPeriods(int n);
+    QSpinBox* periodsBox() const { return periods_; }
+    // The text shown for metric `name` (spec 12.3 name), empty if not shown.
+    QString shownText(const std::string& name) const;
+
+signals:
+    void periodsChanged(int n);
+    void modeChanged(heavelab::ui::KpiMode mode);
+
+private:
+    KpiResult result_;
+    QSpinBox* periods_ = nullptr;
+    QComboBox* mode_ = nullptr;
+    QLabel* window_ = nullptr;
+    QTableWidget* table_ = nullptr;
+};
+
+}  // namespace heavelab::ui

@@ -1,0 +1,151 @@
+// MainWindow: the HeaveLab desktop window — a composer: it owns the SimController (session) and
+// the ScenarioDocument, lays out the views and routes their signals; the state lives in those.
+//   centre: PlotPanel (four live charts); right docks: ParameterPanel, KpiPanel;
+//   toolbar: start / pause / step / reset, speed, rolling window, stop time, follow live;
+//   menus: File (open/save scenario, recent files, chart and CSV exports), Presets, Run, View.
+// Errors (bad files, refused edits, solver failures) never block: they go to lastError(), the
+// status bar and a non-modal message box (findable with findChildren<QMessageBox*>()), and the
+// last good data stays on screen.
+// Thread: UI thread only. The simulation runs on the SimController's worker thread.
+#pragma once
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <memory>
+
+#include "model/scenario.h"
+#include "ui/session/scenario_document.h"
+#include "ui/session/session_types.h"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QToolButton;
+class QSpinBox;
+
+namespace heavelab::ui {
+
+class KpiPanel;
+class ParameterPanel;
+class PlotPanel;
+class SimController;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    struct Options {
+        bool useSettings = true;   // restore/save layout and recent files (QSettings)
+        bool interactive = true;   // show message boxes (headless runs print to stderr instead)
+        QString recordBase;        // parent of the run-record directory; empty = cache location
+    };
+    static constexpr int kMaxRecentFiles = 8;
+
+    MainWindow();
+    explicit MainWindow(const Options& options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    SimController& controller() { return *controller_; }
+    PlotPanel* plotPanel() const { return plot_; }
+    ParameterPanel* parameterPanel() const { return params_; }
+    KpiPanel* kpiPanel() const { return kpi_; }
+
+    // Scenario handling. Each returns false (and reports lastError()) on failure.
+    bool loadPreset(const QString& id);
+    bool openScenario(const QString& path);
+    bool saveScenario(const QString& path, const QString& title = QString());
+    const ScenarioDocument& document() const { return document_; }
+
+    // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with
+    // progress and Cancel in the status bar): csvExportFinished().
+    bool exportChartsPng(const QString& path);
+    bool exportChartsSvg(const QString& path);
+    bool exportChartsPdf(const QString& path);
+    void exportCsv(const QString& path);
+
+    void setSpeed(double speed);   // 0.1, 1, 10 or kAsFastAsPossible
+    double speed() const { return speed_; }
+    void setStopTime(double t);    // kNoStopTime = never
+
+    QString lastError() const { return lastError_; }
+    QStringList recentFiles() const { return recent_; }
+
+public slots:
+    void start();
+    void pause();
+    void step();
+    void reset();
+
+signals:
+    void csvExportFinished(bool ok, const QString& message);
+    void errorReported(const QString& message);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void buildActions();
+    void buildMenus();
+    void buildToolBar();
+    void buildDocks();
+    void buildStatusBar();
+    void connectController();
+    void restoreSettings();
+    void saveSettings();
+    void addRecent(const QString& path);
+    void updateRecentMenu();
+    void updateTitle();
+    void updateRunActions();
+    void onStatus(const RunStatus& st);
+    void onBatch(const SimBatch& b);
+    void onParamsApplied(const ParamsReport& r);
+    void onParamsRejected(const ParamsReport& r);
+    void onRunFailed(const QString& message, double t);
+    void showError(const QString& title, const QString& text);
+    void showInfo(const QString& text);
+    QString exportBaseName() const;
+    bool finishExport(const QString& what, const QString& path, const QString& err);
+    // file-dialog front ends for the menu actions
+    void openScenarioDialog();
+    void saveScenarioDialog();
+    void exportDialog(const QString& kind);
+
+    Options options_;
+    std::unique_ptr<SimController> controller_;
+    PlotPanel* plot_ = nullptr;
+    ParameterPanel* params_ = nullptr;
+    KpiPanel* kpi_ = nullptr;
+    ScenarioDocument document_;
+    std::uint64_t runId_ = 0;   // newest run seen (batches, KPIs)
+    bool trimWarned_ = false;
+    double speed_ = 1.0;
+    RunStatus status_;
+    QString lastError_;
+    QStringList recent_;
+    QString lastDir_;
+
+    QAction* actStart_ = nullptr;
+    QAction* actPause_ = nullptr;
+    QAction* actStep_ = nullptr;
+    QAction* actReset_ = nullptr;
+    QAction* actFollow_ = nullptr;
+    QAction* actZoomIn_ = nullptr;
+    QAction* actZoomOut_ = nullptr;
+    QList<QAction*> speedActions_;
+    QMenu* recentMenu_ = nullptr;
+    QComboBox* speedBox_ = nullptr;
+    QSpinBox* windowBox_ = nullptr;
+    QDoubleSpinBox* stopBox_ = nullptr;
+    QLabel* timeLabel_ = nullptr;
+    QLabel* rtfLabel_ = nullptr;
+    QLabel* warningLabel_ = nullptr;
+    QLabel* stateLabel_ = nullptr;
+    QLabel* recordLabel_ = nullptr;
+    QProgressBar* csvProgress_ = nullptr;
+    QToolButton* csvCancel_ = nullptr;
+};
+
+}  // namespace heavelab::ui

@@ -1,0 +1,184 @@
+#include "ui/views/param_control.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+
+#include <algorithm>
+#include <cmath>
+
+namespace heavelab::ui {
+namespace {
+
+QString number(double v) { return QString::number(v, 'g', 6); }
+
+}  // namespace
+
+ParamControl::ParamControl(P id, QWidget* parent)
+    : QWidget(parent), id_(id), unit_(displayUnit(id)) {
+    const ParamSpec& s = spec();
+    const bool custom = s.sliderMin != 0 || s.sliderMax != 0;
+    min_ = custom ? s.sliderMin : s.min;
+    max_ = custom ? s.sliderMax : s.max;
+    log_ = s.scale == SliderScale::kLog && min_ > 0;
+    value_ = s.def;
+
+    auto* row = new QHBoxLayout(this);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(6);
+    const QString tip = toolTipText();
+    setToolTip(tip);
+
+    switch (s.kind) {
+        case ParamKind::kBool:
+            check_ = new QCheckBox(qstr(s.label), this);
+            check_->setToolTip(tip);
+            row->addWidget(check_);
+            connect(check_, &QCheckBox::toggled, this, [this](bool on) { userChanged(on ? 1.0 : 0.0); });
+            break;
+        case ParamKind::kChoice: {
+            combo_ = new QComboBox(this);
+            combo_->setToolTip(tip);
+            for (std::string_view c : paramChoices(id)) {
+                QString text = qstr(c);
+                if (c == "regular") text = tr("Regular (one sinusoid)");
+                if (c == "jonswap") text = tr("Irregular sea (JONSWAP)");
+                combo_->addItem(text);
+            }
+            row->addWidget(combo_, 1);
+            connect(combo_, &QComboBox::currentIndexChanged, this,
+                    [this](int i) { userChanged(static_cast<double>(i)); });
+            break;
+        }
+        case ParamKind::kInt:
+            intBox_ = new QSpinBox(this);
+            intBox_->setToolTip(tip);
+            intBox_->setRange(static_cast<int>(std::max(min_, -2.0e9)),
+                              static_cast<int>(std::min(max_, 2.0e9)));
+            intBox_->setKeyboardTracking(false);
+            if (!unit_.unit.isEmpty()) intBox_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            row->addWidget(intBox_, 1);
+            connect(intBox_, &QSpinBox::valueChanged, this,
+                    [this](int v) { userChanged(static_cast<double>(v)); });
+            break;
+        case ParamKind::kReal: {
+            slider_ = new QSlider(Qt::Horizontal, this);
+            slider_->setRange(0, kSliderSteps);
+            slider_->setToolTip(tip);
+            slider_->setMinimumWidth(60);
+            spin_ = new QDoubleSpinBox(this);
+            spin_->setToolTip(tip);
+            spin_->setKeyboardTracking(false);
+            spin_->setAccelerated(true);
+            const double dlo = min_ * unit_.factor, dhi = max_ * unit_.factor;
+            const double span = std::abs(dhi - dlo);
+            int dec = s.displayDecimals;
+            if (dec < 0)
+                dec = std::clamp(3 - static_cast<int>(std::floor(std::log10(std::max(span, 1e-12)))), 0, 6);
+            spin_->setDecimals(dec);
+            spin_->setRange(std::min(dlo, dhi), std::max(dlo, dhi));
+            spin_->setSingleStep(std::max(std::pow(10.0, std::floor(std::log10(std::max(span, 1e-12))) - 1),
+                                          std::pow(10.0, -dec)));
+            if (!unit_.unit.isEmpty()) spin_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            spin_->setMinimumWidth(96);
+            row->addWidget(slider_, 1);
+            row->addWidget(spin_, 0);
+            connect(slider_, &QSlider::valueChanged, this, [this](int pos) {
+                const double si = fromSlider(pos);
+                const QSignalBlocker block(spin_);
+                spin_->setValue(si * unit_.factor);
+                userChanged(si);
+            });
+            connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
+                const double si = shown / unit_.factor;
+                const QSignalBlocker block(slider_);
+                slider_->setValue(toSlider(si));
+                userChanged(si);
+            });
+            break;
+        }
+    }
+    setValue(s.derivable ? 0.0 : s.def);
+}
+
+QString ParamControl::labelText() const {
+    const QString label = qstr(spec().label);
+    if (unit_.unit.isEmpty() || spec().kind == ParamKind::kBool || spec().kind == ParamKind::kChoice)
+        return label;
+    return QStringLiteral("%1 [%2]").arg(label, unit_.unit);
+}
+
+QString ParamControl::toolTipText() const {
+    const ParamSpec& s = spec();
+    QString range;
+    if (s.kind == ParamKind::kBool) range = tr("on / off");
+    else if (s.kind == ParamKind::kChoice) range = tr("regular or jonswap");
+    else
+        range = tr("%1 to %2 %3").arg(number(min_ * unit_.factor), number(max_ * unit_.factor), unit_.unit);
+    QString doc = qstr(s.doc).toHtmlEscaped();
+    if (doc.isEmpty()) doc = qstr(s.label).toHtmlEscaped();
+    return QStringLiteral("<b>%1</b> <tt>%2</tt><br>%3<br><i>Range here: %4</i>")
+        .arg(qstr(s.label).toHtmlEscaped(), qstr(s.key), doc, range.trimmed());
+}
+
+int ParamControl::toSlider(double si) const {
+    double f = 0;
+    if (log_) f = std::log(std::max(si, min_) / min_) / std::log(max_ / min_);
+    else f = (si - min_) / (max_ - min_);
+    return static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * kSliderSteps));
+}
+
+double ParamControl::fromSlider(int pos) const {
+    const double f = static_cast<double>(pos) / kSliderSteps;
+    double si = log_ ? min_ * std::pow(max_ / min_, f) : min_ + f * (max_ - min_);
+    // round to what the spin box can show, so slider and spin box agree exactly
+    if (spin_ != nullptr) {
+        const double q = std::pow(10.0, spin_->decimals());
+        si = std::round(si * unit_.factor * q) / q / unit_.factor;
+    }
+    return std::clamp(si, std::min(min_, max_), std::max(min_, max_));
+}
+
+void ParamControl::showValue(double si) {
+    if (check_ != nullptr) {
+        const QSignalBlocker b(check_);
+        check_->setChecked(si != 0.0);
+    } else if (combo_ != nullptr) {
+        const QSignalBlocker b(combo_);
+        combo_->setCurrentIndex(static_cast<int>(si));
+    } else if (intBox_ != nullptr) {
+        const QSignalBlocker b(intBox_);
+        intBox_->setValue(static_cast<int>(std::clamp(si, -2.0e9, 2.0e9)));
+    } else if (spin_ != nullptr) {
+        const QSignalBlocker b1(spin_);
+        const QSignalBlocker b2(slider_);
+        // a scenario may hold a value outside the slider's range: widen the spin box for it
+        const double shown = si * unit_.factor;
+        if (shown < spin_->minimum()) spin_->setMinimum(shown);
+        if (shown > spin_->maximum()) spin_->setMaximum(shown);
+        spin_->setValue(shown);
+        slider_->setValue(toSlider(si));
+    }
+}
+
+void ParamControl::setValue(double si) {
+    value_ = si;
+    showValue(si);
+}
+
+void ParamControl::edit(double si) {
+    setValue(si);
+    emit edited(id_, si);
+}
+
+void ParamControl::userChanged(double si) {
+    if (si == value_) return;
+    value_ = si;
+    emit edited(id_, si);
+}
+
+}  // namespace heavelab::ui

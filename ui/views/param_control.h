@@ -1,0 +1,66 @@
+// ParamControl: the editor of one model parameter, generated from its ParamSpec:
+//   real  -> slider (linear or log, per the table or an override) + spin box in display units
+//   int   -> spin box;  bool -> check box;  choice -> combo box (heave_type)
+// Label, unit, tooltip (ParamSpec::doc plus the allowed range), slider range and scale and the
+// decimals shown all come from the table (ParamSpec::sliderMin/sliderMax/displayDecimals).
+// edited() carries the SI value; setValue() updates the widgets without emitting it.
+// Thread: UI thread only.
+#pragma once
+
+#include <QWidget>
+
+#include "model/params.h"
+#include "ui/views/display_units.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSlider;
+class QSpinBox;
+
+namespace heavelab::ui {
+
+class ParamControl : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kSliderSteps = 1000;
+
+    explicit ParamControl(P id, QWidget* parent = nullptr);
+
+    P id() const { return id_; }
+    const ParamSpec& spec() const { return paramSpec(id_); }
+    QString labelText() const;   // "Sea depth [m]"
+    QString toolTipText() const;
+    double value() const { return value_; }  // SI
+    void setValue(double si);                // no edited() signal
+    // Simulates a user edit (tests, preset buttons): updates the widgets and emits edited().
+    void edit(double si);
+
+    QSlider* slider() const { return slider_; }
+    QDoubleSpinBox* spinBox() const { return spin_; }
+    QSpinBox* intBox() const { return intBox_; }
+    QCheckBox* checkBox() const { return check_; }
+    QComboBox* comboBox() const { return combo_; }
+
+signals:
+    void edited(heavelab::P id, double si);
+
+private:
+    int toSlider(double si) const;
+    double fromSlider(int pos) const;
+    void showValue(double si);
+    void userChanged(double si);
+
+    P id_;
+    DisplayUnit unit_;
+    double min_, max_;  // SI range of the slider
+    bool log_;
+    double value_ = 0;
+    QSlider* slider_ = nullptr;
+    QDoubleSpinBox* spin_ = nullptr;
+    QSpinBox* intBox_ = nullptr;
+    QCheckBox* check_ = nullptr;
+    QComboBox* combo_ = nullptr;
+};
+
+}  // namespace heavelab::ui

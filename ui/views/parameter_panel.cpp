@@ -1,0 +1,225 @@
+#include "ui/views/parameter_panel.h"
+
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <exception>
+
+#include "model/feedforward.h"
+#include "ui/views/param_control.h"
+
+namespace heavelab::ui {
+namespace {
+
+QGroupBox* group(const QString& title, QFormLayout*& form, QWidget* parent) {
+    auto* box = new QGroupBox(title, parent);
+    form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // a narrow dock puts long labels above their control instead of widening the dock
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    form->setContentsMargins(8, 6, 8, 6);
+    form->setVerticalSpacing(4);
+    return box;
+}
+
+}  // namespace
+
+ParameterPanel::ParameterPanel(const ScenarioDocument& document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(4, 4, 4, 4);
+    col->setSpacing(6);
+    QFormLayout* f = nullptr;
+
+    // ---- well and formation
+    col->addWidget(group(tr("Well and formation"), f, this));
+    add(f, P::D_sea);
+    add(f, P::D_drill);
+    add(f, P::k6);
+    {
+        auto* row = new QWidget(this);
+        auto* h = new QHBoxLayout(row);
+        h->setContentsMargins(0, 0, 0, 0);
+        h->setSpacing(4);
+        const char* names[3] = {QT_TR_NOOP("Soft"), QT_TR_NOOP("Medium-hard"), QT_TR_NOOP("Very hard")};
+        const double values[3] = {kSoftK6, kMediumHardK6, kVeryHardK6};
+        for (int i = 0; i < 3; ++i) {
+            auto* b = new QPushButton(tr(names[i]), row);
+            b->setCheckable(true);
+            b->setToolTip(tr("Formation stiffness k6 = %1 kN/m (paper Sec. 4)").arg(values[i] * 1e-3));
+            const double k6 = values[i];
+            connect(b, &QPushButton::clicked, this, [this, k6] { control(P::k6)->edit(k6); });
+            formation_[static_cast<std::size_t>(i)] = b;
+            h->addWidget(b);
+        }
+        f->addRow(tr("Hardness"), row);
+    }
+    add(f, P::W_bit);
+
+    // ---- compensation
+    col->addWidget(group(tr("Heave compensation"), f, this));
+    add(f, P::active_on);
+    add(f, P::linear_seal);
+    {
+        delayOn_ = new QCheckBox(tr("Transport delay [ms]"), this);
+        delayOn_->setToolTip(tr("Hydraulic transport delay tau_d between swash plate and pump "
+                                "(2nd-order Pade approximant). Off = 0 s; on = 10-150 ms."));
+        auto* delay = new ParamControl(P::tau_d, this);
+        controls_[P::tau_d] = delay;
+        connect(delay, &ParamControl::edited, this, &ParameterPanel::onEdited);
+        f->addRow(delayOn_, delay);
+        connect(delayOn_, &QCheckBox::toggled, this, [this](bool on) {
+            ParamControl* c = control(P::tau_d);
+            const double v = on ? (c->value() >= 0.01 ? c->value() : kDefaultDelay) : 0.0;
+            if (on) c->setValue(v);
+            onEdited(P::tau_d, v);
+        });
+        retune_ = new QPushButton(tr("Retune feed-forward"), this);
+        retune_->setToolTip(tr("Set ks2 and ks3 from the design rule of spec 6.3 for the current "
+                               "delay, heave period and amplitude (the chain x1 -> x5 becomes "
+                               "exactly -1 at the wave frequency)."));
+        gains_ = new QLabel(this);
+        gains_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        connect(retune_, &QPushButton::clicked, this, &ParameterPanel::retuneFeedForward);
+        f->addRow(retune_, gains_);
+    }
+
+    // ---- impedance sub
+    col->addWidget(group(tr("Impedance sub"), f, this));
+    add(f, P::sub_on);
+    add(f, P::k_bs);
+    add(f, P::F_pre);
+    add(f, P::F_bs);
+    add(f, P::m_bs);
+
+    // ---- heave
+    col->addWidget(group(tr("Vessel heave"), f, this));
+    add(f, P::heave_type);
+    add(f, P::heave_amp);
+    add(f, P::heave_T);
+    add(f, P::Hs);
+    add(f, P::Tp);
+    add(f, P::gamma);
+    add(f, P::seed);
+
+    // ---- advanced
+    col->addWidget(group(tr("Advanced"), f, this));
+    add(f, P::ks2);
+    add(f, P::ks3);
+    add(f, P::F1);
+    add(f, P::c1);
+    add(f, P::kh);
+    add(f, P::V0);
+    add(f, P::c6);
+    add(f, P::y_ref_offset);
+    col->addStretch(1);
+
+    setParams(document_.params());
+}
+
+ParamControl* ParameterPanel::add(QFormLayout* form, P id) {
+    auto* c = new ParamControl(id, this);
+    controls_[id] = c;
+    connect(c, &ParamControl::edited, this, &ParameterPanel::onEdited);
+    const ParamKind kind = paramSpec(id).kind;
+    if (kind == ParamKind::kBool) {
+        form->addRow(c);
+    } else {
+        auto* label = new QLabel(c->labelText(), this);
+        label->setToolTip(c->toolTipText());
+        label->setBuddy(c);
+        form->addRow(label, c);
+    }
+    return c;
+}
+
+ParamControl* ParameterPanel::control(P id) const {
+    const auto it = controls_.find(id);
+    return it == controls_.end() ? nullptr : it->second;
+}
+
+double ParameterPanel::shownValue(P id) const {
+    const ParamControl* c = control(id);
+    return c != nullptr ? c->value() : document_.params()[id];
+}
+
+void ParameterPanel::setParams(const Params& p) {
+    for (auto& [id, c] : controls_) {
+        if (id == P::tau_d && p[id] == 0.0) continue;  // keep the last delay for "on" again
+        c->setValue(p[id]);
+    }
+    {
+        const QSignalBlocker b(delayOn_);
+        delayOn_->setChecked(p[P::tau_d] > 0.0);
+    }
+    updateEnabled();
+}
+
+void ParameterPanel::onEdited(P id, double si) {
+    if (id == P::tau_d && !delayOn_->isChecked() && si != 0.0) {
+        // moving the delay slider while off switches it on
+        const QSignalBlocker b(delayOn_);
+        delayOn_->setChecked(true);
+    }
+    try {
+        checkParamValue(paramSpec(id), si);
+    } catch (const std::exception& e) {
+        emit message(shortMessage(e.what()));
+        if (ParamControl* c = control(id)) c->setValue(document_.params()[id]);
+        return;
+    }
+    updateEnabled();
+    emit editRequested(id, si);
+}
+
+void ParameterPanel::retuneFeedForward() {
+    FeedForwardGains g;
+    Params p = document_.params();
+    try {
+        for (const auto& [id, c] : controls_) p.set(id, c->value());
+        if (!delayOn_->isChecked()) p.set(P::tau_d, 0.0);
+        g = designFeedForward(p);
+    } catch (const std::exception& e) {
+        emit message(tr("Feed-forward retune failed: %1").arg(shortMessage(e.what())));
+        return;
+    }
+    control(P::ks2)->edit(g.ks2);
+    control(P::ks3)->edit(g.ks3);
+    emit message(tr("Feed-forward retuned for tau_d = %1 ms: ks2 = %2, ks3 = %3 s")
+                     .arg(p[P::tau_d] * 1e3, 0, 'f', 0)
+                     .arg(g.ks2, 0, 'f', 6)
+                     .arg(g.ks3, 0, 'f', 6));
+}
+
+void ParameterPanel::updateEnabled() {
+    const bool sub = shownValue(P::sub_on) != 0.0;
+    for (P id : {P::k_bs, P::F_pre, P::F_bs, P::m_bs}) control(id)->setEnabled(sub);
+    const bool jonswap = static_cast<int>(shownValue(P::heave_type)) == static_cast<int>(HeaveType::kJonswap);
+    for (P id : {P::heave_amp, P::heave_T}) control(id)->setEnabled(!jonswap);
+    for (P id : {P::Hs, P::Tp, P::gamma, P::seed}) control(id)->setEnabled(jonswap);
+    const bool active = shownValue(P::active_on) != 0.0;
+    delayOn_->setEnabled(active);
+    retune_->setEnabled(active);
+    control(P::tau_d)->setEnabled(active && delayOn_->isChecked());
+    gains_->setText(tr("ks2 = %1, ks3 = %2 s")
+                        .arg(shownValue(P::ks2), 0, 'f', 4)
+                        .arg(shownValue(P::ks3), 0, 'f', 4));
+    updateFormationButtons();
+}
+
+void ParameterPanel::updateFormationButtons() {
+    const double k6 = shownValue(P::k6);
+    const double values[3] = {kSoftK6, kMediumHardK6, kVeryHardK6};
+    for (std::size_t i = 0; i < 3; ++i)
+        formation_[i]->setChecked(std::abs(k6 - values[i]) < 1e-6 * values[i]);
+}
+
+}  // namespace heavelab::ui
