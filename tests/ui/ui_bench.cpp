@@ -2,7 +2,7 @@
 //   Refresh/<window>        : decimation (min/max per pixel column) + one replace() per series
 //                             + axis updates, i.e. what the 25 Hz UI timer does per frame
 //   RefreshPaint/<window>   : the same plus a synchronous repaint of the four chart viewports
-// The history holds 600 s of a real A3 run (full 200 Hz); each iteration scrolls the view by
+// The run store holds 600 s of a real A3 run (full 200 Hz, the record files); each iteration scrolls the view by
 // 40 ms, as following live does. Run with QT_QPA_PLATFORM=offscreen (the default here when no
 // platform is set) or under Xvfb; use --benchmark_repetitions=5 for medians.
 #include <QApplication>
@@ -14,9 +14,12 @@
 
 #include "model/scenario.h"
 #include "model/simulation.h"
-#include "ui/event_detectors.h"
-#include "ui/history_buffer.h"
-#include "ui/plot_panel.h"
+#include <QTemporaryDir>
+
+#include "ui/session/event_detectors.h"
+#include "ui/session/run_record.h"
+#include "ui/session/run_store.h"
+#include "ui/views/plot_panel.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
@@ -24,30 +27,36 @@ using namespace heavelab::ui;
 namespace {
 
 PlotPanel* gPanel = nullptr;
+RunStore* gStore = nullptr;
 
-void fillHistory(PlotPanel& panel, double seconds) {
+void fillStore(RecordWriter& writer, RunStore& store, double seconds) {
     struct Collect : SampleSink {
+        RecordWriter* w = nullptr;
         SimBatch batch;
         StrokeReversalDetector rev;
         LiftOffDetector lift;
         void onSample(const Sample& s) override {
-            batch.samples.push_back(toPlotSample(s));
+            w->append(s);
             if (auto m = rev.feed(s.t, s.s.stroke)) batch.markers.push_back(*m);
             if (auto m = lift.feed(s.t, s.s.bitLoad)) batch.markers.push_back(*m);
         }
     } sink;
+    sink.w = &writer;
+    writer.begin(1);
     sink.batch.runId = 1;
     Params p = presetById("A3").params;
     p.set(P::t_end, seconds);
     runToEnd(p, sink);
-    panel.appendBatch(sink.batch);
+    writer.flush();
+    sink.batch.rows = writer.writtenRows();
+    store.apply(sink.batch);
 }
 
 void scrollingRefresh(benchmark::State& state, bool paint) {
     const double window = static_cast<double>(state.range(0));
-    const double tLast = gPanel->history().lastTime();
+    const double tLast = gStore->lastTime();
     double t1 = tLast - 60.0;  // leave room to scroll forward
-    if (t1 - window < gPanel->history().firstTime()) t1 = gPanel->history().firstTime() + window;
+    if (t1 - window < gStore->firstTime()) t1 = gStore->firstTime() + window;
     const double tStart = t1;
     long points = 0;
     for (auto _ : state) {
@@ -70,13 +79,18 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
 
+    QTemporaryDir dir;
+    RecordWriter writer(dir.path());
+    RunStore store(dir.path());
+    fillStore(writer, store, 600.0);
     PlotPanel panel;
-    panel.resize(1180, 900);  // the chart area of the 1600x1000 window
+    panel.setStore(&store);
+    panel.resize(1260, 860);  // the chart area of the 1600x1000 window
     panel.show();
     QApplication::processEvents();
-    fillHistory(panel, 600.0);
     QApplication::processEvents();
     gPanel = &panel;
+    gStore = &store;
 
     for (int w : {10, 60, 600}) {
         benchmark::RegisterBenchmark("Refresh", [](benchmark::State& s) { scrollingRefresh(s, false); })

@@ -12,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "ui/main_window.h"
-#include "ui/plot_panel.h"
-#include "ui/sim_controller.h"
+#include "ui/views/main_window.h"
+#include "ui/views/plot_panel.h"
+#include "ui/session/sim_controller.h"
 #include "ui_test_util.h"
 
 using namespace heavelab::ui;

@@ -17,9 +17,9 @@
 #include <cstring>
 #include <string>
 
-#include "ui/main_window.h"
-#include "ui/plot_panel.h"
-#include "ui/sim_controller.h"
+#include "ui/views/main_window.h"
+#include "ui/views/plot_panel.h"
+#include "ui/session/sim_controller.h"
 
 using namespace heavelab::ui;
 

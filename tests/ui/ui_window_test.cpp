@@ -34,14 +34,14 @@
 #include "model/metrics.h"
 #include "model/scenario.h"
 #include "model/simulation.h"
-#include "ui/display_units.h"
-#include "ui/history_buffer.h"
-#include "ui/kpi_panel.h"
-#include "ui/main_window.h"
-#include "ui/param_control.h"
-#include "ui/parameter_panel.h"
-#include "ui/plot_panel.h"
-#include "ui/sim_controller.h"
+#include "ui/session/run_store.h"
+#include "ui/session/sim_controller.h"
+#include "ui/views/display_units.h"
+#include "ui/views/kpi_panel.h"
+#include "ui/views/main_window.h"
+#include "ui/views/param_control.h"
+#include "ui/views/parameter_panel.h"
+#include "ui/views/plot_panel.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -79,7 +79,7 @@ bool runTo(MainWindow& w, double t, int timeoutMs = 30000) {
     return waitUntil([&] {
         const RunStatus& st = w.controller().status();
         return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
-               std::abs(w.plotPanel()->history().lastTime() - t) < 0.5 * kDt;
+               std::abs(w.controller().runStore().lastTime() - t) < 0.5 * kDt;
     }, timeoutMs);
 }
 
@@ -153,7 +153,7 @@ void UiWindowTest::controlsAndChartsCarryUnits() {
         QVERIFY(pp->control(id) != nullptr);
     // chart axes: titles with units
     PlotPanel* plot = w->plotPanel();
-    QVERIFY(plot->axisTitle(0, 0).contains(QStringLiteral("[m]")));
+    QVERIFY(plot->axisTitle(0, 0).contains(QStringLiteral("[mm]")));  // motion about static
     QVERIFY(plot->axisTitle(1, 0).contains(QStringLiteral("[m]")));
     QVERIFY(plot->axisTitle(1, 1).contains(QStringLiteral("[kN]")));
     QVERIFY(plot->axisTitle(2, 0).contains(QStringLiteral("[kN]")));
@@ -181,10 +181,10 @@ void UiWindowTest::sliderEditReachesTheModelAndChangesTheOutput() {
 
     QVERIFY(runTo(*w, 40.0));
     // the sea cross-fades to calm over one period: no heave left after it
-    const HistoryBuffer& h = w->plotPanel()->history();
+    const RunStore& h = w->controller().runStore();
     double maxHeave = 0;
-    for (std::size_t i = h.lowerBound(20.0); i < h.size(); ++i)
-        maxHeave = std::max(maxHeave, std::abs(h.at(i).heave));
+    for (long i = h.lowerBound(20.0); i < h.rows(); ++i)
+        maxHeave = std::max(maxHeave, std::abs(static_cast<double>(h.value(i, Sig::heave))));
     // (x1 is integrated from the heave acceleration: only solver-tolerance residue remains)
     QVERIFY2(maxHeave < 1e-5, qPrintable(QString::number(maxHeave)));
 }
@@ -195,17 +195,17 @@ void UiWindowTest::rebalancingEditRestartsAndShowsQuickly() {
     w->setSpeed(1.0);
     w->start();
     QVERIFY(waitUntil([&] { return w->controller().status().simTime > 0.5; }));
-    const HistoryBuffer& h = w->plotPanel()->history();
+    const RunStore& h = w->controller().runStore();
     QElapsedTimer clock;
     clock.start();
     w->parameterPanel()->control(P::W_bit)->spinBox()->setValue(80.0);  // kN
     QVERIFY(waitUntil([&] {
-        return !h.empty() && h.at(0).t == 0.0 && std::abs(h.at(0).bitLoad - 80e3) < 1e-3;
+        return !h.empty() && h.firstRow() == 0 && std::abs(h.value(0, Sig::bit_load) - 80e3) < 0.05;
     }, 2000));
     const qint64 buffered = clock.elapsed();
-    // ... and on the bit-load chart (series 6, kN): its line now starts at (0, 80 kN)
+    // ... and on the bit-load chart (chart 2, line 0, kN): its line now starts at (0, 80 kN)
     QVERIFY(waitUntil([&] {
-        const QList<QPointF> pts = w->plotPanel()->seriesPoints(6);
+        const QList<QPointF> pts = w->plotPanel()->seriesPoints(2, 0);
         return !pts.isEmpty() && pts.first().x() == 0.0 && std::abs(pts.first().y() - 80.0) < 1e-6;
     }, 2000));
     const qint64 shown = clock.elapsed();
@@ -227,9 +227,9 @@ void UiWindowTest::continuedEditShowsInTheChartWithin100ms() {
     QElapsedTimer clock;
     clock.start();
     w->parameterPanel()->control(P::active_on)->checkBox()->setChecked(false);  // passive
-    // the actuator-force line (series 5) ends in a zero drawn after the edit
+    // the actuator-force line (chart 1, line 2) ends in a zero drawn after the edit
     QVERIFY(waitUntil([&] {
-        const QList<QPointF> pts = w->plotPanel()->seriesPoints(5);
+        const QList<QPointF> pts = w->plotPanel()->seriesPoints(1, 2);
         return !pts.isEmpty() && pts.last().x() > tEdit && pts.last().y() == 0.0;
     }, 2000));
     const qint64 shown = clock.elapsed();
@@ -264,7 +264,7 @@ void UiWindowTest::startPauseStepReset() {
     const double t1 = st.simTime;
     QTest::qWait(200);
     QCOMPARE(st.simTime, t1);
-    QVERIFY(waitUntil([&] { return w->plotPanel()->history().lastTime() == t1; }));
+    QVERIFY(waitUntil([&] { return w->controller().runStore().lastTime() == t1; }));
 
     w->step();
     QVERIFY(waitUntil([&] { return st.simTime > t1; }));
@@ -272,8 +272,8 @@ void UiWindowTest::startPauseStepReset() {
     QVERIFY(st.state == RunState::kPaused);
 
     w->reset();
-    QVERIFY(waitUntil([&] { return st.simTime == 0.0 && w->plotPanel()->history().size() == 1; }));
-    QCOMPARE(w->plotPanel()->history().at(0).t, 0.0);
+    QVERIFY(waitUntil([&] { return st.simTime == 0.0 && w->controller().runStore().rows() == 1; }));
+    QVERIFY(st.state == RunState::kPaused);  // a paused run stays paused at Reset
     // and it runs again after the reset
     w->start();
     QVERIFY(waitUntil([&] { return st.simTime > 0.5; }));
@@ -489,7 +489,7 @@ void UiWindowTest::solverFailurePausesAndKeepsTheData() {
     QVERIFY2(w->lastError().contains(QStringLiteral("t = 0.1")), qPrintable(w->lastError()));
     QVERIFY(!openBoxes(*w).isEmpty());
     // the last good data (the t = 0 sample) stays on screen
-    QVERIFY(waitUntil([&] { return w->plotPanel()->history().lastTime() == 0.0; }));
+    QVERIFY(waitUntil([&] { return w->controller().runStore().lastTime() == 0.0; }));
     closeBoxes(*w);
     // start is refused until reset; a working scenario brings back a working run
     w->start();
@@ -533,10 +533,12 @@ void UiWindowTest::cursorReadsExactValuesAndZoomLeavesFollow() {
     QVERIFY(plot->viewStart() < 25.0 && plot->viewEnd() > 25.0);
     QVERIFY(plot->viewEnd() - plot->viewStart() < 6.5);
     plot->setCursorTime(25.0012);
-    const PlotSample& s = plot->history().at(plot->history().nearest(25.0012));
-    QCOMPARE(s.t, 25.0);
+    const RunStore& store = w->controller().runStore();
+    const long k = store.nearest(25.0012);
+    QCOMPARE(store.time(k), 25.0);
     QVERIFY2(plot->cursorText().contains(QStringLiteral("t = 25.000 s")), qPrintable(plot->cursorText()));
-    QVERIFY(plot->cursorText().contains(QString::number(s.bitLoad * 1e-3, 'f', 3)));
+    QVERIFY(plot->cursorText().contains(
+        QStringLiteral("F_c %1 kN").arg(static_cast<double>(store.value(k, Sig::bit_load)) * 1e-3, 0, 'f', 2)));
     plot->setFollowLive(true);
     QVERIFY(plot->followLive());
     QCOMPARE(plot->viewEnd(), 60.0);  // the 60 s window, run shorter than it

@@ -543,7 +543,8 @@ bool MainWindow::openScenario(const QString& path) {
         // the model's reader: the same size cap, depth limit and messages as heavelab-cli
         s = loadScenarioFile(std::filesystem::path(QFile::encodeName(path).toStdString()));
     } catch (const std::exception& e) {
-        showError(tr("Open scenario"), tr("Cannot open the scenario: %1").arg(shortMessage(e.what())));
+        showError(tr("Open scenario"),
+                  tr("%1 is not a valid scenario file:\n%2").arg(path, shortMessage(e.what())));
         return false;
     }
     document_.setFile(s, path);

@@ -75,6 +75,11 @@ struct PlotPanel::Impl {
     void setView(double a, double b);
     void clampView(double& a, double& b) const;
     bool aboutStatic(const Chart& c) const { return c.cfg.mode == YMode::kAboutStatic; }
+    QString axisTitleOf(const Chart& c, int axis) const {
+        return (aboutStatic(c) ? QStringLiteral("\u0394 ") : QString()) +
+               quantityName(c.axes[static_cast<std::size_t>(axis)].quantity) +
+               QStringLiteral(" [%1]").arg(scaleOf(c, axis).unit);
+    }
     DisplayScale scaleOf(const Chart& c, int axis) const {
         return displayScale(c.axes[static_cast<std::size_t>(axis)].quantity, aboutStatic(c));
     }
@@ -230,6 +235,11 @@ void PlotPanel::Impl::buildChart(Chart& c, int /*index*/) {
         }
     }
     c.w->setSeries(lines, scatters);
+    for (int a = 0; a < 2; ++a) {
+        // titles with units from the start, before any data
+        const AxisPlan& plan = c.axes[static_cast<std::size_t>(a)];
+        c.w->setYAxis(a, niceRange(0, 1), plan.used ? axisTitleOf(c, a) : QString());
+    }
     for (auto& s : c.scaler) s.reset();
     c.fields.assign(c.shown.size(), {});
     markDirty();
@@ -352,6 +362,9 @@ void PlotPanel::Impl::tick() {
 void PlotPanel::Impl::refresh() {
     dirty = viewDirty = false;
     if (store == nullptr) return;
+    // hysteresis is for live scrolling only: a still picture (paused, or a view into the past)
+    // fits its data exactly, so the same run and view always look the same
+    const bool live = follow && store->lastTime() != drawnLast;
     drawnLast = store->lastTime();
     double a = 0, b = 0;
     viewRange(a, b);
@@ -376,6 +389,8 @@ void PlotPanel::Impl::refresh() {
         // series first makes the axis changes free (Qt Charts re-maps attached series)
         for (int i = 0; i < c.w->lineCount(); ++i) c.w->setLinePoints(i, {});
         c.w->setTimeRange(a, b);
+        if (!live)
+            for (auto& sc : c.scaler) sc.reset();
         updateYAxes(c, now);
         const double sx = plotWidth() / (b - a);
         for (std::size_t i = 0; i < c.shown.size(); ++i) {
@@ -398,9 +413,7 @@ void PlotPanel::Impl::updateYAxes(Chart& c, double now) {
             c.w->setYAxis(a, NiceRange{}, QString());
             continue;
         }
-        const DisplayScale ds = scaleOf(c, a);
-        const QString title = (aboutStatic(c) ? QStringLiteral("\u0394 ") : QString()) +
-                              quantityName(plan.quantity) + QStringLiteral(" [%1]").arg(ds.unit);
+        const QString title = axisTitleOf(c, a);
         if (c.cfg.mode == YMode::kFixed && a == 0) {
             c.w->setYAxis(a, NiceRange{c.cfg.fixedLo, c.cfg.fixedHi, niceRange(c.cfg.fixedLo, c.cfg.fixedHi, kAxisTicks, 0).step}, title);
             continue;
