@@ -26,7 +26,10 @@
 #include <cmath>
 #include <memory>
 
+#include "model/metrics.h"
 #include "model/scenario.h"
+#include "model/simulation.h"
+#include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/charts/chart_widget.h"
@@ -107,6 +110,12 @@ class UiLayoutTest : public QObject {
 private slots:
     void initTestCase() { QCoreApplication::setOrganizationName(QStringLiteral("HeaveLabTest")); }
     void resizeLooksLikeAFreshWindow();
+    void wheelOverParametersScrollsWithoutFocus();
+    void kpisClearOnRestartAndLoad();
+    void recordLivesInTheCacheAndGoesAway();
+    void savedEditedScenarioHasItsOwnIdentity();
+    void everySignalCanBePlottedAndTheLayoutIsSaved();
+    void hugeErrorTextIsShortened();
 };
 
 // Defect 1: a one-step resize (maximise/restore, xdotool windowsize) must end exactly like a
@@ -134,6 +143,195 @@ void UiLayoutTest::resizeLooksLikeAFreshWindow() {
     QCOMPARE(got.size(), want.size());
     QVERIFY2(differingFraction(got, want) < 0.002,
              qPrintable(QStringLiteral("%1 of the pixels differ").arg(differingFraction(got, want))));
+}
+
+// Defect 2: five wheel notches over the heave-amplitude slider and the bit-weight spin box must
+// scroll the dock, not edit (and not restart) the run; once clicked, the slider takes the wheel.
+void UiLayoutTest::wheelOverParametersScrollsWithoutFocus() {
+    auto w = makeWindow(QSize(1024, 700));
+    QVERIFY(loadAndWait(*w, "A1"));
+    auto* scroll = w->findChild<QScrollArea*>(QStringLiteral("parametersScroll"));
+    QVERIFY(scroll != nullptr);
+    const auto runBefore = w->controller().status().runId;
+    ParamControl* amp = w->parameterPanel()->control(P::heave_amp);
+    ParamControl* wb = w->parameterPanel()->control(P::W_bit);
+    scroll->ensureWidgetVisible(amp, 0, 200);
+    QApplication::processEvents();
+    QScrollBar* bar = scroll->verticalScrollBar();
+    QVERIFY(bar->maximum() > 0);
+    auto wheel = [](QWidget* target, int notches) {
+        const QPointF pos(target->width() / 2.0, target->height() / 2.0);
+        for (int i = 0; i < std::abs(notches); ++i) {
+            QWheelEvent e(pos, target->mapToGlobal(pos), QPoint(), QPoint(0, notches > 0 ? 120 : -120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(target, &e);
+        }
+    };
+    bar->setValue(bar->maximum() / 2);
+    const int before = bar->value();
+    wheel(amp->slider(), -5);
+    wheel(wb->spinBox(), -5);
+    QTest::qWait(100);
+    QCOMPARE(amp->value(), 0.6);
+    QCOMPARE(wb->value(), 60e3);
+    QVERIFY2(bar->value() > before, "the wheel scrolled the dock");
+    QCOMPARE(w->controller().params()[P::heave_amp], 0.6);
+    QCOMPARE(w->controller().status().runId, runBefore);  // nothing restarted
+    // focused (clicked or tabbed to): now the wheel is the control's
+    amp->slider()->setFocus(Qt::TabFocusReason);
+    QVERIFY(amp->slider()->hasFocus());
+    wheel(amp->slider(), -1);
+    QVERIFY(amp->value() < 0.6);
+}
+
+// Defect 3: run P0, pause, load A3: the P0 numbers must be gone at once.
+void UiLayoutTest::kpisClearOnRestartAndLoad() {
+    auto w = makeWindow(QSize(1600, 1000));
+    QVERIFY(loadAndWait(*w, "P0"));
+    QVERIFY(runTo(*w, 60.0));
+    KpiPanel* kpi = w->kpiPanel();
+    QVERIFY(waitUntil([&] { return !kpi->result().metrics.empty(); }));
+    const QString p0 = kpi->shownText("bit_pp_kN");
+    QVERIFY(p0.endsWith(QStringLiteral("kN")));
+    QVERIFY(w->loadPreset(QStringLiteral("A3")));
+    QCOMPARE(kpi->shownText("bit_pp_kN"), QStringLiteral("\u2013"));  // cleared at once
+    QVERIFY(waitUntil([&] { return w->controller().params() == presetById("A3").params; }));
+    QTest::qWait(300);  // results of the old run still queued must not come back
+    QVERIFY(kpi->shownText("bit_pp_kN") != p0);
+    QVERIFY(runTo(*w, 20.0));
+    QVERIFY(waitUntil([&] { return !kpi->result().metrics.empty(); }));
+    w->reset();
+    QVERIFY(waitUntil([&] { return kpi->shownText("bit_pp_kN") == QStringLiteral("\u2013"); }, 2000));
+
+    // the CLI's window: after 300 s of an unedited A3 run the panel equals heavelab-cli run
+    kpi->setMode(KpiMode::kScenarioWindow);
+    QVERIFY(runTo(*w, 300.0));
+    QVERIFY(waitUntil([&] {
+        return kpi->result().mode == KpiMode::kScenarioWindow && !kpi->result().metrics.empty() &&
+               !kpi->result().partial;
+    }));
+    Params p = presetById("A3").params;
+    MetricsRecorder rec(p);
+    runToEnd(p, rec);
+    const MetricList cli = rec.metrics();
+    QCOMPARE(kpi->result().metrics.size(), cli.size());
+    for (std::size_t i = 0; i < cli.size(); ++i) {
+        QCOMPARE(kpi->result().metrics[i].first, cli[i].first);
+        QCOMPARE(kpi->result().metrics[i].second, cli[i].second);  // exactly
+    }
+}
+
+// Defect 5: the record is in the given cache base, compact, and removed with the window.
+void UiLayoutTest::recordLivesInTheCacheAndGoesAway() {
+    QTemporaryDir base;
+    QString dir;
+    {
+        auto w = makeWindow(QSize(1024, 700), base.path());
+        dir = w->controller().recordDirectory();
+        QVERIFY(dir.startsWith(base.path()));
+        QVERIFY(loadAndWait(*w, "A3"));
+        QVERIFY(runTo(*w, 600.0));
+        QVERIFY(waitUntil([&] { return w->controller().status().recordBytes > 0; }));
+        qint64 bytes = 0;
+        for (const QFileInfo& fi : QDir(dir).entryInfoList(QDir::Files)) bytes += fi.size() > 0 ? fi.size() : 0;
+        const double perHour = static_cast<double>(w->controller().status().recordBytes) * 3600.0 / 600.0;
+        qInfo("run record: %.1f MB per simulated hour", perHour / 1e6);
+        QVERIFY(perHour <= 60e6);
+        // panning back over the whole run: the start of the run is still there at full rate
+        PlotPanel* plot = w->plotPanel();
+        plot->setView(0.0, 10.0);
+        plot->refreshNow();
+        QCOMPARE(plot->viewStart(), 0.0);
+        QVERIFY(!plot->seriesPoints(2, 0).isEmpty());
+        QVERIFY(plot->seriesPoints(2, 0).first().x() < 0.01);
+    }
+    QVERIFY(!QFileInfo::exists(dir));  // removed with the session
+}
+
+// Defect 6: a saved, edited preset is a new scenario; the title shows the file.
+void UiLayoutTest::savedEditedScenarioHasItsOwnIdentity() {
+    auto w = makeWindow(QSize(1600, 1000));
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(!w->isWindowModified());
+    w->parameterPanel()->control(P::k6)->edit(1.2e6);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::k6] == 1.2e6; }));
+    QVERIFY(waitUntil([&] { return w->isWindowModified(); }));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("medium-rock.json"));
+    QVERIFY(w->saveScenario(path));
+    const Scenario s = loadScenarioFile(path.toStdString());
+    QCOMPARE(QString::fromStdString(s.id), QStringLiteral("medium-rock"));
+    QVERIFY(QString::fromStdString(s.title).startsWith(QString::fromStdString(presetById("A3").title)));
+    QVERIFY(QString::fromStdString(s.title).endsWith(QStringLiteral("(modified)")));
+    QVERIFY2(QString::fromStdString(s.description).contains(QStringLiteral("k6")),
+             s.description.c_str());
+    QVERIFY(s.params[P::k6] == 1.2e6);
+    QVERIFY(w->windowTitle().contains(QStringLiteral("medium-rock.json")));
+    QVERIFY(!w->isWindowModified());  // saved: clean again
+    // saving an unedited preset keeps its identity
+    QVERIFY(loadAndWait(*w, "A1"));
+    const QString plain = dir.filePath(QStringLiteral("a1-copy.json"));
+    QVERIFY(w->saveScenario(plain));
+    QCOMPARE(loadScenarioFile(plain.toStdString()).id, std::string("A1"));
+}
+
+// Defect 8: every signal of the catalog can go on any chart; the choice is saved.
+void UiLayoutTest::everySignalCanBePlottedAndTheLayoutIsSaved() {
+    auto w = makeWindow(QSize(1600, 1000));
+    QVERIFY(loadAndWait(*w, "I1"));
+    QVERIFY(runTo(*w, 20.0));
+    PlotPanel* plot = w->plotPanel();
+    for (const TraceInfo& t : traceCatalog()) {
+        ChartConfig c = plot->chartConfig(3);
+        c.traces = {t.sig};
+        c.mode = YMode::kAuto;
+        plot->setChartConfig(3, c);
+        plot->refreshNow();
+        const QList<QPointF> pts = plot->seriesPoints(3, 0);
+        QVERIFY2(!pts.isEmpty(), qPrintable(t.label));
+        // the drawn value at the end is the recorded one, in display units
+        const RunStore& st = w->controller().runStore();
+        const double want = static_cast<double>(st.value(st.rows() - 1, t.sig)) * displayScale(t.quantity, false).factor;
+        QVERIFY2(std::abs(pts.last().y() - want) <= 1e-9 * std::max(1.0, std::abs(want)), qPrintable(t.label));
+        QVERIFY(plot->axisTitle(3, 0).contains(displayScale(t.quantity, false).unit));
+    }
+    // the sub closure with the sub force on the right axis: the README's trade-off view
+    ChartConfig c = plot->chartConfig(3);
+    c.traces = {Sig::sub_z, Sig::sub_force};
+    plot->setChartConfig(3, c);
+    QVERIFY(plot->axisTitle(3, 0).contains(QStringLiteral("[m]")));
+    QVERIFY(plot->axisTitle(3, 1).contains(QStringLiteral("[kN]")));
+    // the picker offers every signal
+    QMenu* menu = plot->optionsButton(3)->menu();
+    emit menu->aboutToShow();
+    int checkable = 0;
+    for (QAction* a : menu->actions()) checkable += a->isCheckable() ? 1 : 0;
+    QCOMPARE(checkable, static_cast<int>(kSignalCount) + 3);  // signals + three y modes
+    // saved with the layout and restored
+    QTemporaryDir dir;
+    QSettings s(dir.filePath(QStringLiteral("layout.ini")), QSettings::IniFormat);
+    plot->saveLayout(s);
+    plot->resetLayout();
+    QVERIFY(plot->chartConfig(3).traces == std::vector<Sig>{Sig::rope_load});
+    plot->restoreLayout(s);
+    QVERIFY((plot->chartConfig(3).traces == std::vector<Sig>{Sig::sub_z, Sig::sub_force}));
+}
+
+// Defect 10: a scenario with a 1 MB key gives a short message at once, never a frozen window.
+void UiLayoutTest::hugeErrorTextIsShortened() {
+    auto w = makeWindow(QSize(1024, 700));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("huge.json"));
+    {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"schema_version\": 1, \"model\": {\"");
+        f.write(QByteArray(1 << 20, 'k'));
+        f.write("\": 1}}");
+    }
+    QVERIFY(!w->openScenario(path));
+    QVERIFY(w->lastError().size() <= 2 * kMaxMessageChars);
+    QVERIFY(w->lastError().contains(QStringLiteral("huge.json")));
 }
 
 QTEST_MAIN(UiLayoutTest)

@@ -85,8 +85,8 @@ QString ScenarioDocument::save(const QString& path, const QString& title) {
 
 QString ScenarioDocument::windowTitle() const {
     const QString where = path_.isEmpty() ? qstr(base_.id) : QFileInfo(path_).fileName();
-    return QStringLiteral("HeaveLab \u2014 %1 \u2014 %2%3")
-        .arg(where, qstr(base_.title), isModified() ? QStringLiteral(" (modified)") : QString());
+    // "[*]": Qt shows "*" there while the window is marked modified (setWindowModified)
+    return QStringLiteral("HeaveLab \u2014 %1[*] \u2014 %2").arg(where, qstr(base_.title));
 }
 
 }  // namespace heavelab::ui

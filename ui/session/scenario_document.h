@@ -32,7 +32,8 @@ public:
     // Writes toSave(path, title) atomically; on success the file becomes the document.
     // Returns an empty string, or a one-line error naming the file.
     QString save(const QString& path, const QString& title = QString());
-    QString windowTitle() const;  // "HeaveLab — A3 — title (modified)" / "... — file.json — ..."
+    // "HeaveLab — A3[*] — title" / "HeaveLab — file.json[*] — title"; [*] marks modified.
+    QString windowTitle() const;
 
 private:
     Scenario base_;

@@ -572,6 +572,7 @@ bool MainWindow::saveScenario(const QString& path, const QString& title) {
 
 void MainWindow::updateTitle() {
     setWindowTitle(document_.windowTitle());
+    setWindowModified(document_.isModified());
 }
 
 // ---- exports
