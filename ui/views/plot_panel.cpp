@@ -35,6 +35,8 @@ constexpr double kSimplifyTolerancePx = 0.3;
 // the period after a parameter edit are drawn at the next tick.
 constexpr double kMinScrollPx = 1.0;
 constexpr qint64 kPromptPeriodMs = 150;
+constexpr double kFastScrollPx = 60.0;  // per frame: the run scrolls a screen in < 1 s
+constexpr qint64 kFastFrameMs = 80;
 const char* const kTimeTitle = "Simulated time t [s]";
 
 struct AxisPlan {
@@ -97,6 +99,7 @@ struct PlotPanel::Impl {
     bool viewDirty = true;   // more than appended data changed: draw at the next tick
     double drawnLast = 0;    // store lastTime() at the last refresh
     qint64 promptUntil = 0;  // wall ms until which every tick draws (after edits)
+    qint64 lastDrawMs = 0;
     bool follow = true;
     double window = 60;
     double t0 = 0, t1 = 60;  // view when not following
@@ -355,12 +358,16 @@ void PlotPanel::Impl::tick() {
         viewRange(a, b);
         const double px = (store->lastTime() - drawnLast) * plotWidth() / (b - a);
         if (px < kMinScrollPx) return;
+        // far faster than real time, nobody reads single frames: 12 Hz leaves the CPU to the
+        // model (on a 2-core machine the UI thread and the worker share the cores)
+        if (px > kFastScrollPx && wall.elapsed() - lastDrawMs < kFastFrameMs) return;
     }
     refresh();
 }
 
 void PlotPanel::Impl::refresh() {
     dirty = viewDirty = false;
+    lastDrawMs = wall.elapsed();
     if (store == nullptr) return;
     // hysteresis is for live scrolling only: a still picture (paused, or a view into the past)
     // fits its data exactly, so the same run and view always look the same
