@@ -1,5 +1,6 @@
 // heavelab-cli: the headless front end of the HeaveLab model (no Qt). Subcommands run one
-// scenario, sweep a parameter grid, list presets and parameters, and print the linear modes.
+// scenario, sweep a parameter grid, list presets and parameters, print the linear modes and the
+// small-signal frequency response.
 // Argument parsing is CLI11's; each subcommand lives in app/cli/.
 #include <cstdio>
 #include <exception>
@@ -11,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/cli_common.h"
+#include "cli/freq_command.h"
 #include "cli/info_commands.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -33,8 +35,8 @@ int fail(ExitCode code, const std::string& what) {
 
 int main(int argc, char** argv) {
     namespace hc = heavelab::cli;
-    CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps "
-                 "and modal analysis",
+    CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps, "
+                 "modal analysis and frequency response",
                  "heavelab-cli");
     app.set_version_flag("--version", "heavelab-cli " HEAVELAB_VERSION);
     app.require_subcommand(1);
@@ -42,8 +44,8 @@ int main(int argc, char** argv) {
                "balance),\n3 solver failure, 4 output file not writable, 1 internal error.\n"
                "Run `heavelab-cli <command> --help` for the options of a command.");
     const std::vector<hc::Command> commands{
-        hc::addRunCommand(app), hc::addSweepCommand(app), hc::addModesCommand(app),
-        hc::addPresetsCommand(app), hc::addParamsCommand(app)};
+        hc::addRunCommand(app),     hc::addSweepCommand(app),   hc::addModesCommand(app),
+        hc::addFreqCommand(app),    hc::addPresetsCommand(app), hc::addParamsCommand(app)};
 
     // CLI11 says only "A subcommand is required" for a mistyped command; name it instead
     if (argc > 1 && argv[1][0] != '-') {

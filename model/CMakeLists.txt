@@ -10,6 +10,8 @@ add_library(heavelab_model STATIC
   metrics.cpp
   plausibility.cpp
   modal.cpp
+  linear_model.cpp
+  frequency_response.cpp
   scenario.cpp
   csv_writer.cpp
 )

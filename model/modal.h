@@ -3,12 +3,15 @@
 //   K: x7-ground k_h*active + k_air, x7-x9 k2, x9-x11 k3, x11-x13 k4, x13-ground k6
 //      (with sub: x13-x15 k_bs, x15-ground k6); C: same pattern with c1, c2, c3, c4, c6, F_bs.
 //   A = [[0, I], [-M^-1 K, -M^-1 C]];  f_n = |lambda|/(2 pi),  zeta = -Re(lambda)/|lambda|.
+// A is taken from the small-signal model (linear_model.h): its mechanical block (x7..x16, states
+// interleaved position/velocity, x5 and heave held at zero) is exactly this matrix, reordered.
 // Impedance sub local frequency, paper eq. (10): omega_bs = sqrt((k_bs + k6)/m_bs), rad/s.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "linear_model.h"
 #include "model_setup.h"
 #include "params.h"
 
@@ -26,7 +29,11 @@ struct ModalResult {
     double omegaBs = 0;                 // eq. (10), rad/s (0 without sub parameters)
 };
 
+// Spec 14 modes: buildLinearModel(p) with FrictionLinearisation::kDropped, mechanical block.
 ModalResult calcModes(const Params& p);
+// Modes of the mechanical block of any linear model (e.g. with describing-function friction).
+// omegaBs is left 0.
+ModalResult calcModes(const LinearModel& model);
 double subLocalFrequency(const Params& p);  // omega_bs, rad/s
 
 }  // namespace heavelab

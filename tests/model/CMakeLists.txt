@@ -7,6 +7,8 @@ add_executable(heavelab_model_tests
   test_setup.cpp
   test_heave_and_feedforward.cpp
   test_modal.cpp
+  test_linear_model.cpp
+  test_linear_vs_time_domain.cpp
   test_dynamics.cpp
   test_simulation.cpp
   test_metrics.cpp
