@@ -1,8 +1,12 @@
 // Speed of the model (Google Benchmark): a 300 s run of A1, A3 and I1 at the spec's tolerances
 // (rtol 1e-8, atol 1e-9, max step 0.05 s, 200 Hz output), with the metrics recorder attached as
 // the CLI has it. Counters: real-time factor (simulated s per wall s), CVODE steps, RHS calls.
+// Issue 8: the small-signal model and its frequency response for one lane (model built from the
+// parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
 #include <benchmark/benchmark.h>
 
+#include "model/frequency_response.h"
+#include "model/linear_model.h"
 #include "model/metrics.h"
 #include "model/scenario.h"
 #include "model/simulation.h"
@@ -50,8 +54,30 @@ void BM_AdvanceChunk_A3(benchmark::State& state) {
         benchmark::Counter(0.1 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// One lane of the Bode view: linearise, then H at 400 frequencies for every output.
+void freqLane(benchmark::State& state, const char* id, bool bothInputs) {
+    const Params p = presetById(id).params;
+    const auto f = logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
+    for (auto _ : state) {
+        const LinearModel m = buildLinearModel(p);
+        FrequencyResponse r = frequencyResponse(m, "heave", f);
+        benchmark::DoNotOptimize(r.outputs.data());
+        if (bothInputs) {
+            r = frequencyResponse(m, "seal_force", f);
+            benchmark::DoNotOptimize(r.outputs.data());
+        }
+    }
+}
+
+void BM_FreqLane400_A3(benchmark::State& s) { freqLane(s, "A3", false); }
+void BM_FreqLane400_I1(benchmark::State& s) { freqLane(s, "I1", false); }
+void BM_FreqLane400BothInputs_I1(benchmark::State& s) { freqLane(s, "I1", true); }
+
 }  // namespace
 
+BENCHMARK(BM_FreqLane400_A3)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK(BM_FreqLane400_I1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK(BM_FreqLane400BothInputs_I1)->Unit(benchmark::kMillisecond)->Repetitions(7)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_A1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_A3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_I1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
