@@ -71,8 +71,8 @@ FrequencyResponse frequencyResponse(const LinearModel& model, std::string_view i
     if (in < 0) {
         std::string names;
         for (const auto& c : model.inputs) names += (names.empty() ? "" : ", ") + c.name;
-        throw std::invalid_argument("unknown input '" + std::string(input) +
-                                    "' (inputs: " + names + ")");
+        throw std::invalid_argument("unknown input '" + std::string(input) + "' (inputs: " + names +
+                                    ")");
     }
     for (double f : freqHz) checkFrequency(f);
     FrequencyResponse r;

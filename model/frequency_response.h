@@ -28,7 +28,7 @@ struct OutputResponse {
 struct FrequencyResponse {
     Channel input;
     std::vector<double> freqHz;
-    std::vector<OutputResponse> outputs;  // in LinearModel::outputs order
+    std::vector<OutputResponse> outputs;                            // in LinearModel::outputs order
     const OutputResponse* find(std::string_view outputName) const;  // nullptr if absent
 };
 

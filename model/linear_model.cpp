@@ -28,7 +28,7 @@ struct OutputDef {
 
 const char* stateName(int i) {
     static constexpr std::array<const char*, kStateSize> kNames{
-        "x1", "x2", "x3", "x4", "x5", "x6", "x7", "x8", "x9",
+        "x1",  "x2",  "x3",  "x4",  "x5",  "x6",  "x7",  "x8", "x9",
         "x10", "x11", "x12", "x13", "x14", "x15", "x16", "z1", "z2"};
     return kNames[static_cast<std::size_t>(i)];
 }
@@ -145,7 +145,9 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     const StateArray x0 = equilibriumState(lc, 0.0, 0.0);
     std::array<double, kStateSize * kStateSize> jac{};
     calcJacobian(lc, x0.data(), jac.data());
-    auto J = [&jac](int row, int col) -> double& { return jac[static_cast<std::size_t>(col * kN + row)]; };
+    auto J = [&jac](int row, int col) -> double& {
+        return jac[static_cast<std::size_t>(col * kN + row)];
+    };
     J(kX8CompVel, kX2HeaveVel) += c1Df * c.invM1;
     J(kX8CompVel, kX8CompVel) -= c1Df * c.invM1;
     J(kX10BlockVel, kX2HeaveVel) += c3Df * c.invM2;
@@ -165,7 +167,8 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     m.A.resize(n, n);
     for (Eigen::Index r = 0; r < n; ++r)
         for (Eigen::Index k = 0; k < n; ++k)
-            m.A(r, k) = J(m.states[static_cast<std::size_t>(r)], m.states[static_cast<std::size_t>(k)]);
+            m.A(r, k) =
+                J(m.states[static_cast<std::size_t>(r)], m.states[static_cast<std::size_t>(k)]);
 
     m.inputs = {{"heave", "m", "vessel heave x1"},
                 {"seal_force", "N", "force on the compensator m1, positive up (heave at zero)"}};

@@ -16,8 +16,8 @@
 // With FrictionLinearisation::kDropped the Coulomb terms and the pump loss are left out instead:
 // that is spec 14's linearisation, from which the modal table (15.4) is computed.
 //
-// Inputs (u):  "heave"      vessel heave x1, m: enters through x2 = u' and a_h = u'' too
-//                           (air spring, kh, c1 and dolly paths, swash row 3.2 via ks2 (ks3 a_h + x2))
+// Inputs (u):  "heave"      vessel heave x1, m; enters through x2 = u' and a_h = u'' too
+//                           (air spring, kh, c1 and dolly paths; swash row 3.2: ks2 (ks3 a_h + x2))
 //              "seal_force" force on the compensator m1, N, positive up, heave held at zero
 // Outputs (y): bit_load F_c N, rope_load T2 N, stroke x7 - x1 m, hook_load T3 N,
 //              lower_tension T4 N, bit_pos x_b m, and when active rod_end x1 + x5 m and
@@ -68,18 +68,18 @@ struct LinearModel {
     std::vector<std::string> stateNames;  // "x3", ..., "z2"
     std::vector<Channel> inputs;          // heave, seal_force
     std::vector<Channel> outputs;
-    Eigen::MatrixXd A;       // n x n, 1/s and 1/s^2 entries
-    Eigen::MatrixXd B0;      // n x m, coefficient of u
-    Eigen::MatrixXd B1;      // n x m, coefficient of u'
-    Eigen::MatrixXd B2;      // n x m, coefficient of u''
-    Eigen::MatrixXd C;       // p x n
-    Eigen::MatrixXd D0;      // p x m, coefficient of u
-    Eigen::MatrixXd D1;      // p x m, coefficient of u'
-    double omegaD = 0;       // describing-function frequency used, rad/s
-    double amplitude = 0;    // describing-function amplitude used, m
-    double sealDamping = 0;  // c1 + 4 F1/(pi w_d X) as used (c1_eff under linear_seal), N s/m
-    double dollyDamping = 0; // 4 F3/(pi w_d X), N s/m
-    double pumpDamping = 0;  // c_eq, 1/s
+    Eigen::MatrixXd A;        // n x n, 1/s and 1/s^2 entries
+    Eigen::MatrixXd B0;       // n x m, coefficient of u
+    Eigen::MatrixXd B1;       // n x m, coefficient of u'
+    Eigen::MatrixXd B2;       // n x m, coefficient of u''
+    Eigen::MatrixXd C;        // p x n
+    Eigen::MatrixXd D0;       // p x m, coefficient of u
+    Eigen::MatrixXd D1;       // p x m, coefficient of u'
+    double omegaD = 0;        // describing-function frequency used, rad/s
+    double amplitude = 0;     // describing-function amplitude used, m
+    double sealDamping = 0;   // c1 + 4 F1/(pi w_d X) as used (c1_eff under linear_seal), N s/m
+    double dollyDamping = 0;  // 4 F3/(pi w_d X), N s/m
+    double pumpDamping = 0;   // c_eq, 1/s
 
     int inputIndex(std::string_view name) const;   // -1 if unknown
     int outputIndex(std::string_view name) const;  // -1 if unknown

@@ -50,7 +50,8 @@ ModalResult calcModes(const LinearModel& lm) {
         mode.damping = -lam.real() / std::abs(lam);
         // displacement part of the eigenvector, rotated so the largest entry is real, scaled to 1
         Eigen::VectorXcd v(n);
-        for (Eigen::Index j = 0; j < n; ++j) v(j) = es.eigenvectors()(posRows[static_cast<std::size_t>(j)], i);
+        for (Eigen::Index j = 0; j < n; ++j)
+            v(j) = es.eigenvectors()(posRows[static_cast<std::size_t>(j)], i);
         Eigen::Index imax = 0;
         v.cwiseAbs().maxCoeff(&imax);
         const std::complex<double> ref = v(imax);

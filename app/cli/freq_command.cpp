@@ -58,23 +58,27 @@ bool parseNumber(const std::string& s, T& v) {
 double checkedFrequency(const std::string& all, const std::string& item) {
     double f = 0;
     if (!parseNumber(item, f) || !std::isfinite(f))
-        throw badFreq(all, "'" + item + "' is not a number (expected f1,f2,... or a:b:n[:log] in Hz)");
+        throw badFreq(all,
+                      "'" + item + "' is not a number (expected f1,f2,... or a:b:n[:log] in Hz)");
     if (!(f > 0.0) || f > kFreqMaxHz)
-        throw badFreq(all, "frequency " + formatNumber(f) + " Hz is outside the allowed range " +
-                               kRangeText);
+        throw badFreq(
+            all, "frequency " + formatNumber(f) + " Hz is outside the allowed range " + kRangeText);
     return f;
 }
 
-std::string unitPer(const Channel& out, const Channel& in) { return out.unit + "/" + in.unit; }
+std::string unitPer(const Channel& out, const Channel& in) {
+    return out.unit + "/" + in.unit;
+}
 
 void printTable(const FrequencyResponse& r, const LinearModel& m, const Scenario& sc) {
     std::printf("Small-signal frequency response of %s, input %s [%s] (%s)\n",
                 (sc.title.empty() ? sc.id : sc.title).c_str(), r.input.name.c_str(),
                 r.input.unit.c_str(), r.input.description.c_str());
-    std::printf("linearised at the balanced equilibrium, contact closed; describing functions at "
-                "w_d = %.4g rad/s, X = %.4g m: seal c1_eff = %.6g N s/m, dolly %.6g N s/m, "
-                "pump c_eq = %.4g 1/s\n",
-                m.omegaD, m.amplitude, m.sealDamping, m.dollyDamping, m.pumpDamping);
+    std::printf(
+        "linearised at the balanced equilibrium, contact closed; describing functions at "
+        "w_d = %.4g rad/s, X = %.4g m: seal c1_eff = %.6g N s/m, dolly %.6g N s/m, "
+        "pump c_eq = %.4g 1/s\n",
+        m.omegaD, m.amplitude, m.sealDamping, m.dollyDamping, m.pumpDamping);
     std::vector<std::string> header{"f [Hz]"};
     for (const auto& o : r.outputs) {
         header.push_back("|" + o.output.name + "| [" + unitPer(o.output, r.input) + "]");
@@ -188,8 +192,9 @@ std::vector<double> parseFrequencies(const std::string& text) {
 Command addFreqCommand(CLI::App& app) {
     auto opts = std::make_shared<FreqOptions>();
     auto* sub = app.add_subcommand(
-        "freq", "Frequency response of the small-signal model (issue 8): |H| and phase from "
-                "heave or seal force to bit load, rope load, stroke, ...");
+        "freq",
+        "Frequency response of the small-signal model (issue 8): |H| and phase from "
+        "heave or seal force to bit load, rope load, stroke, ...");
     addScenarioOptions(*sub, opts->source, false);
     sub->add_option("--input", opts->input,
                     "heave (vessel heave, per m) or seal_force (force on the compensator, per N); "
@@ -197,7 +202,8 @@ Command addFreqCommand(CLI::App& app) {
         ->type_name("NAME");
     sub->add_option("--f", opts->freqs,
                     "Frequencies in Hz: f1,f2,... or a:b:n (linear) or a:b:n:log; default "
-                    "0.02:20:400:log; allowed range " + kRangeText)
+                    "0.02:20:400:log; allowed range " +
+                        kRangeText)
         ->type_name("LIST|GRID");
     auto* json = sub->add_flag("--json", opts->json,
                                "JSON {\"input\", \"f_Hz\", \"outputs\": {name: {mag, phase_deg}}}");

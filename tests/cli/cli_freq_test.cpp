@@ -34,9 +34,11 @@ TEST(CliFreq, JsonHasExactlyTheIssueShapeOnTheDefaultGrid) {
     EXPECT_EQ(f.front().get<double>(), 0.02);
     EXPECT_EQ(f.back().get<double>(), 20.0);
     for (std::size_t k = 1; k < f.size(); ++k)
-        EXPECT_NEAR(f[k].get<double>() / f[k - 1].get<double>(), std::pow(1000.0, 1.0 / 399), 1e-12);
+        EXPECT_NEAR(f[k].get<double>() / f[k - 1].get<double>(), std::pow(1000.0, 1.0 / 399),
+                    1e-12);
     const auto& outs = j["outputs"];
-    for (const char* name : {"bit_load", "rope_load", "stroke"}) ASSERT_TRUE(outs.contains(name)) << name;
+    for (const char* name : {"bit_load", "rope_load", "stroke"})
+        ASSERT_TRUE(outs.contains(name)) << name;
     for (const auto& [name, o] : outs.items()) {
         ASSERT_EQ(o.size(), 2u) << name;
         ASSERT_EQ(o["mag"].size(), 400u) << name;
@@ -66,9 +68,8 @@ TEST(CliFreq, JsonHasExactlyTheIssueShapeOnTheDefaultGrid) {
 
 TEST(CliFreq, SealForceInputListAndSetOverrides) {
     TempDir tmp;
-    auto r = runCli({"freq", "--preset", "I1", "--input", "seal_force", "--f", "0.1, 1.9,4.3",
-                     "--json"},
-                    tmp);
+    auto r = runCli(
+        {"freq", "--preset", "I1", "--input", "seal_force", "--f", "0.1, 1.9,4.3", "--json"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto j = json::parse(r.out);
     EXPECT_EQ(j["input"], "seal_force");
@@ -109,7 +110,8 @@ TEST(CliFreq, CsvIsWrittenAtomicallyWithUnitsAndTextIsATable) {
     // nothing but the target in the directory (no temporary left behind)
     std::size_t files = 0;
     for (const auto& e : std::filesystem::directory_iterator(tmp.dir()))
-        files += e.path().extension() == ".csv" || e.path().filename().string().find("a3") != std::string::npos;
+        files += e.path().extension() == ".csv" ||
+                 e.path().filename().string().find("a3") != std::string::npos;
     EXPECT_EQ(files, 1u);
 
     r = runCli({"freq", "--preset", "A3", "--f", "0.1,1"}, tmp);
@@ -141,7 +143,8 @@ TEST_P(CliFreqBadInput, ExitsTwoWithOneLineNamingTheFieldAndRange) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CliFreqBadInput,
     ::testing::Values(
-        BadFreq{{"--f", "0:1:3"}, "--f '0:1:3': frequency 0 Hz is outside the allowed range (0, 1000] Hz"},
+        BadFreq{{"--f", "0:1:3"},
+                "--f '0:1:3': frequency 0 Hz is outside the allowed range (0, 1000] Hz"},
         BadFreq{{"--f", "-1"}, "outside the allowed range (0, 1000] Hz"},
         BadFreq{{"--f", "2000"}, "outside the allowed range (0, 1000] Hz"},
         BadFreq{{"--f", "0.1,abc"}, "'abc' is not a number"},

@@ -113,9 +113,10 @@ TEST(LinearModel, FeedForwardPolesAreSpec14s) {
     const double wd = 2 * kPi / 10.0;
     EXPECT_NEAR(m.pumpDamping, 8.0 / (3 * kPi) * 25.0 * 0.6 * wd, 1e-12);
     const Eigen::VectorXcd ev = m.A.eigenvalues();
-    const Cd pumpPole = (-m.pumpDamping + Cd(0, 1) * std::sqrt(4 * 625.0 - std::pow(m.pumpDamping, 2))) / 2.0;
-    for (const Cd want : {Cd(-50.0, 0.0), Cd(-1.0 / 60.0, 0.0), Cd(-42.857, 24.744), Cd(-42.857, -24.744),
-                          pumpPole, std::conj(pumpPole)}) {
+    const Cd pumpPole =
+        (-m.pumpDamping + Cd(0, 1) * std::sqrt(4 * 625.0 - std::pow(m.pumpDamping, 2))) / 2.0;
+    for (const Cd want : {Cd(-50.0, 0.0), Cd(-1.0 / 60.0, 0.0), Cd(-42.857, 24.744),
+                          Cd(-42.857, -24.744), pumpPole, std::conj(pumpPole)}) {
         double best = 1e9;
         for (Eigen::Index i = 0; i < ev.size(); ++i) best = std::min(best, std::abs(ev(i) - want));
         EXPECT_LT(best, 2e-3 * std::max(1.0, std::abs(want))) << want;
@@ -161,8 +162,8 @@ TEST(FeedForwardNotch, RodEndVanishesAtTheDesignFrequency) {
     struct Case {
         double T, tau, amp;
     };
-    for (const Case cs : {Case{10, 0.07, 0.6}, Case{15, 0.09, 1.0}, Case{6, 0.0, 0.3},
-                          Case{25, 0.15, 2.0}}) {
+    for (const Case cs :
+         {Case{10, 0.07, 0.6}, Case{15, 0.09, 1.0}, Case{6, 0.0, 0.3}, Case{25, 0.15, 2.0}}) {
         Params p = presetById("I1").params;
         p.set(P::heave_T, cs.T);
         p.set(P::tau_d, cs.tau);
@@ -192,9 +193,10 @@ TEST(FeedForwardNotch, BitLoadMinimumIsWithinTenPercentOfTheDesignFrequency) {
         const auto grid = logFrequencyGrid(fd / 3, fd * 3, 4001);
         const FrequencyResponse r = frequencyResponse(m, "heave", grid);
         const auto& mag = r.find("bit_load")->mag;
-        const auto k = static_cast<std::size_t>(std::min_element(mag.begin(), mag.end()) - mag.begin());
-        EXPECT_LT(std::abs(grid[k] - fd) / fd, 0.10) << cs.id << " T " << cs.T << ": minimum at "
-                                                     << grid[k] << " Hz";
+        const auto k =
+            static_cast<std::size_t>(std::min_element(mag.begin(), mag.end()) - mag.begin());
+        EXPECT_LT(std::abs(grid[k] - fd) / fd, 0.10)
+            << cs.id << " T " << cs.T << ": minimum at " << grid[k] << " Hz";
         // and it is a real dip: the response an octave away is several times larger
         EXPECT_GT(std::abs(at(m, "heave", "bit_load", 2 * fd)), 3 * mag[k]) << cs.id;
     }

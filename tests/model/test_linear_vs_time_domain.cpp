@@ -34,13 +34,13 @@ using Cd = std::complex<double>;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kHeaveAmp = 1e-3;   // m
+constexpr double kHeaveAmp = 1e-3;  // m
 // At 1-2 Hz the pump is within an octave of its 4 Hz resonance, where the phase of
 // kp1/(kp2 - w^2 + j c_eq w) is most sensitive to c_eq; the describing function's c_eq
 // (8/(3 pi) frp X w, spec 6.3) assumes an actuator rate X w, which the actuator there exceeds.
 // That error is proportional to X (0.8 % at 2 Hz with X = 1 mm), so the fast runs use less.
 constexpr double kHeaveAmpFast = 2e-4;  // m
-constexpr double kForceAmp = 100.0;  // N
+constexpr double kForceAmp = 100.0;     // N
 const std::vector<const char*> kOutputs{"bit_load", "rope_load", "stroke", "hook_load"};
 
 Params smallSignalParams(const char* id) {
@@ -95,19 +95,20 @@ Window windowFor(double f, double tEnd) {
 }
 
 class WindowSink : public SampleSink {
-public:
+  public:
     explicit WindowSink(double t0) : t0_(t0) {}
     void onSample(const Sample& s) override {
         if (s.t >= t0_ - 1e-9) rec.add(s.t, s.s);
     }
     Record rec;
-private:
+
+  private:
     double t0_;
 };
 
 // Test-only ODE: the product RHS plus an optional force F(t) = r(t) F0 sin(w t) on m1.
 class ForcedModel : public OdeSystem {
-public:
+  public:
     ForcedModel(const ModelConstants& c, HeaveInput heave, double force, double w, double ramp)
         : c_(c), heave_(std::move(heave)), force_(force), w_(w), ramp_(ramp) {}
     int rhs(double t, const double* x, double* xd) override {
@@ -120,7 +121,8 @@ public:
         return 0;
     }
     int witnesses(double, const double*, double*) override { return 0; }
-private:
+
+  private:
     const ModelConstants& c_;
     HeaveInput heave_;
     double force_, w_, ramp_;
@@ -137,8 +139,10 @@ double compare(const char* label, const LinearModel& m, const char* input, doubl
         const double err = std::abs(hTd - hLin) / std::abs(hLin);
         const double dMag = std::abs(hTd) / std::abs(hLin) - 1.0;
         const double dPh = std::arg(hTd / hLin) * 180.0 / kPi;
-        std::printf("  %-3s %-10s f %5.3f Hz  %-9s |H| %-11.5g  d|H| %+9.2e  dphase %+8.4f deg  |dH|/|H| %.2e\n",
-                    label, input, f, kOutputs[i], std::abs(hLin), dMag, dPh, err);
+        std::printf(
+            "  %-3s %-10s f %5.3f Hz  %-9s |H| %-11.5g  d|H| %+9.2e  dphase %+8.4f deg  |dH|/|H| "
+            "%.2e\n",
+            label, input, f, kOutputs[i], std::abs(hLin), dMag, dPh, err);
         EXPECT_LT(err, 0.01) << label << ' ' << input << ' ' << kOutputs[i] << " at " << f << " Hz";
         worst = std::max(worst, err);
     }
