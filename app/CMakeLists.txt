@@ -3,6 +3,7 @@
 add_library(heavelab_cli_core STATIC
   cli/atomic_file.cpp
   cli/cli_common.cpp
+  cli/compare_command.cpp
   cli/freq_command.cpp
   cli/info_commands.cpp
   cli/progress.cpp

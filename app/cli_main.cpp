@@ -1,6 +1,6 @@
 // heavelab-cli: the headless front end of the HeaveLab model (no Qt). Subcommands run one
 // scenario, sweep a parameter grid, list presets and parameters, print the linear modes and the
-// small-signal frequency response.
+// small-signal frequency response, and compare configurations side by side.
 // Argument parsing is CLI11's; each subcommand lives in app/cli/.
 #include <cstdio>
 #include <exception>
@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/cli_common.h"
+#include "cli/compare_command.h"
 #include "cli/freq_command.h"
 #include "cli/info_commands.h"
 #include "cli/run_command.h"
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
                "Run `heavelab-cli <command> --help` for the options of a command.");
     const std::vector<hc::Command> commands{
         hc::addRunCommand(app),     hc::addSweepCommand(app),   hc::addModesCommand(app),
-        hc::addFreqCommand(app),    hc::addPresetsCommand(app), hc::addParamsCommand(app)};
+        hc::addFreqCommand(app),    hc::addCompareCommand(app), hc::addPresetsCommand(app),
+        hc::addParamsCommand(app)};
 
     // CLI11 says only "A subcommand is required" for a mistyped command; name it instead
     if (argc > 1 && argv[1][0] != '-') {
