@@ -145,14 +145,15 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     const StateArray x0 = equilibriumState(lc, 0.0, 0.0);
     std::array<double, kStateSize * kStateSize> jac{};
     calcJacobian(lc, x0.data(), jac.data());
-    auto J = [&jac](int row, int col) -> double& {
-        return jac[static_cast<std::size_t>(col * kN + row)];
+    // jacAt(row, col) = d f_row / d x_col, column-major as calcJacobian writes it
+    auto jacAt = [&jac](int row, int col) -> double& {
+        return jac[static_cast<std::size_t>(col) * kStateSize + static_cast<std::size_t>(row)];
     };
-    J(kX8CompVel, kX2HeaveVel) += c1Df * c.invM1;
-    J(kX8CompVel, kX8CompVel) -= c1Df * c.invM1;
-    J(kX10BlockVel, kX2HeaveVel) += c3Df * c.invM2;
-    J(kX10BlockVel, kX10BlockVel) -= c3Df * c.invM2;
-    if (c.active) J(kX6ActVel, kX6ActVel) -= cEq / c.mp;
+    jacAt(kX8CompVel, kX2HeaveVel) += c1Df * c.invM1;
+    jacAt(kX8CompVel, kX8CompVel) -= c1Df * c.invM1;
+    jacAt(kX10BlockVel, kX2HeaveVel) += c3Df * c.invM2;
+    jacAt(kX10BlockVel, kX10BlockVel) -= c3Df * c.invM2;
+    if (c.active) jacAt(kX6ActVel, kX6ActVel) -= cEq / c.mp;
 
     // live states: heave is the input; frozen states of switched-off options are left out
     for (int i = kX3Swash; i < kN; ++i) {
@@ -168,7 +169,7 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     for (Eigen::Index r = 0; r < n; ++r)
         for (Eigen::Index k = 0; k < n; ++k)
             m.A(r, k) =
-                J(m.states[static_cast<std::size_t>(r)], m.states[static_cast<std::size_t>(k)]);
+                jacAt(m.states[static_cast<std::size_t>(r)], m.states[static_cast<std::size_t>(k)]);
 
     m.inputs = {{"heave", "m", "vessel heave x1"},
                 {"seal_force", "N", "force on the compensator m1, positive up (heave at zero)"}};
@@ -177,8 +178,8 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     m.B2 = Eigen::MatrixXd::Zero(n, 2);
     for (Eigen::Index r = 0; r < n; ++r) {
         const int s = m.states[static_cast<std::size_t>(r)];
-        m.B0(r, 0) = J(s, kX1HeavePos);  // k_h, k_air on m1
-        m.B1(r, 0) = J(s, kX2HeaveVel);  // c1 (+ seal DF), dolly DF, ks1 ks2/ms on the swash
+        m.B0(r, 0) = jacAt(s, kX1HeavePos);  // k_h, k_air on m1
+        m.B1(r, 0) = jacAt(s, kX2HeaveVel);  // c1 (+ seal DF), dolly DF, ks1 ks2/ms on the swash
     }
     // a_h enters only the swash row (3.2): ks1 ks2 ks3 a_h / ms
     if (c.active) m.B2(m.stateIndex(kX4SwashRate), 0) = c.ks1 * c.ks2 * c.ks3 / c.ms;

@@ -22,11 +22,11 @@ ModalResult calcModes(const LinearModel& lm) {
     // rod fixed"; the feed-forward chain does not feed back, so these are also eigenvalues of A.
     const std::vector<int> rows = lm.mechanicalRows();
     const auto n2 = static_cast<Eigen::Index>(rows.size());
-    Eigen::MatrixXd A(n2, n2);
+    Eigen::MatrixXd mech(n2, n2);
     for (Eigen::Index r = 0; r < n2; ++r)
         for (Eigen::Index k = 0; k < n2; ++k)
-            A(r, k) = lm.A(rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(k)]);
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+            mech(r, k) = lm.A(rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(k)]);
+    Eigen::EigenSolver<Eigen::MatrixXd> es(mech);
 
     // displacement states (x7, x9, ...) are the even spec indices of the mechanical block
     static constexpr std::array<const char*, 5> kDofNames{
