@@ -177,8 +177,7 @@ TEST(FeedForwardNotch, RodEndVanishesAtTheDesignFrequency) {
 
 // Heave -> bit load has its minimum near 1/heave_T; the air-spring (k_air, c1), seal and dolly
 // paths that bypass the actuator shift it a little (measured: -6.5 % for A1/A3/I1/A4 at 10 s,
-// -4.2 % for A3 retuned to 15 s, -9.5 % for I2 retuned to 6 s: the bypass paths grow with
-// frequency, c1_eff * omega, relative to the notch's width).
+// -4.2 % for A3 retuned to 15 s, -9.5 % for I2 retuned to 6 s).
 TEST(FeedForwardNotch, BitLoadMinimumIsWithinTenPercentOfTheDesignFrequency) {
     struct Case {
         const char* id;
