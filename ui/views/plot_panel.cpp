@@ -30,10 +30,10 @@ namespace {
 // visible extreme, 0.3 px is below what antialiased lines can show
 constexpr double kBucketPx = 2.0;
 constexpr double kSimplifyTolerancePx = 0.3;
-// Adaptive frame rate: a data-only change is drawn once it moves the picture by >= 1 px (at 1x
-// with a 60 s window that is ~12 Hz, at 10x and faster every tick); view changes, resets and
+// Adaptive frame rate: a data-only change is drawn once it moves the picture by >= 1.5 px (at 1x
+// with a 60 s window that is ~11 Hz, at 10x and faster every tick); view changes, resets and
 // the period after a parameter edit are drawn at the next tick.
-constexpr double kMinScrollPx = 1.0;
+constexpr double kMinScrollPx = 1.5;
 constexpr qint64 kPromptPeriodMs = 150;
 constexpr double kFastScrollPx = 60.0;  // per frame: the run scrolls a screen in < 1 s
 constexpr qint64 kFastFrameMs = 80;

@@ -75,6 +75,8 @@ public:
         setRubberBand(QChartView::NoRubberBand);
         setDragMode(QGraphicsView::NoDrag);
         setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
+        // every frame redraws the chart: skip the painter save/restore and AA margins per item
+        setOptimizationFlags(QGraphicsView::DontSavePainterState | QGraphicsView::DontAdjustForAntialiasing);
         setFrameShape(QFrame::NoFrame);
         setCursor(Qt::CrossCursor);
         setMinimumSize(200, 80);
