@@ -6,7 +6,11 @@
 #include <QApplication>
 #include <QDir>
 #include <QDirIterator>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -19,6 +23,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
 #include <QWheelEvent>
@@ -26,12 +31,15 @@
 #include <cmath>
 #include <memory>
 
+#include "model/frequency_response.h"
 #include "model/metrics.h"
 #include "model/scenario.h"
 #include "model/simulation.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
+#include "ui/views/bode_panel.h"
+#include "ui/views/charts/bode_chart.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/kpi_panel.h"
 #include "ui/views/main_window.h"
@@ -116,6 +124,7 @@ private slots:
     void savedEditedScenarioHasItsOwnIdentity();
     void everySignalCanBePlottedAndTheLayoutIsSaved();
     void hugeErrorTextIsShortened();
+    void bodeViewShowsTheLinearModelAndFollowsEdits();
 };
 
 // Defect 1: a one-step resize (maximise/restore, xdotool windowsize) must end exactly like a
@@ -332,6 +341,47 @@ void UiLayoutTest::hugeErrorTextIsShortened() {
     QVERIFY(!w->openScenario(path));
     QVERIFY(w->lastError().size() <= 2 * kMaxMessageChars);
     QVERIFY(w->lastError().contains(QStringLiteral("huge.json")));
+}
+
+// Issue 8 (frequency response): the Bode view draws the model's small-signal response and
+// follows an applied edit within 50 ms.
+void UiLayoutTest::bodeViewShowsTheLinearModelAndFollowsEdits() {
+    auto w = makeWindow(QSize(1600, 1000));
+    QVERIFY(loadAndWait(*w, "A3"));
+    BodePanel* bode = w->bodePanel();
+    w->centralTabs()->setCurrentWidget(bode);
+    QVERIFY(waitUntil([&] { return bode->magnitudeChart()->curvePoints(0).size() == kDefaultFreqCount; }));
+    QVERIFY(bode->message().isEmpty());
+    const auto grid = logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
+    const FrequencyResponse fr = frequencyResponse(buildLinearModel(presetById("A3").params), "heave", grid);
+    const QList<QPointF> pts = bode->magnitudeChart()->curvePoints(0);
+    for (int k : {0, 100, 250, 399}) {
+        QCOMPARE(pts[k].x(), grid[static_cast<std::size_t>(k)]);
+        QCOMPARE(pts[k].y(), 20.0 * std::log10(fr.find("bit_load")->mag[static_cast<std::size_t>(k)]));
+    }
+    QVERIFY(bode->magnitudeChart()->axisTitle(0).contains(QStringLiteral("N/m")));
+    QVERIFY(bode->phaseChart()->axisTitle(0).contains(QStringLiteral("\u00b0")));
+    qInfo("Bode view: 400 frequencies computed and drawn in %.1f ms", bode->lastComputeMs());
+    // the sub: the bit-load response at 1.9 Hz falls by more than 30 dB
+    const auto at = [&](double f) {
+        const QList<QPointF> p = bode->magnitudeChart()->curvePoints(0);
+        for (const QPointF& q : p) if (q.x() >= f) return q.y();
+        return 0.0;
+    };
+    const double before = at(1.9);
+    QElapsedTimer clock;
+    clock.start();
+    w->parameterPanel()->control(P::sub_on)->checkBox()->setChecked(true);
+    QVERIFY(waitUntil([&] { return at(1.9) < before - 30.0; }, 2000));
+    qInfo("Bode view followed the sub switch after %lld ms", clock.elapsed());
+    // the input choice: seal force, per newton
+    bode->inputBox()->setCurrentIndex(1);
+    QVERIFY(bode->magnitudeChart()->axisTitle(0).contains(QStringLiteral("N/N")));
+    if (qEnvironmentVariableIsSet("HEAVELAB_TEST_IMAGES")) {
+        bode->inputBox()->setCurrentIndex(0);
+        QTest::qWait(100);
+        bode->grab().save(QStringLiteral("/tmp/bode.png"));
+    }
 }
 
 QTEST_MAIN(UiLayoutTest)

@@ -5,7 +5,9 @@ add_library(heavelab_views STATIC
   axis_scaler.h axis_scaler.cpp
   decimator.h decimator.cpp
   charts/chart_widget.h charts/chart_widget.cpp
+  charts/bode_chart.h charts/bode_chart.cpp
   plot_panel.h plot_panel.cpp
+  bode_panel.h bode_panel.cpp
   display_units.h display_units.cpp
   wheel_guard.h wheel_guard.cpp
   param_control.h param_control.cpp

@@ -23,6 +23,7 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -32,6 +33,7 @@
 #include <filesystem>
 
 #include "model/plausibility.h"
+#include "ui/views/bode_panel.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/display_units.h"
 #include "ui/views/kpi_panel.h"
@@ -82,7 +84,15 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
     plot_ = new PlotPanel(this);
     plot_->setStore(&controller_->runStore());
-    setCentralWidget(plot_);
+    bode_ = new BodePanel(this);
+    tabs_ = new QTabWidget(this);
+    tabs_->setObjectName(QStringLiteral("centralTabs"));
+    tabs_->setDocumentMode(true);
+    tabs_->addTab(plot_, tr("Time series"));
+    tabs_->addTab(bode_, tr("Frequency response"));
+    tabs_->setTabToolTip(1, tr("Small-signal response from heave or seal force to bit load, rope load "
+                               "and stroke; follows every edit"));
+    setCentralWidget(tabs_);
     buildActions();
     buildMenus();
     buildToolBar();
@@ -466,6 +476,7 @@ void MainWindow::updateRunActions() {
 void MainWindow::onParamsApplied(const ParamsReport& r) {
     document_.setParams(r.params);
     params_->setParams(r.params);
+    bode_->setParams(r.params);  // the frequency response follows every applied edit
     updateTitle();
     plot_->drawPromptly();  // the edit's effect is on screen within ~100 ms
     if (!r.message.isEmpty()) showInfo(r.message);

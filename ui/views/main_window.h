@@ -26,9 +26,11 @@ class QMenu;
 class QProgressBar;
 class QToolButton;
 class QSpinBox;
+class QTabWidget;
 
 namespace heavelab::ui {
 
+class BodePanel;
 class KpiPanel;
 class ParameterPanel;
 class PlotPanel;
@@ -52,6 +54,8 @@ public:
     PlotPanel* plotPanel() const { return plot_; }
     ParameterPanel* parameterPanel() const { return params_; }
     KpiPanel* kpiPanel() const { return kpi_; }
+    BodePanel* bodePanel() const { return bode_; }
+    QTabWidget* centralTabs() const { return tabs_; }
 
     // Scenario handling. Each returns false (and reports lastError()) on failure.
     bool loadPreset(const QString& id);
@@ -118,6 +122,8 @@ private:
     PlotPanel* plot_ = nullptr;
     ParameterPanel* params_ = nullptr;
     KpiPanel* kpi_ = nullptr;
+    BodePanel* bode_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
     ScenarioDocument document_;
     std::uint64_t runId_ = 0;   // newest run seen (batches, KPIs)
     bool trimWarned_ = false;

@@ -1,0 +1,158 @@
+#include "ui/views/bode_panel.h"
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <exception>
+
+#include "model/frequency_response.h"
+#include "model/heave.h"
+#include "model/modal.h"
+#include "ui/session/messages.h"
+#include "ui/views/charts/bode_chart.h"
+#include "ui/views/trace_catalog.h"
+
+namespace heavelab::ui {
+namespace {
+
+struct Shown {
+    const char* output;  // linear-model output name
+    Sig sig;             // its trace-catalog entry (colour, label)
+    int axis;            // 0 forces, 1 the stroke
+};
+constexpr Shown kShown[] = {
+    {"bit_load", Sig::bit_load, 0}, {"rope_load", Sig::rope_load, 0}, {"stroke", Sig::stroke, 1}};
+
+double dB(double mag) { return 20.0 * std::log10(std::max(mag, 1e-300)); }
+
+}  // namespace
+
+BodePanel::BodePanel(QWidget* parent) : QWidget(parent) {
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(4, 4, 4, 4);
+    col->setSpacing(2);
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel(tr("From"), this));
+    input_ = new QComboBox(this);
+    input_->addItem(tr("vessel heave x1"), QStringLiteral("heave"));
+    input_->addItem(tr("seal force on the compensator"), QStringLiteral("seal_force"));
+    input_->setToolTip(tr("Heave: how the waves reach the string. Seal force: how the friction "
+                          "spikes at each stroke reversal reach it."));
+    row->addWidget(input_, 1);
+    col->addLayout(row);
+    info_ = new QLabel(this);
+    info_->setWordWrap(true);
+    QFont f = info_->font();
+    f.setPointSizeF(8);
+    info_->setFont(f);
+    col->addWidget(info_);
+    mag_ = new BodeChart(this);
+    phase_ = new BodeChart(this);
+    std::vector<BodeChart::Curve> curves;
+    for (const Shown& s : kShown) {
+        const TraceInfo& t = traceInfo(s.sig);
+        curves.push_back({t.label.section(QLatin1Char(' '), 0, -1).section(QStringLiteral(" ("), 0, 0), t.color,
+                          s.axis, s.axis == 1 ? Qt::DashLine : Qt::SolidLine});
+    }
+    mag_->setCurves(curves);
+    for (auto& c : curves) c.axis = 0;
+    phase_->setCurves(curves);
+    col->addWidget(mag_, 3);
+    col->addWidget(phase_, 2);
+    connect(input_, &QComboBox::currentIndexChanged, this, [this] { recompute(); });
+    recompute();
+}
+
+QString BodePanel::message() const { return info_->property("error").toString(); }
+
+void BodePanel::setParams(const Params& p) {
+    if (p == params_ && !message().isEmpty()) return;
+    params_ = p;
+    recompute();
+}
+
+void BodePanel::recompute() {
+    QElapsedTimer clock;
+    clock.start();
+    const QString input = input_->currentData().toString();
+    const std::vector<double> grid = logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
+    FrequencyResponse fr;
+    ModalResult modes;
+    try {
+        fr = frequencyResponse(buildLinearModel(params_), input.toStdString(), grid);
+        modes = calcModes(params_);
+    } catch (const std::exception& e) {
+        const QString why = shortMessage(e.what());
+        info_->setText(tr("No frequency response: %1").arg(why));
+        info_->setProperty("error", why);
+        for (int i = 0; i < 3; ++i) {
+            mag_->setCurvePoints(i, {});
+            phase_->setCurvePoints(i, {});
+        }
+        return;
+    }
+    info_->setProperty("error", QString());
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for (int i = 0; i < 3; ++i) {
+        const OutputResponse* o = fr.find(kShown[i].output);
+        QList<QPointF> m, ph;
+        if (o != nullptr) {
+            m.reserve(static_cast<qsizetype>(grid.size()));
+            ph.reserve(static_cast<qsizetype>(grid.size()));
+            for (std::size_t k = 0; k < grid.size(); ++k) {
+                const double v = dB(o->mag[k]);
+                m.append(QPointF(grid[k], v));
+                ph.append(QPointF(grid[k], o->phaseDeg[k]));
+                const int a = kShown[i].axis;
+                lo[a] = std::min(lo[a], v);
+                hi[a] = std::max(hi[a], v);
+            }
+        }
+        mag_->setCurvePoints(i, m);
+        phase_->setCurvePoints(i, ph);
+    }
+    const QString per = input == QLatin1String("heave") ? QStringLiteral("m") : QStringLiteral("N");
+    mag_->setYAxis(0, lo[0], hi[0], tr("|H| [dB re 1 N/%1]").arg(per));
+    mag_->setYAxis(1, lo[1], hi[1], tr("Stroke [dB re 1 m/%1]").arg(per));
+    phase_->setYAxis(0, -180, 180, tr("Phase [\u00b0]"), 90.0);
+
+    std::vector<std::pair<double, QString>> marks;
+    for (const Mode& md : modes.modes)
+        if (md.freqHz > 0) marks.emplace_back(md.freqHz, QStringLiteral("%1 Hz").arg(md.freqHz, 0, 'f', 2));
+    mag_->setMarkers(marks);
+    phase_->setMarkers(marks);
+    double b0 = 0, b1 = 0;
+    QString band;
+    if (params_.heaveType() == HeaveType::kRegular) {
+        const double fw = 1.0 / params_[P::heave_T];
+        b0 = fw * 0.97;
+        b1 = fw * 1.03;
+        band = tr("wave %1 Hz").arg(fw, 0, 'f', 3);
+    } else {
+        // where S(omega) >= 5 % of its peak
+        double peak = 0;
+        std::vector<double> s(grid.size());
+        for (std::size_t k = 0; k < grid.size(); ++k) {
+            s[k] = jonswapSpectrum(2 * M_PI * grid[k], params_[P::Hs], params_[P::Tp], params_[P::gamma]);
+            peak = std::max(peak, s[k]);
+        }
+        for (std::size_t k = 0; k < grid.size(); ++k)
+            if (s[k] >= 0.05 * peak) {
+                if (b0 == 0) b0 = grid[k];
+                b1 = grid[k];
+            }
+        band = tr("JONSWAP sea");
+    }
+    mag_->setBand(b0, b1, band);
+    phase_->setBand(b0, b1, QString());
+    computeMs_ = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    info_->setText(tr("Small-signal model about the balanced equilibrium (contact closed; seal and "
+                      "dolly friction as describing-function dampers at the heave amplitude). "
+                      "Dotted: natural frequencies. Shaded: the waves."));
+}
+
+}  // namespace heavelab::ui
