@@ -15,6 +15,7 @@ add_library(heavelab_model STATIC
   scenario.cpp
   csv_writer.cpp
   signal_table.cpp
+  lanes.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(heavelab_model

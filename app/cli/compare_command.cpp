@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/lanes.h"
 #include "model/metrics.h"
 #include "model/simulation.h"
 #include "text_table.h"
@@ -34,12 +35,6 @@ struct Lane {
     std::string error;  // empty = ok
     bool solverFailure = false;
 };
-
-// The keys every lane takes from lane A: the sea, the run length and the metric window.
-bool sharedKey(const ParamSpec& s) {
-    return s.group == ParamGroup::kHeave || s.group == ParamGroup::kMetrics ||
-           s.group == ParamGroup::kRun;
-}
 
 Scenario loadLane(const std::string& text) {
     try {
@@ -100,12 +95,10 @@ void execute(const CompareOptions& o) {
         Lane lane{std::string(1, static_cast<char>('B' + i)), loadLane(o.with[i]), {}, {}, false};
         Params& p = lane.scenario.params;
         std::string differing;
-        for (const auto& s : paramTable()) {
-            if (!sharedKey(s) || p[s.id] == a[s.id]) continue;
-            if (s.group == ParamGroup::kHeave)
+        for (const auto& s : paramTable())
+            if (sharedWithLaneA(s) && s.group == ParamGroup::kHeave && p[s.id] != a[s.id])
                 differing += (differing.empty() ? "" : ", ") + std::string(s.key);
-            p.setRaw(s.id, a[s.id]);
-        }
+        p = onTheSeaOf(p, a);  // the sea, run length, metric window and output grid of lane A
         if (!differing.empty())
             std::cerr << "heavelab-cli: note: lane " << lane.letter << " (" << lane.scenario.id
                       << ") runs on lane A's sea; its own heave settings (" << differing

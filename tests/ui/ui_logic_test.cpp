@@ -363,11 +363,12 @@ void UiLogicTest::mailboxKeepsLatestValuePerKey() {
     EditMailbox box;
     for (int i = 0; i <= 100; ++i) box.post(P::heave_amp, 0.01 * i);
     box.post(P::D_sea, 500);
+    box.post(1, P::D_sea, 300);  // lane B: its own key
     const auto edits = box.take();
-    QCOMPARE(edits.size(), std::size_t{2});
-    for (const auto& [id, v] : edits) {
-        if (id == P::heave_amp) QCOMPARE(v, 1.0);
-        else QCOMPARE(v, 500.0);
+    QCOMPARE(edits.size(), std::size_t{3});
+    for (const ParamEdit& e : edits) {
+        if (e.id == P::heave_amp) QCOMPARE(e.value, 1.0);
+        else QCOMPARE(e.value, e.lane == 0 ? 500.0 : 300.0);
     }
     QVERIFY(box.empty());
 }

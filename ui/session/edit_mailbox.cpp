@@ -2,18 +2,21 @@
 
 namespace heavelab::ui {
 
-void EditMailbox::post(P id, double value) {
+void EditMailbox::post(int lane, P id, double value) {
     const std::lock_guard lock(mutex_);
-    pending_[id] = value;
+    pending_[{lane, id}] = value;
 }
 
-std::vector<std::pair<P, double>> EditMailbox::take() {
-    std::map<P, double> out;
+std::vector<ParamEdit> EditMailbox::take() {
+    std::map<std::pair<int, P>, double> out;
     {
         const std::lock_guard lock(mutex_);
         out.swap(pending_);
     }
-    return {out.begin(), out.end()};
+    std::vector<ParamEdit> edits;
+    edits.reserve(out.size());
+    for (const auto& [key, v] : out) edits.push_back({key.first, key.second, v});
+    return edits;
 }
 
 bool EditMailbox::empty() const {

@@ -13,20 +13,21 @@ namespace {
 
 class CsvOut : public SampleSink {
 public:
-    CsvOut(QSaveFile& file, long rows, const std::function<void(long, long)>& progress,
-           const std::atomic<bool>& cancel)
-        : file_(file), rows_(rows), progress_(progress), cancel_(cancel) {
-        writeCsvHeader(buf_);
-    }
+    CsvOut(QSaveFile& file, long rows, long doneBefore, long total, const std::string& prefix,
+           const std::function<void(long, long)>& progress, const std::atomic<bool>& cancel)
+        : file_(file), rows_(rows), done_(doneBefore), total_(total), prefix_(prefix),
+          progress_(progress), cancel_(cancel) {}
     void onSample(const Sample& s) override {
         if (n_ >= rows_ || stop_) return;
+        buf_ << prefix_;
         writeCsvRow(buf_, s);
         if (++n_ % 8192 == 0) {
             flush();
-            if (progress_) progress_(n_, rows_);
+            if (progress_) progress_(done_ + n_, total_);
             if (cancel_.load()) stop_ = true;
         }
     }
+    std::ostringstream& buffer() { return buf_; }
     bool flush() {
         const std::string_view v = buf_.view();
         const bool ok = file_.write(v.data(), static_cast<qint64>(v.size())) == static_cast<qint64>(v.size());
@@ -40,6 +41,8 @@ public:
 private:
     QSaveFile& file_;
     long rows_;
+    long done_, total_;
+    std::string prefix_;
     const std::function<void(long, long)>& progress_;
     const std::atomic<bool>& cancel_;
     std::ostringstream buf_;
@@ -47,24 +50,17 @@ private:
     bool stop_ = false;
 };
 
-}  // namespace
-
-QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
-                       const std::function<void(long, long)>& progress,
-                       const std::atomic<bool>& cancel) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-    CsvOut out(file, rows, progress, cancel);
+// Replays one recipe into out; false if it could not be recomputed (err says why).
+bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
     try {
         Simulation sim(recipe.initial);
         const double dt = recipe.initial[P::dt_out];
         sim.advanceTo(0.0, out);
         for (const RecipeEdit& e : recipe.edits) {
             if (e.k >= rows || out.stopped()) break;
-            // chunked like the live run would be irrelevant: output is chunk-independent
+            // the output does not depend on where advanceTo() chunks end (tests/model)
             while (sim.sampleIndex() < e.k && !out.stopped())
-                sim.advanceTo(std::min(static_cast<double>(e.k), static_cast<double>(sim.sampleIndex() + 20000)) * dt, out);
+                sim.advanceTo(static_cast<double>(std::min(e.k, sim.sampleIndex() + 20000)) * dt, out);
             sim.setParams(e.params);
         }
         const double dtNow = sim.params()[P::dt_out];
@@ -73,20 +69,60 @@ QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
     } catch (const SimulationError&) {
         // the live run failed at the same point: what was recorded is what we write
     } catch (const std::exception& e) {
-        file.cancelWriting();
-        return QStringLiteral("cannot recompute the run: %1").arg(QString::fromUtf8(e.what()));
+        err = QStringLiteral("cannot recompute the run: %1").arg(QString::fromUtf8(e.what()));
+        return false;
     }
-    if (cancel.load()) {
-        file.cancelWriting();
-        return QStringLiteral("cancelled");
-    }
-    if (!out.flush() || out.stopped()) {
-        file.cancelWriting();
+    return true;
+}
+
+}  // namespace
+
+QString writeLanesCsv(const std::vector<LaneRecipe>& lanes, long rows, const QString& path,
+                      const std::function<void(long, long)>& progress,
+                      const std::atomic<bool>& cancel) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
         return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    const bool laneColumn = lanes.size() > 1 || (lanes.size() == 1 && !lanes.front().label.isEmpty());
+    {
+        std::ostringstream header;
+        if (laneColumn) header << "lane,";
+        writeCsvHeader(header);
+        const std::string h = header.str();
+        if (file.write(h.data(), static_cast<qint64>(h.size())) != static_cast<qint64>(h.size())) {
+            file.cancelWriting();
+            return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+        }
+    }
+    const long total = rows * static_cast<long>(lanes.size());
+    long done = 0;
+    for (const LaneRecipe& lane : lanes) {
+        CsvOut out(file, rows, done, total, laneColumn ? lane.label.toStdString() + "," : std::string(),
+                   progress, cancel);
+        QString err;
+        if (!replay(lane.recipe, rows, out, err)) {
+            file.cancelWriting();
+            return err;
+        }
+        if (cancel.load()) {
+            file.cancelWriting();
+            return QStringLiteral("cancelled");
+        }
+        if (!out.flush() || out.stopped()) {
+            file.cancelWriting();
+            return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+        }
+        done += out.count();
     }
     if (!file.commit()) return QStringLiteral("cannot save %1: %2").arg(path, file.errorString());
-    if (progress) progress(out.count(), rows);
+    if (progress) progress(done, total);
     return {};
+}
+
+QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
+                       const std::function<void(long, long)>& progress,
+                       const std::atomic<bool>& cancel) {
+    return writeLanesCsv({{QString(), recipe}}, rows, path, progress, cancel);
 }
 
 }  // namespace heavelab::ui

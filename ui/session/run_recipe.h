@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "model/params.h"
@@ -26,6 +27,17 @@ struct RunRecipe {
     Params initial;   // as the worker runs it (open-ended t_end)
     std::vector<RecipeEdit> edits;
 };
+
+struct LaneRecipe {
+    QString label;    // the lane column's value ("A"); empty for a single run (no lane column)
+    RunRecipe recipe;
+};
+
+// Several lanes in one file: header "lane," + the CLI's, then each lane's rows prefixed with its
+// label, lane after lane. One lane with an empty label: exactly writeRecipeCsv().
+QString writeLanesCsv(const std::vector<LaneRecipe>& lanes, long rows, const QString& path,
+                      const std::function<void(long, long)>& progress,
+                      const std::atomic<bool>& cancel);
 
 // Recomputes samples 0 .. rows-1 of the recipe and writes them as heavelab-cli CSV to path
 // (atomically). progress(done, total) is called now and then; cancel aborts (nothing written).

@@ -23,6 +23,10 @@
 
 namespace heavelab::ui {
 
+// Comparison lanes: A (the scenario) and up to two more configurations on the same sea.
+inline constexpr int kMaxLanes = 3;
+inline QString laneName(int lane) { return QString(QChar(u'A' + lane)); }
+
 // Speed factor meaning "as fast as possible" (wall-clock bounded chunks, no pacing).
 inline constexpr double kAsFastAsPossible = std::numeric_limits<double>::infinity();
 // "No stop time".
@@ -45,6 +49,7 @@ using SignalRow = std::array<float, kSignalCount>;
 // view of the old run first.
 struct SimBatch {
     std::uint64_t runId = 0;
+    int lane = 0;
     double dt = 0.005;          // s between rows (dt_out of the run)
     long firstRow = 0;          // oldest row still in the record
     long rows = 0;              // rows [firstRow, rows) are readable
@@ -56,6 +61,7 @@ enum class RunState { kPaused, kRunning, kFailed };
 
 struct RunStatus {
     RunState state = RunState::kPaused;
+    int lanes = 1;               // lanes running in lockstep
     std::uint64_t runId = 0;
     double simTime = 0;          // time of the last sample, s
     double realTimeFactor = 0;   // simulated s per wall s (last measured)
@@ -77,6 +83,7 @@ enum class KpiMode {
 
 struct KpiResult {
     std::uint64_t runId = 0;
+    int lane = 0;
     KpiMode mode = KpiMode::kLastPeriods;
     long k0 = 0;
     long k1 = 0;
@@ -93,6 +100,7 @@ struct KpiResult {
 
 // Answer of the worker to a parameter edit or a scenario load.
 struct ParamsReport {
+    int lane = 0;            // -1: the lane set changed (every lane's parameters follow)
     EditEffect effect = EditEffect::kNone;
     QStringList keys;        // edited keys ("*" for a whole scenario)
     Params params;           // the parameters the model now runs with (authoritative)

@@ -14,8 +14,10 @@ void SimController::post(F&& f) {
 }
 
 SimController::SimController(const Params& initial, QObject* parent, const QString& recordBase)
-    : QObject(parent), dir_(recordBase), mailbox_(std::make_shared<EditMailbox>()),
-      store_(dir_.path()), params_(initial) {
+    : QObject(parent), dir_(recordBase), mailbox_(std::make_shared<EditMailbox>()) {
+    params_.fill(initial);
+    for (int i = 0; i < kMaxLanes; ++i)
+        stores_[static_cast<std::size_t>(i)] = std::make_unique<RunStore>(SimWorker::laneRecordDir(dir_.path(), i));
     qRegisterMetaType<SimBatch>();
     qRegisterMetaType<RunStatus>();
     qRegisterMetaType<KpiResult>();
@@ -28,7 +30,8 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
 
     // worker -> UI: queued (different threads), value types only
     connect(worker_, &SimWorker::batchReady, this, [this](const SimBatch& b) {
-        store_.apply(b);
+        if (b.lane < 0 || b.lane >= kMaxLanes) return;
+        stores_[static_cast<std::size_t>(b.lane)]->apply(b);
         emit batchReady(b);
     });
     connect(worker_, &SimWorker::kpiReady, this, &SimController::kpiReady);
@@ -42,14 +45,18 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
             });
     connect(worker_, &SimWorker::statusChanged, this, [this](const RunStatus& st) {
         status_ = st;
+        for (int i = st.lanes; i < kMaxLanes; ++i) stores_[static_cast<std::size_t>(i)]->clear();
         emit statusChanged(st);
     });
-    connect(worker_, &SimWorker::paramsApplied, this, [this](const ParamsReport& r) {
-        params_ = r.params;
+    auto mirror = [this](const ParamsReport& r) {
+        if (r.lane >= 0 && r.lane < kMaxLanes) params_[static_cast<std::size_t>(r.lane)] = r.params;
+    };
+    connect(worker_, &SimWorker::paramsApplied, this, [this, mirror](const ParamsReport& r) {
+        mirror(r);
         emit paramsApplied(r);
     });
-    connect(worker_, &SimWorker::paramsRejected, this, [this](const ParamsReport& r) {
-        params_ = r.params;
+    connect(worker_, &SimWorker::paramsRejected, this, [this, mirror](const ParamsReport& r) {
+        if (r.keys != QStringList{QStringLiteral("*")} || r.lane < laneCount()) mirror(r);
         emit paramsRejected(r);
     });
 
@@ -73,7 +80,7 @@ void SimController::shutdown() {
     QThreadPool::globalInstance()->waitForDone();  // a cancelled export stops within one chunk
     delete worker_;  // the thread has finished: safe to delete from here
     worker_ = nullptr;
-    store_.clear();  // unmap before the directory goes
+    for (auto& st : stores_) st->clear();  // unmap before the directory goes
 }
 
 void SimController::start() { post([w = worker_] { w->start(); }); }
@@ -89,14 +96,22 @@ void SimController::setKpiPeriods(double periods) {
     post([w = worker_, periods] { w->setKpiPeriods(periods); });
 }
 
-void SimController::postEdit(P id, double value) {
-    mailbox_->post(id, value);
+void SimController::postEdit(int lane, P id, double value) {
+    mailbox_->post(lane, id, value);
     // nudge: applies the edit promptly also while paused (the tick drains it otherwise)
     post([w = worker_] { w->drainEdits(); });
 }
 
-void SimController::loadParams(const Params& params) {
-    post([w = worker_, params] { w->loadParams(params); });
+void SimController::loadParams(int lane, const Params& params) {
+    post([w = worker_, lane, params] { w->loadParams(lane, params); });
+}
+
+void SimController::addLane(const Params& params) {
+    post([w = worker_, params] { w->addLane(params); });
+}
+
+void SimController::removeLane(int lane) {
+    post([w = worker_, lane] { w->removeLane(lane); });
 }
 
 void SimController::exportCsv(const QString& path) {

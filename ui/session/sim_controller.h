@@ -16,6 +16,7 @@
 #include <QObject>
 #include <QThread>
 
+#include <array>
 #include <atomic>
 #include <memory>
 
@@ -47,17 +48,23 @@ public:
     void setKpiPeriods(double periods);
     void setKpiMode(KpiMode mode);
     void requestKpi();
-    // Coalesced: only the latest value per key reaches the model at its next tick.
-    void postEdit(P id, double value);
-    void loadParams(const Params& params);
+    // Coalesced: only the latest value per lane and key reaches the model at its next tick.
+    void postEdit(int lane, P id, double value);
+    void postEdit(P id, double value) { postEdit(0, id, value); }
+    void loadParams(int lane, const Params& params);  // restarts every lane
+    void loadParams(const Params& params) { loadParams(0, params); }
+    void addLane(const Params& params);  // on lane A's sea; restarts every lane
+    void removeLane(int lane);
     // Asynchronous (recomputes the run on a pool thread): csvProgress(), then csvExported().
     void exportCsv(const QString& path);
     void cancelCsvExport();
     bool csvExportRunning() const { return csvCancel_ != nullptr; }
 
     const RunStatus& status() const { return status_; }
-    const Params& params() const { return params_; }   // what the model runs with
-    const RunStore& runStore() const { return store_; }
+    // what the model runs with, per lane (A = 0)
+    const Params& params(int lane = 0) const { return params_[static_cast<std::size_t>(lane)]; }
+    const RunStore& runStore(int lane = 0) const { return *stores_[static_cast<std::size_t>(lane)]; }
+    int laneCount() const { return status_.lanes; }
     QString recordDirectory() const { return dir_.path(); }
     bool isRunning() const { return status_.state == RunState::kRunning; }
     // Stops the worker and joins the thread (idempotent; the destructor calls it).
@@ -82,9 +89,9 @@ private:
     std::shared_ptr<EditMailbox> mailbox_;
     QThread thread_;
     SimWorker* worker_ = nullptr;  // lives on thread_; deleted after the thread has finished
-    RunStore store_;
+    std::array<std::unique_ptr<RunStore>, kMaxLanes> stores_;
     RunStatus status_;
-    Params params_;
+    std::array<Params, kMaxLanes> params_;
     std::shared_ptr<std::atomic<bool>> csvCancel_;  // non-null while an export runs
 };
 

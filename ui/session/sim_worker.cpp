@@ -1,5 +1,6 @@
 #include "ui/session/sim_worker.h"
 
+#include <QDir>
 #include <QThreadPool>
 #include <QTimer>
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <exception>
 
+#include "model/lanes.h"
 #include "model/plausibility.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
@@ -26,27 +28,58 @@ constexpr double kMaxWallStep = 0.1;            // after a stall, do not try to 
 // The output grid point at or below t (the model emits samples t_k = k dt_out <= t).
 double gridFloor(double t, double dt) { return std::floor(t / dt + 1e-9) * dt; }
 
-QStringList keyNames(const std::vector<std::pair<P, double>>& edits) {
-    QStringList keys;
-    for (const auto& e : edits) keys << qstr(paramSpec(e.first).key);
-    return keys;
+ParamsReport report(int lane, EditEffect effect, QStringList keys, const Params& p, QString message,
+                    double t) {
+    ParamsReport r;
+    r.lane = lane;
+    r.effect = effect;
+    r.keys = std::move(keys);
+    r.params = p;
+    r.message = std::move(message);
+    r.t = t;
+    return r;
 }
+
+const QStringList kAll{QStringLiteral("*")};
 
 }  // namespace
 
 class SimWorker::Sink : public SampleSink {
 public:
-    explicit Sink(SimWorker& w) : w_(w) {}
-    void onSample(const Sample& s) override { w_.onSample(s); }
+    Sink(SimWorker& w, Lane& lane) : w_(w), lane_(lane) {}
+    void onSample(const Sample& s) override { w_.onSample(lane_, s); }
 
 private:
     SimWorker& w_;
+    Lane& lane_;
 };
+
+struct SimWorker::Lane {
+    int index = 0;
+    Params params;  // user-facing (scenario t_end kept)
+    std::unique_ptr<Simulation> sim;
+    std::unique_ptr<Sink> sink;
+    std::unique_ptr<RecordWriter> record;
+    RunRecipe recipe;
+    SimBatch pending;
+    StrokeReversalDetector reversals;
+    LiftOffDetector liftOffs;
+    KpiWindow kpi;
+    ScenarioKpiWindow scenarioKpi;
+    long samples = 0;
+};
+
+SimWorker::Lane& SimWorker::a() { return *lanes_.front(); }
+Simulation& SimWorker::simA() { return *lanes_.front()->sim; }
 
 SimWorker::SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir)
     : mailbox_(std::move(mailbox)), recordDir_(std::move(recordDir)) {}
 
 SimWorker::~SimWorker() = default;
+
+QString SimWorker::laneRecordDir(const QString& recordDir, int lane) {
+    return recordDir + QLatin1Char('/') + laneName(lane);
+}
 
 Params SimWorker::runParams(const Params& p) const {
     Params r = p;
@@ -54,66 +87,129 @@ Params SimWorker::runParams(const Params& p) const {
     return r;
 }
 
+std::unique_ptr<SimWorker::Lane> SimWorker::makeLane(int index, const Params& params) {
+    auto lane = std::make_unique<Lane>();
+    lane->index = index;
+    lane->params = index == 0 ? params : onTheSeaOf(params, a().params);
+    lane->sim = std::make_unique<Simulation>(runParams(lane->params));  // throws on bad input
+    lane->sink = std::make_unique<Sink>(*this, *lane);
+    const QString dir = laneRecordDir(recordDir_, index);
+    QDir().mkpath(dir);
+    lane->record = std::make_unique<RecordWriter>(dir);
+    return lane;
+}
+
 void SimWorker::initialize(const Params& params) {
     wall_.start();
     timer_ = new QTimer(this);
     connect(timer_, &QTimer::timeout, this, &SimWorker::tick);
-    record_ = std::make_unique<RecordWriter>(recordDir_);
-    sink_ = std::make_unique<Sink>(*this);
     try {
-        params_ = params;
-        sim_ = std::make_unique<Simulation>(runParams(params_));
+        lanes_.push_back(makeLane(0, params));
     } catch (const std::exception& e) {
         // fall back to the defaults so the window always has a model
-        params_ = Params();
-        sim_ = std::make_unique<Simulation>(runParams(params_));
-        emit paramsRejected({EditEffect::kNone, {QStringLiteral("*")}, params_, shortMessage(e.what()), 0});
+        lanes_.clear();
+        lanes_.push_back(makeLane(0, Params()));
+        emit paramsRejected(report(0, EditEffect::kNone, kAll, a().params, shortMessage(e.what()), 0));
     }
     newRun();
-    emit paramsApplied({EditEffect::kRestarted, {QStringLiteral("*")}, params_, {}, 0});
+    reportAll();
     emitStatus();
 }
 
 void SimWorker::shutdown() {
-    // runs on the worker thread: the Simulation dies on the thread that created it
+    // runs on the worker thread: each Simulation dies on the thread that created it
     if (timer_ != nullptr) timer_->stop();
     delete timer_;
     timer_ = nullptr;
-    sim_.reset();
-    record_.reset();  // removes the record files
+    lanes_.clear();  // removes the record files
     state_ = RunState::kPaused;
 }
 
-void SimWorker::loadParams(const Params& params) {
-    if (!sim_) return;
+void SimWorker::reportAll() {
+    for (const auto& l : lanes_)
+        emit paramsApplied(report(l->index, EditEffect::kRestarted, kAll, l->params, {}, 0));
+}
+
+void SimWorker::restartAll() {
+    if (state_ == RunState::kFailed) state_ = RunState::kPaused;
+    mailbox_->take();  // edits aimed at the old lanes are void
+    newRun();
+    if (state_ == RunState::kRunning) start();  // re-arms the paced clock at t = 0
+}
+
+void SimWorker::loadParams(int lane, const Params& params) {
+    if (!ready() || lane < 0 || lane >= static_cast<int>(lanes_.size())) return;
     try {
-        sim_->reset(runParams(params));
+        const Params p = lane == 0 ? params : onTheSeaOf(params, a().params);
+        lanes_[static_cast<std::size_t>(lane)]->sim->reset(runParams(p));
+        lanes_[static_cast<std::size_t>(lane)]->params = p;
+        if (lane == 0) {
+            // the new sea applies to every lane
+            for (std::size_t i = 1; i < lanes_.size(); ++i) {
+                Lane& l = *lanes_[i];
+                l.params = onTheSeaOf(l.params, p);
+                l.sim->reset(runParams(l.params));
+            }
+        }
     } catch (const std::exception& e) {
-        emit paramsRejected({EditEffect::kNone, {QStringLiteral("*")}, params_, shortMessage(e.what()), 0});
+        emit paramsRejected(report(lane, EditEffect::kNone, kAll,
+                                   lanes_[static_cast<std::size_t>(lane)]->params, shortMessage(e.what()), 0));
         return;
     }
-    params_ = params;
-    mailbox_->take();  // edits aimed at the old scenario are void
-    if (state_ == RunState::kFailed) state_ = RunState::kPaused;
-    newRun();
-    emit paramsApplied({EditEffect::kRestarted, {QStringLiteral("*")}, params_, {}, 0});
+    restartAll();
+    reportAll();
+    emitStatus();
+}
+
+void SimWorker::addLane(const Params& params) {
+    if (!ready() || lanes_.size() >= static_cast<std::size_t>(kMaxLanes)) return;
+    try {
+        lanes_.push_back(makeLane(static_cast<int>(lanes_.size()), params));
+    } catch (const std::exception& e) {
+        emit paramsRejected(report(static_cast<int>(lanes_.size()), EditEffect::kNone, kAll, params,
+                                   QStringLiteral("lane %1 not added: %2")
+                                       .arg(laneName(static_cast<int>(lanes_.size())), shortMessage(e.what())),
+                                   0));
+        return;
+    }
+    for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
+    restartAll();
+    emit paramsApplied(report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
+    reportAll();
+    emitStatus();
+}
+
+void SimWorker::removeLane(int lane) {
+    if (lane <= 0 || lane >= static_cast<int>(lanes_.size())) return;
+    lanes_.erase(lanes_.begin() + lane);
+    // the remaining lanes keep their letters in order (C becomes B): renumber and re-home records
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& l = *lanes_[i];
+        if (l.index == static_cast<int>(i)) continue;
+        l.index = static_cast<int>(i);
+        l.record = std::make_unique<RecordWriter>(laneRecordDir(recordDir_, l.index));
+    }
+    for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
+    restartAll();
+    emit paramsApplied(report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
+    reportAll();
     emitStatus();
 }
 
 void SimWorker::start() {
-    if (!sim_) return;
+    if (!ready()) return;
     if (state_ == RunState::kFailed) {
         emit runFailed(QStringLiteral("The run failed at t = %1 s; press Reset to start again.")
-                           .arg(sim_->time(), 0, 'f', 3),
-                       sim_->time());
+                           .arg(simA().time(), 0, 'f', 3),
+                       simA().time());
         return;
     }
-    if (sim_->time() >= stopTime_ - 0.5 * params_[P::dt_out]) stopTime_ = kNoStopTime;
+    if (simA().time() >= stopTime_ - 0.5 * a().params[P::dt_out]) stopTime_ = kNoStopTime;
     state_ = RunState::kRunning;
-    targetTime_ = sim_->time();
+    targetTime_ = simA().time();
     lastTickNs_ = wall_.nsecsElapsed();
     rtfWallNs_ = lastTickNs_;
-    rtfSimTime_ = sim_->time();
+    rtfSimTime_ = simA().time();
     updateTimer();
     emitStatus();
 }
@@ -127,11 +223,11 @@ void SimWorker::pause() {
 }
 
 void SimWorker::step() {
-    if (!sim_ || state_ == RunState::kFailed) return;
+    if (!ready() || state_ == RunState::kFailed) return;
     if (state_ == RunState::kRunning) pause();
     drainEdits();
-    const double dt = params_[P::dt_out];
-    const double target = gridFloor(std::min(sim_->time() + std::max(kStepSeconds, dt), stopTime_), dt);
+    const double dt = a().params[P::dt_out];
+    const double target = gridFloor(std::min(simA().time() + std::max(kStepSeconds, dt), stopTime_), dt);
     advanceUntil(target, wall_.nsecsElapsed() + 1'000'000'000);
     flushBatch();
     emitStatus();
@@ -139,10 +235,10 @@ void SimWorker::step() {
 }
 
 void SimWorker::reset() {
-    if (!sim_) return;
+    if (!ready()) return;
     drainEdits();
     try {
-        sim_->reset(runParams(params_));
+        for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
     } catch (const std::exception& e) {
         fail(shortMessage(e.what()), 0.0);
         return;
@@ -155,7 +251,7 @@ void SimWorker::reset() {
 
 void SimWorker::setSpeed(double speed) {
     speed_ = speed > 0 ? speed : 1.0;
-    targetTime_ = sim_ ? sim_->time() : 0.0;
+    targetTime_ = ready() ? simA().time() : 0.0;
     updateTimer();
     emitStatus();
 }
@@ -179,104 +275,140 @@ void SimWorker::setKpiMode(KpiMode mode) {
 void SimWorker::requestKpi() { emitKpi(); }
 
 void SimWorker::exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel) {
-    if (!sim_) {
+    if (!ready()) {
         emit csvExported(path, false, QStringLiteral("no run data"));
         return;
     }
-    const RunRecipe recipe = recipe_;
-    const long rows = sim_->sampleIndex() + 1;
-    QThreadPool::globalInstance()->start([this, recipe, rows, path, cancel] {
+    std::vector<LaneRecipe> recipes;
+    for (const auto& l : lanes_) recipes.push_back({lanes_.size() > 1 ? laneName(l->index) : QString(), l->recipe});
+    const long rows = simA().sampleIndex() + 1;
+    QThreadPool::globalInstance()->start([this, recipes, rows, path, cancel] {
         // a pool thread: emits only (queued to the controller), touches no member
-        const QString err = writeRecipeCsv(
-            recipe, rows, path, [this](long done, long total) { emit csvProgress(done, total); },
+        const QString err = writeLanesCsv(
+            recipes, rows, path, [this](long done, long total) { emit csvProgress(done, total); },
             *cancel);
         emit csvExported(path, err.isEmpty(), err);
     });
 }
 
 void SimWorker::configureKpi() {
-    kpi_.configure(kpiPeriods_, kpiPeriod(params_), params_[P::dt_out]);
+    for (const auto& l : lanes_) l->kpi.configure(kpiPeriods_, kpiPeriod(l->params), l->params[P::dt_out]);
 }
 
 void SimWorker::newRun() {
     ++runId_;
-    samples_ = 0;
-    pending_ = SimBatch{};
-    pending_.runId = runId_;
-    pending_.dt = params_[P::dt_out];
-    reversals_.reset();
-    liftOffs_.reset();
-    kpi_.clear();
+    for (const auto& lp : lanes_) {
+        Lane& l = *lp;
+        l.samples = 0;
+        l.pending = SimBatch{};
+        l.pending.runId = runId_;
+        l.pending.lane = l.index;
+        l.pending.dt = l.params[P::dt_out];
+        l.reversals.reset();
+        l.liftOffs.reset();
+        l.kpi.clear();
+        l.scenarioKpi.configure(l.params);
+        l.record->begin(runId_);
+        l.recipe = RunRecipe{runParams(l.params), {}};
+    }
     configureKpi();
-    scenarioKpi_.configure(params_);
-    record_->begin(runId_);
-    recipe_ = RunRecipe{runParams(params_), {}};
     targetTime_ = 0;
     rtfWallNs_ = wall_.nsecsElapsed();
     rtfSimTime_ = 0;
-    // emit the t = 0 sample at once so the charts show the new equilibrium
+    // emit the t = 0 samples at once so the charts show the new equilibria
     advanceTo(0.0);
     flushBatch();
     emitKpi();
 }
 
 void SimWorker::drainEdits() {
-    if (!sim_) return;
-    auto edits = mailbox_->take();
+    if (!ready()) return;
+    const auto edits = mailbox_->take();
     if (edits.empty()) return;
 
-    Params next = params_;
-    QStringList keys;
+    // the sea is lane A's: a sea key edited on any lane applies to every lane
+    std::vector<Params> next;
+    for (const auto& l : lanes_) next.push_back(l->params);
+    std::vector<QStringList> keys(lanes_.size());
     QString refused;
-    for (const auto& [id, value] : edits) {
+    for (const ParamEdit& e : edits) {
+        if (e.lane < 0 || e.lane >= static_cast<int>(lanes_.size())) continue;
+        const bool shared = sharedWithLaneA(paramSpec(e.id));
         try {
-            next.set(id, value);
-            keys << qstr(paramSpec(id).key);
-        } catch (const std::exception& e) {
-            refused += shortMessage(e.what()) + QLatin1Char('\n');
+            for (std::size_t i = 0; i < lanes_.size(); ++i) {
+                if (!shared && static_cast<int>(i) != e.lane) continue;
+                next[i].set(e.id, e.value);
+                keys[i] << qstr(paramSpec(e.id).key);
+            }
+        } catch (const std::exception& ex) {
+            refused += shortMessage(ex.what()) + QLatin1Char('\n');
         }
     }
-    const double t = std::max(0.0, sim_->time());
-    if (keys.isEmpty()) {
-        emit paramsRejected({EditEffect::kNone, {}, params_, refused.trimmed(), t});
+    const double t = std::max(0.0, simA().time());
+    bool any = false;
+    for (const QStringList& k : keys) any = any || !k.isEmpty();
+    if (!any) {
+        emit paramsRejected(report(edits.front().lane, EditEffect::kNone, {},
+                                   lanes_[static_cast<std::size_t>(std::clamp(edits.front().lane, 0, static_cast<int>(lanes_.size()) - 1))]->params,
+                                   refused.trimmed(), t));
         return;
     }
     if (state_ == RunState::kFailed) {
-        // the failed run cannot continue; the edit takes effect at Reset
-        try {
-            next.validate();
-        } catch (const std::exception& e) {
-            emit paramsRejected({EditEffect::kNone, keys, params_, shortMessage(e.what()), t});
-            return;
+        // a failed run cannot continue; the edits take effect at Reset
+        for (std::size_t i = 0; i < lanes_.size(); ++i) {
+            if (keys[i].isEmpty()) continue;
+            try {
+                next[i].validate();
+            } catch (const std::exception& ex) {
+                emit paramsRejected(report(static_cast<int>(i), EditEffect::kNone, keys[i], lanes_[i]->params,
+                                           shortMessage(ex.what()), t));
+                continue;
+            }
+            lanes_[i]->params = next[i];
+            emit paramsApplied(report(static_cast<int>(i), EditEffect::kNone, keys[i], next[i], refused.trimmed(), t));
         }
-        params_ = next;
-        emit paramsApplied({EditEffect::kNone, keys, params_, refused.trimmed(), t});
         return;
     }
-    EditEffect effect = EditEffect::kNone;
-    try {
-        effect = sim_->setParams(runParams(next));
-    } catch (const std::exception& e) {
-        emit paramsRejected({EditEffect::kNone, keys, params_,
-                             QStringLiteral("%1 not applied: %2")
-                                 .arg(keyNames(edits).join(QStringLiteral(", ")), shortMessage(e.what())),
-                             t});
-        return;
+    // apply lane by lane; any restart restarts every lane (lockstep on the same sea)
+    std::vector<EditEffect> effects(lanes_.size(), EditEffect::kNone);
+    bool restart = false;
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        if (keys[i].isEmpty()) continue;
+        Lane& l = *lanes_[i];
+        try {
+            effects[i] = l.sim->setParams(runParams(next[i]));
+        } catch (const std::exception& ex) {
+            emit paramsRejected(report(static_cast<int>(i), EditEffect::kNone, keys[i], l.params,
+                                       QStringLiteral("%1 not applied: %2")
+                                           .arg(keys[i].join(QStringLiteral(", ")), shortMessage(ex.what())),
+                                       t));
+            keys[i].clear();
+            continue;
+        }
+        l.params = next[i];
+        restart = restart || effects[i] == EditEffect::kRestarted;
     }
-    const bool periodChanged = kpiPeriod(next) != kpiPeriod(params_) ||
-                               next[P::dt_out] != params_[P::dt_out];
-    params_ = next;
-    if (effect == EditEffect::kRestarted) {
-        flushBatch();   // the old run's last extent goes out under the old runId
+    if (restart) {
+        flushBatch();  // the old run's last extents go out under the old runId
+        for (std::size_t i = 0; i < lanes_.size(); ++i)
+            if (effects[i] != EditEffect::kRestarted) lanes_[i]->sim->reset(runParams(lanes_[i]->params));
         newRun();
     } else {
-        if (periodChanged) configureKpi();
-        // the metric window of the CLI no longer describes this run; keep collecting anyway
-        recipe_.edits.push_back({sim_->sampleIndex(), runParams(params_)});
-        pending_.markers.push_back({t, 0.0, MarkerKind::kEdit, keys.join(QStringLiteral(", "))});
+        configureKpi();
+        for (std::size_t i = 0; i < lanes_.size(); ++i) {
+            if (keys[i].isEmpty()) continue;
+            Lane& l = *lanes_[i];
+            l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
+            const QString what = (lanes_.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString()) +
+                                 keys[i].join(QStringLiteral(", "));
+            l.pending.markers.push_back({t, 0.0, MarkerKind::kEdit, what});
+        }
     }
     flushSoon_ = true;  // the first samples with the edit go out at the next tick
-    emit paramsApplied({effect, keys, params_, refused.trimmed(), effect == EditEffect::kRestarted ? 0.0 : t});
+    for (std::size_t i = 0; i < lanes_.size(); ++i)
+        if (!keys[i].isEmpty())
+            emit paramsApplied(report(static_cast<int>(i), restart ? EditEffect::kRestarted : effects[i], keys[i],
+                                      lanes_[i]->params, refused.trimmed(), restart ? 0.0 : t));
     emitStatus();
 }
 
@@ -294,17 +426,17 @@ void SimWorker::updateTimer() {
 }
 
 void SimWorker::measureRtf(qint64 now) {
-    const qint64 period = sim_->time() - rtfSimTime_ < 1.0 && rtf_ == 0 ? kFirstRtfPeriodNs : kRtfPeriodNs;
+    const qint64 period = simA().time() - rtfSimTime_ < 1.0 && rtf_ == 0 ? kFirstRtfPeriodNs : kRtfPeriodNs;
     if (now - rtfWallNs_ < period) return;
-    const double ds = sim_->time() - rtfSimTime_;
+    const double ds = simA().time() - rtfSimTime_;
     if (ds > 0) rtf_ = ds / (static_cast<double>(now - rtfWallNs_) * 1e-9);
     rtfWallNs_ = now;
-    rtfSimTime_ = sim_->time();
+    rtfSimTime_ = simA().time();
 }
 
 void SimWorker::tick() {
     drainEdits();
-    if (state_ != RunState::kRunning || !sim_) return;
+    if (state_ != RunState::kRunning || !ready()) return;
     const qint64 now = wall_.nsecsElapsed();
     const double wallDt = std::min(static_cast<double>(now - lastTickNs_) * 1e-9, kMaxWallStep);
     lastTickNs_ = now;
@@ -316,18 +448,18 @@ void SimWorker::tick() {
     if (!advanceUntil(target, deadline)) return;
     // paced: keep the sub-sample remainder, but if the CPU cap stopped us short, drop the
     // deficit instead of racing to catch up later
-    const bool behind = target - sim_->time() > params_[P::dt_out];
-    targetTime_ = (fastest || behind) ? sim_->time() : target;
+    const bool behind = target - simA().time() > a().params[P::dt_out];
+    targetTime_ = (fastest || behind) ? simA().time() : target;
 
     const qint64 after = wall_.nsecsElapsed();
     measureRtf(after);
-    if (sim_->time() >= stopTime_ - 0.5 * params_[P::dt_out]) {
+    if (simA().time() >= stopTime_ - 0.5 * a().params[P::dt_out]) {
         state_ = RunState::kPaused;
         updateTimer();
         flushBatch();
         emitStatus();
         emitKpi();
-        emit stopTimeReached(sim_->time());
+        emit stopTimeReached(simA().time());
         return;
     }
     if (flushSoon_ || after - lastBatchNs_ >= kBatchPeriodNs) flushBatch();
@@ -337,26 +469,32 @@ void SimWorker::tick() {
 }
 
 bool SimWorker::advanceTo(double t) {
-    try {
-        sim_->advanceTo(t, *sink_);
-        return true;
-    } catch (const SimulationError& e) {
-        fail(shortMessage(e.what()), e.time());
-    } catch (const std::exception& e) {
-        fail(shortMessage(e.what()), sim_->time());
+    // lockstep: every lane to the same output time
+    for (const auto& l : lanes_) {
+        try {
+            l->sim->advanceTo(t, *l->sink);
+        } catch (const SimulationError& e) {
+            fail(QStringLiteral("%1%2").arg(lanes_.size() > 1 ? QStringLiteral("lane %1: ").arg(laneName(l->index)) : QString(),
+                                            shortMessage(e.what())),
+                 e.time());
+            return false;
+        } catch (const std::exception& e) {
+            fail(shortMessage(e.what()), l->sim->time());
+            return false;
+        }
     }
-    return false;
+    return true;
 }
 
 bool SimWorker::advanceUntil(double target, qint64 deadlineNs) {
-    const double dt = params_[P::dt_out];
+    const double dt = a().params[P::dt_out];
     for (;;) {
-        const double t = sim_->time();
-        if (sim_->sampleIndex() >= 0 && t >= target - 0.5 * dt) return true;
+        const double t = simA().time();
+        if (simA().sampleIndex() >= 0 && t >= target - 0.5 * dt) return true;
         // a chunk always covers at least one output interval, or a coarse dt_out would stall
         double next = std::min(target, t + std::max(kMaxChunk, dt));
         next = std::max(gridFloor(next, dt), 0.0);
-        if (sim_->sampleIndex() >= 0 && next <= t) return true;
+        if (simA().sampleIndex() >= 0 && next <= t) return true;
         if (next > kOpenEndTime) {
             fail(QStringLiteral("reached the end of the open-ended run"), t);
             return false;
@@ -366,18 +504,18 @@ bool SimWorker::advanceUntil(double target, qint64 deadlineNs) {
     }
 }
 
-void SimWorker::onSample(const Sample& s) {
-    record_->append(s);
-    const long k = samples_++;
+void SimWorker::onSample(Lane& l, const Sample& s) {
+    l.record->append(s);
+    const long k = l.samples++;
     if (k == 0)
         for (std::size_t i = 0; i < kSignalCount; ++i)
-            pending_.staticRow[i] = static_cast<float>(signalTable()[i].read(s));
-    if (auto m = reversals_.feed(s.t, s.s.stroke)) pending_.markers.push_back(*m);
-    if (auto m = liftOffs_.feed(s.t, s.s.bitLoad)) pending_.markers.push_back(*m);
+            l.pending.staticRow[i] = static_cast<float>(signalTable()[i].read(s));
+    if (auto m = l.reversals.feed(s.t, s.s.stroke)) l.pending.markers.push_back(*m);
+    if (auto m = l.liftOffs.feed(s.t, s.s.bitLoad)) l.pending.markers.push_back(*m);
     const MetricSample ms = toMetricSample(s.s);
-    kpi_.push(k, ms);
-    scenarioKpi_.push(k, ms);
-    warnings_ |= checkPlausibility(sim_->constants(), s.s);
+    l.kpi.push(k, ms);
+    l.scenarioKpi.push(k, ms);
+    warnings_ |= checkPlausibility(l.sim->constants(), s.s);
     kpiDirty_ = true;
 }
 
@@ -391,43 +529,50 @@ void SimWorker::fail(const QString& what, double t) {
 
 void SimWorker::flushBatch() {
     lastBatchNs_ = wall_.nsecsElapsed();
-    record_->flush();
-    if (record_->writtenRows() == pending_.rows && pending_.markers.empty()) return;
-    pending_.firstRow = record_->firstRow();
-    pending_.rows = record_->writtenRows();
-    emit batchReady(pending_);
-    pending_.markers.clear();
+    for (const auto& lp : lanes_) {
+        Lane& l = *lp;
+        l.record->flush();
+        if (l.record->writtenRows() == l.pending.rows && l.pending.markers.empty()) continue;
+        l.pending.firstRow = l.record->firstRow();
+        l.pending.rows = l.record->writtenRows();
+        emit batchReady(l.pending);
+        l.pending.markers.clear();
+    }
 }
 
 void SimWorker::emitStatus() {
     lastStatusNs_ = wall_.nsecsElapsed();
     RunStatus st;
     st.state = state_;
+    st.lanes = static_cast<int>(lanes_.size());
     st.runId = runId_;
-    st.simTime = sim_ ? std::max(0.0, sim_->time()) : 0.0;
+    st.simTime = ready() ? std::max(0.0, simA().time()) : 0.0;
     st.realTimeFactor = rtf_;
     st.speed = speed_;
     st.stopTime = stopTime_;
-    st.samples = samples_;
-    if (record_) {
-        st.recordBytes = record_->bytesOnDisk();
-        st.recordTrimmed = record_->firstRow() > 0;
-        st.recordError = record_->error();
+    st.samples = ready() ? a().samples : 0;
+    for (const auto& l : lanes_) {
+        st.recordBytes += l->record->bytesOnDisk();
+        st.recordTrimmed = st.recordTrimmed || l->record->firstRow() > 0;
+        if (st.recordError.isEmpty()) st.recordError = l->record->error();
     }
     st.warnings = warnings_;
     warnings_ = 0;
-    if (sim_) st.stats = sim_->stats();
+    if (ready()) st.stats = simA().stats();
     emit statusChanged(st);
 }
 
 void SimWorker::emitKpi() {
     lastKpiNs_ = wall_.nsecsElapsed();
-    if (!sim_) return;
     kpiDirty_ = false;
-    const double fHf = params_[P::f_hf];
-    const bool sub = params_.flag(P::sub_on);
-    emit kpiReady(kpiMode_ == KpiMode::kScenarioWindow ? scenarioKpi_.compute(runId_, fHf, sub)
-                                                       : kpi_.compute(runId_, fHf, sub));
+    for (const auto& l : lanes_) {
+        const double fHf = l->params[P::f_hf];
+        const bool sub = l->params.flag(P::sub_on);
+        KpiResult r = kpiMode_ == KpiMode::kScenarioWindow ? l->scenarioKpi.compute(runId_, fHf, sub)
+                                                           : l->kpi.compute(runId_, fHf, sub);
+        r.lane = l->index;
+        emit kpiReady(r);
+    }
 }
 
 }  // namespace heavelab::ui

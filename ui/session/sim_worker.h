@@ -1,10 +1,17 @@
-// SimWorker: drives one heavelab::Simulation on the worker thread.
+// SimWorker: drives the lanes of the session — one heavelab::Simulation each, A (the scenario)
+// and up to two comparison lanes — in lockstep on the worker thread.
+//
+// LANES: every lane runs on lane A's sea (model/lanes.h: heave input and seed, t_end, metric
+// window, dt_out are A's), so the same sea reaches every configuration by construction. The
+// lanes advance to the same sample at every chunk. An edit that restarts one lane (re-balancing)
+// restarts all of them at t = 0, and so does adding, removing or loading a lane: the lanes stay
+// time-aligned on the same sea, and the charts compare like with like.
 //
 // THREADING (the invariants of this layer; see also sim_controller.h):
-//  * A SimWorker is moved to a QThread by SimController. It EXCLUSIVELY owns the
-//    heavelab::Simulation (and with it the SUNDIALS context and CVODE memory), the run record
-//    writer, the run recipe, the KPI windows, the event detectors and its tick QTimer. All are
-//    created in initialize() and destroyed in shutdown(), both on the worker thread.
+//  * A SimWorker is moved to a QThread by SimController. It EXCLUSIVELY owns the lanes: each
+//    lane's heavelab::Simulation (and with it the SUNDIALS context and CVODE memory), run record
+//    writer, run recipe, KPI windows and event detectors; and its tick QTimer. All are created
+//    on the worker thread (initialize(), addLane()) and destroyed there (shutdown()).
 //  * Every public member function below must run on the worker thread: the controller calls
 //    them through QMetaObject::invokeMethod(worker, lambda, Qt::QueuedConnection).
 //  * Driving: a worker QTimer (15 ms; 0 ms in "as fast as possible") advances the model by
@@ -50,14 +57,20 @@ public:
     // is kept for saving and the scenario KPI window); stop times are handled here.
     static constexpr double kOpenEndTime = 1e6;
 
+    // recordDir: the session's record directory; lane X records into recordDir/X.
     SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir);
+    static QString laneRecordDir(const QString& recordDir, int lane);
     ~SimWorker() override;
 
     void initialize(const heavelab::Params& params);
     void shutdown();
 
-    // Replace all parameters (preset / scenario file) and restart at t = 0 (run state kept).
-    void loadParams(const heavelab::Params& params);
+    // Replace a lane's parameters (preset / scenario file) and restart every lane at t = 0 (run
+    // state kept). Lane A's sea applies to all lanes.
+    void loadParams(int lane, const heavelab::Params& params);
+    // A new lane (at most kMaxLanes) with these parameters on A's sea; restarts every lane.
+    void addLane(const heavelab::Params& params);
+    void removeLane(int lane);  // B or C; restarts every lane
     void start();
     void pause();
     void step();
@@ -69,6 +82,7 @@ public:
     void requestKpi();
     void drainEdits();
     // Replays the recipe into path on a pool thread; cancel is polled while it runs.
+    // One lane: exactly heavelab-cli's CSV; several: a leading "lane" column (A, B, C).
     void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
 
 signals:
@@ -84,8 +98,15 @@ signals:
 
 private:
     class Sink;
+    struct Lane;
     void tick();
-    void onSample(const Sample& s);
+    void onSample(Lane& lane, const Sample& s);
+    Lane& a();
+    Simulation& simA();
+    bool ready() const { return !lanes_.empty(); }
+    std::unique_ptr<Lane> makeLane(int index, const Params& params);
+    void restartAll();
+    void reportAll();
     // Advances towards target (s) until the grid point at or below it, or the deadline.
     // Returns false if the solver failed.
     bool advanceUntil(double target, qint64 deadlineNs);
@@ -102,19 +123,14 @@ private:
 
     std::shared_ptr<EditMailbox> mailbox_;
     QString recordDir_;
-    std::unique_ptr<Simulation> sim_;
-    std::unique_ptr<Sink> sink_;
-    std::unique_ptr<RecordWriter> record_;
+    std::vector<std::unique_ptr<Lane>> lanes_;  // [0] = A
     QTimer* timer_ = nullptr;  // child of this, lives on the worker thread
-    Params params_;            // user-facing parameters (scenario t_end kept)
-    RunRecipe recipe_;
 
     RunState state_ = RunState::kPaused;
     double speed_ = 1.0;
     double stopTime_ = kNoStopTime;
     double targetTime_ = 0;     // paced clock: where the run should be now, s
     std::uint64_t runId_ = 0;
-    long samples_ = 0;
 
     QElapsedTimer wall_;
     qint64 lastTickNs_ = 0;
@@ -126,13 +142,8 @@ private:
     double rtf_ = 0;
     bool kpiDirty_ = false;
     bool flushSoon_ = false;   // an edit was applied: send its first samples without delay
-    unsigned warnings_ = 0;    // plausibility flags (spec 13.3) since the last status
+    unsigned warnings_ = 0;    // plausibility flags (spec 13.3) since the last status, all lanes
 
-    SimBatch pending_;
-    StrokeReversalDetector reversals_;
-    LiftOffDetector liftOffs_;
-    KpiWindow kpi_;
-    ScenarioKpiWindow scenarioKpi_;
     KpiMode kpiMode_ = KpiMode::kLastPeriods;
     double kpiPeriods_ = 5;
 };

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -52,15 +53,7 @@ BodePanel::BodePanel(QWidget* parent) : QWidget(parent) {
     col->addWidget(info_);
     mag_ = new BodeChart(this);
     phase_ = new BodeChart(this);
-    std::vector<BodeChart::Curve> curves;
-    for (const Shown& s : kShown) {
-        const TraceInfo& t = traceInfo(s.sig);
-        curves.push_back({t.label.section(QLatin1Char(' '), 0, -1).section(QStringLiteral(" ("), 0, 0), t.color,
-                          s.axis, s.axis == 1 ? Qt::DashLine : Qt::SolidLine});
-    }
-    mag_->setCurves(curves);
-    for (auto& c : curves) c.axis = 0;
-    phase_->setCurves(curves);
+    rebuildCurves();
     col->addWidget(mag_, 3);
     col->addWidget(phase_, 2);
     connect(input_, &QComboBox::currentIndexChanged, this, [this] { recompute(); });
@@ -69,10 +62,32 @@ BodePanel::BodePanel(QWidget* parent) : QWidget(parent) {
 
 QString BodePanel::message() const { return info_->property("error").toString(); }
 
-void BodePanel::setParams(const Params& p) {
-    if (p == params_ && !message().isEmpty()) return;
-    params_ = p;
+void BodePanel::rebuildCurves() {
+    static const Qt::PenStyle kLaneStyle[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine};
+    std::vector<BodeChart::Curve> curves;
+    for (const Shown& s : kShown) {
+        const TraceInfo& t = traceInfo(s.sig);
+        const QString name = t.label.section(QStringLiteral(" ("), 0, 0);
+        for (int l = 0; l < lanes_; ++l)
+            curves.push_back({lanes_ > 1 ? QStringLiteral("%1 \u00b7 %2").arg(name, QChar(u'A' + l)) : name,
+                              t.color, s.axis, kLaneStyle[l]});
+    }
+    mag_->setCurves(curves);
+    for (auto& c : curves) c.axis = 0;
+    phase_->setCurves(curves);
+}
+
+void BodePanel::setLaneCount(int n) {
+    if (n == lanes_) return;
+    lanes_ = std::clamp(n, 1, 3);
+    rebuildCurves();
     recompute();
+}
+
+void BodePanel::setParams(int lane, const Params& p) {
+    if (lane < 0 || lane >= 3) return;
+    params_[static_cast<std::size_t>(lane)] = p;
+    if (lane < lanes_) recompute();
 }
 
 void BodePanel::recompute() {
@@ -80,24 +95,24 @@ void BodePanel::recompute() {
     clock.start();
     const QString input = input_->currentData().toString();
     const std::vector<double> grid = logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
-    FrequencyResponse fr;
+    std::vector<FrequencyResponse> frs(static_cast<std::size_t>(lanes_));
     ModalResult modes;
-    try {
-        fr = frequencyResponse(buildLinearModel(params_), input.toStdString(), grid);
-        modes = calcModes(params_);
-    } catch (const std::exception& e) {
-        const QString why = shortMessage(e.what());
-        info_->setText(tr("No frequency response: %1").arg(why));
-        info_->setProperty("error", why);
-        for (int i = 0; i < 3; ++i) {
-            mag_->setCurvePoints(i, {});
-            phase_->setCurvePoints(i, {});
+    QString why;
+    for (int l = 0; l < lanes_; ++l) {
+        try {
+            frs[static_cast<std::size_t>(l)] =
+                frequencyResponse(buildLinearModel(params_[static_cast<std::size_t>(l)]), input.toStdString(), grid);
+            if (l == 0) modes = calcModes(params_[0]);
+        } catch (const std::exception& e) {
+            why += (why.isEmpty() ? QString() : QStringLiteral("; ")) +
+                   (lanes_ > 1 ? QStringLiteral("lane %1: ").arg(QChar(u'A' + l)) : QString()) + shortMessage(e.what());
         }
-        return;
     }
-    info_->setProperty("error", QString());
+    info_->setProperty("error", why);
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3 * lanes_; ++j) {
+        const int i = j / lanes_;
+        const FrequencyResponse& fr = frs[static_cast<std::size_t>(j % lanes_)];
         const OutputResponse* o = fr.find(kShown[i].output);
         QList<QPointF> m, ph;
         if (o != nullptr) {
@@ -112,8 +127,16 @@ void BodePanel::recompute() {
                 hi[a] = std::max(hi[a], v);
             }
         }
-        mag_->setCurvePoints(i, m);
-        phase_->setCurvePoints(i, ph);
+        mag_->setCurvePoints(j, m);
+        phase_->setCurvePoints(j, ph);
+    }
+    if (lo[0] > hi[0]) {
+        lo[0] = -100;
+        hi[0] = 100;
+    }
+    if (lo[1] > hi[1]) {
+        lo[1] = -10;
+        hi[1] = 10;
     }
     const QString per = input == QLatin1String("heave") ? QStringLiteral("m") : QStringLiteral("N");
     mag_->setYAxis(0, lo[0], hi[0], tr("|H| [dB re 1 N/%1]").arg(per));
@@ -127,8 +150,9 @@ void BodePanel::recompute() {
     phase_->setMarkers(marks);
     double b0 = 0, b1 = 0;
     QString band;
-    if (params_.heaveType() == HeaveType::kRegular) {
-        const double fw = 1.0 / params_[P::heave_T];
+    const Params& pa = params_[0];
+    if (pa.heaveType() == HeaveType::kRegular) {
+        const double fw = 1.0 / pa[P::heave_T];
         b0 = fw * 0.97;
         b1 = fw * 1.03;
         band = tr("wave %1 Hz").arg(fw, 0, 'f', 3);
@@ -137,7 +161,7 @@ void BodePanel::recompute() {
         double peak = 0;
         std::vector<double> s(grid.size());
         for (std::size_t k = 0; k < grid.size(); ++k) {
-            s[k] = jonswapSpectrum(2 * M_PI * grid[k], params_[P::Hs], params_[P::Tp], params_[P::gamma]);
+            s[k] = jonswapSpectrum(2 * M_PI * grid[k], pa[P::Hs], pa[P::Tp], pa[P::gamma]);
             peak = std::max(peak, s[k]);
         }
         for (std::size_t k = 0; k < grid.size(); ++k)
@@ -150,6 +174,10 @@ void BodePanel::recompute() {
     mag_->setBand(b0, b1, band);
     phase_->setBand(b0, b1, QString());
     computeMs_ = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    if (!why.isEmpty()) {
+        info_->setText(tr("No frequency response for %1").arg(why));
+        return;
+    }
     info_->setText(tr("Small-signal model about the balanced equilibrium (contact closed; seal and "
                       "dolly friction as describing-function dampers at the heave amplitude). "
                       "Dotted: natural frequencies. Shaded: the waves."));

@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <array>
+
 #include "model/params.h"
 
 class QComboBox;
@@ -24,7 +26,9 @@ class BodePanel : public QWidget {
 public:
     explicit BodePanel(QWidget* parent = nullptr);
 
-    void setParams(const Params& p);
+    void setParams(const Params& p) { setParams(0, p); }
+    void setParams(int lane, const Params& p);  // lanes overlay: A solid, B dashed, C dotted
+    void setLaneCount(int n);
     QComboBox* inputBox() const { return input_; }
     BodeChart* magnitudeChart() const { return mag_; }
     BodeChart* phaseChart() const { return phase_; }
@@ -34,7 +38,10 @@ public:
 private:
     void recompute();
 
-    Params params_;
+    void rebuildCurves();
+
+    std::array<Params, 3> params_{};
+    int lanes_ = 1;
     QComboBox* input_ = nullptr;
     QLabel* info_ = nullptr;
     BodeChart* mag_ = nullptr;

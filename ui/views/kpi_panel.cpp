@@ -102,6 +102,7 @@ void KpiPanel::setMode(KpiMode m) { mode_->setCurrentIndex(m == KpiMode::kLastPe
 void KpiPanel::clear() {
     KpiResult r;
     r.unavailable = tr("new run");
+    for (auto& x : results_) x = KpiResult{};
     setResult(r);
 }
 
@@ -130,21 +131,79 @@ void KpiPanel::setResult(const KpiResult& r) {
                                                   .arg(r.periods * r.period, 0, 'f', 0)
                                             : QString()));
     }
+    fillColumns();
+}
+
+void KpiPanel::setLaneResult(const KpiResult& r) {
+    if (r.lane < 0 || r.lane >= kMaxLanes) return;
+    if (r.lane == 0) {
+        setResult(r);
+        return;
+    }
+    results_[static_cast<std::size_t>(r.lane)] = r;
+    fillColumns();
+}
+
+void KpiPanel::setLanes(const QStringList& names) {
+    lanes_ = std::max<int>(1, static_cast<int>(names.size()));
+    QStringList headers{tr("KPI")};
+    for (int l = 0; l < lanes_; ++l) {
+        headers << names.value(l, laneName(l));
+        if (l > 0) headers << tr("%1 \u2212 A").arg(laneName(l));
+    }
+    table_->setColumnCount(static_cast<int>(headers.size()));
+    table_->setHorizontalHeaderLabels(headers);
+    for (int c = 1; c < table_->columnCount(); ++c) {
+        table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+        for (int row = 0; row < table_->rowCount(); ++row)
+            if (table_->item(row, c) == nullptr) {
+                auto* v = new QTableWidgetItem;
+                v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                table_->setItem(row, c, v);
+            }
+    }
+    for (int l = 1; l < kMaxLanes; ++l) results_[static_cast<std::size_t>(l)] = KpiResult{};
+    fillColumns();
+}
+
+void KpiPanel::fillColumns() {
+    auto valueOf = [](const KpiResult& r, const char* metric, double& out) {
+        for (const auto& [name, value] : r.metrics)
+            if (name == metric) {
+                out = value;
+                return true;
+            }
+        return false;
+    };
     for (int row = 0; row < table_->rowCount(); ++row) {
         const Row& def = kRows[row];
-        QString text = QStringLiteral("\u2013");
-        for (const auto& [name, value] : r.metrics) {
-            if (name != def.metric) continue;
-            text = QString::number(value * def.factor, 'f', def.decimals);
-            if (def.unit[0] != '\0') text += QLatin1Char(' ') + QString::fromUtf8(def.unit);
+        const QString unit = def.unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def.unit) : QString();
+        double a = 0;
+        const bool haveA = valueOf(result_, def.metric, a);
+        int col = 1;
+        for (int l = 0; l < lanes_; ++l) {
+            const KpiResult& r = l == 0 ? result_ : results_[static_cast<std::size_t>(l)];
+            double v = 0;
+            const bool have = valueOf(r, def.metric, v) && r.runId == result_.runId;
+            table_->item(row, col++)->setText(have ? QString::number(v * def.factor, 'f', def.decimals) + unit
+                                                   : QStringLiteral("\u2013"));
+            if (l == 0) continue;
+            QString diff = QStringLiteral("\u2013");
+            if (have && haveA) {
+                const double d = (v - a) * def.factor;
+                diff = QStringLiteral("%1%2").arg(d >= 0 ? QStringLiteral("+") : QString())
+                           .arg(d, 0, 'f', def.decimals);
+                if (a != 0) diff += QStringLiteral(" (%1%2 %)").arg(v >= a ? QStringLiteral("+") : QString())
+                                        .arg(100.0 * (v - a) / std::abs(a), 0, 'f', 0);
+            }
+            table_->item(row, col++)->setText(diff);
         }
-        table_->item(row, 1)->setText(text);
     }
 }
 
-QString KpiPanel::shownText(const std::string& name) const {
+QString KpiPanel::shownText(const std::string& name, int column) const {
     for (int row = 0; row < table_->rowCount(); ++row)
-        if (name == kRows[row].metric) return table_->item(row, 1)->text();
+        if (name == kRows[row].metric && column < table_->columnCount()) return table_->item(row, column)->text();
     return {};
 }
 

@@ -9,6 +9,7 @@
 
 #include <QWidget>
 
+#include <array>
 #include <string>
 
 #include "ui/session/session_types.h"
@@ -27,7 +28,9 @@ public:
 
     explicit KpiPanel(QWidget* parent = nullptr);
 
-    void setResult(const KpiResult& r);
+    void setResult(const KpiResult& r);       // lane A
+    void setLaneResult(const KpiResult& r);   // any lane (r.lane)
+    // Columns: one per lane (names: "A: A3", ...) plus the change of B, C against A.
     void clear();  // a new run: nothing shown until its first result
     KpiMode mode() const;
     void setMode(KpiMode m);
@@ -37,14 +40,20 @@ public:
     void setPeriods(int n);
     QSpinBox* periodsBox() const { return periods_; }
     // The text shown for metric `name` (spec 12.3 name), empty if not shown.
-    QString shownText(const std::string& name) const;
+    QString shownText(const std::string& name, int column = 1) const;
+    void setLanes(const QStringList& names);
+    int lanes() const { return lanes_; }
 
 signals:
     void periodsChanged(int n);
     void modeChanged(heavelab::ui::KpiMode mode);
 
 private:
-    KpiResult result_;
+    void fillColumns();
+
+    KpiResult result_;                                // lane A
+    std::array<KpiResult, kMaxLanes> results_{};      // [1], [2]: lanes B, C
+    int lanes_ = 1;
     QSpinBox* periods_ = nullptr;
     QComboBox* mode_ = nullptr;
     QLabel* window_ = nullptr;

@@ -207,6 +207,11 @@ void MainWindow::buildMenus() {
     QMenu* speed = run->addMenu(tr("Speed"));
     speed->addActions(speedActions_);
 
+    lanesMenu_ = menuBar()->addMenu(tr("&Lanes"));
+    lanesMenu_->setToolTipsVisible(true);
+    connect(lanesMenu_, &QMenu::aboutToShow, this, &MainWindow::updateLanesMenu);
+    updateLanesMenu();
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(actFollow_);
     view->addAction(actZoomIn_);
@@ -279,7 +284,7 @@ void MainWindow::buildToolBar() {
 }
 
 void MainWindow::buildDocks() {
-    params_ = new ParameterPanel(document_);
+    params_ = new ParameterPanel([this](int lane) { return controller_->params(lane); });
     auto* scroll = new QScrollArea;
     scroll->setObjectName(QStringLiteral("parametersScroll"));
     scroll->setWidget(params_);
@@ -307,8 +312,8 @@ void MainWindow::buildDocks() {
         view->addAction(pd->toggleViewAction());
         view->addAction(kd->toggleViewAction());
     }
-    connect(params_, &ParameterPanel::editRequested, this, [this](P id, double v) {
-        controller_->postEdit(id, v);
+    connect(params_, &ParameterPanel::editRequested, this, [this](int lane, P id, double v) {
+        controller_->postEdit(lane, id, v);
     });
     connect(params_, &ParameterPanel::message, this, &MainWindow::showInfo);
     connect(kpi_, &KpiPanel::periodsChanged, this,
@@ -354,9 +359,9 @@ void MainWindow::connectController() {
     connect(c, &SimController::statusChanged, this, &MainWindow::onStatus);
     connect(c, &SimController::kpiReady, this, [this](const KpiResult& r) {
         // results of an older run may still be queued after a restart: never show them
-        if (r.runId < runId_) return;
+        if (r.runId < runId_ || r.lane >= lanes_) return;
         runId_ = r.runId;
-        kpi_->setResult(r);
+        kpi_->setLaneResult(r);
     });
     connect(c, &SimController::csvProgress, this, [this](long done, long total) {
         csvProgress_->setRange(0, 1000);
@@ -425,6 +430,7 @@ void MainWindow::setStopTime(double t) {
 
 void MainWindow::onStatus(const RunStatus& st) {
     status_ = st;
+    if (st.lanes != lanes_) setLanes(st.lanes);
     timeLabel_->setText(tr("t = %1 s").arg(st.simTime, 0, 'f', 2));
     timeLabel_->setToolTip(tr("Simulated time. CVODE: %1 steps, %2 RHS evaluations, %3 Jacobians; "
                               "%4 bit lift-offs, %5 touch-downs")
@@ -474,9 +480,9 @@ void MainWindow::updateRunActions() {
 }
 
 void MainWindow::onParamsApplied(const ParamsReport& r) {
-    document_.setParams(r.params);
-    params_->setParams(r.params);
-    bode_->setParams(r.params);  // the frequency response follows every applied edit
+    if (r.lane == 0) document_.setParams(r.params);
+    if (r.lane == params_->lane()) params_->setParams(r.params);
+    if (r.lane >= 0) bode_->setParams(r.lane, r.params);  // the frequency response follows every edit
     updateTitle();
     plot_->drawPromptly();  // the edit's effect is on screen within ~100 ms
     if (!r.message.isEmpty()) showInfo(r.message);
@@ -494,8 +500,8 @@ void MainWindow::onParamsApplied(const ParamsReport& r) {
 }
 
 void MainWindow::onParamsRejected(const ParamsReport& r) {
-    document_.setParams(r.params);
-    params_->setParams(r.params);  // controls back to what the model runs with
+    if (r.lane == 0) document_.setParams(r.params);
+    if (r.lane == params_->lane()) params_->setParams(controller_->params(params_->lane()));  // controls back
     showError(tr("Parameter refused"), r.message);
 }
 
@@ -507,6 +513,116 @@ void MainWindow::onRunFailed(const QString& message, double t) {
                  "that time stays on screen. Change parameters if needed and press Reset.")
                   .arg(t, 0, 'f', 3)
                   .arg(message));
+}
+
+// ---- lanes
+
+QStringList MainWindow::laneTitles() const {
+    QStringList names;
+    for (int l = 0; l < lanes_; ++l) {
+        const std::string& id = l == 0 ? document_.base().id : laneScenario_[static_cast<std::size_t>(l)].id;
+        names << QStringLiteral("%1: %2").arg(laneName(l), qstr(id));
+    }
+    return names;
+}
+
+void MainWindow::setLanes(int n) {
+    lanes_ = n;
+    std::vector<const RunStore*> stores;
+    for (int l = 0; l < n; ++l) stores.push_back(&controller_->runStore(l));
+    plot_->setStores(stores);
+    params_->setLaneCount(n);
+    kpi_->setLanes(laneTitles());
+    bode_->setLaneCount(n);
+    for (int l = 0; l < n; ++l) bode_->setParams(l, controller_->params(l));
+    updateLanesMenu();
+}
+
+bool MainWindow::addLane(const QString& presetOrFile) {
+    if (lanes_ >= kMaxLanes) {
+        showError(tr("Lanes"), tr("At most %1 lanes (A, B, C)").arg(kMaxLanes));
+        return false;
+    }
+    Scenario s;
+    try {
+        const QFileInfo fi(presetOrFile);
+        s = fi.exists() ? loadScenarioFile(std::filesystem::path(QFile::encodeName(presetOrFile).toStdString()))
+                        : presetById(presetOrFile.toStdString());
+        if (s.id.empty()) s.id = fi.completeBaseName().toStdString();
+    } catch (const std::exception& e) {
+        showError(tr("Lanes"), tr("%1: neither a preset nor a readable scenario: %2")
+                                   .arg(presetOrFile, shortMessage(e.what())));
+        return false;
+    }
+    laneScenario_[static_cast<std::size_t>(lanes_)] = s;
+    controller_->addLane(s.params);
+    showInfo(tr("Lane %1: %2 on lane A's sea; every lane restarts at t = 0")
+                 .arg(laneName(lanes_), qstr(s.title)));
+    return true;
+}
+
+void MainWindow::duplicateLaneA() {
+    if (lanes_ >= kMaxLanes) return;
+    Scenario s = document_.base();
+    s.params = controller_->params(0);
+    s.id += " copy";
+    laneScenario_[static_cast<std::size_t>(lanes_)] = s;
+    controller_->addLane(s.params);
+    showInfo(tr("Lane %1: a copy of lane A; edit it with the lane selector of the Parameters dock")
+                 .arg(laneName(lanes_)));
+}
+
+void MainWindow::removeLane(int lane) {
+    if (lane <= 0 || lane >= lanes_) return;
+    for (int l = lane; l + 1 < kMaxLanes; ++l) laneScenario_[static_cast<std::size_t>(l)] = laneScenario_[static_cast<std::size_t>(l + 1)];
+    controller_->removeLane(lane);
+}
+
+bool MainWindow::saveLaneScenario(int lane, const QString& path) {
+    if (lane == 0) return saveScenario(path);
+    if (lane >= lanes_) return false;
+    ScenarioDocument doc;
+    doc.setPreset(laneScenario_[static_cast<std::size_t>(lane)]);
+    doc.setParams(controller_->params(lane));
+    const QString err = doc.save(path);
+    if (!err.isEmpty()) {
+        showError(tr("Save lane %1").arg(laneName(lane)), err);
+        return false;
+    }
+    showInfo(tr("Lane %1 saved to %2").arg(laneName(lane), path));
+    return true;
+}
+
+void MainWindow::updateLanesMenu() {
+    if (lanesMenu_ == nullptr) return;
+    lanesMenu_->clear();
+    const bool room = lanes_ < kMaxLanes;
+    QAction* dup = lanesMenu_->addAction(tr("&Duplicate A as lane %1").arg(laneName(lanes_)), this, &MainWindow::duplicateLaneA);
+    dup->setEnabled(room);
+    QMenu* fromPreset = lanesMenu_->addMenu(tr("Lane %1 from &preset").arg(laneName(lanes_)));
+    fromPreset->setEnabled(room);
+    for (const Scenario& p : presets()) {
+        const QString id = qstr(p.id);
+        QAction* a = fromPreset->addAction(qstr(p.title));
+        connect(a, &QAction::triggered, this, [this, id] { addLane(id); });
+    }
+    QAction* fromFile = lanesMenu_->addAction(tr("Lane %1 from &file\u2026").arg(laneName(lanes_)), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Scenario for a new lane"),
+                                                          lastDir_.isEmpty() ? QDir::homePath() : lastDir_,
+                                                          tr("Scenario files (*.json);;All files (*)"));
+        if (!path.isEmpty()) addLane(path);
+    });
+    fromFile->setEnabled(room);
+    lanesMenu_->addSeparator();
+    for (int l = 1; l < lanes_; ++l) {
+        lanesMenu_->addAction(tr("Save lane %1 scenario as\u2026").arg(laneName(l)), this, [this, l] {
+            const QString path = QFileDialog::getSaveFileName(this, tr("Save lane %1").arg(laneName(l)),
+                                                              exportBaseName() + QStringLiteral("-lane%1.json").arg(laneName(l)),
+                                                              tr("Scenario files (*.json)"));
+            if (!path.isEmpty()) saveLaneScenario(l, path);
+        });
+        lanesMenu_->addAction(tr("&Remove lane %1").arg(laneName(l)), this, [this, l] { removeLane(l); });
+    }
 }
 
 // ---- messages

@@ -12,6 +12,7 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <array>
 #include <memory>
 
 #include "model/scenario.h"
@@ -61,6 +62,12 @@ public:
     bool loadPreset(const QString& id);
     bool openScenario(const QString& path);
     bool saveScenario(const QString& path, const QString& title = QString());
+    // Comparison lanes (B, C) on lane A's sea: a preset id or a scenario file each.
+    bool addLane(const QString& presetOrFile);
+    void duplicateLaneA();
+    void removeLane(int lane);
+    int laneCount() const { return lanes_; }
+    bool saveLaneScenario(int lane, const QString& path);
     const ScenarioDocument& document() const { return document_; }
 
     // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with
@@ -105,6 +112,9 @@ private:
     void updateRunActions();
     void onStatus(const RunStatus& st);
     void onBatch(const SimBatch& b);
+    void setLanes(int n);
+    void updateLanesMenu();
+    QStringList laneTitles() const;
     void onParamsApplied(const ParamsReport& r);
     void onParamsRejected(const ParamsReport& r);
     void onRunFailed(const QString& message, double t);
@@ -126,6 +136,9 @@ private:
     QTabWidget* tabs_ = nullptr;
     ScenarioDocument document_;
     std::uint64_t runId_ = 0;   // newest run seen (batches, KPIs)
+    int lanes_ = 1;
+    std::array<Scenario, kMaxLanes> laneScenario_;  // where lanes B, C came from (titles)
+    QMenu* lanesMenu_ = nullptr;
     bool trimWarned_ = false;
     double speed_ = 1.0;
     RunStatus status_;

@@ -1,6 +1,7 @@
 #include "ui/views/parameter_panel.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -9,6 +10,7 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -32,12 +34,33 @@ QGroupBox* group(const QString& title, QFormLayout*& form, QWidget* parent) {
 
 }  // namespace
 
-ParameterPanel::ParameterPanel(const ScenarioDocument& document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* parent)
+    : QWidget(parent), model_(std::move(modelParams)) {
     auto* col = new QVBoxLayout(this);
     col->setContentsMargins(4, 4, 4, 4);
     col->setSpacing(6);
     QFormLayout* f = nullptr;
+
+    // ---- lane (shown only with comparison lanes)
+    laneRow_ = new QWidget(this);
+    {
+        auto* h = new QHBoxLayout(laneRow_);
+        h->setContentsMargins(0, 0, 0, 0);
+        h->addWidget(new QLabel(tr("Edit lane"), laneRow_));
+        laneBox_ = new QComboBox(laneRow_);
+        laneBox_->setObjectName(QStringLiteral("laneBox"));
+        laneBox_->setToolTip(tr("The lane whose parameters these controls show and change. The sea "
+                                "(heave keys), t_end, the metric window and dt_out are lane A's for "
+                                "every lane."));
+        h->addWidget(laneBox_, 1);
+        connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+            if (i < 0) return;
+            setParams(model_(i));
+            emit laneChanged(i);
+        });
+    }
+    col->addWidget(laneRow_);
+    setLaneCount(1);
 
     // ---- well and formation
     col->addWidget(group(tr("Well and formation"), f, this));
@@ -122,7 +145,19 @@ ParameterPanel::ParameterPanel(const ScenarioDocument& document, QWidget* parent
     add(f, P::y_ref_offset);
     col->addStretch(1);
 
-    setParams(document_.params());
+    setParams(model_(0));
+}
+
+int ParameterPanel::lane() const { return std::max(0, laneBox_->currentIndex()); }
+
+void ParameterPanel::setLaneCount(int n) {
+    const QSignalBlocker b(laneBox_);
+    const int keep = std::min(lane(), n - 1);
+    laneBox_->clear();
+    for (int i = 0; i < n; ++i) laneBox_->addItem(tr("Lane %1").arg(QChar(u'A' + i)));
+    laneBox_->setCurrentIndex(keep);
+    laneRow_->setVisible(n > 1);
+    if (keep != lane()) setParams(model_(keep));
 }
 
 ParamControl* ParameterPanel::add(QFormLayout* form, P id) {
@@ -148,7 +183,7 @@ ParamControl* ParameterPanel::control(P id) const {
 
 double ParameterPanel::shownValue(P id) const {
     const ParamControl* c = control(id);
-    return c != nullptr ? c->value() : document_.params()[id];
+    return c != nullptr ? c->value() : model_(lane())[id];
 }
 
 void ParameterPanel::setParams(const Params& p) {
@@ -173,16 +208,16 @@ void ParameterPanel::onEdited(P id, double si) {
         checkParamValue(paramSpec(id), si);
     } catch (const std::exception& e) {
         emit message(shortMessage(e.what()));
-        if (ParamControl* c = control(id)) c->setValue(document_.params()[id]);
+        if (ParamControl* c = control(id)) c->setValue(model_(lane())[id]);
         return;
     }
     updateEnabled();
-    emit editRequested(id, si);
+    emit editRequested(lane(), id, si);
 }
 
 void ParameterPanel::retuneFeedForward() {
     FeedForwardGains g;
-    Params p = document_.params();
+    Params p = model_(lane());
     try {
         for (const auto& [id, c] : controls_) p.set(id, c->value());
         if (!delayOn_->isChecked()) p.set(P::tau_d, 0.0);

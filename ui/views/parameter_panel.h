@@ -15,9 +15,10 @@
 #include <map>
 
 #include "model/params.h"
-#include "ui/session/scenario_document.h"
+#include <functional>
 
 class QCheckBox;
+class QComboBox;
 class QFormLayout;
 class QLabel;
 class QPushButton;
@@ -34,8 +35,14 @@ public:
     static constexpr double kVeryHardK6 = 3.6e6;
     static constexpr double kDefaultDelay = 0.07;  // s, when the delay is switched back on
 
-    // document: the session's scenario (the parameters the model runs with); read, never written.
-    explicit ParameterPanel(const ScenarioDocument& document, QWidget* parent = nullptr);
+    // modelParams(lane): the parameters the model runs with in that lane (the controller's
+    // mirror); read, never written.
+    explicit ParameterPanel(std::function<Params(int)> modelParams, QWidget* parent = nullptr);
+
+    // Which lane the controls show and edit (0 = A); laneCount sets the selector's choices.
+    int lane() const;
+    void setLaneCount(int n);
+    QComboBox* laneBox() const { return laneBox_; }
 
     // Shows the parameters the model runs with; updates every control silently.
     void setParams(const Params& p);
@@ -51,7 +58,8 @@ public:
     void retuneFeedForward();
 
 signals:
-    void editRequested(heavelab::P id, double si);
+    void editRequested(int lane, heavelab::P id, double si);
+    void laneChanged(int lane);
     void message(const QString& text);
 
 private:
@@ -61,7 +69,9 @@ private:
     void updateDelayWidgets();
     void updateFormationButtons();
 
-    const ScenarioDocument& document_;
+    std::function<Params(int)> model_;
+    QComboBox* laneBox_ = nullptr;
+    QWidget* laneRow_ = nullptr;
     std::map<P, ParamControl*> controls_;
     std::array<QPushButton*, 3> formation_{};
     QCheckBox* delayOn_ = nullptr;

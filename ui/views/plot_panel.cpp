@@ -55,10 +55,12 @@ struct PlotPanel::Impl {
         std::array<AxisScaler, 2> scaler{AxisScaler(1e-3), AxisScaler(1e-3)};
         std::vector<Sig> shown;      // traces actually on the chart (in cfg order)
         std::vector<int> axisOf;     // per shown trace
-        int reversals = -1, liftOffs = -1;  // scatter indices
+        std::vector<int> reversals, liftOffs;  // scatter index per lane (-1: none)
         std::vector<DecimationField> fields;
-        std::vector<QList<QPointF>> points;
-        std::vector<FieldRange> ranges;
+        std::vector<QList<QPointF>> points;   // [trace * lanes + lane]
+        std::vector<FieldRange> ranges;       // idem
+        std::vector<QList<QPointF>> lanePoints;
+        std::vector<FieldRange> laneRanges;
     };
 
     explicit Impl(PlotPanel* owner) : q(owner) {}
@@ -87,7 +89,8 @@ struct PlotPanel::Impl {
     }
 
     PlotPanel* q;
-    const RunStore* store = nullptr;
+    const RunStore* store = nullptr;     // lane A: the time base
+    std::vector<const RunStore*> stores;  // every lane
     std::vector<Chart> charts;
     QWidget* chartBox = nullptr;
     QVBoxLayout* chartLayout = nullptr;
@@ -220,21 +223,31 @@ void PlotPanel::Impl::buildChart(Chart& c, int /*index*/) {
         c.shown.push_back(s);
         c.axisOf.push_back(axis);
     }
+    const int nl = std::max<int>(1, static_cast<int>(stores.size()));
+    static const Qt::PenStyle kLaneStyle[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine};
     std::vector<ChartWidget::Line> lines;
     for (std::size_t i = 0; i < c.shown.size(); ++i) {
         const TraceInfo& t = traceInfo(c.shown[i]);
-        lines.push_back({t.label, t.color, c.axisOf[i]});
+        for (int l = 0; l < nl; ++l)
+            lines.push_back({nl > 1 ? QStringLiteral("%1 \u00b7 %2").arg(t.label, laneName(l)) : t.label, t.color,
+                             c.axisOf[i], kLaneStyle[l % 3]});
     }
     std::vector<ChartWidget::ScatterStyle> scatters;
-    c.reversals = c.liftOffs = -1;
+    c.reversals.assign(static_cast<std::size_t>(nl), -1);
+    c.liftOffs.assign(static_cast<std::size_t>(nl), -1);
     for (std::size_t i = 0; i < c.shown.size(); ++i) {
-        if (c.shown[i] == Sig::stroke) {
-            c.reversals = static_cast<int>(scatters.size());
-            scatters.push_back({tr("stroke reversal"), QColor(20, 20, 20), ChartWidget::Shape::kCircle, 6, c.axisOf[i]});
-        }
-        if (c.shown[i] == Sig::bit_load) {
-            c.liftOffs = static_cast<int>(scatters.size());
-            scatters.push_back({tr("bit lift-off"), QColor(255, 140, 0), ChartWidget::Shape::kTriangle, 9, c.axisOf[i]});
+        for (int l = 0; l < nl; ++l) {
+            const QString suffix = nl > 1 ? QStringLiteral(" \u00b7 %1").arg(laneName(l)) : QString();
+            if (c.shown[i] == Sig::stroke) {
+                c.reversals[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
+                scatters.push_back({tr("stroke reversal") + suffix, QColor(20, 20, 20), ChartWidget::Shape::kCircle,
+                                    l == 0 ? 6.0 : 4.0, c.axisOf[i]});
+            }
+            if (c.shown[i] == Sig::bit_load) {
+                c.liftOffs[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
+                scatters.push_back({tr("bit lift-off") + suffix, l == 0 ? QColor(255, 140, 0) : QColor(0, 114, 178),
+                                    ChartWidget::Shape::kTriangle, 9, c.axisOf[i]});
+            }
         }
     }
     c.w->setSeries(lines, scatters);
@@ -391,7 +404,20 @@ void PlotPanel::Impl::refresh() {
             const auto s = static_cast<std::size_t>(c.shown[i]);
             c.fields[i] = {c.shown[i], ds.factor, aboutStatic(c) ? static_cast<double>(st[s]) : 0.0};
         }
-        decimateMinMax(*store, k0, k1, bucket, a, b, c.fields, c.points, c.ranges);
+        const std::size_t nl = stores.size(), nt = c.shown.size();
+        c.points.assign(nt * nl, {});
+        c.ranges.assign(nt * nl, {});
+        for (std::size_t l = 0; l < nl; ++l) {
+            if (l > 0 && aboutStatic(c)) {
+                const SignalRow& sl = stores[l]->staticRow();
+                for (std::size_t i = 0; i < nt; ++i) c.fields[i].offset = sl[static_cast<std::size_t>(c.shown[i])];
+            }
+            decimateMinMax(*stores[l], k0, k1, bucket, a, b, c.fields, c.lanePoints, c.laneRanges);
+            for (std::size_t i = 0; i < nt; ++i) {
+                c.points[i * nl + l] = std::move(c.lanePoints[i]);
+                c.ranges[i * nl + l] = c.laneRanges[i];
+            }
+        }
         // axes before data: the simplification needs the final pixel scale; emptying the
         // series first makes the axis changes free (Qt Charts re-maps attached series)
         for (int i = 0; i < c.w->lineCount(); ++i) c.w->setLinePoints(i, {});
@@ -400,12 +426,12 @@ void PlotPanel::Impl::refresh() {
             for (auto& sc : c.scaler) sc.reset();
         updateYAxes(c, now);
         const double sx = plotWidth() / (b - a);
-        for (std::size_t i = 0; i < c.shown.size(); ++i) {
-            const NiceRange yr = c.w->yRange(c.axisOf[i]);
+        for (std::size_t j = 0; j < c.points.size(); ++j) {
+            const NiceRange yr = c.w->yRange(c.axisOf[j / stores.size()]);
             const double sy = c.w->plotArea().height() / std::max(1e-12, yr.hi - yr.lo);
-            simplifyPolyline(c.points[i], sx, sy, kSimplifyTolerancePx);
-            c.w->setLinePoints(static_cast<int>(i), c.points[i]);
-            lastPoints += static_cast<int>(c.points[i].size());
+            simplifyPolyline(c.points[j], sx, sy, kSimplifyTolerancePx);
+            c.w->setLinePoints(static_cast<int>(j), c.points[j]);
+            lastPoints += static_cast<int>(c.points[j].size());
         }
     }
     updateMarkers(a, b);
@@ -426,10 +452,10 @@ void PlotPanel::Impl::updateYAxes(Chart& c, double now) {
             continue;
         }
         FieldRange r;
-        for (std::size_t i = 0; i < c.shown.size(); ++i) {
-            if (c.axisOf[i] != a || !c.ranges[i].valid) continue;
-            if (!r.valid) r = c.ranges[i];
-            else { r.min = std::min(r.min, c.ranges[i].min); r.max = std::max(r.max, c.ranges[i].max); }
+        for (std::size_t j = 0; j < c.ranges.size(); ++j) {
+            if (c.axisOf[j / std::max<std::size_t>(1, stores.size())] != a || !c.ranges[j].valid) continue;
+            if (!r.valid) r = c.ranges[j];
+            else { r.min = std::min(r.min, c.ranges[j].min); r.max = std::max(r.max, c.ranges[j].max); }
         }
         if (!r.valid) {
             if (c.w->axisTitle(a) != title) c.w->setYAxis(a, niceRange(0, 1), title);
@@ -441,31 +467,34 @@ void PlotPanel::Impl::updateYAxes(Chart& c, double now) {
 }
 
 void PlotPanel::Impl::updateMarkers(double a, double b) {
-    const auto& ms = store->markers();
-    auto it = std::lower_bound(ms.begin(), ms.end(), a, [](const Marker& m, double t) { return m.t < t; });
-    QList<QPointF> rev, lift;
     std::vector<std::pair<double, QString>> events;
-    for (; it != ms.end() && it->t <= b; ++it) {
-        if (it->kind == MarkerKind::kStrokeReversal) rev.append(QPointF(it->t, it->value));
-        else if (it->kind == MarkerKind::kLiftOff) lift.append(QPointF(it->t, it->value));
-        else events.emplace_back(it->t, it->label);
-    }
-    const SignalRow& st = store->staticRow();
     for (Chart& c : charts) {
-        auto place = [&](int scatter, const QList<QPointF>& pts, Sig sig) {
-            if (scatter < 0) return;
-            const auto i = std::find(c.shown.begin(), c.shown.end(), sig) - c.shown.begin();
-            const DisplayScale ds = scaleOf(c, c.axisOf[static_cast<std::size_t>(i)]);
-            const double off = aboutStatic(c) ? st[static_cast<std::size_t>(sig)] : 0.0;
-            QList<QPointF> out;
-            out.reserve(pts.size());
-            for (const QPointF& p : pts) out.append(QPointF(p.x(), (p.y() - off) * ds.factor));
-            c.w->setScatterPoints(scatter, out);
-        };
-        place(c.reversals, rev, Sig::stroke);
-        place(c.liftOffs, lift, Sig::bit_load);
-        c.w->setEventLines(events);
+        for (std::size_t l = 0; l < stores.size(); ++l) {
+            const auto& ms = stores[l]->markers();
+            auto it = std::lower_bound(ms.begin(), ms.end(), a, [](const Marker& m, double t) { return m.t < t; });
+            QList<QPointF> rev, lift;
+            for (; it != ms.end() && it->t <= b; ++it) {
+                if (it->kind == MarkerKind::kStrokeReversal) rev.append(QPointF(it->t, it->value));
+                else if (it->kind == MarkerKind::kLiftOff) lift.append(QPointF(it->t, it->value));
+                else if (&c == &charts.front()) events.emplace_back(it->t, it->label);
+            }
+            const SignalRow& st = stores[l]->staticRow();
+            auto place = [&](int scatter, const QList<QPointF>& pts, Sig sig) {
+                if (scatter < 0) return;
+                const auto i = std::find(c.shown.begin(), c.shown.end(), sig) - c.shown.begin();
+                const DisplayScale ds = scaleOf(c, c.axisOf[static_cast<std::size_t>(i)]);
+                const double off = aboutStatic(c) ? st[static_cast<std::size_t>(sig)] : 0.0;
+                QList<QPointF> out;
+                out.reserve(pts.size());
+                for (const QPointF& p : pts) out.append(QPointF(p.x(), (p.y() - off) * ds.factor));
+                c.w->setScatterPoints(scatter, out);
+            };
+            place(c.reversals[l], rev, Sig::stroke);
+            place(c.liftOffs[l], lift, Sig::bit_load);
+        }
     }
+    std::sort(events.begin(), events.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (Chart& c : charts) c.w->setEventLines(events);
 }
 
 void PlotPanel::Impl::updateCursor() {
@@ -480,19 +509,25 @@ void PlotPanel::Impl::updateCursor() {
         return;
     }
     const long k = store->nearest(cursorT);
-    const float* row = store->row(k);
-    if (row == nullptr) return;
+    if (store->row(k) == nullptr) return;
     QStringList groups;
     groups << tr("t = %1 s").arg(store->time(k), 0, 'f', 3);
-    const SignalRow& st = store->staticRow();
+    const bool lanes = stores.size() > 1;
     for (const Chart& c : charts) {
         QStringList parts;
         for (std::size_t i = 0; i < c.shown.size(); ++i) {
             const auto s = static_cast<std::size_t>(c.shown[i]);
             const DisplayScale ds = scaleOf(c, c.axisOf[i]);
-            const double v = (static_cast<double>(row[s]) - (aboutStatic(c) ? st[s] : 0.0)) * ds.factor;
-            parts << QStringLiteral("%1 %2 %3").arg(traceInfo(c.shown[i]).shortName)
-                         .arg(v, 0, 'f', ds.decimals).arg(ds.unit);
+            QStringList values;
+            for (std::size_t l = 0; l < stores.size(); ++l) {
+                const float* row = stores[l]->row(k);
+                if (row == nullptr) continue;
+                const double off = aboutStatic(c) ? stores[l]->staticRow()[s] : 0.0;
+                const double v = (static_cast<double>(row[s]) - off) * ds.factor;
+                values << (lanes ? laneName(static_cast<int>(l)) + QLatin1Char(' ') : QString()) +
+                              QString::number(v, 'f', ds.decimals);
+            }
+            parts << QStringLiteral("%1 %2 %3").arg(traceInfo(c.shown[i]).shortName, values.join(QLatin1Char(' ')), ds.unit);
         }
         if (!parts.isEmpty()) groups << parts.join(QStringLiteral("  "));
     }
@@ -525,10 +560,16 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
 
 PlotPanel::~PlotPanel() = default;
 
-void PlotPanel::setStore(const RunStore* store) {
-    d_->store = store;
+void PlotPanel::setStores(const std::vector<const RunStore*>& stores) {
+    const bool rebuild = stores.size() != d_->stores.size();
+    d_->stores = stores;
+    d_->store = stores.empty() ? nullptr : stores.front();
+    if (rebuild)
+        for (int i = 0; i < chartCount(); ++i) d_->buildChart(d_->charts[static_cast<std::size_t>(i)], i);
     d_->markDirty();
 }
+
+int PlotPanel::laneCount() const { return static_cast<int>(d_->stores.size()); }
 
 void PlotPanel::onBatch(const SimBatch& batch) {
     if (batch.runId != d_->runId) {

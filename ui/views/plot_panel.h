@@ -39,7 +39,11 @@ public:
     explicit PlotPanel(QWidget* parent = nullptr);
     ~PlotPanel() override;
 
-    void setStore(const RunStore* store);
+    // The lanes' run stores (A first); lanes overlay on every chart, told apart by the dash
+    // pattern (A solid, B dashed, C dotted) on top of the signal colours.
+    void setStores(const std::vector<const RunStore*>& stores);
+    void setStore(const RunStore* store) { setStores({store}); }
+    int laneCount() const;
     void onBatch(const SimBatch& batch);  // after the store has taken it
 
     int chartCount() const;
@@ -67,7 +71,8 @@ public:
     void drawPromptly();
     void repaintNow();                // synchronous repaint (benchmarks)
     int pointCount() const;           // line points handed to the series by the last refresh
-    // Points of line `line` of chart `chart` as shown (display units).
+    // Points of line `line` of chart `chart` as shown (display units); with lanes, the line of
+    // trace i in lane l is i * laneCount() + l.
     QList<QPointF> seriesPoints(int chart, int line) const;
     QString cursorText() const;
     void setCursorTime(double t);

@@ -298,6 +298,7 @@ void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<Sc
         s->setName(l.name);
         QPen pen(l.color);
         pen.setWidthF(kPenWidth);
+        pen.setStyle(l.style);
         s->setPen(pen);
         d_->chart->addSeries(s);
         s->attachAxis(d_->x);

@@ -39,6 +39,7 @@ public:
         QString name;
         QColor color;
         int axis = 0;  // 0 left, 1 right
+        Qt::PenStyle style = Qt::SolidLine;
     };
     enum class Shape { kCircle, kTriangle };
     struct ScatterStyle {
