@@ -131,6 +131,8 @@ void RecordReader::close() {
     for (void*& m : maps_)
         if (m != nullptr) ::munmap(m, kSegmentBytes);
     maps_.clear();
+    used_.clear();
+    mapped_ = 0;
     firstRow_ = rows_ = 0;
 }
 
@@ -143,13 +145,31 @@ void RecordReader::setExtent(long firstRow, long rows) {
 void RecordReader::unmapBelow(long seg) {
     for (long s = 0; s < std::min<long>(seg, static_cast<long>(maps_.size())); ++s) {
         void*& m = maps_[static_cast<std::size_t>(s)];
-        if (m != nullptr) ::munmap(m, kSegmentBytes);
+        if (m != nullptr) {
+            ::munmap(m, kSegmentBytes);
+            --mapped_;
+        }
         m = nullptr;
     }
 }
 
+void RecordReader::unmapLeastRecent() const {
+    std::size_t victim = maps_.size();
+    for (std::size_t s = 0; s < maps_.size(); ++s)
+        if (maps_[s] != nullptr && (victim == maps_.size() || used_[s] < used_[victim])) victim = s;
+    if (victim == maps_.size()) return;
+    ::munmap(maps_[victim], kSegmentBytes);
+    maps_[victim] = nullptr;
+    --mapped_;
+}
+
 const float* RecordReader::mapSegment(long seg) const {
-    if (static_cast<std::size_t>(seg) >= maps_.size()) maps_.resize(static_cast<std::size_t>(seg) + 1, nullptr);
+    if (static_cast<std::size_t>(seg) >= maps_.size()) {
+        maps_.resize(static_cast<std::size_t>(seg) + 1, nullptr);
+        used_.resize(maps_.size(), 0);
+    }
+    used_[static_cast<std::size_t>(seg)] = ++clock_;
+    if (maps_[static_cast<std::size_t>(seg)] == nullptr && mapped_ >= kMaxMappedSegments) unmapLeastRecent();
     void*& m = maps_[static_cast<std::size_t>(seg)];
     if (m == nullptr) {
         const QByteArray path = QFile::encodeName(recordSegmentPath(dir_, runId_, seg));
@@ -159,6 +179,7 @@ const float* RecordReader::mapSegment(long seg) const {
         ::close(fd);  // the mapping keeps the file
         if (p == MAP_FAILED) return nullptr;
         m = p;
+        ++mapped_;
     }
     return static_cast<const float*>(m);
 }

@@ -27,8 +27,9 @@ namespace heavelab::ui {
 inline constexpr long kSegmentRows = 1L << 16;  // 327.68 s at 200 Hz, 4.7 MB
 inline constexpr std::size_t kRowFloats = kSignalCount;
 inline constexpr std::int64_t kRowBytes = static_cast<std::int64_t>(kRowFloats * sizeof(float));
-// Default cap of the files of one run: ~41 simulated hours at 200 Hz; older segments go first.
-inline constexpr std::int64_t kDefaultRecordCapBytes = std::int64_t{2} << 30;
+// Default cap of the files of one run: ~20.7 simulated hours at 200 Hz; older segments go first.
+// (Removing a 2 GiB record on exit took over a second of the 2 s a close may take.)
+inline constexpr std::int64_t kDefaultRecordCapBytes = std::int64_t{1} << 30;
 
 QString recordSegmentPath(const QString& dir, std::uint64_t runId, long segment);
 
@@ -71,6 +72,9 @@ private:
 
 class RecordReader {
 public:
+    // At most this many segments stay mapped (~75 MB of address space and, at most, of RSS):
+    // a long session touches every segment once while following live, and mapped pages count.
+    static constexpr int kMaxMappedSegments = 16;
     RecordReader() = default;
     ~RecordReader();
     RecordReader(const RecordReader&) = delete;
@@ -88,11 +92,15 @@ public:
 private:
     const float* mapSegment(long seg) const;
     void unmapBelow(long seg);
+    void unmapLeastRecent() const;
 
     QString dir_;
     std::uint64_t runId_ = 0;
     long firstRow_ = 0, rows_ = 0;
     mutable std::vector<void*> maps_;  // per segment, nullptr = not mapped
+    mutable std::vector<std::uint64_t> used_;  // per segment: last use (for unmapping)
+    mutable std::uint64_t clock_ = 0;
+    mutable int mapped_ = 0;
 };
 
 }  // namespace heavelab::ui

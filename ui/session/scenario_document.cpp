@@ -1,6 +1,7 @@
 #include "ui/session/scenario_document.h"
 
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include <exception>
@@ -86,7 +87,11 @@ QString ScenarioDocument::save(const QString& path, const QString& title) {
 QString ScenarioDocument::windowTitle() const {
     const QString where = path_.isEmpty() ? qstr(base_.id) : QFileInfo(path_).fileName();
     // "[*]": Qt shows "*" there while the window is marked modified (setWindowModified)
-    return QStringLiteral("HeaveLab \u2014 %1[*] \u2014 %2").arg(where, qstr(base_.title));
+    QString title = qstr(base_.title);
+    // preset titles start with their id ("A1 - ..."): say it once
+    if (title.startsWith(where)) title = title.mid(where.size()).remove(0, title.mid(where.size()).indexOf(QRegularExpression(QStringLiteral("\\w"))));
+    return title.isEmpty() ? QStringLiteral("HeaveLab \u2014 %1[*]").arg(where)
+                           : QStringLiteral("HeaveLab \u2014 %1[*] \u2014 %2").arg(where, title);
 }
 
 }  // namespace heavelab::ui

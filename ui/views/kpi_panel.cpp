@@ -79,7 +79,6 @@ KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(r, 1, value);
     }
-    table_->setMinimumHeight(table_->verticalHeader()->defaultSectionSize() * (table_->rowCount() + 1) + 4);
     col->addWidget(table_, 1);
 
     connect(periods_, &QSpinBox::valueChanged, this, &KpiPanel::periodsChanged);
@@ -123,7 +122,7 @@ void KpiPanel::setResult(const KpiResult& r) {
                              .arg(r.t0, 0, 'f', 2)
                              .arg(r.t1, 0, 'f', 2)
                              .arg(n)
-                             .arg(r.partial ? tr(", filling: %1 of %2 s")
+                             .arg(r.partial ? tr(", filling: %1/%2 s")
                                                   .arg(static_cast<double>(n) * (r.t1 - r.t0) /
                                                            std::max(1.0, static_cast<double>(n - 1)),
                                                        0, 'f', 1)

@@ -151,6 +151,10 @@ void MainWindow::buildActions() {
     connect(actZoomIn_, &QAction::triggered, this, [this] {
         plot_->zoom(0.5, 0.5 * (plot_->viewStart() + plot_->viewEnd()));
     });
+    actRunStart_ = new QAction(tr("Go to the &start of the run"), this);
+    actRunStart_->setShortcut(Qt::Key_Home);
+    actRunStart_->setStatusTip(tr("Show the first window of the run (Home); End follows live again"));
+    connect(actRunStart_, &QAction::triggered, this, [this] { plot_->showRunStart(); });
     actZoomOut_ = new QAction(tr("Zoom &out"), this);
     actZoomOut_->setIconText(tr("Out"));
     actZoomOut_->setToolTip(tr("Zoom out in time (Ctrl+-)"));
@@ -195,7 +199,9 @@ void MainWindow::buildMenus() {
         a->setToolTip(QString::fromStdString(s.description));
         a->setStatusTip(QString::fromStdString(s.description));
         const QString id = QString::fromStdString(s.id);
-        connect(a, &QAction::triggered, this, [this, id] { loadPreset(id); });
+        connect(a, &QAction::triggered, this, [this, id] {
+            if (mayDiscardEdits(tr("load preset %1").arg(id))) loadPreset(id);
+        });
     }
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -209,6 +215,7 @@ void MainWindow::buildMenus() {
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(actFollow_);
+    view->addAction(actRunStart_);
     view->addAction(actZoomIn_);
     view->addAction(actZoomOut_);
     view->addAction(tr("Reset chart &layout"), this, [this] { plot_->resetLayout(); });
@@ -272,6 +279,7 @@ void MainWindow::buildToolBar() {
     connect(stopBox_, &QDoubleSpinBox::valueChanged, this,
             [this](double t) { controller_->setStopTime(t > 0 ? t : kNoStopTime); });
     tb->addWidget(stopBox_);
+    WheelGuard::protect(tb, nullptr);  // the wheel passing over the toolbar changes nothing
     tb->addSeparator();
     tb->addAction(actFollow_);
     tb->addAction(actZoomIn_);
@@ -314,6 +322,7 @@ void MainWindow::buildDocks() {
     connect(kpi_, &KpiPanel::periodsChanged, this,
             [this](int n) { controller_->setKpiPeriods(static_cast<double>(n)); });
     connect(kpi_, &KpiPanel::modeChanged, this, [this](KpiMode m) { controller_->setKpiMode(m); });
+    WheelGuard::protect(kpi_, nullptr);
 }
 
 void MainWindow::buildStatusBar() {
@@ -326,10 +335,10 @@ void MainWindow::buildStatusBar() {
     timeLabel_ = new QLabel(this);
     rtfLabel_ = new QLabel(this);
     for (QLabel* l : {stateLabel_, timeLabel_, rtfLabel_}) {
-        l->setMinimumWidth(110);
+        l->setMinimumWidth(64);
         statusBar()->addPermanentWidget(l);
     }
-    timeLabel_->setMinimumWidth(120);
+    timeLabel_->setMinimumWidth(96);
     recordLabel_ = new QLabel(this);
     recordLabel_->setToolTip(tr("Size of the run record (all signals, float32) in the cache directory"));
     statusBar()->insertPermanentWidget(0, recordLabel_);
@@ -372,7 +381,9 @@ void MainWindow::connectController() {
             [this](const QString& path, bool ok, const QString& message) {
                 csvProgress_->hide();
                 csvCancel_->hide();
-                if (ok) {
+                if (!ok && message == QLatin1String("cancelled")) {
+                    showInfo(tr("CSV export cancelled; nothing was written"));
+                } else if (ok) {
                     showInfo(message.isEmpty() ? tr("Run data saved to %1").arg(path)
                                                : tr("Run data saved to %1 (%2)").arg(path, message));
                 } else {
@@ -440,7 +451,11 @@ void MainWindow::onStatus(const RunStatus& st) {
         warningLabel_->setText(w.join(QStringLiteral("; ")));
         warningLabel_->setVisible(!w.isEmpty());
     }
-    recordLabel_->setText(tr("record %1 MB").arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 1));
+    recordLabel_->setText(st.recordTrimmed
+                              ? tr("record %1 MB, charts from t = %2 s")
+                                    .arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 0)
+                                    .arg(controller_->runStore().firstTime(), 0, 'f', 0)
+                              : tr("record %1 MB").arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 1));
     if (st.recordTrimmed && !trimWarned_) {
         trimWarned_ = true;
         showInfo(tr("The run record reached its size cap: the charts now start at a later time; "
@@ -648,7 +663,17 @@ void MainWindow::openScenarioDialog() {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open scenario"), lastDir_.isEmpty() ? QDir::homePath() : lastDir_,
         tr("Scenario files (*.json);;All files (*)"));
-    if (!path.isEmpty()) openScenario(path);
+    if (!path.isEmpty() && mayDiscardEdits(tr("open %1").arg(QFileInfo(path).fileName()))) openScenario(path);
+}
+
+bool MainWindow::mayDiscardEdits(const QString& what) {
+    if (!options_.interactive || !document_.isModified()) return true;
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"),
+        tr("The scenario has unsaved changes (%1). Discard them and %2?")
+            .arg(document_.changedKeys().join(QStringLiteral(", ")), what),
+        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    return answer == QMessageBox::Discard;
 }
 
 void MainWindow::saveScenarioDialog() {
@@ -676,7 +701,9 @@ void MainWindow::updateRecentMenu() {
         QAction* a = recentMenu_->addAction(QFileInfo(path).fileName());
         a->setStatusTip(path);
         a->setToolTip(path);
-        connect(a, &QAction::triggered, this, [this, path] { openScenario(path); });
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (mayDiscardEdits(tr("open %1").arg(QFileInfo(path).fileName()))) openScenario(path);
+        });
     }
     recentMenu_->setEnabled(!recent_.isEmpty());
 }

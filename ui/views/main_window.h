@@ -59,6 +59,8 @@ public:
 
     // Scenario handling. Each returns false (and reports lastError()) on failure.
     bool loadPreset(const QString& id);
+    // Interactive windows ask before unsaved edits of the scenario are discarded.
+    bool mayDiscardEdits(const QString& what);
     bool openScenario(const QString& path);
     bool saveScenario(const QString& path, const QString& title = QString());
     const ScenarioDocument& document() const { return document_; }
@@ -140,6 +142,7 @@ private:
     QAction* actFollow_ = nullptr;
     QAction* actZoomIn_ = nullptr;
     QAction* actZoomOut_ = nullptr;
+    QAction* actRunStart_ = nullptr;
     QList<QAction*> speedActions_;
     QMenu* recentMenu_ = nullptr;
     QComboBox* speedBox_ = nullptr;

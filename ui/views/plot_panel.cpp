@@ -197,7 +197,7 @@ void PlotPanel::Impl::build() {
     updateCursor();
 }
 
-void PlotPanel::Impl::buildChart(Chart& c, int /*index*/) {
+void PlotPanel::Impl::buildChart(Chart& c, int index) {
     c.axes = {};
     c.shown.clear();
     c.axisOf.clear();
@@ -238,6 +238,26 @@ void PlotPanel::Impl::buildChart(Chart& c, int /*index*/) {
         }
     }
     c.w->setSeries(lines, scatters);
+    // smallest spans: the chart's (left axis), a readable default per quantity (right axis), so
+    // a flat signal never gets an axis at noise scale
+    auto defaultSpan = [&](int axis) {
+        switch (c.axes[static_cast<std::size_t>(axis)].quantity) {
+            case Quantity::kLength: return aboutStatic(c) ? 2.0 : 0.004;  // mm / m
+            case Quantity::kVelocity: return 0.01;
+            case Quantity::kForce: return 2.0;      // kN
+            case Quantity::kPressure: return 0.05;  // MPa
+        }
+        return 1e-3;
+    };
+    // the chart's own span is in its default traces' unit: only for that quantity
+    const auto defaults = defaultCharts();
+    const bool ownSpan = c.cfg.minSpan > 0 && index >= 0 && index < static_cast<int>(defaults.size()) &&
+                         !defaults[static_cast<std::size_t>(index)].traces.empty() &&
+                         traceInfo(defaults[static_cast<std::size_t>(index)].traces.front()).quantity ==
+                             c.axes[0].quantity &&
+                         (c.cfg.mode == YMode::kAboutStatic) == (defaults[static_cast<std::size_t>(index)].mode == YMode::kAboutStatic);
+    c.scaler[0] = AxisScaler(ownSpan ? c.cfg.minSpan : defaultSpan(0));
+    c.scaler[1] = AxisScaler(defaultSpan(1));
     for (int a = 0; a < 2; ++a) {
         // titles with units from the start, before any data
         const AxisPlan& plan = c.axes[static_cast<std::size_t>(a)];
@@ -278,7 +298,7 @@ void PlotPanel::Impl::fillMenu(int index, QMenu* menu) {
     auto* group = new QActionGroup(menu);
     const std::pair<YMode, QString> modes[] = {
         {YMode::kAuto, tr("Auto range")},
-        {YMode::kAboutStatic, tr("Motion about the static position (offset removed, mm)")},
+        {YMode::kAboutStatic, tr("About the static position (offset removed)")},
         {YMode::kFixed, tr("Fixed range\u2026")}};
     for (const auto& [mode, text] : modes) {
         QAction* a = menu->addAction(text);
@@ -503,14 +523,15 @@ void PlotPanel::Impl::clampView(double& a, double& b) const {
     const double span = std::clamp(b - a, kMinViewSpan, kMaxViewSpan);
     b = a + span;
     if (store == nullptr || store->empty()) return;
-    // the whole run can be reached, and no further than one span beyond either end
-    const double lo = store->firstTime() - 0.5 * span, hi = store->lastTime() + 0.5 * span;
+    // the whole run can be reached, and nothing before its first sample or after its last
+    const double lo = store->firstTime(), hi = std::max(store->lastTime(), lo + span);
     if (a < lo) { a = lo; b = lo + span; }
-    if (b > hi) { b = hi; a = hi - span; }
+    if (b > hi) { b = hi; a = std::max(lo, hi - span); }
 }
 
 void PlotPanel::Impl::setView(double a, double b) {
     clampView(a, b);
+    cursorOn = false;  // the read-out belonged to the old view; the next mouse move brings it back
     const bool wasFollowing = follow;
     follow = false;
     t0 = a;
@@ -609,6 +630,7 @@ bool PlotPanel::followLive() const { return d_->follow; }
 
 void PlotPanel::setFollowLive(bool follow) {
     if (follow == d_->follow) return;
+    d_->cursorOn = false;
     if (!follow) d_->viewRange(d_->t0, d_->t1);
     d_->follow = follow;
     d_->markDirty();
@@ -642,6 +664,12 @@ void PlotPanel::zoom(double factor, double anchorTime) {
 }
 
 void PlotPanel::pan(double seconds) { setView(viewStart() + seconds, viewEnd() + seconds); }
+
+void PlotPanel::showRunStart() {
+    const double span = viewEnd() - viewStart();
+    const double t0 = d_->store != nullptr ? d_->store->firstTime() : 0.0;
+    setView(t0, t0 + span);
+}
 
 void PlotPanel::refreshNow() { d_->refresh(); }
 

@@ -60,6 +60,7 @@ public:
     double viewEnd() const;
     void zoom(double factor, double anchorTime);
     void pan(double seconds);
+    void showRunStart();  // the first window of the run (or of what the record still holds)
 
     // Decimates and replaces the series data now (what the refresh timer does when dirty).
     void refreshNow();

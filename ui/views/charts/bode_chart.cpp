@@ -113,8 +113,7 @@ BodeChart::BodeChart(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
     QChart* c = d_->chart;
     c->setAnimationOptions(QChart::NoAnimation);
     c->setBackgroundRoundness(0);
-    c->setBackgroundBrush(QBrush(Qt::white));
-    c->setBackgroundPen(Qt::NoPen);
+    c->setBackgroundVisible(false);  // the view paints white (see ChartWidget)
     c->setMargins(QMargins(0, 0, 0, 0));
     c->layout()->setContentsMargins(0, 0, 0, 0);
     QFont lf = c->legend()->font();
@@ -168,6 +167,7 @@ BodeChart::BodeChart(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
         QTimer::singleShot(0, this, [this] { d_->relayout(); });
     };
     d_->view->setRenderHint(QPainter::Antialiasing, true);
+    d_->view->setBackgroundBrush(QBrush(Qt::white));
     d_->view->setFrameShape(QFrame::NoFrame);
     d_->view->setMinimumSize(200, 90);
     lay->addWidget(d_->view);

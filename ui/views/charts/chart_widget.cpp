@@ -224,8 +224,9 @@ ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique
     c->setAnimationOptions(QChart::NoAnimation);
     c->setBackgroundRoundness(0);
     // the theme's gradient background costs ~1 ms per chart and frame: plain white instead
-    c->setBackgroundBrush(QBrush(Qt::white));
-    c->setBackgroundPen(Qt::NoPen);
+    // no chart background item: the view paints white behind the chart, so the background can
+    // never lag behind a resize (under X11 the chart's own background kept its first size)
+    c->setBackgroundVisible(false);
     c->setDropShadowEnabled(false);
     c->setMargins(QMargins(0, 0, 0, 0));
     c->layout()->setContentsMargins(0, 0, 0, 0);
@@ -258,6 +259,7 @@ ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique
     d_->cursor->hide();
 
     d_->view = new View(c, this);
+    d_->view->setBackgroundBrush(QBrush(Qt::white));
     d_->view->onResized = [this] {
         d_->relayout();
         // and once more after the chart's own posted layout request has run
