@@ -1,5 +1,6 @@
 // heavelab: the desktop application (Qt Widgets + Qt Charts) over the heavelab model.
-//   heavelab [--preset ID | --scenario FILE] [--speed 0.1|1|10|max] [--run-for S [--quit]] [--start]
+//   heavelab [--preset ID | --scenario FILE] [--compare ID|FILE]... [--speed 0.1|1|10|max]
+//            [--run-for S [--quit]] [--start]
 //   heavelab --preset A3 --run-for 60 --screenshot shot.png [--size 1600x1000]   (headless)
 // The window opens paused (press Start, F5); --start runs at once. --run-for S --quit runs the
 // real window to S at --speed and exits 0 (for timing the live speed from outside).
@@ -50,6 +51,10 @@ struct Cli {
                             QStringLiteral("WxH"), QStringLiteral("1600x1000")};
     QCommandLineOption paused{QStringLiteral("paused"),
                               QStringLiteral("Open paused (the default; kept for old scripts).")};
+    QCommandLineOption compare{QStringLiteral("compare"),
+                               QStringLiteral("Add a comparison lane (B, then C) on lane A's sea: a preset "
+                                              "ID or a scenario FILE. Repeatable (twice at most)."),
+                               QStringLiteral("ID|FILE")};
     QCommandLineOption startNow{QStringLiteral("start"), QStringLiteral("Start running at launch.")};
     QCommandLineOption quit{QStringLiteral("quit"),
                             QStringLiteral("With --run-for: run to that time at --speed, print the "
@@ -61,7 +66,7 @@ struct Cli {
             "simulated live (Hatleskog & Dunnigan model)."));
         p.addHelpOption();
         p.addVersionOption();
-        p.addOptions({preset, scenario, speed, runFor, screenshot, size, paused, startNow, quit});
+        p.addOptions({preset, scenario, compare, speed, runFor, screenshot, size, paused, startNow, quit});
     }
 };
 
@@ -151,6 +156,10 @@ int main(int argc, char** argv) {
     if (parser.isSet(cli.scenario) && !window.openScenario(parser.value(cli.scenario))) {
         if (headless) return fail(window.lastError());
     }
+    const QStringList lanes = parser.values(cli.compare);
+    if (lanes.size() > 2) return fail(QStringLiteral("--compare: at most two comparison lanes (B and C)"));
+    for (const QString& lane : lanes)
+        if (!window.addLane(lane)) return fail(window.lastError());
     window.show();
 
     if (headless || quitAtStop) {

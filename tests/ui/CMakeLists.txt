@@ -26,6 +26,8 @@ heavelab_ui_test(ui_window_test 120)
 add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI
 # issue "charts that hold up": resize = fresh, wheel without focus, KPI reset, record, identity
 heavelab_ui_test(ui_layout_test 120)
+# lanes on the same sea: exact single-run metrics, CSV with a lane column, aligned restarts
+heavelab_ui_test(ui_lanes_test 180)
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
 

@@ -1,5 +1,7 @@
 // heavelab_ui_perf: manual performance probe of the whole application (not part of ctest).
-//   heavelab_ui_perf cpu [WALL_SECONDS=20]     CPU use of the process at 1x (A3), % of one core
+//   heavelab_ui_perf cpu [WALL_SECONDS=20] [LANES=1]
+//                                              CPU use of the process at 1x (A3; lanes B = I1,
+//                                              C = L1 on its sea), % of one core
 //   heavelab_ui_perf memory [SIM_SECONDS=3600] [SPEED=10|max]
 //                                              RSS while running A3 for that long, sampled
 // Run it under Xvfb (xvfb-run -a -s "-screen 0 1600x1000x24") for a real X11 window, or with
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
     w.resize(1600, 1000);
     w.show();
     w.loadPreset(QStringLiteral("A3"));
+    const int lanes = mode == "cpu" && argc > 3 ? std::atoi(argv[3]) : 1;
+    if (lanes >= 2) w.addLane(QStringLiteral("I1"));
+    if (lanes >= 3) w.addLane(QStringLiteral("L1"));
     // experiments: HEAVELAB_PERF_HIDE=docks|charts|all hides parts of the window
     const QByteArray hide = qgetenv("HEAVELAB_PERF_HIDE");
     if (hide == "docks" || hide == "all")

@@ -152,6 +152,9 @@ void KpiPanel::setLanes(const QStringList& names) {
     }
     table_->setColumnCount(static_cast<int>(headers.size()));
     table_->setHorizontalHeaderLabels(headers);
+    // with lanes the table is wider than the dock: the KPI names keep their width, it scrolls
+    table_->horizontalHeader()->setSectionResizeMode(
+        0, lanes_ > 1 ? QHeaderView::ResizeToContents : QHeaderView::Stretch);
     for (int c = 1; c < table_->columnCount(); ++c) {
         table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
         for (int row = 0; row < table_->rowCount(); ++row)

@@ -1,0 +1,210 @@
+// Issue "compare configurations on the same sea": lanes A, B, C run in lockstep on lane A's sea;
+// a lane's metrics equal a single run of the same configuration on that sea, exactly; the CSV
+// export covers every lane; restarts keep the lanes aligned; the KPI panel shows the change
+// against A; the frequency response overlays the lanes.
+#include <QComboBox>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "model/csv_writer.h"
+#include "model/lanes.h"
+#include "model/metrics.h"
+#include "model/scenario.h"
+#include "model/simulation.h"
+#include "ui/session/run_store.h"
+#include "ui/session/sim_controller.h"
+#include "ui/views/bode_panel.h"
+#include "ui/views/charts/bode_chart.h"
+#include "ui/views/charts/chart_widget.h"
+#include "ui/views/kpi_panel.h"
+#include "ui/views/main_window.h"
+#include "ui/views/param_control.h"
+#include "ui/views/parameter_panel.h"
+#include "ui/views/plot_panel.h"
+#include "ui_test_util.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+using heavelab::ui::test::waitUntil;
+
+namespace {
+
+constexpr double kDt = 0.005;
+
+std::unique_ptr<MainWindow> makeWindow() {
+    MainWindow::Options o;
+    o.useSettings = false;
+    o.interactive = false;
+    auto w = std::make_unique<MainWindow>(o);
+    w->resize(1600, 1000);
+    w->show();
+    return w;
+}
+
+// A3 in lane A, I1 in lane B, both applied.
+bool twoLanes(MainWindow& w) {
+    if (!w.loadPreset(QStringLiteral("A3"))) return false;
+    if (!waitUntil([&] { return w.controller().params(0) == presetById("A3").params; })) return false;
+    if (!w.addLane(QStringLiteral("I1"))) return false;
+    return waitUntil([&] {
+        return w.controller().laneCount() == 2 &&
+               w.controller().params(1) == onTheSeaOf(presetById("I1").params, presetById("A3").params);
+    });
+}
+
+bool runTo(MainWindow& w, double t) {
+    w.setStopTime(t);
+    w.setSpeed(kAsFastAsPossible);
+    w.start();
+    return waitUntil([&] {
+        const RunStatus& st = w.controller().status();
+        return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
+               std::abs(w.controller().runStore(0).lastTime() - t) < 0.5 * kDt &&
+               std::abs(w.controller().runStore(1).lastTime() - t) < 0.5 * kDt;
+    }, 60000);
+}
+
+MetricList singleRun(const Params& p) {
+    MetricsRecorder rec(p);
+    runToEnd(p, rec);
+    return rec.metrics();
+}
+
+}  // namespace
+
+class UiLanesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void lanesShareTheSeaAndEqualSingleRunsExactly();
+    void csvExportCoversEveryLane();
+    void restartsKeepTheLanesAligned();
+    void removingALaneAndTheFrequencyResponse();
+};
+
+void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
+    auto w = makeWindow();
+    QVERIFY(twoLanes(*w));
+    w->kpiPanel()->setMode(KpiMode::kScenarioWindow);
+    QVERIFY(runTo(*w, 300.0));
+    // the same sea by construction: the heave of both lanes is the same, sample by sample
+    const RunStore& a = w->controller().runStore(0);
+    const RunStore& b = w->controller().runStore(1);
+    QCOMPARE(a.rows(), b.rows());
+    for (long k = 0; k < a.rows(); k += 997) QCOMPARE(a.value(k, Sig::heave), b.value(k, Sig::heave));
+    // KPIs of each lane = a single run of that configuration on that sea, exactly
+    KpiPanel* kpi = w->kpiPanel();
+    QVERIFY(waitUntil([&] { return !kpi->result().metrics.empty() && !kpi->result().partial; }));
+    const MetricList refA = singleRun(presetById("A3").params);
+    const MetricList refB = singleRun(onTheSeaOf(presetById("I1").params, presetById("A3").params));
+    QCOMPARE(kpi->result().metrics, refA);
+    // the panel: one column per lane plus the change against A
+    const double ppA = metricValue(refA, "bit_pp_kN"), ppB = metricValue(refB, "bit_pp_kN");
+    QCOMPARE(kpi->shownText("bit_pp_kN", 1), QString::number(ppA, 'f', 3) + QStringLiteral(" kN"));
+    QVERIFY(waitUntil([&] { return kpi->shownText("bit_pp_kN", 2) == QString::number(ppB, 'f', 3) + QStringLiteral(" kN"); }));
+    const QString diff = kpi->shownText("bit_pp_kN", 3);
+    QVERIFY2(diff.startsWith(QString::number(ppB - ppA, 'f', 3)) &&
+                 diff.contains(QStringLiteral("(%1 %)").arg(100.0 * (ppB - ppA) / ppA, 0, 'f', 0)),
+             qPrintable(diff));
+    qInfo("A3 vs I1 over [100, 300) s: bit p-p %.3f vs %.3f kN (%s)", ppA, ppB, qPrintable(diff));
+    // every chart overlays both lanes: line i*2 + lane
+    PlotPanel* plot = w->plotPanel();
+    plot->refreshNow();
+    QCOMPARE(plot->laneCount(), 2);
+    QVERIFY(!plot->seriesPoints(2, 0).isEmpty() && !plot->seriesPoints(2, 1).isEmpty());
+}
+
+void UiLanesTest::csvExportCoversEveryLane() {
+    auto w = makeWindow();
+    QVERIFY(twoLanes(*w));
+    QVERIFY(runTo(*w, 20.0));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("lanes.csv"));
+    QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+    w->exportCsv(path);
+    QVERIFY(done.wait(30000));
+    QVERIFY(done.first().at(0).toBool());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const std::string got = f.readAll().toStdString();
+    // expected: "lane," + the CLI header, then each lane's CLI rows prefixed with its letter
+    std::ostringstream want;
+    want << "lane,";
+    writeCsvHeader(want);
+    const Params pa = presetById("A3").params;
+    for (const auto& [letter, p] : {std::pair<const char*, Params>{"A", pa},
+                                    std::pair<const char*, Params>{"B", onTheSeaOf(presetById("I1").params, pa)}}) {
+        Params q = p;
+        q.set(P::t_end, 20.0);
+        std::ostringstream rows;
+        CsvSink sink(rows, false);
+        runToEnd(q, sink);
+        std::istringstream in(rows.str());
+        for (std::string line; std::getline(in, line);) want << letter << ',' << line << '\n';
+    }
+    QVERIFY2(got == want.str(), "lane CSV = heavelab-cli rows of each lane with a lane column");
+}
+
+void UiLanesTest::restartsKeepTheLanesAligned() {
+    auto w = makeWindow();
+    QVERIFY(twoLanes(*w));
+    QVERIFY(runTo(*w, 10.0));
+    const auto run = w->controller().status().runId;
+    // edit lane B's bit weight (re-balancing): every lane restarts at t = 0, lane A unchanged
+    ParameterPanel* pp = w->parameterPanel();
+    pp->laneBox()->setCurrentIndex(1);
+    QCOMPARE(pp->control(P::W_bit)->value(), presetById("I1").params[P::W_bit]);
+    pp->control(P::W_bit)->edit(70e3);
+    QVERIFY(waitUntil([&] { return w->controller().params(1)[P::W_bit] == 70e3; }));
+    QVERIFY(waitUntil([&] { return w->controller().status().runId > run; }));
+    QCOMPARE(w->controller().params(0)[P::W_bit], presetById("A3").params[P::W_bit]);
+    QVERIFY(waitUntil([&] {
+        return w->controller().runStore(0).rows() == w->controller().runStore(1).rows() &&
+               w->controller().runStore(0).lastTime() < 1.0;
+    }));
+    QVERIFY(std::abs(w->controller().runStore(1).value(0, Sig::bit_load) - 70e3) < 0.05);
+    // a sea key edited in lane B is the sea of every lane
+    pp->control(P::heave_amp)->edit(0.9);
+    QVERIFY(waitUntil([&] {
+        return w->controller().params(0)[P::heave_amp] == 0.9 && w->controller().params(1)[P::heave_amp] == 0.9;
+    }));
+    QVERIFY(runTo(*w, 5.0));
+    const RunStore& a = w->controller().runStore(0);
+    const RunStore& b = w->controller().runStore(1);
+    for (long k = 0; k < a.rows(); k += 101) QCOMPARE(a.value(k, Sig::heave), b.value(k, Sig::heave));
+}
+
+void UiLanesTest::removingALaneAndTheFrequencyResponse() {
+    auto w = makeWindow();
+    QVERIFY(twoLanes(*w));
+    QVERIFY(w->addLane(QStringLiteral("L1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QVERIFY(!w->addLane(QStringLiteral("A1")));  // three at most
+    // the Bode view overlays the lanes: three outputs per lane
+    BodePanel* bode = w->bodePanel();
+    QVERIFY(waitUntil([&] { return bode->magnitudeChart()->curvePoints(8).size() == 400; }));
+    // the sub (lane B) takes the 1.9 Hz content off the bit: far below lane A there
+    auto at = [&](int curve, double f) {
+        for (const QPointF& p : bode->magnitudeChart()->curvePoints(curve))
+            if (p.x() >= f) return p.y();
+        return 0.0;
+    };
+    QVERIFY2(at(1, 1.9) < at(0, 1.9) - 30.0, "I1's bit load at 1.9 Hz more than 30 dB below A3's");
+    w->removeLane(1);
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    // C moved up to B: lane B is now L1
+    QVERIFY(waitUntil([&] {
+        return w->controller().params(1) == onTheSeaOf(presetById("L1").params, presetById("A3").params);
+    }));
+    QCOMPARE(w->plotPanel()->laneCount(), 2);
+    w->removeLane(1);
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 1 && w->plotPanel()->laneCount() == 1; }));
+}
+
+QTEST_MAIN(UiLanesTest)
+#include "ui_lanes_test.moc"
