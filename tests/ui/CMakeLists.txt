@@ -30,6 +30,8 @@ heavelab_ui_test(ui_layout_test 120)
 heavelab_ui_test(ui_lanes_test 180)
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
+# a latency probe: alone on the machine, not beside another test's model at full speed
+set_tests_properties(ui_latency_test PROPERTIES RUN_SERIAL TRUE)
 
 if(HEAVELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -24,41 +24,9 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
     qRegisterMetaType<ParamsReport>();
     qRegisterMetaType<Params>();
 
-    worker_ = new SimWorker(mailbox_, dir_.path());
+    worker_ = new SimWorker(mailbox_, dir_.path(), this);
     worker_->moveToThread(&thread_);
     thread_.setObjectName(QStringLiteral("heavelab-sim"));
-
-    // worker -> UI: queued (different threads), value types only
-    connect(worker_, &SimWorker::batchReady, this, [this](const SimBatch& b) {
-        if (b.lane < 0 || b.lane >= kMaxLanes) return;
-        stores_[static_cast<std::size_t>(b.lane)]->apply(b);
-        emit batchReady(b);
-    });
-    connect(worker_, &SimWorker::kpiReady, this, &SimController::kpiReady);
-    connect(worker_, &SimWorker::runFailed, this, &SimController::runFailed);
-    connect(worker_, &SimWorker::stopTimeReached, this, &SimController::stopTimeReached);
-    connect(worker_, &SimWorker::csvProgress, this, &SimController::csvProgress);
-    connect(worker_, &SimWorker::csvExported, this,
-            [this](const QString& path, bool ok, const QString& message) {
-                csvCancel_.reset();
-                emit csvExported(path, ok, message);
-            });
-    connect(worker_, &SimWorker::statusChanged, this, [this](const RunStatus& st) {
-        status_ = st;
-        for (int i = st.lanes; i < kMaxLanes; ++i) stores_[static_cast<std::size_t>(i)]->clear();
-        emit statusChanged(st);
-    });
-    auto mirror = [this](const ParamsReport& r) {
-        if (r.lane >= 0 && r.lane < kMaxLanes) params_[static_cast<std::size_t>(r.lane)] = r.params;
-    };
-    connect(worker_, &SimWorker::paramsApplied, this, [this, mirror](const ParamsReport& r) {
-        mirror(r);
-        emit paramsApplied(r);
-    });
-    connect(worker_, &SimWorker::paramsRejected, this, [this, mirror](const ParamsReport& r) {
-        if (r.keys != QStringList{QStringLiteral("*")} || r.lane < laneCount()) mirror(r);
-        emit paramsRejected(r);
-    });
 
     thread_.start();
     // the Simulation is created on the worker thread
@@ -66,6 +34,34 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
 }
 
 SimController::~SimController() { shutdown(); }
+
+void SimController::deliverBatchReady(const SimBatch& b) {
+    if (b.lane < 0 || b.lane >= kMaxLanes) return;
+    stores_[static_cast<std::size_t>(b.lane)]->apply(b);
+    emit batchReady(b);
+}
+
+void SimController::deliverStatusChanged(const RunStatus& st) {
+    status_ = st;
+    for (int i = st.lanes; i < kMaxLanes; ++i) stores_[static_cast<std::size_t>(i)]->clear();
+    emit statusChanged(st);
+}
+
+void SimController::deliverParamsApplied(const ParamsReport& r) {
+    if (r.lane >= 0 && r.lane < kMaxLanes) params_[static_cast<std::size_t>(r.lane)] = r.params;
+    emit paramsApplied(r);
+}
+
+void SimController::deliverParamsRejected(const ParamsReport& r) {
+    // a refused new lane carries parameters the model does not run: no mirror for those
+    if (r.lane >= 0 && r.lane < laneCount()) params_[static_cast<std::size_t>(r.lane)] = r.params;
+    emit paramsRejected(r);
+}
+
+void SimController::deliverCsvExported(const QString& path, bool ok, const QString& message) {
+    csvCancel_.reset();
+    emit csvExported(path, ok, message);
+}
 
 void SimController::shutdown() {
     if (worker_ == nullptr) return;

@@ -82,6 +82,18 @@ signals:
     void csvExported(const QString& path, bool ok, const QString& message);
 
 private:
+    friend class SimWorker;
+    // Called on the UI thread by the worker's queued reports: update the mirrors, then emit.
+    void deliverBatchReady(const SimBatch& b);
+    void deliverStatusChanged(const RunStatus& st);
+    void deliverKpiReady(const KpiResult& r) { emit kpiReady(r); }
+    void deliverParamsApplied(const ParamsReport& r);
+    void deliverParamsRejected(const ParamsReport& r);
+    void deliverRunFailed(const QString& m, double t) { emit runFailed(m, t); }
+    void deliverStopTimeReached(double t) { emit stopTimeReached(t); }
+    void deliverCsvProgress(long done, long total) { emit csvProgress(done, total); }
+    void deliverCsvExported(const QString& path, bool ok, const QString& message);
+
     template <typename F>
     void post(F&& f);
 

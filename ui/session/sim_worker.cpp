@@ -13,6 +13,7 @@
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_record.h"
+#include "ui/session/sim_controller.h"
 
 namespace heavelab::ui {
 namespace {
@@ -72,8 +73,8 @@ struct SimWorker::Lane {
 SimWorker::Lane& SimWorker::a() { return *lanes_.front(); }
 Simulation& SimWorker::simA() { return *lanes_.front()->sim; }
 
-SimWorker::SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir)
-    : mailbox_(std::move(mailbox)), recordDir_(std::move(recordDir)) {}
+SimWorker::SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir, SimController* ui)
+    : mailbox_(std::move(mailbox)), recordDir_(std::move(recordDir)), ui_(ui) {}
 
 SimWorker::~SimWorker() = default;
 
@@ -109,7 +110,7 @@ void SimWorker::initialize(const Params& params) {
         // fall back to the defaults so the window always has a model
         lanes_.clear();
         lanes_.push_back(makeLane(0, Params()));
-        emit paramsRejected(report(0, EditEffect::kNone, kAll, a().params, shortMessage(e.what()), 0));
+        toUi(&SimController::deliverParamsRejected, report(0, EditEffect::kNone, kAll, a().params, shortMessage(e.what()), 0));
     }
     newRun();
     reportAll();
@@ -127,7 +128,7 @@ void SimWorker::shutdown() {
 
 void SimWorker::reportAll() {
     for (const auto& l : lanes_)
-        emit paramsApplied(report(l->index, EditEffect::kRestarted, kAll, l->params, {}, 0));
+        toUi(&SimController::deliverParamsApplied, report(l->index, EditEffect::kRestarted, kAll, l->params, {}, 0));
 }
 
 void SimWorker::restartAll() {
@@ -152,7 +153,7 @@ void SimWorker::loadParams(int lane, const Params& params) {
             }
         }
     } catch (const std::exception& e) {
-        emit paramsRejected(report(lane, EditEffect::kNone, kAll,
+        toUi(&SimController::deliverParamsRejected, report(lane, EditEffect::kNone, kAll,
                                    lanes_[static_cast<std::size_t>(lane)]->params, shortMessage(e.what()), 0));
         return;
     }
@@ -166,7 +167,7 @@ void SimWorker::addLane(const Params& params) {
     try {
         lanes_.push_back(makeLane(static_cast<int>(lanes_.size()), params));
     } catch (const std::exception& e) {
-        emit paramsRejected(report(static_cast<int>(lanes_.size()), EditEffect::kNone, kAll, params,
+        toUi(&SimController::deliverParamsRejected, report(static_cast<int>(lanes_.size()), EditEffect::kNone, kAll, params,
                                    QStringLiteral("lane %1 not added: %2")
                                        .arg(laneName(static_cast<int>(lanes_.size())), shortMessage(e.what())),
                                    0));
@@ -174,7 +175,7 @@ void SimWorker::addLane(const Params& params) {
     }
     for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
     restartAll();
-    emit paramsApplied(report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
+    toUi(&SimController::deliverParamsApplied, report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
     reportAll();
     emitStatus();
 }
@@ -191,7 +192,7 @@ void SimWorker::removeLane(int lane) {
     }
     for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
     restartAll();
-    emit paramsApplied(report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
+    toUi(&SimController::deliverParamsApplied, report(-1, EditEffect::kRestarted, kAll, a().params, {}, 0));
     reportAll();
     emitStatus();
 }
@@ -199,7 +200,7 @@ void SimWorker::removeLane(int lane) {
 void SimWorker::start() {
     if (!ready()) return;
     if (state_ == RunState::kFailed) {
-        emit runFailed(QStringLiteral("The run failed at t = %1 s; press Reset to start again.")
+        toUi(&SimController::deliverRunFailed, QStringLiteral("The run failed at t = %1 s; press Reset to start again.")
                            .arg(simA().time(), 0, 'f', 3),
                        simA().time());
         return;
@@ -276,7 +277,7 @@ void SimWorker::requestKpi() { emitKpi(); }
 
 void SimWorker::exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel) {
     if (!ready()) {
-        emit csvExported(path, false, QStringLiteral("no run data"));
+        toUi(&SimController::deliverCsvExported, path, false, QStringLiteral("no run data"));
         return;
     }
     std::vector<LaneRecipe> recipes;
@@ -285,9 +286,9 @@ void SimWorker::exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>
     QThreadPool::globalInstance()->start([this, recipes, rows, path, cancel] {
         // a pool thread: emits only (queued to the controller), touches no member
         const QString err = writeLanesCsv(
-            recipes, rows, path, [this](long done, long total) { emit csvProgress(done, total); },
+            recipes, rows, path, [this](long done, long total) { toUi(&SimController::deliverCsvProgress, done, total); },
             *cancel);
-        emit csvExported(path, err.isEmpty(), err);
+        toUi(&SimController::deliverCsvExported, path, err.isEmpty(), err);
     });
 }
 
@@ -348,7 +349,7 @@ void SimWorker::drainEdits() {
     bool any = false;
     for (const QStringList& k : keys) any = any || !k.isEmpty();
     if (!any) {
-        emit paramsRejected(report(edits.front().lane, EditEffect::kNone, {},
+        toUi(&SimController::deliverParamsRejected, report(edits.front().lane, EditEffect::kNone, {},
                                    lanes_[static_cast<std::size_t>(std::clamp(edits.front().lane, 0, static_cast<int>(lanes_.size()) - 1))]->params,
                                    refused.trimmed(), t));
         return;
@@ -360,12 +361,12 @@ void SimWorker::drainEdits() {
             try {
                 next[i].validate();
             } catch (const std::exception& ex) {
-                emit paramsRejected(report(static_cast<int>(i), EditEffect::kNone, keys[i], lanes_[i]->params,
+                toUi(&SimController::deliverParamsRejected, report(static_cast<int>(i), EditEffect::kNone, keys[i], lanes_[i]->params,
                                            shortMessage(ex.what()), t));
                 continue;
             }
             lanes_[i]->params = next[i];
-            emit paramsApplied(report(static_cast<int>(i), EditEffect::kNone, keys[i], next[i], refused.trimmed(), t));
+            toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), EditEffect::kNone, keys[i], next[i], refused.trimmed(), t));
         }
         return;
     }
@@ -378,7 +379,7 @@ void SimWorker::drainEdits() {
         try {
             effects[i] = l.sim->setParams(runParams(next[i]));
         } catch (const std::exception& ex) {
-            emit paramsRejected(report(static_cast<int>(i), EditEffect::kNone, keys[i], l.params,
+            toUi(&SimController::deliverParamsRejected, report(static_cast<int>(i), EditEffect::kNone, keys[i], l.params,
                                        QStringLiteral("%1 not applied: %2")
                                            .arg(keys[i].join(QStringLiteral(", ")), shortMessage(ex.what())),
                                        t));
@@ -407,7 +408,7 @@ void SimWorker::drainEdits() {
     flushSoon_ = true;  // the first samples with the edit go out at the next tick
     for (std::size_t i = 0; i < lanes_.size(); ++i)
         if (!keys[i].isEmpty())
-            emit paramsApplied(report(static_cast<int>(i), restart ? EditEffect::kRestarted : effects[i], keys[i],
+            toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), restart ? EditEffect::kRestarted : effects[i], keys[i],
                                       lanes_[i]->params, refused.trimmed(), restart ? 0.0 : t));
     emitStatus();
 }
@@ -459,7 +460,7 @@ void SimWorker::tick() {
         flushBatch();
         emitStatus();
         emitKpi();
-        emit stopTimeReached(simA().time());
+        toUi(&SimController::deliverStopTimeReached, simA().time());
         return;
     }
     if (flushSoon_ || after - lastBatchNs_ >= kBatchPeriodNs) flushBatch();
@@ -524,7 +525,7 @@ void SimWorker::fail(const QString& what, double t) {
     state_ = RunState::kFailed;
     updateTimer();
     emitStatus();
-    emit runFailed(what, t);
+    toUi(&SimController::deliverRunFailed, what, t);
 }
 
 void SimWorker::flushBatch() {
@@ -535,7 +536,7 @@ void SimWorker::flushBatch() {
         if (l.record->writtenRows() == l.pending.rows && l.pending.markers.empty()) continue;
         l.pending.firstRow = l.record->firstRow();
         l.pending.rows = l.record->writtenRows();
-        emit batchReady(l.pending);
+        toUi(&SimController::deliverBatchReady, l.pending);
         l.pending.markers.clear();
     }
 }
@@ -559,7 +560,7 @@ void SimWorker::emitStatus() {
     st.warnings = warnings_;
     warnings_ = 0;
     if (ready()) st.stats = simA().stats();
-    emit statusChanged(st);
+    toUi(&SimController::deliverStatusChanged, st);
 }
 
 void SimWorker::emitKpi() {
@@ -571,7 +572,7 @@ void SimWorker::emitKpi() {
         KpiResult r = kpiMode_ == KpiMode::kScenarioWindow ? l->scenarioKpi.compute(runId_, fHf, sub)
                                                            : l->kpi.compute(runId_, fHf, sub);
         r.lane = l->index;
-        emit kpiReady(r);
+        toUi(&SimController::deliverKpiReady, r);
     }
 }
 

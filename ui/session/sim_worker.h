@@ -20,14 +20,16 @@
 //  * UI -> worker parameter edits: the shared EditMailbox (latest value per key), drained at
 //    the start of every tick and on a queued drainEdits() nudge. The worker is the only writer
 //    of the model's Params.
-//  * Worker -> UI: value types only (session_types.h) through queued signals: record extents
-//    and markers (about every 25 ms), status (about every 100 ms), KPIs (about every 0.5 s).
+//  * Worker -> UI: value types only (session_types.h), as queued calls of the controller's
+//    deliver...() (toUi below): record extents and markers (about every 25 ms), status (about
+//    every 100 ms), KPIs (about every 0.5 s).
 //    The samples themselves go to the run record files (run_record.h), not through signals.
 //  * CSV export: a copy of the run recipe is replayed on a QThreadPool thread (its own
 //    Simulation); progress and the result come back as queued signals; cancel is an atomic.
 #pragma once
 
 #include <QElapsedTimer>
+#include <QMetaObject>
 #include <QObject>
 #include <QString>
 
@@ -40,6 +42,10 @@
 #include "ui/session/session_types.h"
 
 class QTimer;
+
+namespace heavelab::ui {
+class SimController;
+}
 
 namespace heavelab::ui {
 
@@ -58,7 +64,8 @@ public:
     static constexpr double kOpenEndTime = 1e6;
 
     // recordDir: the session's record directory; lane X records into recordDir/X.
-    SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir);
+    // ui: the controller that receives every report (on its own thread, queued).
+    SimWorker(std::shared_ptr<EditMailbox> mailbox, QString recordDir, SimController* ui);
     static QString laneRecordDir(const QString& recordDir, int lane);
     ~SimWorker() override;
 
@@ -85,18 +92,16 @@ public:
     // One lane: exactly heavelab-cli's CSV; several: a leading "lane" column (A, B, C).
     void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
 
-signals:
-    void batchReady(const heavelab::ui::SimBatch& batch);
-    void statusChanged(const heavelab::ui::RunStatus& status);
-    void kpiReady(const heavelab::ui::KpiResult& kpi);
-    void paramsApplied(const heavelab::ui::ParamsReport& report);
-    void paramsRejected(const heavelab::ui::ParamsReport& report);
-    void runFailed(const QString& message, double simTime);
-    void stopTimeReached(double simTime);
-    void csvProgress(long done, long total);
-    void csvExported(const QString& path, bool ok, const QString& message);
-
 private:
+    // Worker -> UI: a queued call of the controller's deliver...() on the UI thread. The report
+    // signals are declared once, on the SimController; the worker has none of its own.
+    template <typename... Args, typename... Values>
+    void toUi(void (SimController::*deliver)(Args...), Values&&... values) const {
+        QMetaObject::invokeMethod(
+            ui_, [c = ui_, deliver, ... v = std::forward<Values>(values)] { (c->*deliver)(v...); },
+            Qt::QueuedConnection);
+    }
+
     class Sink;
     struct Lane;
     void tick();
@@ -123,6 +128,7 @@ private:
 
     std::shared_ptr<EditMailbox> mailbox_;
     QString recordDir_;
+    SimController* ui_;  // lives on the UI thread; outlives the worker
     std::vector<std::unique_ptr<Lane>> lanes_;  // [0] = A
     QTimer* timer_ = nullptr;  // child of this, lives on the worker thread
 
