@@ -82,6 +82,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::frp, "frp", "1/m", "Pump quadratic loss", "Turbulent line loss of the pump/actuator (spec 6.2, T10).", 25, 0, 1e4},
     {P::tau_d, "tau_d", "s", "Hydraulic transport delay", "Addition D5: swash-to-pump line delay, 2nd-order Pade; 0 (off) or 0.01-0.15 s.", 0.07, 0, 0.15, K::kReal, G::kModel, S::kLinear, false, 0.01, 0.15, 0},
     {P::ff_autotune, "ff_autotune", "-", "Feed-forward autotune", "1 = replace ks2, ks3 by the design rule of spec 6.3 on every parameter change.", 0, 0, 1, K::kBool},
+    {P::ff_design, "ff_design", "-", "Feed-forward design", "Rule ff_autotune and Retune use: \"single\" = exact at 2 pi/heave_T (spec 6.3); \"spectrum\" = least spectrum-weighted rod-end motion over the JONSWAP sea (regular sea: as single).", 0, 0, 1, K::kChoice},
     // ---- 7.4 formation, bit weight, impedance sub
     {P::k6, "k6", "N/m", "Formation stiffness", "Bit-rock contact stiffness: soft 3.6e5, medium/hard 1.2e6, very hard 3.6e6 (paper Sec. 4).", 1.2e6, 1e4, 1e9, K::kReal, G::kModel, S::kLog, false, 100000, 1e+07, 0},
     {P::c6, "c6", "N*s/m", "Formation damping", "Addition D4: bit-rock damping, acts only in contact.", 1.0e5, 0, 1e7, K::kReal, G::kModel, S::kLinear, false, 0.0, 500000, 1},
@@ -125,6 +126,7 @@ constexpr bool tableInOrder() {
 static_assert(tableInOrder(), "kTable must list parameters in P order");
 
 constexpr std::array<std::string_view, 2> kHeaveChoices{"regular", "jonswap"};
+constexpr std::array<std::string_view, 2> kFfDesignChoices{"single", "spectrum"};
 
 }  // namespace
 
@@ -139,7 +141,20 @@ const ParamSpec* findParam(std::string_view key) {
 
 std::span<const std::string_view> paramChoices(P id) {
     if (id == P::heave_type) return kHeaveChoices;
+    if (id == P::ff_design) return kFfDesignChoices;
     return {};
+}
+
+std::string choicesText(P id) {
+    const auto choices = paramChoices(id);
+    std::string out;
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+        if (i > 0) out += i + 1 == choices.size() ? " or " : ", ";
+        out += '"';
+        out += choices[i];
+        out += '"';
+    }
+    return out;
 }
 
 std::string_view groupName(ParamGroup group) {
@@ -171,7 +186,7 @@ void checkParamValue(const ParamSpec& spec, double v) {
         range += formatValue(spec.max);
         range += "]";
         if (spec.kind == ParamKind::kBool) range = "0 or 1 (false/true)";
-        if (spec.kind == ParamKind::kChoice) range = "\"regular\" or \"jonswap\"";
+        if (spec.kind == ParamKind::kChoice) range = choicesText(spec.id);
         throw std::invalid_argument("parameter '" + key + "' = " + formatValue(v) +
                                     " is outside the allowed range " + range +
                                     (spec.unit == "-" ? "" : " " + std::string(spec.unit)));
@@ -228,7 +243,7 @@ void Params::setFromString(std::string_view key, std::string_view text) {
         for (std::size_t i = 0; i < choices.size(); ++i)
             if (choices[i] == t) return set(s->id, static_cast<double>(i));
         throw std::invalid_argument("parameter '" + std::string(key) + "' = '" + t +
-                                    "' is not one of \"regular\", \"jonswap\"");
+                                    "' is not one of " + choicesText(s->id));
     }
     double v = 0;
     const char* b = t.data();

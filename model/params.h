@@ -33,7 +33,7 @@ enum class P : int {
     // 7.2 compensator, rope, block
     A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
     // 7.3 active subsystem
-    active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune,
+    active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design,
     // 7.4 formation, bit weight, impedance sub
     k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
     // 7.5 heave input
@@ -69,11 +69,16 @@ std::span<const ParamSpec> paramTable();
 const ParamSpec& paramSpec(P id);
 // Look up a key; nullptr if unknown.
 const ParamSpec* findParam(std::string_view key);
-// Allowed choice names for kChoice keys (heave_type: "regular", "jonswap").
+// Allowed choice names for kChoice keys (heave_type: "regular", "jonswap";
+// ff_design: "single", "spectrum"); the value is the index into this list.
 std::span<const std::string_view> paramChoices(P id);
 std::string_view groupName(ParamGroup group);
 
 enum class HeaveType : int { kRegular = 0, kJonswap = 1 };
+// Feed-forward design rule used by ff_autotune and "Retune" (feedforward.h).
+enum class FeedForwardDesign : int { kSingle = 0, kSpectrum = 1 };
+// "\"a\", \"b\" or \"c\"" for the choices of a kChoice key (messages).
+std::string choicesText(P id);
 
 // A complete, validated-on-entry set of parameter values. Cheap to copy (value type): it is what
 // crosses the UI/worker thread boundary.
@@ -98,6 +103,9 @@ public:
     }
     bool flag(P id) const { return values_[idx(id)] != 0.0; }
     HeaveType heaveType() const { return static_cast<HeaveType>(static_cast<int>((*this)[P::heave_type])); }
+    FeedForwardDesign ffDesign() const {
+        return static_cast<FeedForwardDesign>(static_cast<int>((*this)[P::ff_design]));
+    }
 
     // Whole-set checks that no single range can express (tau_d in (0, 0.01), dt_out > t_end, ...).
     // Throws std::invalid_argument.
