@@ -6,6 +6,9 @@ add_library(heavelab_cli_core STATIC
   cli/compare_command.cpp
   cli/freq_command.cpp
   cli/info_commands.cpp
+  cli/merge_command.cpp
+  cli/operability_command.cpp
+  cli/operability_study.cpp
   cli/progress.cpp
   cli/run_command.cpp
   cli/sweep_command.cpp

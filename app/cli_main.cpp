@@ -15,6 +15,8 @@
 #include "cli/compare_command.h"
 #include "cli/freq_command.h"
 #include "cli/info_commands.h"
+#include "cli/merge_command.h"
+#include "cli/operability_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "model/simulation.h"
@@ -47,7 +49,8 @@ int main(int argc, char** argv) {
     const std::vector<hc::Command> commands{
         hc::addRunCommand(app),     hc::addSweepCommand(app),   hc::addModesCommand(app),
         hc::addFreqCommand(app),    hc::addCompareCommand(app), hc::addPresetsCommand(app),
-        hc::addParamsCommand(app)};
+        hc::addParamsCommand(app),
+        hc::addOperabilityCommand(app), hc::addMergeCommand(app)};
 
     // CLI11 says only "A subcommand is required" for a mistyped command; name it instead
     if (argc > 1 && argv[1][0] != '-') {
