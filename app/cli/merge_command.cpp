@@ -26,7 +26,9 @@ struct ShardFile {
     std::vector<std::string> rows;  // verbatim, with '\n'
 };
 
-[[noreturn]] void refuse(const std::string& what) { throw CliError(ExitCode::kBadInput, what); }
+[[noreturn]] void refuse(const std::string& what) {
+    throw CliError(ExitCode::kBadInput, what);
+}
 
 // RFC 4180 fields (the error column may be quoted).
 std::vector<std::string> csvFields(const std::string& line) {
@@ -158,8 +160,9 @@ void execute(const MergeOptions& o) {
 Command addMergeCommand(CLI::App& app) {
     auto opts = std::make_shared<MergeOptions>();
     auto* sub = app.add_subcommand(
-        "merge", "Join the --shard CSVs of one operability study; refuses gaps, duplicates and "
-                 "mixed studies");
+        "merge",
+        "Join the --shard CSVs of one operability study; refuses gaps, duplicates and "
+        "mixed studies");
     sub->add_option("inputs", opts->inputs, "Shard CSVs written by `operability --out`")
         ->required()
         ->type_name("FILE...");

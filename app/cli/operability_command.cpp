@@ -53,7 +53,7 @@ CaseResult runCase(const Params& p) {
 
 // Progress of the study on stderr: a redrawn count on a terminal, else a line per quarter.
 class StudyProgress {
-public:
+  public:
     StudyProgress(std::size_t total, bool quiet)
         : total_(total), quiet_(quiet), terminal_(stderrIsTerminal()) {}
     void caseDone() {
@@ -72,7 +72,8 @@ public:
         }
         std::fflush(stderr);
     }
-private:
+
+  private:
     std::size_t total_, done_ = 0, lastQuarter_ = 0;
     bool quiet_, terminal_;
     std::mutex mutex_;
@@ -169,9 +170,10 @@ void execute(const OperabilityOptions& o) {
     }
     if (out) out->commit();
 
-    std::cout << "Operability of " << sc.id << " (JONSWAP, gamma " << formatNumber(study.base[P::gamma])
-              << ", seeds " << study.baseSeed() << ".." << study.baseSeed() + static_cast<std::uint64_t>(study.seeds - 1)
-              << ", t_end " << formatNumber(study.base[P::t_end]) << " s), study " << study.id();
+    std::cout << "Operability of " << sc.id << " (JONSWAP, gamma "
+              << formatNumber(study.base[P::gamma]) << ", seeds " << study.baseSeed() << ".."
+              << study.baseSeed() + static_cast<std::uint64_t>(study.seeds - 1) << ", t_end "
+              << formatNumber(study.base[P::t_end]) << " s), study " << study.id();
     if (shard.count > 1)
         std::cout << ", shard " << shard.index << "/" << shard.count << " (cases [" << block.begin
                   << ", " << block.end << ") of " << total << ")";

@@ -39,7 +39,8 @@ std::vector<std::string> split(const std::string& text, char sep) {
     std::size_t start = 0;
     for (;;) {
         const auto pos = text.find(sep, start);
-        out.push_back(text.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
+        out.push_back(
+            text.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
         if (pos == std::string::npos) return out;
         start = pos + 1;
     }
@@ -51,7 +52,9 @@ constexpr long kMaxAxisValues = 10000;
 
 }  // namespace
 
-std::string Criterion::text() const { return kpi + (atMost ? "<=" : ">=") + formatNumber(value); }
+std::string Criterion::text() const {
+    return kpi + (atMost ? "<=" : ">=") + formatNumber(value);
+}
 
 Criterion parseCriterion(const std::string& text, const std::vector<std::string>& kpis) {
     std::string names;
@@ -176,9 +179,13 @@ std::string fnv1a64Hex(const std::string& text) {
     return buf;
 }
 
-std::string Study::id() const { return fnv1a64Hex(definitionLine()); }
+std::string Study::id() const {
+    return fnv1a64Hex(definitionLine());
+}
 
-std::vector<std::string> Study::metricColumns() const { return metricNames(base.flag(P::sub_on)); }
+std::vector<std::string> Study::metricColumns() const {
+    return metricNames(base.flag(P::sub_on));
+}
 
 std::string studyCsvHeader(const Study& s, StudyShard shard, CaseBlock block) {
     const std::string def = s.definitionLine();
@@ -223,7 +230,9 @@ void printCellSummary(std::ostream& out, const std::vector<CaseKpi>& cases, cons
         pass += passes ? 1 : 0;
         ++cells;
         t.addRow({cases[i].hs, cases[i].tp, std::to_string(j - i), mean, w,
-                  failed ? "FAIL (run failed)" : passes ? "PASS" : "FAIL"});
+                  failed   ? "FAIL (run failed)"
+                  : passes ? "PASS"
+                           : "FAIL"});
         i = j;
     }
     t.print(out);

@@ -32,8 +32,8 @@ namespace heavelab::cli {
 inline constexpr const char* kOperabilityMagic = "# heavelab-cli operability 1";
 
 struct Criterion {
-    std::string kpi;         // spec 12.3 metric name
-    bool atMost = true;      // true: KPI <= value passes; false: KPI >= value passes
+    std::string kpi;     // spec 12.3 metric name
+    bool atMost = true;  // true: KPI <= value passes; false: KPI >= value passes
     double value = 0;
     std::string text() const;  // "bit_pp_kN<=10"
     bool passes(double v) const { return atMost ? v <= value : v >= value; }
@@ -68,7 +68,9 @@ struct Study {
     long seeds = 1;
     Criterion criterion;
 
-    std::size_t caseCount() const { return hs.size() * tp.size() * static_cast<std::size_t>(seeds); }
+    std::size_t caseCount() const {
+        return hs.size() * tp.size() * static_cast<std::size_t>(seeds);
+    }
     std::uint64_t baseSeed() const { return static_cast<std::uint64_t>(base[P::seed]); }
     StudyCase at(std::size_t index) const;
     Params paramsFor(const StudyCase& c) const;

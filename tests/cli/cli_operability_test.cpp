@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
 
@@ -18,9 +18,9 @@ namespace heavelab::cli::test {
 namespace {
 
 // 8 short cases: 2 Hs x 2 Tp x 2 seeds, 60 s, metric window [30, 60) s
-const std::vector<std::string> kStudy{"operability", "--preset", "J1", "--hs", "0.6,1.8",
-                                      "--tp", "8:12:2", "--seeds", "2", "--t-end", "60",
-                                      "--set", "t_win0=30", "--quiet"};
+const std::vector<std::string> kStudy{"operability", "--preset", "J1",        "--hs",   "0.6,1.8",
+                                      "--tp",        "8:12:2",   "--seeds",   "2",      "--t-end",
+                                      "60",          "--set",    "t_win0=30", "--quiet"};
 
 std::vector<std::string> with(std::vector<std::string> base, std::vector<std::string> more) {
     base.insert(base.end(), more.begin(), more.end());
@@ -87,13 +87,11 @@ TEST(CliOperability, ThreadsDoNotChangeTheTableAndSummaryIsMeanAndWorst) {
     TempDir tmp;
     const auto one = tmp.path("j1.csv");
     const auto three = tmp.path("j3.csv");
-    const auto r1 = runCli(with(kStudy, {"-j", "1", "--out", one.string(), "--criterion",
-                                         "bit_pp_kN<=12"}),
-                           tmp);
+    const auto r1 = runCli(
+        with(kStudy, {"-j", "1", "--out", one.string(), "--criterion", "bit_pp_kN<=12"}), tmp);
     ASSERT_EQ(r1.exitCode, 0) << r1.err;
-    const auto r3 = runCli(with(kStudy, {"-j", "3", "--out", three.string(), "--criterion",
-                                         "bit_pp_kN<=12"}),
-                           tmp);
+    const auto r3 = runCli(
+        with(kStudy, {"-j", "3", "--out", three.string(), "--criterion", "bit_pp_kN<=12"}), tmp);
     ASSERT_EQ(r3.exitCode, 0) << r3.err;
     const std::string a = readFile(one);
     EXPECT_EQ(a, readFile(three));
@@ -103,8 +101,8 @@ TEST(CliOperability, ThreadsDoNotChangeTheTableAndSummaryIsMeanAndWorst) {
     const auto header = splitCsv(headerLine(a));
     const auto rows = dataRows(a);
     ASSERT_EQ(rows.size(), 8u);
-    const char* expect[8][3] = {{"0.6", "8", "1"},  {"0.6", "8", "2"},  {"0.6", "12", "1"},
-                                {"0.6", "12", "2"}, {"1.8", "8", "1"},  {"1.8", "8", "2"},
+    const char* expect[8][3] = {{"0.6", "8", "1"},  {"0.6", "8", "2"}, {"0.6", "12", "1"},
+                                {"0.6", "12", "2"}, {"1.8", "8", "1"}, {"1.8", "8", "2"},
                                 {"1.8", "12", "1"}, {"1.8", "12", "2"}};
     const auto pp = column(header, "bit_pp_kN");
     for (std::size_t k = 0; k < 8; ++k) {
@@ -192,11 +190,10 @@ TEST(CliOperability, MergeRefusesGapsDuplicatesAndMixedStudies) {
     std::vector<std::string> parts;
     for (int i = 1; i <= 3; ++i) {
         const auto part = tmp.path("part" + std::to_string(i) + ".csv");
-        ASSERT_EQ(runCli(with(kStudy, {"--shard", std::to_string(i) + "/3", "--out",
-                                       part.string()}),
-                         tmp)
-                      .exitCode,
-                  0);
+        ASSERT_EQ(
+            runCli(with(kStudy, {"--shard", std::to_string(i) + "/3", "--out", part.string()}), tmp)
+                .exitCode,
+            0);
         parts.push_back(part.string());
     }
     const auto out = tmp.path("all.csv").string();
@@ -214,17 +211,16 @@ TEST(CliOperability, MergeRefusesGapsDuplicatesAndMixedStudies) {
                   parts[0] + ": case 0 is a duplicate (also in " + parts[0] + ")");
     // mixed: shard 3 of a study with another criterion, and of another sea
     const auto other = tmp.path("other.csv").string();
-    ASSERT_EQ(runCli(with(kStudy, {"--shard", "3/3", "--out", other, "--criterion",
-                                   "bit_pp_kN<=5"}),
-                     tmp)
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        runCli(with(kStudy, {"--shard", "3/3", "--out", other, "--criterion", "bit_pp_kN<=5"}), tmp)
+            .exitCode,
+        0);
     expectRefusal({"merge", parts[0], parts[1], other, "-o", out}, other + ": study ");
     expectRefusal({"merge", parts[0], parts[1], other, "-o", out}, "(mixed studies)");
     const auto gamma = tmp.path("gamma.csv").string();
-    ASSERT_EQ(runCli(with(kStudy, {"--shard", "3/3", "--out", gamma, "--set", "gamma=2"}), tmp)
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        runCli(with(kStudy, {"--shard", "3/3", "--out", gamma, "--set", "gamma=2"}), tmp).exitCode,
+        0);
     expectRefusal({"merge", parts[0], parts[1], gamma, "-o", out}, "(mixed studies)");
     // a file that is not a study, and a row edited by hand
     const auto junk = tmp.path("junk.csv");
@@ -247,15 +243,20 @@ TEST(CliOperability, BadOptionsAreOneLineErrorsNamingTheFlagAndRange) {
     };
     const std::vector<std::string> base{"operability", "--preset", "J1", "--t-end", "10"};
     const std::vector<Bad> cases{
-        {{"--hs", "0:20:3", "--tp", "10"}, "--hs '0:20:3': value 20 is outside the allowed range [0, 10] m"},
-        {{"--hs", "1", "--tp", "1:10:2"}, "--tp '1:10:2': value 1 is outside the allowed range [3, 30] s"},
+        {{"--hs", "0:20:3", "--tp", "10"},
+         "--hs '0:20:3': value 20 is outside the allowed range [0, 10] m"},
+        {{"--hs", "1", "--tp", "1:10:2"},
+         "--tp '1:10:2': value 1 is outside the allowed range [3, 30] s"},
         {{"--hs", "1:2:0", "--tp", "10"}, "--hs '1:2:0': n must be a whole number in [1, 10000]"},
         {{"--hs", "1,x", "--tp", "10"}, "--hs '1,x': 'x' is not a number"},
-        {{"--hs", "1", "--tp", "10", "--shard", "4/3"}, "--shard '4/3': expected i/N with 1 <= i <= N"},
+        {{"--hs", "1", "--tp", "10", "--shard", "4/3"},
+         "--shard '4/3': expected i/N with 1 <= i <= N"},
         {{"--hs", "1", "--tp", "10", "--shard", "0/3"}, "--shard '0/3'"},
         {{"--hs", "1", "--tp", "10", "--seeds", "0"}, "--seeds 0: must be in [1, 1000000]"},
-        {{"--hs", "1", "--tp", "10", "--criterion", "bit_p<=3"}, "--criterion 'bit_p<=3': unknown KPI 'bit_p' (allowed: bit_mean_kN, bit_pp_kN"},
-        {{"--hs", "1", "--tp", "10", "--criterion", "bit_pp_kN<3"}, "expected KPI<=VALUE or KPI>=VALUE"},
+        {{"--hs", "1", "--tp", "10", "--criterion", "bit_p<=3"},
+         "--criterion 'bit_p<=3': unknown KPI 'bit_p' (allowed: bit_mean_kN, bit_pp_kN"},
+        {{"--hs", "1", "--tp", "10", "--criterion", "bit_pp_kN<3"},
+         "expected KPI<=VALUE or KPI>=VALUE"},
         {{"--hs", "1", "--tp", "10", "-j", "-1"}, "-j -1: must be in [0, 1024]"},
     };
     for (const auto& c : cases) {

@@ -74,9 +74,9 @@ TEST(FeedForwardSpectrum, ChainIsTheLinearModelsRodEnd) {
     for (double w : {0.25, 0.63, 1.0, 2.0, 5.0}) {
         const auto h = transferAt(m, m.inputIndex("heave"), w / (2 * std::numbers::pi));
         const std::complex<double> rod = h[static_cast<std::size_t>(m.outputIndex("rod_end"))];
-        const std::complex<double> mine =
-            1.0 + p[P::ks2] * (1.0 + p[P::ks3] * std::complex<double>(0, w)) *
-                      feedForwardPlant(p, w, ceq);
+        const std::complex<double> mine = 1.0 + p[P::ks2] *
+                                                    (1.0 + p[P::ks3] * std::complex<double>(0, w)) *
+                                                    feedForwardPlant(p, w, ceq);
         EXPECT_LT(std::abs(rod - mine), 1e-9 * std::abs(mine) + 1e-13) << w;
     }
 }
@@ -96,10 +96,11 @@ TEST(FeedForwardSpectrum, NeverWorseThanSingleOnTheSpectrumWeightedError) {
         const FeedForwardGains spec = designFeedForwardSpectrum(p);
         const double jSingle = independentJ(p, single, ceq);
         const double jSpec = independentJ(p, spec, ceq);
-        std::printf("Hs %.1f Tp %4.1f gamma %4.1f tau %.2f: single ks2 %.6f ks3 %.6f J %.4e m^2 | "
-                    "spectrum ks2 %.6f ks3 %.6f J %.4e m^2 (%.3g x)\n",
-                    c.hs, c.tp, c.gamma, c.tau, single.ks2, single.ks3, jSingle, spec.ks2,
-                    spec.ks3, jSpec, jSingle / jSpec);
+        std::printf(
+            "Hs %.1f Tp %4.1f gamma %4.1f tau %.2f: single ks2 %.6f ks3 %.6f J %.4e m^2 | "
+            "spectrum ks2 %.6f ks3 %.6f J %.4e m^2 (%.3g x)\n",
+            c.hs, c.tp, c.gamma, c.tau, single.ks2, single.ks3, jSingle, spec.ks2, spec.ks3, jSpec,
+            jSingle / jSpec);
         EXPECT_LE(jSpec, jSingle) << c.hs << " " << c.tp << " " << c.gamma << " " << c.tau;
         // the design's own J agrees with the independent quadrature (same integrand)
         EXPECT_NEAR(feedForwardError(p, s, ceq, spec), jSpec, 1e-3 * jSpec);
@@ -145,8 +146,8 @@ TEST(FeedForwardSpectrum, NarrowSpectrumApproachesTheSingleFrequencyDesign) {
         const FeedForwardGains ref = designFeedForwardAt(q, wp, c);
         const FeedForwardGains g = designFeedForwardOver(q, s, c);
         const double err = std::hypot(g.ks2 - ref.ks2, g.ks3 - ref.ks3);
-        std::printf("gamma %4.1f: ks2 %.6f ks3 %.6f vs 6.3 at Tp ks2 %.6f ks3 %.6f\n", gamma,
-                    g.ks2, g.ks3, ref.ks2, ref.ks3);
+        std::printf("gamma %4.1f: ks2 %.6f ks3 %.6f vs 6.3 at Tp ks2 %.6f ks3 %.6f\n", gamma, g.ks2,
+                    g.ks3, ref.ks2, ref.ks3);
         EXPECT_LT(err, lastJ);
         lastJ = err;
     }
