@@ -47,6 +47,8 @@ ParamControl::ParamControl(P id, QWidget* parent)
                 QString text = qstr(c);
                 if (c == "regular") text = tr("Regular (one sinusoid)");
                 if (c == "jonswap") text = tr("Irregular sea (JONSWAP)");
+                if (c == "single") text = tr("Single frequency (spec 6.3)");
+                if (c == "spectrum") text = tr("Over the sea spectrum");
                 combo_->addItem(text);
             }
             row->addWidget(combo_, 1);
@@ -116,7 +118,11 @@ QString ParamControl::toolTipText() const {
     const ParamSpec& s = spec();
     QString range;
     if (s.kind == ParamKind::kBool) range = tr("on / off");
-    else if (s.kind == ParamKind::kChoice) range = tr("regular or jonswap");
+    else if (s.kind == ParamKind::kChoice) {
+        QStringList names;
+        for (std::string_view c : paramChoices(id_)) names << qstr(c);
+        range = names.join(tr(" or "));
+    }
     else
         range = tr("%1 to %2 %3").arg(number(min_ * unit_.factor), number(max_ * unit_.factor), unit_.unit);
     QString doc = qstr(s.doc).toHtmlEscaped();

@@ -113,6 +113,7 @@ ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* 
         gains_->setTextInteractionFlags(Qt::TextSelectableByMouse);
         connect(retune_, &QPushButton::clicked, this, &ParameterPanel::retuneFeedForward);
         f->addRow(retune_, gains_);
+        add(f, P::ff_design);  // what Retune designs for: the wave frequency, or the sea spectrum
     }
 
     // ---- impedance sub
