@@ -23,7 +23,11 @@ double volumeRatio(const ModelConstants& c, const double* x) {
 
 int calcRhs(const ModelConstants& c, const HeaveInput& heave, double t, const double* x,
             double* xd) {
-    const double ah = heave.eval(t).zdd;
+    return calcRhs(c, heave.eval(t), x, xd);
+}
+
+int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, double* xd) {
+    const double ah = heave.zdd;
 
     // heave (3.1): acceleration is the single input
     xd[kX1HeavePos] = x[kX2HeaveVel];

@@ -42,6 +42,8 @@ inline double contactForce(const ModelConstants& c, double penetration, double b
 // -1 if the result is not finite. x and xdot have kStateSize entries.
 int calcRhs(const ModelConstants& c, const HeaveInput& heave, double t, const double* x,
             double* xdot);
+// The same with the heave input already evaluated at t (only its acceleration is used here).
+int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, double* xdot);
 // Analytic Jacobian df/dx, column-major kStateSize x kStateSize (CVODE dense/Eigen layout).
 void calcJacobian(const ModelConstants& c, const double* x, double* jac);
 // Witness (root) functions: g[0] = y_ref - x_b, g[1] = k6 (y_ref - x_b) - c6 v_b.

@@ -78,10 +78,35 @@ struct Simulation::Impl : OdeSystem {
     double rootWindowStart = 0;
     CvodeIntegrator integ{kStateSize, kWitnessCount, *this};
 
-    int rhs(double tt, const double* y, double* yd) override { return calcRhs(c, heave, tt, y, yd); }
-    int jacobian(double /*tt*/, const double* y, double* jac) override {
-        calcJacobian(c, y, jac);
+    // x1, x2 are the prescribed vessel heave z_h(t), z_h'(t) (spec 3.1). Integrating them from
+    // a_h left a constant velocity error of ~1.6e-8 m/s at rtol 1e-8, i.e. a vessel position
+    // that walked off by ~1.6e-5 m per 1000 s and with it the compensator and the mean bit load
+    // (-0.1 kN over 24 000 s). So the RHS reads the analytic heave instead of the integrated
+    // states, and the emitted states are overwritten with it (exactHeave); the CVODE copies of
+    // x1, x2 still integrate z_h', z_h'' but no longer feed back.
+    int rhs(double tt, const double* y, double* yd) override {
+        const HeaveSample h = heave.eval(tt);
+        StateArray xs;
+        std::copy(y, y + kStateSize, xs.begin());
+        xs[kX1HeavePos] = h.z;
+        xs[kX2HeaveVel] = h.zd;
+        return calcRhs(c, h, xs.data(), yd);
+    }
+    int jacobian(double tt, const double* y, double* jac) override {
+        const HeaveSample h = heave.eval(tt);
+        StateArray xs;
+        std::copy(y, y + kStateSize, xs.begin());
+        xs[kX1HeavePos] = h.z;
+        xs[kX2HeaveVel] = h.zd;
+        calcJacobian(c, xs.data(), jac);
+        // the RHS no longer depends on the integrated x1, x2: their columns are zero
+        std::fill(jac, jac + 2 * kStateSize, 0.0);
         return 0;
+    }
+    void exactHeave(double tt, double* y) const {
+        const HeaveSample h = heave.eval(tt);
+        y[kX1HeavePos] = h.z;
+        y[kX2HeaveVel] = h.zd;
     }
     int witnesses(double /*tt*/, const double* y, double* g) override {
         calcWitnesses(c, y, g);
@@ -182,6 +207,7 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
             } catch (const std::exception& e) {
                 m.fail(std::string("solver failure: ") + e.what(), m.integ.currentTime());
             }
+            m.exactHeave(tr, y.data());
             if (r == StepResult::kReachedTime) break;
             m.handleRoot(tr, y.data(), sink);
         }

@@ -29,3 +29,10 @@ target_link_libraries(heavelab_convergence_tests PRIVATE heavelab_model GTest::g
 heavelab_warnings(heavelab_convergence_tests)
 add_test(NAME convergence COMMAND heavelab_convergence_tests)
 set_tests_properties(convergence PROPERTIES LABELS behaviour TIMEOUT 900)
+
+# 24 000 s of A1 at the spec's tolerances (~8 s): the long-run drift check of issue 7
+add_executable(heavelab_long_run_tests test_long_run.cpp)
+target_link_libraries(heavelab_long_run_tests PRIVATE heavelab_model GTest::gtest_main)
+heavelab_warnings(heavelab_long_run_tests)
+add_test(NAME long_run_drift COMMAND heavelab_long_run_tests)
+set_tests_properties(long_run_drift PROPERTIES LABELS "slow" TIMEOUT 600)
