@@ -1,7 +1,6 @@
 # Entry points. heavelab-cli links the model only (no Qt); heavelab is the desktop application.
 # The subcommands live in a small library so tests/cli can unit-test the sweep grid parsing.
 add_library(heavelab_cli_core STATIC
-  cli/atomic_file.cpp
   cli/cli_common.cpp
   cli/info_commands.cpp
   cli/progress.cpp

@@ -15,6 +15,7 @@
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "model/simulation.h"
+#include "model/text_limits.h"
 
 #ifndef HEAVELAB_VERSION
 #define HEAVELAB_VERSION "unknown"
@@ -24,8 +25,13 @@ namespace {
 
 using heavelab::cli::ExitCode;
 
+// Longest error line: the parts echoed from the input are already cut (key names and values to
+// 64 characters); this bounds what CLI11 and the rest echo (a 10 MB option name, ...).
+constexpr std::size_t kErrorLineChars = 600;
+
 int fail(ExitCode code, const std::string& what) {
-    std::cerr << "heavelab-cli: error: " << what << '\n';
+    std::cerr << "heavelab-cli: error: " << heavelab::shortenForMessage(what, kErrorLineChars)
+              << '\n';
     return static_cast<int>(code);
 }
 
@@ -33,13 +39,17 @@ int fail(ExitCode code, const std::string& what) {
 
 int main(int argc, char** argv) {
     namespace hc = heavelab::cli;
+    // SIGINT/SIGTERM: remove temporary output files, exit 130/143 (the targets stay untouched)
+    hc::installInterruptCleanup();
     CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps "
                  "and modal analysis",
                  "heavelab-cli");
     app.set_version_flag("--version", "heavelab-cli " HEAVELAB_VERSION);
     app.require_subcommand(1);
     app.footer("Exit codes: 0 ok, 2 bad input (options, parameters, scenario file, impossible "
-               "balance),\n3 solver failure, 4 output file not writable, 1 internal error.\n"
+               "balance,\nan output naming an input or another output), 3 solver failure (or "
+               "failed sweep cases),\n4 output file not writable, 1 internal error, 130/143 "
+               "interrupted (SIGINT/SIGTERM).\n"
                "Run `heavelab-cli <command> --help` for the options of a command.");
     const std::vector<hc::Command> commands{
         hc::addRunCommand(app), hc::addSweepCommand(app), hc::addModesCommand(app),
@@ -55,7 +65,9 @@ int main(int argc, char** argv) {
         }
         if (!known)
             return fail(ExitCode::kBadInput,
-                        std::string("unknown command '") + argv[1] + "' (commands: " + names + ")");
+                        "unknown command '" +
+                            heavelab::shortenForMessage(argv[1], heavelab::kMessageFieldChars) +
+                            "' (commands: " + names + ")");
     }
 
     try {

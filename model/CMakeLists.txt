@@ -12,6 +12,8 @@ add_library(heavelab_model STATIC
   modal.cpp
   scenario.cpp
   csv_writer.cpp
+  text_limits.cpp
+  output_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(heavelab_model

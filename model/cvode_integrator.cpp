@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -226,7 +227,10 @@ struct CvodeIntegrator::Impl {
 
     void check(int flag, const char* fn) const {
         if (flag < 0) {
-            std::string msg = std::string(fn) + " failed: " + CVodeGetReturnFlagName(flag);
+            // CVodeGetReturnFlagName returns a malloc'ed string the caller must free
+            char* name = CVodeGetReturnFlagName(flag);
+            std::string msg = std::string(fn) + " failed: " + (name != nullptr ? name : "?");
+            std::free(name);
             if (!lastMessage.empty()) msg += " (" + lastMessage + ")";
             throw std::runtime_error(msg);
         }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <stdexcept>
 
 namespace heavelab {
@@ -151,8 +152,30 @@ MetricSample toMetricSample(const Signals& s) {
 }
 
 MetricsRecorder::MetricsRecorder(const Params& p)
-    : win_(metricWindow(p)), dtOut_(p[P::dt_out]), fHf_(p[P::f_hf]), withSub_(p.flag(P::sub_on)) {
-    window_.reserve(static_cast<std::size_t>(std::max(0L, win_.k1 - win_.k0)));
+    : win_(metricWindow(p)),
+      tWin0_(p[P::t_win0]),
+      tEnd_(p[P::t_end]),
+      dtOut_(p[P::dt_out]),
+      fHf_(p[P::f_hf]),
+      withSub_(p.flag(P::sub_on)) {
+    const long n = std::max(0L, win_.k1 - win_.k0);
+    if (n > kMaxMetricSamples)
+        throw std::invalid_argument(
+            "the metric window [t_win0, t_end) = [" + formatValue(tWin0_) + ", " +
+            formatValue(tEnd_) + ") s at dt_out = " + formatValue(dtOut_) + " s holds " +
+            std::to_string(n) + " samples, more than the " + std::to_string(kMaxMetricSamples) +
+            " the metrics can keep; raise t_win0 or dt_out, or shorten t_end");
+    // grown as samples arrive (capped reserve): a run that stops early never holds the whole
+    window_.reserve(static_cast<std::size_t>(std::min(n, 1L << 16)));
+}
+
+std::string MetricsRecorder::emptyWindowWarning() const {
+    // the window actually used (spec 12.2: a run too short for t_win0 uses its second half)
+    const double t0 = tEnd_ - 1.0 < tWin0_ ? tEnd_ / 2.0 : tWin0_;
+    return "the metric window [" + formatValue(t0) + ", " + formatValue(tEnd_) +
+           ") s (t_win0 = " + formatValue(tWin0_) + ", t_end = " + formatValue(tEnd_) +
+           ") holds no output sample at dt_out = " + formatValue(dtOut_) +
+           " s; the metrics are null";
 }
 
 void MetricsRecorder::onSample(const Sample& sample) {
@@ -161,6 +184,11 @@ void MetricsRecorder::onSample(const Sample& sample) {
     if (k >= win_.k0 && k < win_.k1) window_.push_back(toMetricSample(sample.s));
 }
 
-MetricList MetricsRecorder::metrics() const { return computeMetrics(window_, dtOut_, fHf_, withSub_); }
+MetricList MetricsRecorder::metrics() const {
+    MetricList m = computeMetrics(window_, dtOut_, fHf_, withSub_);
+    if (window_.empty())
+        for (auto& entry : m) entry.second = std::numeric_limits<double>::quiet_NaN();
+    return m;
+}
 
 }  // namespace heavelab

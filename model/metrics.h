@@ -39,16 +39,28 @@ double metricValue(const MetricList& m, const std::string& name);  // throws if 
 // The spec 12.3 names in output order (sub_z_* only withSub).
 std::vector<std::string> metricNames(bool withSub);
 
+// Largest metric window a recorder keeps (64 B per sample, so ~0.5 GB): 40 000 s at 5 ms.
+// The HF RMS needs the whole window at once (one FFT), so a longer window is refused up front
+// rather than failing with std::bad_alloc after hours of running.
+inline constexpr long kMaxMetricSamples = 8'000'000;
+
 // A sink that keeps the spec 12.2 window of a run and computes its metrics.
 class MetricsRecorder : public SampleSink {
 public:
+    // Throws std::invalid_argument naming t_win0, t_end and dt_out when the window holds more
+    // than kMaxMetricSamples samples.
     explicit MetricsRecorder(const Params& p);
     void onSample(const Sample& sample) override;
+    // Every value NaN (JSON null) when the window is empty: no made-up numbers.
     MetricList metrics() const;
     std::size_t count() const { return window_.size(); }
+    // The window [k0, k1) has no sample (e.g. dt_out as long as the run); metrics() are NaN.
+    bool windowEmpty() const { return win_.k1 <= win_.k0; }
+    // One sentence for a warning when windowEmpty(), naming t_win0, t_end and dt_out.
+    std::string emptyWindowWarning() const;
 private:
     MetricWindow win_;
-    double dtOut_, fHf_;
+    double tWin0_, tEnd_, dtOut_, fHf_;
     bool withSub_;
     std::vector<MetricSample> window_;
 };

@@ -4,6 +4,8 @@
 // 50-3000 m, D_drill 300-6000 m, tau_d 0 or 0.01-0.15 s) are used as stated.
 #include "params.h"
 
+#include "text_limits.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -197,7 +199,9 @@ void Params::set(P id, double v) {
 
 void Params::set(std::string_view key, double v) {
     const ParamSpec* s = findParam(key);
-    if (s == nullptr) throw std::invalid_argument("unknown parameter '" + std::string(key) + "'");
+    if (s == nullptr)
+        throw std::invalid_argument("unknown parameter '" +
+                                    shortenForMessage(key, kMessageFieldChars) + "'");
     set(s->id, v);
 }
 
@@ -212,7 +216,8 @@ void Params::unset(P id) {
 void Params::setFromString(std::string_view key, std::string_view text) {
     const ParamSpec* s = findParam(key);
     if (s == nullptr)
-        throw std::invalid_argument("unknown parameter '" + std::string(key) +
+        throw std::invalid_argument("unknown parameter '" +
+                                    shortenForMessage(key, kMessageFieldChars) +
                                     "' (heavelab-cli params lists them)");
     const std::string t(text);
     if (t == "null" || t == "derived") {
@@ -227,7 +232,8 @@ void Params::setFromString(std::string_view key, std::string_view text) {
         const auto choices = paramChoices(s->id);
         for (std::size_t i = 0; i < choices.size(); ++i)
             if (choices[i] == t) return set(s->id, static_cast<double>(i));
-        throw std::invalid_argument("parameter '" + std::string(key) + "' = '" + t +
+        throw std::invalid_argument("parameter '" + std::string(key) + "' = '" +
+                                    shortenForMessage(t, kMessageFieldChars) +
                                     "' is not one of \"regular\", \"jonswap\"");
     }
     double v = 0;
@@ -235,7 +241,8 @@ void Params::setFromString(std::string_view key, std::string_view text) {
     const char* e = t.data() + t.size();
     auto r = std::from_chars(b, e, v);
     if (t.empty() || r.ec != std::errc() || r.ptr != e)
-        throw std::invalid_argument("parameter '" + std::string(key) + "': '" + t +
+        throw std::invalid_argument("parameter '" + std::string(key) + "': '" +
+                                    shortenForMessage(t, kMessageFieldChars) +
                                     "' is not a number (unit " + std::string(s->unit) + ")");
     set(s->id, v);
 }

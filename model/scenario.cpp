@@ -1,4 +1,6 @@
-// Scenario files: JSON <-> Scenario with nlohmann-json. Format in scenario.h.
+// Scenario files: JSON <-> Scenario with nlohmann-json. Format in scenario.h. Hostile input is
+// bounded: nesting depth, file size, duplicate keys and trailing text are refused, and every
+// echoed key or value is shortened (text_limits.h).
 #include "scenario.h"
 
 #include <nlohmann/json.hpp>
@@ -6,9 +8,13 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
-#include <sstream>
+#include <set>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
+
+#include "output_file.h"
+#include "text_limits.h"
 
 namespace heavelab {
 namespace detail {
@@ -26,7 +32,66 @@ constexpr std::array<std::string_view, 12> kPresetOrder{"P0", "A1", "A2", "A3", 
                                                         "A6", "I1", "I2", "L1", "K0", "J1"};
 
 [[noreturn]] void fail(const std::string& source, const std::string& what) {
-    throw std::invalid_argument(source + ": " + what);
+    throw std::invalid_argument(shortenForMessage(source) + ": " + what);
+}
+
+// A key or value of the file, as it may appear in a message.
+std::string q(std::string_view text) {
+    std::string s = "\"";  // appended, not operator+: GCC 12 warns falsely (-Wrestrict)
+    s.append(shortenForMessage(text, kMessageFieldChars)).append("\"");
+    return s;
+}
+
+// A value for a message: numbers, booleans and null as JSON, anything else by its type (a
+// dump of a nested value is unbounded in size and recursion depth).
+std::string valueText(const nlohmann::ordered_json& v) {
+    if (v.is_primitive() && !v.is_string()) return shortenForMessage(v.dump(), kMessageFieldChars);
+    if (v.is_string()) return q(v.get_ref<const std::string&>());
+    return std::string("(") + v.type_name() + ")";
+}
+
+// A scenario is two levels deep; anything much deeper is hostile or a mistake.
+constexpr int kMaxDepth = 32;
+
+// Parses with nesting and duplicate-key checks (nlohmann-json keeps the last of duplicate
+// keys silently). Throws std::invalid_argument via fail().
+nlohmann::ordered_json parseChecked(std::string_view text, const std::string& source) {
+    // nlohmann-json's lexer takes a NUL byte for the end of the input, so "{...}\0garbage"
+    // would pass as valid; no JSON text contains a raw NUL
+    if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+        fail(source, "malformed JSON: NUL byte at offset " + std::to_string(nul));
+    std::vector<std::set<std::string>> keysOfOpenObjects;
+    std::vector<std::string> path;
+    auto cb = [&](int depth, nlohmann::ordered_json::parse_event_t ev,
+                  nlohmann::ordered_json& parsed) -> bool {
+        using E = nlohmann::ordered_json::parse_event_t;
+        switch (ev) {
+            case E::object_start:
+            case E::array_start:
+                if (depth >= kMaxDepth)
+                    fail(source, "malformed JSON: nested deeper than " + std::to_string(kMaxDepth) +
+                                     " levels");
+                if (ev == E::object_start) keysOfOpenObjects.emplace_back();
+                break;
+            case E::object_end:
+                if (!keysOfOpenObjects.empty()) keysOfOpenObjects.pop_back();
+                break;
+            case E::key:
+                if (!keysOfOpenObjects.empty() &&
+                    !keysOfOpenObjects.back().insert(parsed.get<std::string>()).second)
+                    fail(source, "duplicate key " + q(parsed.get_ref<const std::string&>()) +
+                                     " (each key may appear once per object)");
+                break;
+            default: break;
+        }
+        return true;
+    };
+    try {
+        // strict: the whole text must be one JSON value (trailing text is an error)
+        return nlohmann::ordered_json::parse(text.begin(), text.end(), cb, true, false);
+    } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
+        fail(source, "malformed JSON: " + shortenForMessage(e.what()));
+    }
 }
 
 std::string typeName(const Json& v) { return v.type_name(); }
@@ -46,7 +111,7 @@ void readValue(Params& p, const ParamSpec& s, const Json& v, const std::string& 
     try {
         if (v.is_null()) {
             if (!s.derivable)
-                fail(source, where + " is null, but it must be " + allowedText(s));
+                fail(source, q(where) + " is null, but it must be " + allowedText(s));
             p.unset(s.id);
             return;
         }
@@ -63,11 +128,11 @@ void readValue(Params& p, const ParamSpec& s, const Json& v, const std::string& 
                 if (v.is_number()) return p.set(s.id, v.get<double>());
                 break;
         }
-        fail(source, where + " has type " + typeName(v) + ", expected " + allowedText(s));
+        fail(source, q(where) + " has type " + typeName(v) + ", expected " + allowedText(s));
     } catch (const std::invalid_argument& e) {
         const std::string msg = e.what();
-        if (msg.rfind(source + ":", 0) == 0) throw;
-        fail(source, where + ": " + msg);
+        if (msg.rfind(shortenForMessage(source) + ":", 0) == 0) throw;
+        fail(source, q(where) + ": " + msg);
     }
 }
 
@@ -86,26 +151,24 @@ Json valueToJson(const Params& p, const ParamSpec& s) {
 }  // namespace
 
 Scenario parseScenario(std::string_view text, const std::string& source) {
-    Json j;
-    try {
-        j = Json::parse(text.begin(), text.end());
-    } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
-        fail(source, std::string("malformed JSON: ") + e.what());
-    }
+    const Json j = parseChecked(text, source);
     if (!j.is_object()) fail(source, "the top level must be a JSON object, not " + typeName(j));
     if (!j.contains("schema_version"))
         fail(source, "missing \"schema_version\" (this HeaveLab reads version " +
                          std::to_string(kSchemaVersion) + ")");
     const Json& ver = j["schema_version"];
     if (!ver.is_number_integer() || ver.get<long long>() != kSchemaVersion)
-        fail(source, "unsupported schema_version " + ver.dump() + " (this HeaveLab reads version " +
+        fail(source, "unsupported schema_version " + valueText(ver) + " (this HeaveLab reads version " +
                          std::to_string(kSchemaVersion) + ")");
 
     Scenario sc;
-    for (const auto& [key, value] : j.items()) {
+    for (const auto& item : j.items()) {
+        // named copies, not structured bindings: clang 14 cannot capture those in a lambda
+        const std::string& key = item.key();
+        const Json& value = item.value();
         if (key == "schema_version") continue;
         if (key == "id" || key == "title" || key == "description") {
-            if (!value.is_string()) fail(source, "\"" + key + "\" must be a string");
+            if (!value.is_string()) fail(source, q(key) + " must be a string");
             (key == "id" ? sc.id : key == "title" ? sc.title : sc.description) = value.get<std::string>();
             continue;
         }
@@ -117,17 +180,17 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
         const auto sec = std::find_if(kSections.begin(), kSections.end(),
                                       [&](ParamGroup g) { return groupName(g) == key; });
         if (sec == kSections.end())
-            fail(source, "unknown top-level key \"" + key +
-                             "\" (allowed: schema_version, id, title, description, model, heave, "
+            fail(source, "unknown top-level key " + q(key) +
+                             " (allowed: schema_version, id, title, description, model, heave, "
                              "solver, metrics, t_end)");
-        if (!value.is_object()) fail(source, "\"" + key + "\" must be an object");
+        if (!value.is_object()) fail(source, q(key) + " must be an object");
         for (const auto& [pk, pv] : value.items()) {
             const ParamSpec* s = findParam(pk);
             const std::string where = key + "." + pk;
             if (s == nullptr)
-                fail(source, "unknown parameter \"" + where + "\" (heavelab-cli params lists them)");
+                fail(source, "unknown parameter " + q(where) + " (heavelab-cli params lists them)");
             if (s->group != *sec)
-                fail(source, "parameter \"" + where + "\" belongs in section \"" +
+                fail(source, "parameter " + q(where) + " belongs in section \"" +
                                  std::string(groupName(s->group)) + "\"");
             readValue(sc.params, *s, pv, where, source);
         }
@@ -141,11 +204,23 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
 }
 
 Scenario loadScenarioFile(const std::filesystem::path& path) {
+    const std::string name = shortenForMessage(path.string());
+    if (path.empty()) throw std::invalid_argument("scenario file: empty file name");
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw std::invalid_argument(name + ": is a directory, not a scenario file");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::invalid_argument(path.string() + ": cannot open the scenario file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    Scenario sc = parseScenario(ss.str(), path.string());
+    if (!in) throw std::invalid_argument(name + ": cannot open the scenario file");
+    // bounded read: /dev/zero or a huge file must not eat the memory
+    std::string text(kMaxScenarioBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxScenarioBytes)
+        throw std::invalid_argument(name + ": larger than " +
+                                    std::to_string(kMaxScenarioBytes / (1024 * 1024)) +
+                                    " MiB, not a scenario file (they are a few kB)");
+    if (in.bad()) throw std::invalid_argument(name + ": read error");
+    Scenario sc = parseScenario(text, path.string());
     if (sc.id.empty()) sc.id = path.stem().string();
     return sc;
 }
@@ -167,22 +242,7 @@ std::string scenarioToJson(const Scenario& sc) {
 }
 
 void saveScenarioFile(const Scenario& sc, const std::filesystem::path& path) {
-    const std::string text = scenarioToJson(sc);
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error(path.string() + ": cannot write (" + tmp.string() + ")");
-        out << text;
-        out.flush();
-        if (!out) throw std::runtime_error(path.string() + ": write failed");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw std::runtime_error(path.string() + ": cannot replace the file (" + ec.message() + ")");
-    }
+    writeFileAtomically(path, scenarioToJson(sc));  // OutputError is a std::runtime_error
 }
 
 std::span<const Scenario> presets() {
@@ -209,7 +269,9 @@ const Scenario& presetById(std::string_view id) {
         if (s.id == id) return s;
         ids += (ids.empty() ? "" : ", ") + s.id;
     }
-    throw std::invalid_argument("unknown preset '" + std::string(id) + "' (available: " + ids + ")");
+    if (id.empty()) throw std::invalid_argument("empty preset id (available: " + ids + ")");
+    throw std::invalid_argument("unknown preset '" + shortenForMessage(id, kMessageFieldChars) +
+                                "' (available: " + ids + ")");
 }
 
 }  // namespace heavelab

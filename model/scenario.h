@@ -9,7 +9,9 @@
 //
 // Keys that are absent take the defaults of the schema version; saved files list every key so a
 // run reproduces bit for bit. Unknown keys, wrong types, NaN and out-of-range values are refused
-// with a message naming the key, the value and the allowed range.
+// with a message naming the key, the value and the allowed range; so are duplicate keys,
+// nesting deeper than 32 levels, text after the JSON value and files over 4 MiB. Echoed keys and
+// values are shortened (shortenForMessage).
 #pragma once
 
 #include <filesystem>
@@ -23,6 +25,8 @@
 namespace heavelab {
 
 inline constexpr int kSchemaVersion = 1;
+// Scenario files larger than this are refused before parsing (the presets are ~1 kB).
+inline constexpr std::size_t kMaxScenarioBytes = 4 * 1024 * 1024;
 
 struct Scenario {
     std::string id;           // preset id or file stem
@@ -36,7 +40,8 @@ Scenario parseScenario(std::string_view json, const std::string& sourceName = "s
 Scenario loadScenarioFile(const std::filesystem::path& path);
 // Every key written (derivable keys as null when computed). Deterministic output.
 std::string scenarioToJson(const Scenario& scenario);
-// Writes atomically (temporary file + rename). Throws std::runtime_error on I/O failure.
+// Writes with OutputFile (atomic for regular files, symlinks followed, "-" = stdout). Throws
+// OutputError (a std::runtime_error) on I/O failure.
 void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path);
 
 // Presets of spec section 11, shipped as resources/scenarios/*.json and compiled in.

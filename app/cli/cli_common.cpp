@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -9,7 +10,9 @@
 #include <unistd.h>
 #endif
 
+#include "model/output_file.h"
 #include "model/params.h"
+#include "model/text_limits.h"
 
 namespace heavelab::cli {
 
@@ -17,6 +20,7 @@ void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
     // one source, exactly: an option group is CLI11's way to say "one of these"
     auto* source = app.add_option_group("source", "Scenario source (exactly one)");
     source->add_option("--preset", opts.preset, "Preset id (see `heavelab-cli presets`)")
+        ->each([&opts](const std::string&) { opts.presetGiven = true; })
         ->type_name("ID");
     source->add_option("--scenario", opts.scenarioFile, "Scenario JSON file")
         ->check(CLI::ExistingFile)
@@ -31,7 +35,8 @@ void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
             [](std::string& s) -> std::string {
                 const auto eq = s.find('=');
                 if (eq == std::string::npos || eq == 0)
-                    return "expected key=value, got '" + s + "'";
+                    return "expected key=value, got '" +
+                           shortenForMessage(s, kMessageFieldChars) + "'";
                 return {};
             },
             ""))
@@ -43,8 +48,8 @@ void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd) {
 std::pair<std::string, std::string> splitKeyValue(const std::string& text, const char* option) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw CliError(ExitCode::kBadInput,
-                       std::string(option) + ": expected key=value, got '" + text + "'");
+        throw CliError(ExitCode::kBadInput, std::string(option) + ": expected key=value, got '" +
+                                                shortenForMessage(text, kMessageFieldChars) + "'");
     return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
@@ -52,7 +57,7 @@ namespace {
 
 Scenario loadSource(const ScenarioOptions& opts) {
     try {
-        if (!opts.preset.empty()) return presetById(opts.preset);
+        if (opts.presetGiven || !opts.preset.empty()) return presetById(opts.preset);
         return loadScenarioFile(opts.scenarioFile);
     } catch (const CliError&) {
         throw;
@@ -93,8 +98,8 @@ Scenario resolveScenario(const ScenarioOptions& opts) {
     if (!applied.empty()) {
         sc.description += (sc.description.empty() ? "" : "\n") +
                           std::string("Resolved by heavelab-cli from ") +
-                          (opts.preset.empty() ? "'" + opts.scenarioFile + "'"
-                                               : "preset " + opts.preset) +
+                          (opts.presetGiven ? "preset " + opts.preset
+                                            : "'" + opts.scenarioFile + "'") +
                           " with" + applied + ".";
     }
     return sc;
@@ -113,6 +118,47 @@ std::string csvQuote(const std::string& text) {
         out += c;
     }
     return out + "\"";
+}
+
+void checkDistinctPaths(const std::vector<NamedPath>& paths) {
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        if (paths[i].path.empty()) continue;
+        for (std::size_t j = 0; j < i; ++j) {
+            if (paths[j].path.empty() || (!paths[i].output && !paths[j].output)) continue;
+            bool same = false;
+            try {
+                same = sameFile(paths[i].path, paths[j].path);
+            } catch (const OutputError&) {  // e.g. a symlink loop: opening it reports it
+                continue;
+            }
+            // /dev/null twice is harmless and a common way to discard both
+            if (same && resolveOutputPath(paths[i].path) != "/dev/null")
+                throw CliError(ExitCode::kBadInput,
+                               std::string(paths[i].option) + " '" +
+                                   shortenForMessage(paths[i].path) + "' names the same file as " +
+                                   paths[j].option + (paths[j].output ? "" : " (an input)") +
+                                   "; give each output its own file");
+        }
+    }
+}
+
+namespace {
+void onInterrupt(int sig) {
+    // async-signal-safe only: unlink the temporary outputs, then leave with 128 + signal
+    removeLiveTempFiles();
+    _exit(128 + sig);
+}
+}  // namespace
+
+void installInterruptCleanup() {
+#if !defined(_WIN32)
+    struct sigaction sa {};
+    sa.sa_handler = onInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+#endif
 }
 
 bool stderrIsTerminal() {

@@ -43,6 +43,7 @@ struct Command {
 // preset or scenario file, then every --set in command-line order, then --t-end.
 struct ScenarioOptions {
     std::string preset;
+    bool presetGiven = false;  // --preset was on the command line (even as '')
     std::string scenarioFile;
     std::vector<std::string> sets;  // "key=value"
     std::optional<double> tEnd;
@@ -68,5 +69,18 @@ std::string csvField(const std::string& text);
 
 // True when stderr is an interactive terminal (progress then redraws one line).
 bool stderrIsTerminal();
+
+// One named file of a command: an input (--scenario) or an output (--csv, ...).
+struct NamedPath {
+    const char* option;
+    std::string path;  // empty = not given
+    bool output;
+};
+// Refuses (CliError kBadInput) an output that names an input or another output: the same path
+// after following symlinks, or the same existing file. "-" (stdout) may be used once.
+void checkDistinctPaths(const std::vector<NamedPath>& paths);
+
+// Installs SIGINT/SIGTERM handlers that remove live temporary output files and exit 130/143.
+void installInterruptCleanup();
 
 }  // namespace heavelab::cli

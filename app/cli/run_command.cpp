@@ -9,10 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
 #include "model/csv_writer.h"
 #include "model/metrics.h"
+#include "model/output_file.h"
 #include "model/simulation.h"
+#include "model/text_limits.h"
 #include "progress.h"
 
 namespace heavelab::cli {
@@ -72,36 +73,59 @@ double chunkEnd(long chunk, long samplesPerChunk, double dtOut, double tEnd) {
     return std::min(t, tEnd);
 }
 
+std::unique_ptr<OutputFile> openOutput(const std::string& path) {
+    if (path.empty()) return nullptr;
+    try {
+        return std::make_unique<OutputFile>(path);
+    } catch (const OutputError& e) {
+        throw CliError(ExitCode::kIo, e.what());
+    }
+}
+
+void commitOutput(OutputFile& f) {
+    try {
+        f.commit();
+    } catch (const OutputError& e) {
+        throw CliError(ExitCode::kIo, e.what());
+    }
+}
+
 void execute(const RunOptions& o) {
+    // metrics go to stdout unless --metrics names a file, so stdout counts as an output then
+    checkDistinctPaths({{"--scenario", o.source.scenarioFile, false},
+                        {"--csv", o.csvFile, true},
+                        {"--metrics", o.metricsFile.empty() ? "-" : o.metricsFile, true},
+                        {"--save-scenario", o.saveScenarioFile, true}});
     Scenario sc = resolveScenario(o.source);
     const Params& p = sc.params;
 
     // saved first: a run that fails can still be reproduced from the file
-    if (!o.saveScenarioFile.empty()) writeFileAtomically(o.saveScenarioFile, scenarioToJson(sc));
+    if (auto f = openOutput(o.saveScenarioFile)) {
+        f->stream() << scenarioToJson(sc);
+        commitOutput(*f);
+    }
 
     std::unique_ptr<Simulation> sim;
+    std::unique_ptr<MetricsRecorder> recorder;
     try {
         sim = std::make_unique<Simulation>(p);
+        recorder = std::make_unique<MetricsRecorder>(p);  // refuses a window it cannot keep
     } catch (const std::invalid_argument& e) {  // includes BalanceError
         throw CliError(ExitCode::kBadInput, e.what());
     }
-
+    if (recorder->windowEmpty())
+        std::fprintf(stderr, "heavelab-cli: warning: %s\n", recorder->emptyWindowWarning().c_str());
     // outputs opened before the run, so an unwritable path fails in milliseconds, not after it
-    std::unique_ptr<AtomicFile> csvFile;
+    std::unique_ptr<OutputFile> csvFile = openOutput(o.csvFile);
     std::unique_ptr<CsvSink> csv;
-    if (!o.csvFile.empty()) {
-        csvFile = std::make_unique<AtomicFile>(o.csvFile);
-        csv = std::make_unique<CsvSink>(csvFile->stream());
-    }
-    std::unique_ptr<AtomicFile> metricsFile;
-    if (!o.metricsFile.empty()) metricsFile = std::make_unique<AtomicFile>(o.metricsFile);
-    MetricsRecorder recorder(p);
-    TeeSink sink(csv.get(), recorder);
+    if (csvFile) csv = std::make_unique<CsvSink>(csvFile->stream());
+    std::unique_ptr<OutputFile> metricsFile = openOutput(o.metricsFile.empty() ? "-" : o.metricsFile);
+    TeeSink sink(csv.get(), *recorder);
 
     const double tEnd = p[P::t_end];
     const double dtOut = p[P::dt_out];
     const long perChunk = std::max(1L, std::lround(kChunkSeconds / dtOut));
-    RunProgress progress("run " + sc.id, tEnd, o.quiet);
+    RunProgress progress("run " + shortenForMessage(sc.id, kMessageFieldChars), tEnd, o.quiet);
     const auto wall0 = std::chrono::steady_clock::now();
     try {
         for (long chunk = 1;; ++chunk) {
@@ -120,15 +144,10 @@ void execute(const RunOptions& o) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (o.stats) printStats(sim->stats(), wall, tEnd);
 
-    if (csvFile) csvFile->commit();
-    const std::string json = metricsJson(recorder.metrics()).dump(2) + "\n";
-    if (metricsFile) {
-        metricsFile->stream() << json;
-        metricsFile->commit();
-    } else {
-        std::cout << json << std::flush;
-        if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the metrics to stdout");
-    }
+    if (csvFile) commitOutput(*csvFile);
+    // NaN metrics (empty window) are written as null
+    metricsFile->stream() << metricsJson(recorder->metrics()).dump(2) << "\n";
+    commitOutput(*metricsFile);
 }
 
 }  // namespace
@@ -138,10 +157,11 @@ Command addRunCommand(CLI::App& app) {
     auto* sub = app.add_subcommand("run", "Run one scenario to t_end; metrics JSON to stdout "
                                           "(or --metrics), trajectory CSV with --csv");
     addScenarioOptions(*sub, opts->source, true);
-    sub->add_option("--csv", opts->csvFile, "Write the spec 12.1 signals (header with units)")
+    sub->add_option("--csv", opts->csvFile,
+                    "Write the spec 12.1 signals (header with units); - for stdout")
         ->type_name("FILE");
     sub->add_option("--metrics", opts->metricsFile,
-                    "Write the spec 12.3 metrics JSON here instead of stdout")
+                    "Write the spec 12.3 metrics JSON here instead of stdout (- = stdout)")
         ->type_name("FILE");
     sub->add_option("--save-scenario", opts->saveScenarioFile,
                     "Write the fully resolved scenario (every key) that reproduces this run")

@@ -13,9 +13,10 @@
 #include <set>
 #include <thread>
 
-#include "atomic_file.h"
 #include "model/metrics.h"
+#include "model/output_file.h"
 #include "model/simulation.h"
+#include "model/text_limits.h"
 #include "sweep_grid.h"
 
 namespace heavelab::cli {
@@ -99,7 +100,8 @@ void writeRow(std::ostream& out, std::size_t index, const CaseResult& r,
                                      [&](const auto& m) { return m.first == n; });
         if (it != r.metrics.end()) out << formatNumber(it->second);
     }
-    out << ',' << (r.error.empty() ? std::string("ok") : csvQuote(r.error)) << '\n';
+    out << ',' << (r.error.empty() ? std::string("ok") : csvQuote(shortenForMessage(r.error)))
+        << '\n';
 }
 
 std::vector<SweepAxis> buildAxes(const SweepOptions& o, const Params& base) {
@@ -127,6 +129,7 @@ std::vector<SweepAxis> buildAxes(const SweepOptions& o, const Params& base) {
 }
 
 void execute(const SweepOptions& o) {
+    checkDistinctPaths({{"--scenario", o.source.scenarioFile, false}, {"--out", o.outFile, true}});
     const Scenario sc = resolveScenario(o.source);
     const auto axes = buildAxes(o, sc.params);
     const Shard shard = parseShard(o.shard);
@@ -136,16 +139,21 @@ void execute(const SweepOptions& o) {
     // every 12.3 name, sub-only ones included, so every case and every shard has the same columns
     const auto names = metricNames(true);
 
-    std::unique_ptr<AtomicFile> file;
-    if (!o.outFile.empty()) file = std::make_unique<AtomicFile>(o.outFile);
-    std::ostream& out = file ? file->stream() : std::cout;
+    std::unique_ptr<OutputFile> file;
+    try {
+        file = std::make_unique<OutputFile>(o.outFile.empty() ? "-" : o.outFile);
+    } catch (const OutputError& e) {
+        throw CliError(ExitCode::kIo, e.what());
+    }
+    std::ostream& out = file->stream();
     if (shard.index == 1 || o.header) writeHeader(out, axes, names);
 
     unsigned jobs = o.jobs != 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
     jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(count, 1)));
     if (!o.quiet)
         std::fprintf(stderr, "sweep %s: %zu of %zu cases (shard %ld/%ld), %u threads\n",
-                     sc.id.c_str(), count, total, shard.index, shard.count, jobs);
+                     shortenForMessage(sc.id, kMessageFieldChars).c_str(), count, total,
+                     shard.index, shard.count, jobs);
 
     // workers take the next case index; the main thread alone prints and writes rows, in
     // case order, as soon as the next one in order is done
@@ -189,7 +197,8 @@ void execute(const SweepOptions& o) {
                 if (!o.quiet)
                     std::fprintf(stderr, "[%zu/%zu] %s %s (%.1f s)\n", done, count,
                                  caseLabel(axes, i).c_str(),
-                                 r.error.empty() ? "done" : ("FAILED: " + r.error).c_str(),
+                                 r.error.empty() ? "done"
+                                                 : ("FAILED: " + shortenForMessage(r.error)).c_str(),
                                  r.wallSeconds);
             }
             while (written < range.end && ready[written - range.begin]) {
@@ -200,13 +209,18 @@ void execute(const SweepOptions& o) {
             out.flush();
         }
     }
-    if (file)
+    try {
         file->commit();
-    else if (!std::cout)
-        throw CliError(ExitCode::kIo, "cannot write the sweep table to stdout");
+    } catch (const OutputError& e) {
+        throw CliError(ExitCode::kIo, e.what());
+    }
     if (!o.quiet)
         std::fprintf(stderr, "sweep: %zu cases in %.1f s, %zu failed\n", count,
                      std::chrono::duration<double>(Clock::now() - t0).count(), failed);
+    // the table is complete (failed rows say why), but a script must see that cases failed
+    if (failed != 0)
+        throw CliError(ExitCode::kSolver, std::to_string(failed) + " of " + std::to_string(count) +
+                                              " cases failed (see their status column)");
 }
 
 }  // namespace
@@ -230,12 +244,13 @@ Command addSweepCommand(CLI::App& app) {
                     "case indices stay global, the header is written by shard 1 only")
         ->type_name("I/N");
     sub->add_flag("--header", opts->header, "Write the CSV header whatever the shard");
-    sub->add_option("--out,-o", opts->outFile, "Write the table here instead of stdout")
+    sub->add_option("--out,-o", opts->outFile, "Write the table here instead of stdout (- = stdout)")
         ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
     sub->footer(
         "Columns: case (0-based global index), the swept keys, every spec 12.3 metric, status\n"
-        "(\"ok\" or the quoted error). Rows are in case order. Failing cases do not stop the sweep.\n"
+        "(\"ok\" or the quoted error). Rows are in case order. Failing cases do not stop the sweep,\n"
+        "but the exit code is then 3.\n"
         "Example: heavelab-cli sweep --preset A3 --param k6=3.6e5:3.6e6:4:log "
         "--param k_bs=1e4,3e4 --set sub_on=true --out grid.csv");
     return {sub, [opts] { execute(*opts); }};

@@ -73,8 +73,11 @@ SweepAxis parseSweepAxis(const std::string& text) {
             !parseDouble(trim(parts[1]), b) || !parseLong(trim(parts[2]), n) ||
             (parts.size() == 4 && trim(parts[3]) != "log" && trim(parts[3]) != "lin"))
             throw badAxis(text, "expected a:b:n, a:b:n:log or v1,v2,...");
-        if (n < 1 || static_cast<std::size_t>(n) > kMaxCases)
+        if (n < 1)
             throw badAxis(text, "the number of values n must be at least 1");
+        if (static_cast<std::size_t>(n) > kMaxCases)
+            throw badAxis(text, "the number of values n must be at most " +
+                                    std::to_string(kMaxCases));
         const bool log = parts.size() == 4 && trim(parts[3]) == "log";
         if (log && (a <= 0 || b <= 0))
             throw badAxis(text, "log spacing needs positive end points");
@@ -121,9 +124,13 @@ Shard parseShard(const std::string& text) {
 }
 
 CaseRange shardRange(std::size_t total, Shard shard) {
-    const auto i = static_cast<std::size_t>(shard.index);
-    const auto n = static_cast<std::size_t>(shard.count);
-    return {total * (i - 1) / n, total * i / n};
+    // floor(total * i / N) in 128 bits: exact for every valid i/N (total * i overflowed 64 bits
+    // for large i and dropped or duplicated cases)
+    __extension__ typedef unsigned __int128 Wide;  // GCC and Clang; __extension__: -Wpedantic
+    const auto i = static_cast<Wide>(shard.index);
+    const auto n = static_cast<Wide>(shard.count);
+    const auto t = static_cast<Wide>(total);
+    return {static_cast<std::size_t>(t * (i - 1) / n), static_cast<std::size_t>(t * i / n)};
 }
 
 }  // namespace heavelab::cli

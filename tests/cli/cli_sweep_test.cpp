@@ -96,7 +96,9 @@ TEST(CliSweep, FailingCaseIsReportedAndDoesNotStopTheSweep) {
     const auto r = runCli({"sweep", "--preset", "A1", "--param", "W_bit=60000,800000,30000",
                            "--t-end", "1", "-q"},
                           tmp);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // the table is complete, but the exit code says a case failed (issue 7: it was 0)
+    ASSERT_EQ(r.exitCode, 3) << r.err;
+    EXPECT_NE(r.err.find("1 of 3 cases failed"), std::string::npos) << r.err;
     const auto lines = splitLines(r.out);
     ASSERT_EQ(lines.size(), 4u) << r.out;
     EXPECT_TRUE(lines[1].ends_with(",ok"));

@@ -12,6 +12,7 @@ add_executable(heavelab_model_tests
   test_metrics.cpp
   test_scenario.cpp
   test_plausibility.cpp
+  test_hostile_input.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)
