@@ -16,8 +16,20 @@ option(HEAVELAB_BUILD_GUI "Build the Qt desktop application (ui/, heavelab)" ON)
 option(HEAVELAB_BUILD_TESTS "Build the test suite" ON)
 option(HEAVELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HEAVELAB_WERROR "Treat warnings as errors" OFF)
+option(HEAVELAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 include(cmake/warnings.cmake)
+
+if(HEAVELAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HEAVELAB_FUZZ needs clang (libFuzzer): CXX=clang++ cmake --preset fuzz")
+  endif()
+  # everything instrumented for coverage and checked by ASan/UBSan; only the fuzz executables
+  # link libFuzzer's main (tests/fuzz)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
@@ -35,4 +47,6 @@ add_subdirectory(app)
 if(HEAVELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(HEAVELAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

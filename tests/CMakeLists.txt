@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 add_subdirectory(model)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 if(HEAVELAB_BUILD_GUI)
   add_subdirectory(ui)
 endif()

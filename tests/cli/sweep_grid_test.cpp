@@ -57,5 +57,24 @@ TEST(SweepGrid, ShardsCoverTheCasesOnceInOrder) {
         EXPECT_THROW(parseShard(bad), CliError) << bad;
 }
 
+// Issue 7, defect 8: total * i overflowed 64 bits; the slices must stay exact for any i/N.
+TEST(SweepGrid, ShardRangeIsExactForHugeIndices) {
+    const long big = 9223372036854775807L;
+    EXPECT_EQ(shardRange(2, {big, big}).begin, 1u);
+    EXPECT_EQ(shardRange(2, {big, big}).end, 2u);
+    EXPECT_EQ(shardRange(10, {1, big}).end, 0u);
+    // floor(10^7 * (2^62) / (2^63 - 1)) = 5 000 000 (just above one half)
+    EXPECT_EQ(shardRange(10'000'000, {4611686018427387904L, big}).end, 5'000'000u);
+    std::size_t covered = 0;
+    for (long i : {big - 2, big - 1, big}) {
+        const auto r = shardRange(3, {i, big});
+        EXPECT_LE(r.begin, r.end);
+        covered += r.end - r.begin;
+    }
+    // floor(3 (N-3) / N) = 2: only case 2 is in the last three slices (in the very last one)
+    EXPECT_EQ(covered, 1u);
+    EXPECT_EQ(shardRange(3, {big, big}).begin, 2u);
+}
+
 }  // namespace
 }  // namespace heavelab::cli
