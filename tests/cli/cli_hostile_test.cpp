@@ -285,19 +285,21 @@ TEST(CliMetrics, EmptyWindowGivesNullMetricsAndAWarningNamingTWin0) {
 // ---- defect 8: shard arithmetic
 TEST(CliSweepShards, ExtremeShardIndicesAreExact) {
     TempDir tmp;
+    // 3 cases: 3 * i overflowed 64 bits for i near 2^63, so the last slice came out empty
     const std::string big = "9223372036854775807";
-    auto r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6",
-                     "--shard", big + "/" + big},
+    auto r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param",
+                     "k6=1e6,2e6,3e6", "--shard", big + "/" + big},
                     tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto lines = splitLines(r.out);
-    ASSERT_EQ(lines.size(), 1u) << r.out;  // the last of N slices of 2 cases holds case 1
-    EXPECT_TRUE(lines[0].starts_with("1,2e+06,")) << lines[0];
-    r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6",
-                "--shard", "4611686018427387904/" + big},
+    ASSERT_EQ(lines.size(), 1u) << r.out;  // the last of N slices holds the last case
+    EXPECT_TRUE(lines[0].starts_with("2,3e+06,")) << lines[0];
+    // i = ceil(2N/3): floor(3 (i-1) / N) = 1, floor(3 i / N) = 2, so exactly case 1
+    r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6,3e6",
+                "--shard", "6148914691236517205/" + big},
                tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     lines = splitLines(r.out);
-    ASSERT_EQ(lines.size(), 1u) << r.out;  // floor(2 * 2^62 / (2^63 - 1)) = 1: case 0
-    EXPECT_TRUE(lines[0].starts_with("0,1e+06,")) << lines[0];
+    ASSERT_EQ(lines.size(), 1u) << r.out;
+    EXPECT_TRUE(lines[0].starts_with("1,2e+06,")) << lines[0];
 }
