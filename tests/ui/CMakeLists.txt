@@ -26,6 +26,7 @@ heavelab_ui_test(ui_window_test 120)
 add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
+heavelab_ui_test(gui_kill_test 90)  # SIGTERM/SIGINT/terminate() at random moments; exit within 2 s
 
 if(HEAVELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
