@@ -7,13 +7,25 @@ pkgs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       qt6-qpa-plugins fonts-dejavu-core xvfb xauth)
-missing=()
+# clang build check (tools/sanitizers.sh) and libFuzzer + clang's sanitizer runtimes (preset
+# fuzz); without recommends, which would pull in the whole LLVM development kit
+lean=(clang libclang-rt-14-dev)
+missing=(); missingLean=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]})); then
-  echo "heavelab: installing ${missing[*]}" >&2
+for p in "${lean[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missingLean+=("$p")
+done
+if ((${#missing[@]} + ${#missingLean[@]})); then
+  echo "heavelab: installing ${missing[*]} ${missingLean[*]}" >&2
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+  if ((${#missing[@]})); then
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+  fi
+  if ((${#missingLean[@]})); then
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends \
+      "${missingLean[@]}" >/dev/null
+  fi
 fi

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# CI step (issue 7): model + CLI built with AddressSanitizer + UBSan (gcc, leak detection on,
+# preset asan -> build-asan/) and their tests run under it (labels unit and cli: the model unit
+# tests, the fuzz-corpus replays and the CLI tests; no GUI: UI tests and their timing
+# assertions are never run under sanitizers). Then a clang build of the same (preset clang),
+# since gcc and clang each reject code the other accepts.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+t0=$SECONDS
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j "$jobs"
+ctest --preset asan -j "$jobs"
+echo "heavelab: sanitizer step passed in $((SECONDS - t0)) s" >&2
+
+t0=$SECONDS
+CXX=clang++ cmake --preset clang >/dev/null
+cmake --build --preset clang -j "$jobs"
+ctest --preset clang -j "$jobs"
+echo "heavelab: clang build and tests passed in $((SECONDS - t0)) s" >&2
