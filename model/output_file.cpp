@@ -20,7 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const fs::path& p) { return "'" + shortenForMessage(p.string()) + "'"; }
+std::string quoted(const fs::path& p) {
+    return "'" + shortenForMessage(p.string()) + "'";
+}
 
 [[noreturn]] void fail(const fs::path& p, const std::string& why) {
     throw OutputError("cannot write " + quoted(p) + ": " + why);

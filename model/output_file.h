@@ -25,12 +25,12 @@ namespace heavelab {
 
 // An output could not be opened, written or committed; the message names the path.
 class OutputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class OutputFile {
-public:
+  public:
     // Opens the output (temporary file, device or stdout); throws OutputError.
     explicit OutputFile(std::filesystem::path target);
     ~OutputFile();  // discards the temporary file unless commit() succeeded
@@ -45,7 +45,7 @@ public:
     const std::filesystem::path& target() const { return target_; }
     bool isStdout() const { return mode_ == Mode::kStdout; }
 
-private:
+  private:
     enum class Mode { kStdout, kDirect, kAtomic };
     std::filesystem::path target_;    // as given
     std::filesystem::path resolved_;  // symlinks followed

@@ -158,7 +158,8 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
                          std::to_string(kSchemaVersion) + ")");
     const Json& ver = j["schema_version"];
     if (!ver.is_number_integer() || ver.get<long long>() != kSchemaVersion)
-        fail(source, "unsupported schema_version " + valueText(ver) + " (this HeaveLab reads version " +
+        fail(source, "unsupported schema_version " + valueText(ver) +
+                         " (this HeaveLab reads version " +
                          std::to_string(kSchemaVersion) + ")");
 
     Scenario sc;

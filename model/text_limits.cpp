@@ -13,10 +13,14 @@ std::size_t utf8Length(std::string_view text, std::size_t i) {
     const auto b = static_cast<unsigned char>(text[i]);
     std::size_t len = 0;
     if (b < 0x80) return 1;
-    if (b >= 0xC2 && b <= 0xDF) len = 2;
-    else if (b >= 0xE0 && b <= 0xEF) len = 3;
-    else if (b >= 0xF0 && b <= 0xF4) len = 4;
-    else return 0;
+    if (b >= 0xC2 && b <= 0xDF)
+        len = 2;
+    else if (b >= 0xE0 && b <= 0xEF)
+        len = 3;
+    else if (b >= 0xF0 && b <= 0xF4)
+        len = 4;
+    else
+        return 0;
     if (i + len > text.size()) return 0;
     for (std::size_t k = 1; k < len; ++k)
         if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 0;
@@ -51,10 +55,14 @@ std::string shortenForMessage(std::string_view text, std::size_t maxChars) {
         const auto c = static_cast<unsigned char>(text[i]);
         std::size_t len = utf8Length(text, i);
         if (c < 0x20 || c == 0x7F) {
-            if (c == '\n') out += "\\n";
-            else if (c == '\r') out += "\\r";
-            else if (c == '\t') out += "\\t";
-            else out += hexEscape(c);
+            if (c == '\n')
+                out += "\\n";
+            else if (c == '\r')
+                out += "\\r";
+            else if (c == '\t')
+                out += "\\t";
+            else
+                out += hexEscape(c);
             chars += out.size() - (pieces.empty() ? 0 : pieces.back().bytesOut);
             len = 1;
         } else if (len == 0) {

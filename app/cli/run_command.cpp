@@ -119,7 +119,8 @@ void execute(const RunOptions& o) {
     std::unique_ptr<OutputFile> csvFile = openOutput(o.csvFile);
     std::unique_ptr<CsvSink> csv;
     if (csvFile) csv = std::make_unique<CsvSink>(csvFile->stream());
-    std::unique_ptr<OutputFile> metricsFile = openOutput(o.metricsFile.empty() ? "-" : o.metricsFile);
+    std::unique_ptr<OutputFile> metricsFile =
+        openOutput(o.metricsFile.empty() ? "-" : o.metricsFile);
     TeeSink sink(csv.get(), *recorder);
 
     const double tEnd = p[P::t_end];

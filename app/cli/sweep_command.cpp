@@ -197,8 +197,9 @@ void execute(const SweepOptions& o) {
                 if (!o.quiet)
                     std::fprintf(stderr, "[%zu/%zu] %s %s (%.1f s)\n", done, count,
                                  caseLabel(axes, i).c_str(),
-                                 r.error.empty() ? "done"
-                                                 : ("FAILED: " + shortenForMessage(r.error)).c_str(),
+                                 r.error.empty()
+                                     ? "done"
+                                     : ("FAILED: " + shortenForMessage(r.error)).c_str(),
                                  r.wallSeconds);
             }
             while (written < range.end && ready[written - range.begin]) {
@@ -244,12 +245,14 @@ Command addSweepCommand(CLI::App& app) {
                     "case indices stay global, the header is written by shard 1 only")
         ->type_name("I/N");
     sub->add_flag("--header", opts->header, "Write the CSV header whatever the shard");
-    sub->add_option("--out,-o", opts->outFile, "Write the table here instead of stdout (- = stdout)")
+    sub->add_option("--out,-o", opts->outFile,
+                    "Write the table here instead of stdout (- = stdout)")
         ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
     sub->footer(
         "Columns: case (0-based global index), the swept keys, every spec 12.3 metric, status\n"
-        "(\"ok\" or the quoted error). Rows are in case order. Failing cases do not stop the sweep,\n"
+        "(\"ok\" or the quoted error). Rows are in case order. Failing cases do not stop the\n"
+        "sweep, "
         "but the exit code is then 3.\n"
         "Example: heavelab-cli sweep --preset A3 --param k6=3.6e5:3.6e6:4:log "
         "--param k_bs=1e4,3e4 --set sub_on=true --out grid.csv");

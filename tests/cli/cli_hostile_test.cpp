@@ -88,9 +88,9 @@ TEST(CliOutputs, SymlinkIsFollowedAndKept) {
     fs::create_directories(tmp.path("data"));
     writeFile(tmp.path("data/real.csv"), "old\n");
     fs::create_symlink("data/real.csv", tmp.path("link.csv"));
-    const auto r = runCli({"run", "--preset", "A3", "--t-end", "1", "-q", "--csv",
-                           tmp.path("link.csv").string()},
-                          tmp);
+    const auto r = runCli(
+        {"run", "--preset", "A3", "--t-end", "1", "-q", "--csv", tmp.path("link.csv").string()},
+        tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::is_symlink(tmp.path("link.csv")));
     const auto lines = splitLines(readFile(tmp.path("data/real.csv")));
@@ -104,8 +104,8 @@ TEST(CliOutputs, FifoIsWrittenNotReplaced) {
     ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
     std::string got;
     std::thread reader([&] { got = readFile(fifo); });
-    const auto r = runCli({"run", "--preset", "A3", "--t-end", "1", "-q", "--csv", fifo.string()},
-                          tmp);
+    const auto r =
+        runCli({"run", "--preset", "A3", "--t-end", "1", "-q", "--csv", fifo.string()}, tmp);
     reader.join();
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::is_fifo(fifo));
@@ -125,9 +125,9 @@ TEST(CliOutputs, DashMeansStandardOutput) {
     r = runCli({"run", "--preset", "A3", "--t-end", "1", "-q", "--metrics", "-"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("\"bit_mean_kN\""), std::string::npos);
-    r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6",
-                "--out", "-"},
-               tmp);
+    r = runCli(
+        {"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6", "--out", "-"},
+        tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(countNewlines(r.out), 3);
     EXPECT_FALSE(fs::exists(tmp.path("-")));
@@ -172,10 +172,10 @@ TEST(CliInterrupt, SigintAndSigtermRemoveTemporariesAndKeepTheTarget) {
         const auto outDir = tmp.path("out");
         fs::create_directories(outDir);
         writeFile(outDir / "long.csv", "previous content\n");
-        const int code = interruptWhenWriting({"run", "--preset", "A1", "--t-end", "100000",
-                                               "--set", "t_win0=99000", "-q", "--csv",
-                                               (outDir / "long.csv").string()},
-                                              tmp, outDir, sig);
+        const int code =
+            interruptWhenWriting({"run", "--preset", "A1", "--t-end", "100000", "--set",
+                                  "t_win0=99000", "-q", "--csv", (outDir / "long.csv").string()},
+                                 tmp, outDir, sig);
         EXPECT_EQ(code, 128 + sig) << readFile(tmp.path("spawn.err"));
         EXPECT_EQ(countEntries(outDir), 1u) << "a temporary file was left";
         EXPECT_EQ(readFile(outDir / "long.csv"), "previous content\n");
@@ -228,8 +228,8 @@ TEST(CliMessages, HugeKeysAndValuesGiveOneShortLine) {
 // ---- defects 1, 5, 10: scenario files and small refusals
 TEST(CliScenarioInput, DeepDuplicateTrailingAndHugeInputsExit2WithOneLine) {
     TempDir tmp;
-    writeFile(tmp.path("deep.json"), "{\"schema_version\": " + std::string(70000, '[') +
-                                         std::string(70000, ']') + "}");
+    writeFile(tmp.path("deep.json"),
+              "{\"schema_version\": " + std::string(70000, '[') + std::string(70000, ']') + "}");
     writeFile(tmp.path("dup.json"),
               R"({"schema_version": 1, "model": {"k6": 1e6}, "model": {"k6": 2e6}})");
     writeFile(tmp.path("ver.json"), R"({"schema_version": 1, "schema_version": 1})");
@@ -273,8 +273,8 @@ TEST(CliMetrics, WindowTooLongIsRefusedNamingTheKeysAndFailedSweepsExitNonZero) 
 // ---- defect 9: empty metric window
 TEST(CliMetrics, EmptyWindowGivesNullMetricsAndAWarningNamingTWin0) {
     TempDir tmp;
-    const auto r = runCli({"run", "--preset", "A3", "--t-end", "0.5", "--set", "dt_out=0.5", "-q"},
-                          tmp);
+    const auto r =
+        runCli({"run", "--preset", "A3", "--t-end", "0.5", "--set", "dt_out=0.5", "-q"}, tmp);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("\"bit_mean_kN\": null"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("0.0"), std::string::npos) << r.out;
@@ -287,8 +287,8 @@ TEST(CliSweepShards, ExtremeShardIndicesAreExact) {
     TempDir tmp;
     // 3 cases: 3 * i overflowed 64 bits for i near 2^63, so the last slice came out empty
     const std::string big = "9223372036854775807";
-    auto r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param",
-                     "k6=1e6,2e6,3e6", "--shard", big + "/" + big},
+    auto r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6,3e6",
+                     "--shard", big + "/" + big},
                     tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto lines = splitLines(r.out);

@@ -24,20 +24,20 @@ namespace {
 }
 
 class CheckingSink : public heavelab::SampleSink {
-public:
+  public:
     explicit CheckingSink(heavelab::SampleSink& inner) : inner_(inner) {}
     void onSample(const heavelab::Sample& s) override {
         for (double v : s.x)
             if (!std::isfinite(v)) broken("a state", v);
         const heavelab::Signals& g = s.s;
         for (double v : {g.bitLoad, g.bitPos, g.bitVel, g.ropeLoad, g.stroke, g.actForce,
-                         g.hookLoad, g.lowerTension, g.subZ, g.subForce, g.airForce,
-                         g.airPressure, g.heave, g.comp, g.block, g.upper, g.lower, g.sub})
+                         g.hookLoad, g.lowerTension, g.subZ, g.subForce, g.airForce, g.airPressure,
+                         g.heave, g.comp, g.block, g.upper, g.lower, g.sub})
             if (!std::isfinite(v)) broken("a signal", v);
         inner_.onSample(s);
     }
 
-private:
+  private:
     heavelab::SampleSink& inner_;
 };
 
@@ -58,9 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         while (pos != std::string_view::npos) {
             const std::size_t start = pos + 1;
             pos = text.find('\n', start);
-            const std::string_view line = text.substr(start, pos == std::string_view::npos
-                                                                 ? std::string_view::npos
-                                                                 : pos - start);
+            const std::string_view line = text.substr(
+                start, pos == std::string_view::npos ? std::string_view::npos : pos - start);
             const std::size_t eq = line.find('=');
             if (eq == std::string_view::npos || eq == 0) continue;  // the CLI refuses these
             p.setFromString(line.substr(0, eq), line.substr(eq + 1));

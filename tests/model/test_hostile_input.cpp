@@ -44,7 +44,7 @@ std::string slurp(const fs::path& p) {
 }
 
 class TmpDir {
-public:
+  public:
     TmpDir() {
         dir_ = fs::temp_directory_path() /
                ("heavelab_hostile_" + std::to_string(::getpid()) + "_" + std::to_string(n_++));
@@ -61,7 +61,7 @@ public:
         return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_), {}));
     }
 
-private:
+  private:
     static inline int n_ = 0;
     fs::path dir_;
 };
@@ -70,13 +70,14 @@ private:
 
 // ---- defect 1: nesting depth
 TEST(HostileScenario, DeepNestingIsRefusedWithoutRecursion) {
-    const std::string deep = "{\"schema_version\": " + std::string(70000, '[') +
-                             std::string(70000, ']') + "}";
+    const std::string deep =
+        "{\"schema_version\": " + std::string(70000, '[') + std::string(70000, ']') + "}";
     const std::string e = parseError(deep);
     EXPECT_NE(e.find("nested deeper than 32 levels"), std::string::npos) << e;
     EXPECT_LT(e.size(), 200u);
     // 30 levels are still JSON we read (and refuse for what they are)
-    const std::string ok = "{\"schema_version\": " + std::string(30, '[') + std::string(30, ']') + "}";
+    const std::string ok =
+        "{\"schema_version\": " + std::string(30, '[') + std::string(30, ']') + "}";
     EXPECT_NE(parseError(ok).find("unsupported schema_version (array)"), std::string::npos)
         << parseError(ok);
 }
@@ -160,13 +161,19 @@ TEST(ShortenForMessage, CutsWithAnEllipsisAndEscapesControlCharacters) {
     EXPECT_EQ(shortenForMessage("k6"), "k6");
     EXPECT_EQ(shortenForMessage("abcdef", 6), "abcdef");
     EXPECT_EQ(shortenForMessage("abcdefg", 6), "abcde\xE2\x80\xA6");
-    EXPECT_EQ(shortenForMessage("a\nb\tc\rd\x1b" "e\x7f", 100), "a\\nb\\tc\\rd\\x1be\\x7f");
+    EXPECT_EQ(shortenForMessage("a\nb\tc\rd\x1b"
+                                "e\x7f",
+                                100),
+              "a\\nb\\tc\\rd\\x1be\\x7f");
     // an escape is never cut in half; it counts as its printed length
     EXPECT_EQ(shortenForMessage("ab\x01xyz", 5), "ab\xE2\x80\xA6");
     // UTF-8 stays whole and counts as one character; invalid bytes are escaped
     EXPECT_EQ(shortenForMessage("\xC3\xA9\xC3\xA9\xC3\xA9", 3), "\xC3\xA9\xC3\xA9\xC3\xA9");
     EXPECT_EQ(shortenForMessage("\xC3\xA9\xC3\xA9\xC3\xA9x", 3), "\xC3\xA9\xC3\xA9\xE2\x80\xA6");
-    EXPECT_EQ(shortenForMessage("a\xFF" "b\xC3", 100), "a\\xffb\\xc3");
+    EXPECT_EQ(shortenForMessage("a\xFF"
+                                "b\xC3",
+                                100),
+              "a\\xffb\\xc3");
     EXPECT_EQ(shortenForMessage("", 5), "");
     EXPECT_EQ(shortenForMessage("abc", 0), "\xE2\x80\xA6");
     // bounded work: 10 MB in well under a second
@@ -186,8 +193,8 @@ TEST(OutputFileTest, RegularFileIsReplacedAtomicallyKeepingItsMode) {
     {
         OutputFile f(p);
         f.stream() << "new content";
-        EXPECT_EQ(slurp(p), "old");      // not yet
-        EXPECT_EQ(d.entries(), 2u);      // the target and one hidden temporary
+        EXPECT_EQ(slurp(p), "old");  // not yet
+        EXPECT_EQ(d.entries(), 2u);  // the target and one hidden temporary
         EXPECT_EQ(liveTempFileCount(), 1);
         f.commit();
     }
@@ -208,7 +215,7 @@ TEST(OutputFileTest, SymlinkIsFollowedAndStaysALink) {
     TmpDir d;
     fs::create_directories(d / "sub");
     { std::ofstream(d / "sub" / "real.csv") << "old"; }
-    fs::create_symlink("sub/real.csv", d / "link.csv");  // relative link
+    fs::create_symlink("sub/real.csv", d / "link.csv");   // relative link
     fs::create_symlink(d / "link.csv", d / "link2.csv");  // a link to a link
     writeFileAtomically(d / "link2.csv", "data");
     EXPECT_TRUE(fs::is_symlink(d / "link.csv"));

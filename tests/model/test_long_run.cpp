@@ -16,7 +16,7 @@ namespace {
 
 // Mean bit load over sample windows, and the state at chosen times.
 class LongRunSink : public SampleSink {
-public:
+  public:
     explicit LongRunSink(double dt) : dt_(dt) {}
     void onSample(const Sample& s) override {
         const long k = std::lround(s.t / dt_);
@@ -35,7 +35,7 @@ public:
     Mean early_, late_, all_;
     Sample at6000, at24000;
 
-private:
+  private:
     long idx(double t) const { return std::lround(t / dt_); }
     double dt_;
 };

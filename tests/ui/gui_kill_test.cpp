@@ -17,12 +17,13 @@
 
 class GuiKillTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void exitsWithin2sAfterSignalsAtRandomMoments();
 };
 
 void GuiKillTest::exitsWithin2sAfterSignalsAtRandomMoments() {
-    const QString exe = QFileInfo(QStringLiteral(HEAVELAB_CLI_PATH)).dir().filePath(QStringLiteral("heavelab"));
+    const QString exe =
+        QFileInfo(QStringLiteral(HEAVELAB_CLI_PATH)).dir().filePath(QStringLiteral("heavelab"));
     QVERIFY2(QFileInfo(exe).isExecutable(), qPrintable(exe));
     std::mt19937 rng(20261215u);  // fixed: the same moments on every run
     std::uniform_int_distribution<int> delayMs(50, 1200);
@@ -43,9 +44,12 @@ void GuiKillTest::exitsWithin2sAfterSignalsAtRandomMoments() {
         const int action = round % 3;
         QElapsedTimer t;
         t.start();
-        if (action == 0) ::kill(static_cast<pid_t>(p.processId()), SIGTERM);
-        else if (action == 1) ::kill(static_cast<pid_t>(p.processId()), SIGINT);
-        else p.terminate();
+        if (action == 0)
+            ::kill(static_cast<pid_t>(p.processId()), SIGTERM);
+        else if (action == 1)
+            ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        else
+            p.terminate();
         const bool gone = p.waitForFinished(2000);
         const qint64 ms = t.elapsed();
         if (!gone) {
@@ -54,10 +58,13 @@ void GuiKillTest::exitsWithin2sAfterSignalsAtRandomMoments() {
         }
         worstMs = std::max(worstMs, ms);
         qInfo("round %2d: %s after %4d ms -> %s in %lld ms (%s)", round,
-              action == 0 ? "SIGTERM" : action == 1 ? "SIGINT" : "terminate()", wait,
-              gone ? "exited" : "STILL RUNNING", static_cast<long long>(ms),
+              action == 0   ? "SIGTERM"
+              : action == 1 ? "SIGINT"
+                            : "terminate()",
+              wait, gone ? "exited" : "STILL RUNNING", static_cast<long long>(ms),
               p.exitStatus() == QProcess::NormalExit ? "normal exit" : "ended by the signal");
-        QVERIFY2(gone, qPrintable(QStringLiteral("round %1: not gone 2 s after the signal").arg(round)));
+        QVERIFY2(gone,
+                 qPrintable(QStringLiteral("round %1: not gone 2 s after the signal").arg(round)));
     }
     qInfo("worst time to exit: %lld ms", static_cast<long long>(worstMs));
 }
