@@ -96,17 +96,18 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
     if (target_.empty() || target_.filename().empty() || target_.filename() == "." ||
         target_.filename() == "..")
         fail(target_, "not a file name");
-    resolved_ = followLinks(target_);
+    // stat() follows links itself, so /dev/stdout -> /proc/self/fd/1 -> pipe:[…] is a FIFO here
     struct stat st {};
-    const bool exists = ::stat(resolved_.c_str(), &st) == 0;
+    const bool exists = ::stat(target_.c_str(), &st) == 0;
     if (exists && S_ISDIR(st.st_mode)) fail(target_, "is a directory");
     if (exists && !S_ISREG(st.st_mode)) {
         // device, FIFO, socket: the name must stay what it is
         mode_ = Mode::kDirect;
-        file_.open(resolved_, std::ios::binary | std::ios::out);
+        file_.open(target_, std::ios::binary | std::ios::out);
         if (!file_) fail(target_, std::strerror(errno));
         return;
     }
+    resolved_ = followLinks(target_);  // the rename must replace the link's target, not the link
     mode_ = Mode::kAtomic;
     // a replaced file keeps its permissions; a new one gets 0666 minus the umask
     const mode_t mode = exists ? (st.st_mode & 07777) : 0666;
