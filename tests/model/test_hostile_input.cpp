@@ -229,7 +229,7 @@ TEST(OutputFileTest, SymlinkIsFollowedAndStaysALink) {
     // a loop is an error, not a hang
     fs::create_symlink("loopb", d / "loopa");
     fs::create_symlink("loopa", d / "loopb");
-    EXPECT_THROW(OutputFile(d / "loopa"), OutputError);
+    EXPECT_THROW(OutputFile{d / "loopa"}, OutputError);
 }
 
 TEST(OutputFileTest, FifoIsWrittenDirectly) {
@@ -251,9 +251,9 @@ TEST(OutputFileTest, DeviceIsWrittenDirectly) {
 
 TEST(OutputFileTest, DirectoriesAndEmptyNamesAreRefused) {
     TmpDir d;
-    EXPECT_THROW(OutputFile(d / ""), OutputError);
-    EXPECT_THROW(OutputFile(fs::temp_directory_path()), OutputError);
-    EXPECT_THROW(OutputFile(d / "missing-dir" / "x.csv"), OutputError);
+    EXPECT_THROW(OutputFile{d / ""}, OutputError);
+    EXPECT_THROW(OutputFile{fs::temp_directory_path()}, OutputError);
+    EXPECT_THROW(OutputFile{d / "missing-dir" / "x.csv"}, OutputError);
     EXPECT_EQ(liveTempFileCount(), 0);
 }
 
