@@ -67,7 +67,8 @@ fs::path followLinks(const fs::path& target) {
 }
 
 // Creates a new, empty, uniquely named file next to the target (O_EXCL: never an existing one).
-fs::path createTempNextTo(const fs::path& resolved, mode_t mode) {
+// The name is registered before the file exists, so an interrupt in between leaves nothing.
+fs::path createTempNextTo(const fs::path& resolved, mode_t mode, int& slot) {
     std::random_device rd;
     std::mt19937_64 gen((static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^
                         static_cast<std::uint64_t>(::getpid()));
@@ -76,12 +77,16 @@ fs::path createTempNextTo(const fs::path& resolved, mode_t mode) {
         name.append(resolved.filename().string()).append(".tmp");
         name.append(std::to_string(gen() % 1000000000u));
         const fs::path tmp = resolved.parent_path() / name;
+        slot = registerTemp(tmp);
         const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
         if (fd >= 0) {
             ::close(fd);
             return tmp;
         }
-        if (errno != EEXIST) fail(resolved, std::strerror(errno));
+        const int err = errno;
+        unregisterTemp(slot);  // not ours (EEXIST) or not created
+        slot = -1;
+        if (err != EEXIST) fail(resolved, std::strerror(err));
     }
     fail(resolved, "cannot create a temporary file");
 }
@@ -111,9 +116,8 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
     mode_ = Mode::kAtomic;
     // a replaced file keeps its permissions; a new one gets 0666 minus the umask
     const mode_t mode = exists ? (st.st_mode & 07777) : 0666;
-    temp_ = createTempNextTo(resolved_, mode);
+    temp_ = createTempNextTo(resolved_, mode, slot_);
     if (exists) ::chmod(temp_.c_str(), mode);  // open() applied the umask
-    slot_ = registerTemp(temp_);
     file_.open(temp_, std::ios::binary | std::ios::out | std::ios::trunc);
     if (!file_) {
         const std::string why = std::strerror(errno);
