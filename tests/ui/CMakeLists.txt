@@ -27,6 +27,7 @@ add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
 heavelab_ui_test(gui_kill_test 90)  # SIGTERM/SIGINT/terminate() at random moments; exit within 2 s
+set_tests_properties(gui_kill_test PROPERTIES RUN_SERIAL TRUE)  # its full-speed GUIs skew timings
 
 if(HEAVELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
