@@ -7,6 +7,11 @@
 // --help and --version work without a display. Without a display, a screenshot run switches
 // to the offscreen platform by itself; an interactive start explains what to do instead.
 #include <QApplication>
+#include <QSocketNotifier>
+
+#include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QRegularExpression>
@@ -70,6 +75,32 @@ struct Cli {
     }
 };
 
+// SIGINT/SIGTERM close the window as the Quit action does (the worker stops, the run record is
+// removed): the handler only writes a byte to a socket pair; a QSocketNotifier on the UI thread
+// reads it and quits the event loop (Qt's documented way to handle Unix signals).
+int gSignalFd[2] = {-1, -1};
+
+void onSignal(int) {
+    const char c = 1;
+    [[maybe_unused]] const ssize_t n = ::write(gSignalFd[0], &c, 1);
+}
+
+void quitOnSignals(QObject* parent) {
+    if (::socketpair(AF_UNIX, SOCK_STREAM, 0, gSignalFd) != 0) return;
+    auto* notifier = new QSocketNotifier(gSignalFd[1], QSocketNotifier::Read, parent);
+    QObject::connect(notifier, &QSocketNotifier::activated, parent, [] {
+        char c = 0;
+        [[maybe_unused]] const ssize_t n = ::read(gSignalFd[1], &c, 1);
+        QCoreApplication::exit(128 + 15);
+    });
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+}
+
 bool argPresent(int argc, char** argv, std::initializer_list<const char*> names) {
     for (int i = 1; i < argc; ++i)
         for (const char* n : names)
@@ -115,6 +146,7 @@ int main(int argc, char** argv) {
 
     QApplication app(argc, argv);
     setAppInfo();
+    quitOnSignals(&app);
     QCommandLineParser parser;
     Cli cli;
     cli.addTo(parser);

@@ -16,6 +16,8 @@ add_library(heavelab_model STATIC
   csv_writer.cpp
   signal_table.cpp
   lanes.cpp
+  text_limits.cpp
+  output_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(heavelab_model

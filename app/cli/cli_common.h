@@ -2,6 +2,11 @@
 // the scenario-source options (--preset | --scenario, --set, --t-end) and number formatting.
 #pragma once
 
+#include <memory>
+#include <string_view>
+
+#include "model/output_file.h"
+
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -43,6 +48,7 @@ struct Command {
 // preset or scenario file, then every --set in command-line order, then --t-end.
 struct ScenarioOptions {
     std::string preset;
+    bool presetGiven = false;  // --preset was on the command line (even as '')
     std::string scenarioFile;
     std::vector<std::string> sets;  // "key=value"
     std::optional<double> tEnd;
@@ -68,5 +74,24 @@ std::string csvField(const std::string& text);
 
 // True when stderr is an interactive terminal (progress then redraws one line).
 bool stderrIsTerminal();
+
+// One named file of a command: an input (--scenario) or an output (--csv, ...).
+struct NamedPath {
+    const char* option;
+    std::string path;  // empty = not given
+    bool output;
+};
+// Refuses (CliError kBadInput) an output that names an input or another output: the same path
+// after following symlinks, or the same existing file. "-" (stdout) may be used once.
+void checkDistinctPaths(const std::vector<NamedPath>& paths);
+
+// Installs SIGINT/SIGTERM handlers that remove live temporary output files and exit 130/143.
+void installInterruptCleanup();
+
+// Outputs through the model's one atomic writer (model/output_file.h); I/O errors become
+// CliError(kIo) naming the path. openOutput("") is nullptr (no such output).
+std::unique_ptr<OutputFile> openOutput(const std::string& path);
+void commitOutput(OutputFile& f);
+void writeOutput(const std::string& path, std::string_view text);
 
 }  // namespace heavelab::cli

@@ -8,7 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
 #include "model/frequency_response.h"
 #include "model/linear_model.h"
 #include "sweep_grid.h"
@@ -145,12 +144,11 @@ void execute(const FreqOptions& o) {
         throw CliError(ExitCode::kBadInput, e.what());
     }
     // an unwritable path fails before any work (there is little work, but the habit holds)
-    std::unique_ptr<AtomicFile> csv;
-    if (!o.csvFile.empty()) csv = std::make_unique<AtomicFile>(o.csvFile);
+    std::unique_ptr<OutputFile> csv = openOutput(o.csvFile);
     const FrequencyResponse r = frequencyResponse(m, o.input, f);
     if (csv) {
         writeCsv(csv->stream(), r);
-        csv->commit();
+        commitOutput(*csv);
         return;
     }
     if (o.json)

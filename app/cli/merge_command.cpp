@@ -6,7 +6,6 @@
 #include <memory>
 #include <sstream>
 
-#include "atomic_file.h"
 #include "model/metrics.h"
 #include "operability_study.h"
 
@@ -133,7 +132,7 @@ void execute(const MergeOptions& o) {
             std::to_string(first.total) + "\n";
     text += first.columns + "\n";
     for (const auto* row : byCase) text += *row;
-    writeFileAtomically(o.outFile, text);
+    writeOutput(o.outFile, text);
 
     // summary of the merged study, from the rows as written
     const std::vector<std::string> metrics(columns.begin() + 4, columns.end() - 1);

@@ -9,7 +9,6 @@
 #include <sstream>
 #include <thread>
 
-#include "atomic_file.h"
 #include "model/metrics.h"
 #include "model/simulation.h"
 #include "operability_study.h"
@@ -128,8 +127,7 @@ void execute(const OperabilityOptions& o) {
     }
     const CaseBlock block = shardBlock(total, shard);
     // the output is opened before the runs, so an unwritable path fails at once
-    std::unique_ptr<AtomicFile> out;
-    if (!o.outFile.empty()) out = std::make_unique<AtomicFile>(o.outFile);
+    std::unique_ptr<OutputFile> out = openOutput(o.outFile);
 
     const std::size_t n = block.end - block.begin;
     std::vector<CaseResult> results(n);
@@ -168,7 +166,7 @@ void execute(const OperabilityOptions& o) {
         }
         kpis.push_back(std::move(k));
     }
-    if (out) out->commit();
+    if (out) commitOutput(*out);
 
     std::cout << "Operability of " << sc.id << " (JONSWAP, gamma "
               << formatNumber(study.base[P::gamma]) << ", seeds " << study.baseSeed() << ".."

@@ -32,6 +32,8 @@ heavelab_ui_test(ui_lanes_test 180)
 heavelab_ui_test(ui_latency_test 60)
 # a latency probe: alone on the machine, not beside another test's model at full speed
 set_tests_properties(ui_latency_test PROPERTIES RUN_SERIAL TRUE)
+heavelab_ui_test(gui_kill_test 90)  # SIGTERM/SIGINT/terminate() at random moments; exit within 2 s
+set_tests_properties(gui_kill_test PROPERTIES RUN_SERIAL TRUE)  # its full-speed GUIs skew timings
 
 if(HEAVELAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

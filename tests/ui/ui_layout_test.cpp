@@ -17,6 +17,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QSignalSpy>
 #include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
@@ -125,6 +126,7 @@ private slots:
     void everySignalCanBePlottedAndTheLayoutIsSaved();
     void hugeErrorTextIsShortened();
     void bodeViewShowsTheLinearModelAndFollowsEdits();
+    void exportsWriteThroughSymlinksNeverReplaceThem();
 };
 
 // Defect 1: a one-step resize (maximise/restore, xdotool windowsize) must end exactly like a
@@ -381,6 +383,38 @@ void UiLayoutTest::bodeViewShowsTheLinearModelAndFollowsEdits() {
         bode->inputBox()->setCurrentIndex(0);
         QTest::qWait(100);
         bode->grab().save(QStringLiteral("/tmp/bode.png"));
+    }
+}
+
+// Issue 7 for the GUI: an export to a symlink writes its target and keeps the link (the one
+// atomic writer of the model); a refused path leaves everything as it was.
+void UiLayoutTest::exportsWriteThroughSymlinksNeverReplaceThem() {
+    auto w = makeWindow(QSize(1024, 700));
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 5.0));
+    QTemporaryDir dir;
+    for (const QString& ext : {QStringLiteral("png"), QStringLiteral("svg"), QStringLiteral("csv"), QStringLiteral("json")}) {
+        const QString target = dir.filePath(QStringLiteral("real.") + ext);
+        const QString link = dir.filePath(QStringLiteral("link.") + ext);
+        {
+            QFile f(target);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("old");
+        }
+        QVERIFY(QFile::link(target, link));
+        if (ext == QLatin1String("png")) QVERIFY(w->exportChartsPng(link));
+        if (ext == QLatin1String("svg")) QVERIFY(w->exportChartsSvg(link));
+        if (ext == QLatin1String("json")) QVERIFY(w->saveScenario(link));
+        if (ext == QLatin1String("csv")) {
+            QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+            w->exportCsv(link);
+            QVERIFY(done.wait(20000));
+            QVERIFY(done.first().at(0).toBool());
+        }
+        QVERIFY2(QFileInfo(link).isSymLink(), qPrintable(ext));  // the link stays a link
+        QFile f(target);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY2(f.size() > 100, qPrintable(ext));  // and its target has the new content
     }
 }
 

@@ -1,12 +1,13 @@
 #include "ui/session/messages.h"
 
-#include <QStringList>
+#include <string>
+
+#include "model/text_limits.h"
 
 namespace heavelab::ui {
 namespace {
-constexpr qsizetype kMaxWord = 80;   // a "word" longer than this is cut to its two ends
-constexpr qsizetype kMaxLines = 12;
-const QString kEllipsis = QStringLiteral("\u2026");
+constexpr int kMaxLines = 12;
+constexpr std::size_t kMaxLineChars = 300;
 }  // namespace
 
 QString qstr(std::string_view s) {
@@ -14,55 +15,31 @@ QString qstr(std::string_view s) {
 }
 
 QString shortMessage(std::string_view utf8, qsizetype maxChars) {
-    // look at no more than a bounded prefix and suffix of a huge text
-    const std::size_t limit = static_cast<std::size_t>(maxChars) * 8;
-    if (utf8.size() > 2 * limit) {
-        return shortMessage(qstr(utf8.substr(0, limit)) + kEllipsis +
-                                qstr(utf8.substr(utf8.size() - limit / 4)),
-                            maxChars);
+    // the model's shortenForMessage (escapes, cuts, reads only what it needs) line by line:
+    // a GUI message keeps its line breaks, at most kMaxLines of them
+    std::string out;
+    std::size_t budget = static_cast<std::size_t>(std::max<qsizetype>(1, maxChars));
+    std::size_t start = 0;
+    for (int line = 0; line < kMaxLines && budget > 0; ++line) {
+        const std::size_t nl = utf8.find('\n', start);
+        const std::string_view text = utf8.substr(start, nl == std::string_view::npos ? std::string_view::npos : nl - start);
+        const std::string cut = shortenForMessage(text, std::min(budget, kMaxLineChars));
+        out += cut;
+        budget -= std::min(budget, static_cast<std::size_t>(QString::fromUtf8(cut.data(), static_cast<qsizetype>(cut.size())).size()));
+        if (nl == std::string_view::npos) return qstr(out);
+        out += '\n';
+        start = nl + 1;
     }
-    return shortMessage(qstr(utf8), maxChars);
+    return qstr(out) + QStringLiteral("\u2026");
 }
 
 QString shortMessage(const QString& text, qsizetype maxChars) {
-    QString in = text.size() > maxChars * 8 ? text.left(maxChars * 8) + kEllipsis + text.right(maxChars * 2)
-                                            : text;
-    QString out;
-    out.reserve(std::min(in.size(), maxChars) + 16);
-    qsizetype word = 0, lines = 1;
-    for (qsizetype i = 0; i < in.size(); ++i) {
-        const QChar c = in.at(i);
-        if (c == QLatin1Char('\n')) {
-            if (++lines > kMaxLines) {
-                out += kEllipsis;
-                break;
-            }
-            out += c;
-            word = 0;
-            continue;
-        }
-        if (c.isSpace()) word = 0;
-        else if (++word > kMaxWord) {
-            // skip to the last kMaxWord / 4 characters of this word
-            qsizetype end = i;
-            while (end < in.size() && !in.at(end).isSpace()) ++end;
-            if (end - i > kMaxWord / 4) {
-                out += kEllipsis;
-                i = end - kMaxWord / 4 - 1;
-                word = 0;
-                continue;
-            }
-        }
-        if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format)
-            out += QStringLiteral("\\x%1").arg(c.unicode(), 2, 16, QLatin1Char('0'));
-        else
-            out += c;
-        if (out.size() >= maxChars) {
-            out += kEllipsis;
-            break;
-        }
-    }
-    return out;
+    // never convert more than the message can show (a 10 MB text stays cheap)
+    const qsizetype keep = std::min<qsizetype>(text.size(), maxChars * 4 + 64);
+    const QByteArray utf8 = text.left(keep).toUtf8();
+    QString s = shortMessage(std::string_view(utf8.constData(), static_cast<std::size_t>(utf8.size())), maxChars);
+    if (keep < text.size() && !s.endsWith(QStringLiteral("\u2026"))) s += QStringLiteral("\u2026");
+    return s;
 }
 
 }  // namespace heavelab::ui

@@ -1,11 +1,15 @@
 #include "ui/session/run_recipe.h"
 
-#include <QSaveFile>
+#include <QFile>
+
+#include <filesystem>
+#include <memory>
 
 #include <exception>
 #include <sstream>
 
 #include "model/csv_writer.h"
+#include "model/output_file.h"
 #include "model/simulation.h"
 
 namespace heavelab::ui {
@@ -13,7 +17,7 @@ namespace {
 
 class CsvOut : public SampleSink {
 public:
-    CsvOut(QSaveFile& file, long rows, long doneBefore, long total, const std::string& prefix,
+    CsvOut(std::ostream& file, long rows, long doneBefore, long total, const std::string& prefix,
            const std::function<void(long, long)>& progress, const std::atomic<bool>& cancel)
         : file_(file), rows_(rows), done_(doneBefore), total_(total), prefix_(prefix),
           progress_(progress), cancel_(cancel) {}
@@ -30,7 +34,8 @@ public:
     std::ostringstream& buffer() { return buf_; }
     bool flush() {
         const std::string_view v = buf_.view();
-        const bool ok = file_.write(v.data(), static_cast<qint64>(v.size())) == static_cast<qint64>(v.size());
+        file_.write(v.data(), static_cast<std::streamsize>(v.size()));
+        const bool ok = file_.good();
         buf_.str(std::string());
         if (!ok) stop_ = true;
         return ok;
@@ -39,7 +44,7 @@ public:
     bool stopped() const { return stop_; }
 
 private:
-    QSaveFile& file_;
+    std::ostream& file_;
     long rows_;
     long done_, total_;
     std::string prefix_;
@@ -80,41 +85,39 @@ bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
 QString writeLanesCsv(const std::vector<LaneRecipe>& lanes, long rows, const QString& path,
                       const std::function<void(long, long)>& progress,
                       const std::atomic<bool>& cancel) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    // the model's one atomic writer: symlinks followed, devices written in place, "-" = stdout
+    std::unique_ptr<OutputFile> file;
+    try {
+        file = std::make_unique<OutputFile>(std::filesystem::path(QFile::encodeName(path).toStdString()));
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    std::ostream& os = file->stream();
+    const QString writeError = QStringLiteral("cannot write %1").arg(path);
     const bool laneColumn = lanes.size() > 1 || (lanes.size() == 1 && !lanes.front().label.isEmpty());
     {
         std::ostringstream header;
         if (laneColumn) header << "lane,";
         writeCsvHeader(header);
-        const std::string h = header.str();
-        if (file.write(h.data(), static_cast<qint64>(h.size())) != static_cast<qint64>(h.size())) {
-            file.cancelWriting();
-            return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-        }
+        os << header.str();
+        if (!os.good()) return writeError;  // ~OutputFile discards the temporary file
     }
     const long total = rows * static_cast<long>(lanes.size());
     long done = 0;
     for (const LaneRecipe& lane : lanes) {
-        CsvOut out(file, rows, done, total, laneColumn ? lane.label.toStdString() + "," : std::string(),
+        CsvOut out(os, rows, done, total, laneColumn ? lane.label.toStdString() + "," : std::string(),
                    progress, cancel);
         QString err;
-        if (!replay(lane.recipe, rows, out, err)) {
-            file.cancelWriting();
-            return err;
-        }
-        if (cancel.load()) {
-            file.cancelWriting();
-            return QStringLiteral("cancelled");
-        }
-        if (!out.flush() || out.stopped()) {
-            file.cancelWriting();
-            return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-        }
+        if (!replay(lane.recipe, rows, out, err)) return err;
+        if (cancel.load()) return QStringLiteral("cancelled");
+        if (!out.flush() || out.stopped()) return writeError;
         done += out.count();
     }
-    if (!file.commit()) return QStringLiteral("cannot save %1: %2").arg(path, file.errorString());
+    try {
+        file->commit();
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
     if (progress) progress(done, total);
     return {};
 }

@@ -2,9 +2,12 @@
 
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
+#include <QFile>
 
 #include <exception>
+#include <filesystem>
+
+#include "model/output_file.h"
 
 #include "ui/session/messages.h"
 
@@ -75,11 +78,11 @@ QString ScenarioDocument::save(const QString& path, const QString& title) {
     } catch (const std::exception& e) {
         return shortMessage(e.what());
     }
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) ||
-        f.write(json.data(), static_cast<qint64>(json.size())) != static_cast<qint64>(json.size()) ||
-        !f.commit())
-        return QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
+    try {
+        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()), json);
+    } catch (const std::exception& e) {
+        return shortMessage(e.what());
+    }
     setFile(s, path);
     return {};
 }

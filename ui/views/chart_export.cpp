@@ -1,23 +1,32 @@
 #include "ui/views/chart_export.h"
 
+#include <QBuffer>
+#include <QFile>
 #include <QImage>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
+#include <exception>
+#include <filesystem>
+
+#include "model/output_file.h"
 #include "ui/views/plot_panel.h"
 
 namespace heavelab::ui {
 namespace {
 
-QString openError(const QString& path, const QSaveFile& f) {
-    return QStringLiteral("cannot write %1: %2").arg(path, f.errorString());
-}
-
-QString commit(QSaveFile& f, const QString& path) {
-    if (!f.commit()) return QStringLiteral("cannot save %1: %2").arg(path, f.errorString());
+// Every export is rendered into memory first, then written by the model's one atomic writer
+// (symlinks followed, devices in place): a failed export never leaves half a file.
+QString commit(const QBuffer& data, const QString& path) {
+    try {
+        const QByteArray& b = data.data();
+        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                            std::string_view(b.constData(), static_cast<std::size_t>(b.size())));
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
     return {};
 }
 
@@ -33,20 +42,17 @@ QString exportChartsPng(PlotPanel& panel, const QString& path) {
         p.setRenderHint(QPainter::Antialiasing);
         panel.renderCharts(p, QRectF(QPointF(0, 0), QSizeF(size)));
     }
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
-    if (!image.save(&f, "PNG")) {
-        f.cancelWriting();
-        return QStringLiteral("cannot encode %1 as PNG").arg(path);
-    }
+    QBuffer f;
+    f.open(QIODevice::WriteOnly);
+    if (!image.save(&f, "PNG")) return QStringLiteral("cannot encode %1 as PNG").arg(path);
     return commit(f, path);
 }
 
 QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& title) {
     const QSize size = panel.chartsSize();
     if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
+    QBuffer f;
+    f.open(QIODevice::WriteOnly);
     QSvgGenerator svg;
     svg.setOutputDevice(&f);
     svg.setSize(size);
@@ -56,10 +62,7 @@ QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& ti
     svg.setDescription(QStringLiteral("HeaveLab live charts"));
     {
         QPainter p;
-        if (!p.begin(&svg)) {
-            f.cancelWriting();
-            return QStringLiteral("cannot start the SVG painter for %1").arg(path);
-        }
+        if (!p.begin(&svg)) return QStringLiteral("cannot start the SVG painter for %1").arg(path);
         p.fillRect(QRect(QPoint(0, 0), size), Qt::white);
         panel.renderCharts(p, QRectF(QPointF(0, 0), QSizeF(size)));
     }
@@ -69,8 +72,8 @@ QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& ti
 QString exportChartsPdf(PlotPanel& panel, const QString& path, const QString& title) {
     const QSize size = panel.chartsSize();
     if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) return openError(path, f);
+    QBuffer f;
+    f.open(QIODevice::WriteOnly);
     {
         QPdfWriter pdf(&f);
         pdf.setTitle(title);
@@ -80,10 +83,7 @@ QString exportChartsPdf(PlotPanel& panel, const QString& path, const QString& ti
         pdf.setPageMargins(QMarginsF(10, 10, 10, 10), QPageLayout::Millimeter);
         pdf.setResolution(300);
         QPainter p;
-        if (!p.begin(&pdf)) {
-            f.cancelWriting();
-            return QStringLiteral("cannot start the PDF painter for %1").arg(path);
-        }
+        if (!p.begin(&pdf)) return QStringLiteral("cannot start the PDF painter for %1").arg(path);
         // fit the charts into the page, keeping their aspect ratio
         const double pw = pdf.width(), ph = pdf.height();
         const double s = std::min(pw / size.width(), ph / size.height());

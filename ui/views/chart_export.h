@@ -1,6 +1,7 @@
 // Chart exports of the four live charts: PNG (raster, the panel's size), SVG (QSvgGenerator)
-// and PDF (QPdfWriter, A4 landscape), both vector. Every file is written through a QSaveFile,
-// so a failed export never leaves a half-written file behind.
+// and PDF (QPdfWriter, A4 landscape), both vector. Every file is rendered into memory and
+// written by the model's atomic OutputFile, so a failed export never leaves a half-written file
+// behind, and a symlink or a device is written, never replaced.
 // Each function returns an empty string on success, else a message naming the file and cause.
 // Thread: UI thread (renders widgets).
 #pragma once
