@@ -4,6 +4,7 @@ add_library(heavelab_views STATIC
   trace_catalog.h trace_catalog.cpp
   axis_scaler.h axis_scaler.cpp
   decimator.h decimator.cpp
+  charts/chart_overlays.h charts/chart_overlays.cpp
   charts/chart_widget.h charts/chart_widget.cpp
   charts/bode_chart.h charts/bode_chart.cpp
   plot_panel.h plot_panel.cpp

@@ -1,4 +1,5 @@
 #include "ui/views/charts/bode_chart.h"
+#include "ui/views/charts/chart_overlays.h"
 
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -20,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 
 namespace heavelab::ui {
 namespace {
@@ -47,7 +49,7 @@ struct BodeChart::Impl {
     QLineSeries* anchor = nullptr;
     std::vector<QLineSeries*> curves;
     std::vector<std::pair<double, QString>> markers;
-    std::vector<std::pair<QGraphicsLineItem*, QGraphicsSimpleTextItem*>> markerItems;
+    std::unique_ptr<charts::VerticalMarkers> markerLines;
     QGraphicsRectItem* band = nullptr;
     QGraphicsSimpleTextItem* bandLabel = nullptr;
     double band0 = 0, band1 = 0;
@@ -58,42 +60,14 @@ struct BodeChart::Impl {
         const QSizeF s = view->size();
         const QRectF want(kLeft, kTop, std::max(10.0, s.width() - kLeft - kRight),
                           std::max(10.0, s.height() - kTop - (labels ? kBottomLabels : kBottom)));
-        chart->resize(s);
-        chart->setPlotArea(QRectF());  // see ChartWidget: automatic first, then the fixed area
-        chart->layout()->activate();
-        chart->setPlotArea(want);
-        chart->layout()->invalidate();
-        chart->layout()->activate();
+        charts::setFixedPlotArea(chart, s, want);
         chart->legend()->setGeometry(QRectF(4, 0, s.width() - 8, kTop - 10));
         place();
     }
     void place() {
         const QRectF area = chart->plotArea();
-        while (markerItems.size() < markers.size()) {
-            auto* line = new QGraphicsLineItem(chart);
-            QPen pen(QColor(90, 90, 90));
-            pen.setStyle(Qt::DotLine);
-            line->setPen(pen);
-            line->setZValue(50);
-            auto* text = new QGraphicsSimpleTextItem(chart);
-            QFont f = text->font();
-            f.setPointSizeF(7);
-            text->setFont(f);
-            text->setBrush(QColor(60, 60, 60));
-            text->setZValue(51);
-            markerItems.emplace_back(line, text);
-        }
-        for (std::size_t i = 0; i < markerItems.size(); ++i) {
-            auto [line, text] = markerItems[i];
-            const bool show = i < markers.size() && markers[i].first >= x->min() && markers[i].first <= x->max();
-            line->setVisible(show);
-            text->setVisible(show && labels);
-            if (!show) continue;
-            const double px = xOf(markers[i].first);
-            line->setLine(px, area.top(), px, area.bottom());
-            text->setText(markers[i].second);
-            text->setPos(px + 2, area.top() + 2 + 10.0 * static_cast<double>(i % 3));
-        }
+        if (!markerLines) markerLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(90, 90, 90), Qt::DotLine, 50);
+        markerLines->place(markers, [this](double f) { return xOf(f); }, area, x->min(), x->max(), labels, 3);
         const bool showBand = band1 > band0;
         band->setVisible(showBand);
         bandLabel->setVisible(showBand && labels);

@@ -1,4 +1,5 @@
 #include "ui/views/charts/chart_widget.h"
+#include "ui/views/charts/chart_overlays.h"
 
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
@@ -146,7 +147,7 @@ struct ChartWidget::Impl {
     QGraphicsLineItem* cursor = nullptr;
     double cursorT = std::nan("");
     std::vector<std::pair<double, QString>> events;
-    std::vector<std::pair<QGraphicsLineItem*, QGraphicsSimpleTextItem*>> eventItems;
+    std::unique_ptr<charts::VerticalMarkers> eventLines;
     bool timeLabels = false;
     QWidget* corner = nullptr;
     double t0 = 0, t1 = 1;
@@ -169,43 +170,15 @@ struct ChartWidget::Impl {
         } else {
             cursor->hide();
         }
-        while (eventItems.size() < events.size()) {
-            auto* line = new QGraphicsLineItem(chart);
-            QPen pen(QColor(120, 40, 160));
-            pen.setStyle(Qt::DashDotLine);
-            line->setPen(pen);
-            line->setZValue(90);
-            auto* text = new QGraphicsSimpleTextItem(chart);
-            QFont f = text->font();
-            f.setPointSizeF(7);
-            text->setFont(f);
-            text->setBrush(QColor(120, 40, 160));
-            text->setZValue(91);
-            eventItems.emplace_back(line, text);
-        }
-        for (std::size_t i = 0; i < eventItems.size(); ++i) {
-            auto [line, text] = eventItems[i];
-            const bool show = i < events.size() && events[i].first >= t0 && events[i].first <= t1;
-            line->setVisible(show);
-            text->setVisible(show);
-            if (!show) continue;
-            const double ex = xOf(events[i].first);
-            line->setLine(ex, area.top(), ex, area.bottom());
-            text->setText(events[i].second);
-            text->setPos(ex + 2, area.top() + 1);
-        }
+        if (!eventLines) eventLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(120, 40, 160), Qt::DashDotLine, 90);
+        eventLines->place(events, xOf, area, t0, t1, true);
     }
     void relayout() {
         const QRectF want = wantedArea();
         // Qt Charts lays out background, legend and axes only when its current geometry equals
         // the fixed plot area; a new fixed area set while the chart still has the old one left
         // them at the old size. Back to automatic layout first, then the fixed area again.
-        chart->resize(view->size());
-        chart->setPlotArea(QRectF());
-        chart->layout()->activate();
-        chart->setPlotArea(want);
-        chart->layout()->invalidate();
-        chart->layout()->activate();
+        charts::setFixedPlotArea(chart, view->size(), want);
         // the legend is detached and placed here: the fixed layout does not move it reliably
         if (corner != nullptr) corner->adjustSize();
         const double cornerW = corner != nullptr ? corner->width() + 4 : 0.0;

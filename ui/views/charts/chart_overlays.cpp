@@ -1,0 +1,51 @@
+#include "ui/views/charts/chart_overlays.h"
+
+#include <QtCharts/QChart>
+
+#include <QGraphicsLayout>
+#include <QGraphicsLineItem>
+#include <QGraphicsSimpleTextItem>
+#include <QPen>
+
+namespace heavelab::ui::charts {
+
+void setFixedPlotArea(QChart* chart, const QSizeF& size, const QRectF& area) {
+    chart->resize(size);
+    chart->setPlotArea(QRectF());
+    chart->layout()->activate();
+    chart->setPlotArea(area);
+    chart->layout()->invalidate();
+    chart->layout()->activate();
+}
+
+void VerticalMarkers::place(const std::vector<std::pair<double, QString>>& markers,
+                            const std::function<double(double)>& xOf, const QRectF& area, double lo,
+                            double hi, bool labels, int labelRows) {
+    while (items_.size() < markers.size()) {
+        auto* line = new QGraphicsLineItem(chart_);
+        QPen pen(color_);
+        pen.setStyle(style_);
+        line->setPen(pen);
+        line->setZValue(z_);
+        auto* text = new QGraphicsSimpleTextItem(chart_);
+        QFont f = text->font();
+        f.setPointSizeF(7);
+        text->setFont(f);
+        text->setBrush(color_.darker(130));
+        text->setZValue(z_ + 1);
+        items_.emplace_back(line, text);
+    }
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+        auto [line, text] = items_[i];
+        const bool show = i < markers.size() && markers[i].first >= lo && markers[i].first <= hi;
+        line->setVisible(show);
+        text->setVisible(show && labels);
+        if (!show) continue;
+        const double x = xOf(markers[i].first);
+        line->setLine(x, area.top(), x, area.bottom());
+        text->setText(markers[i].second);
+        text->setPos(x + 2, area.top() + 1 + 10.0 * static_cast<double>(static_cast<int>(i) % std::max(1, labelRows)));
+    }
+}
+
+}  // namespace heavelab::ui::charts
