@@ -291,7 +291,7 @@ void UiWindowTest::exportsProduceValidFiles() {
     QVERIFY(w->exportChartsPng(png));
     const QImage img(png);
     QVERIFY(!img.isNull());
-    QCOMPARE(img.size(), size);
+    QCOMPARE(img.size(), size * 2);  // twice the screen resolution
     int inked = 0;
     for (int y = 0; y < img.height(); y += 4)
         for (int x = 0; x < img.width(); x += 4)

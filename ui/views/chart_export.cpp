@@ -35,7 +35,10 @@ QString commit(const QBuffer& data, const QString& path) {
 QString exportChartsPng(PlotPanel& panel, const QString& path) {
     const QSize size = panel.chartsSize();
     if (size.isEmpty()) return QStringLiteral("the charts have no size yet");
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+    // twice the screen resolution: sharp in a report or a slide (the charts are vector graphics)
+    constexpr int kScale = 2;
+    QImage image(size * kScale, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(kScale);
     image.fill(Qt::white);
     {
         QPainter p(&image);

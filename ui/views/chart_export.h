@@ -1,4 +1,4 @@
-// Chart exports of the four live charts: PNG (raster, the panel's size), SVG (QSvgGenerator)
+// Chart exports of the four live charts: PNG (raster, twice the panel's size), SVG (QSvgGenerator)
 // and PDF (QPdfWriter, A4 landscape), both vector. Every file is rendered into memory and
 // written by the model's atomic OutputFile, so a failed export never leaves a half-written file
 // behind, and a symlink or a device is written, never replaced.

@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QSettings>
 #include <QTimer>
@@ -38,6 +39,23 @@ constexpr qint64 kPromptPeriodMs = 150;
 constexpr double kFastScrollPx = 60.0;  // per frame: the run scrolls a screen in < 1 s
 constexpr qint64 kFastFrameMs = 80;
 const char* const kTimeTitle = "Simulated time t [s]";
+
+// The Traces menu stays open while signals are ticked on and off (several in one go); the y-mode
+// entries close it as usual.
+class TracesMenu final : public QMenu {
+public:
+    using QMenu::QMenu;
+
+protected:
+    void mouseReleaseEvent(QMouseEvent* e) override {
+        QAction* a = activeAction();
+        if (a != nullptr && a->isEnabled() && a->property("keepOpen").toBool()) {
+            a->trigger();
+            return;
+        }
+        QMenu::mouseReleaseEvent(e);
+    }
+};
 
 struct AxisPlan {
     bool used = false;
@@ -143,7 +161,7 @@ void PlotPanel::Impl::build() {
         c.button->setToolTip(tr("Choose the signals of this chart and how its y axis scales"));
         c.button->setPopupMode(QToolButton::InstantPopup);
         c.button->setAutoRaise(true);
-        auto* menu = new QMenu(c.button);
+        auto* menu = new TracesMenu(c.button);
         c.button->setMenu(menu);
         QObject::connect(menu, &QMenu::aboutToShow, q, [this, index, menu] { fillMenu(index, menu); });
         c.w->setCornerWidget(c.button);
@@ -295,6 +313,7 @@ void PlotPanel::Impl::fillMenu(int index, QMenu* menu) {
         QAction* a = menu->addAction(QStringLiteral("%1 [%2]").arg(t.label, displayScale(t.quantity, false).unit));
         a->setCheckable(true);
         a->setChecked(on);
+        a->setProperty("keepOpen", true);
         a->setEnabled(on || used.size() < 2 ||
                       std::find(used.begin(), used.end(), t.quantity) != used.end());
         const Sig sig = t.sig;
