@@ -58,6 +58,9 @@ std::unique_ptr<MainWindow> makeWindow() {
     auto w = std::make_unique<MainWindow>(o);
     w->resize(1600, 1000);
     w->show();
+    // the worker's first run is reported before any test step: a later restart is then
+    // told apart from it by its run id
+    waitUntil([&] { return w->controller().status().runId > 0; });
     return w;
 }
 
