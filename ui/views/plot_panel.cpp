@@ -247,7 +247,8 @@ void PlotPanel::Impl::buildChart(Chart& c, int index) {
     for (std::size_t i = 0; i < c.shown.size(); ++i) {
         const TraceInfo& t = traceInfo(c.shown[i]);
         for (int l = 0; l < nl; ++l)
-            lines.push_back({nl > 1 ? QStringLiteral("%1 \u00b7 %2").arg(t.label, laneName(l)) : t.label, t.color,
+            // with lanes the legend uses the short names, or it would not fit one row
+            lines.push_back({nl > 1 ? QStringLiteral("%1 \u00b7 %2").arg(t.shortName, laneName(l)) : t.label, t.color,
                              c.axisOf[i], kLaneStyle[l % 3]});
     }
     std::vector<ChartWidget::ScatterStyle> scatters;
@@ -258,12 +259,12 @@ void PlotPanel::Impl::buildChart(Chart& c, int index) {
             const QString suffix = nl > 1 ? QStringLiteral(" \u00b7 %1").arg(laneName(l)) : QString();
             if (c.shown[i] == Sig::stroke) {
                 c.reversals[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
-                scatters.push_back({tr("stroke reversal") + suffix, QColor(20, 20, 20), ChartWidget::Shape::kCircle,
+                scatters.push_back({(nl > 1 ? tr("reversal") : tr("stroke reversal")) + suffix, QColor(20, 20, 20), ChartWidget::Shape::kCircle,
                                     l == 0 ? 6.0 : 4.0, c.axisOf[i]});
             }
             if (c.shown[i] == Sig::bit_load) {
                 c.liftOffs[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
-                scatters.push_back({tr("bit lift-off") + suffix, l == 0 ? QColor(255, 140, 0) : QColor(0, 114, 178),
+                scatters.push_back({(nl > 1 ? tr("lift-off") : tr("bit lift-off")) + suffix, l == 0 ? QColor(255, 140, 0) : QColor(0, 114, 178),
                                     ChartWidget::Shape::kTriangle, 9, c.axisOf[i]});
             }
         }
