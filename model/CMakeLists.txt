@@ -7,6 +7,7 @@ add_library(heavelab_model STATIC
   dynamics.cpp
   cvode_integrator.cpp
   simulation.cpp
+  events.cpp
   metrics.cpp
   plausibility.cpp
   modal.cpp

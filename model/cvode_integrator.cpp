@@ -221,6 +221,7 @@ struct CvodeIntegrator::Impl {
     void* mem = nullptr;
     std::string lastMessage;
     bool initialized = false;
+    bool stopTimeSet = false;  // a CVodeSetStopTime is in force (it survives CVodeReInit)
     long baseStats[6] = {0, 0, 0, 0, 0, 0};  // accumulated across re-inits
 
     Impl(std::size_t size, int roots, OdeSystem& s) : n(size), numRoots(roots), sys(s) {}
@@ -326,6 +327,12 @@ void CvodeIntegrator::reinit(double t0, const double* x0) {
 
 StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x) {
     auto& m = *impl_;
+    if (m.stopTimeSet) {
+        // SUNDIALS 6.4 has no CVodeClearStopTime and CVodeReInit keeps the old stop time; one
+        // far beyond any run never shortens a step, so this is the run without a stop time
+        m.check(CVodeSetStopTime(m.mem, 1e300), "CVodeSetStopTime");
+        m.stopTimeSet = false;
+    }
     m.lastMessage.clear();
     sunrealtype tret = 0;
     const int flag = CVode(m.mem, tout, m.y, &tret, CV_NORMAL);
@@ -334,6 +341,15 @@ StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x) {
     const double* y = N_VGetArrayPointer(m.y);
     std::copy(y, y + m.n, x);
     return flag == CV_ROOT_RETURN ? StepResult::kRoot : StepResult::kReachedTime;
+}
+
+StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x, double tstop) {
+    auto& m = *impl_;
+    m.check(CVodeSetStopTime(m.mem, tstop), "CVodeSetStopTime");
+    m.stopTimeSet = false;  // not cleared by the call below
+    const StepResult r = advance(tout, tReached, x);
+    m.stopTimeSet = true;
+    return r;
 }
 
 void CvodeIntegrator::rootInfo(int* directions) const {

@@ -48,6 +48,10 @@ public:
     // Returns kRoot if a root was found first (tReached is then the root time).
     // Throws std::runtime_error naming the CVODE flag and the last message on failure.
     StepResult advance(double tout, double& tReached, double* x);
+    // The same, but CVODE may not step past tstop (CVodeSetStopTime; timed events): the state
+    // up to tstop is exactly that of a run without it except in the one step that would cross
+    // tstop, which is shortened to end on it. tstop must not be behind the current time.
+    StepResult advance(double tout, double& tReached, double* x, double tstop);
     // Root directions of the last kRoot return (+1 rising, -1 falling, 0 none), numRoots entries.
     void rootInfo(int* directions) const;
     IntegratorStats stats() const;

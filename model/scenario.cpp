@@ -148,6 +148,60 @@ Json valueToJson(const Params& p, const ParamSpec& s) {
     return nullptr;
 }
 
+// "events": [{"t": .., "set": {key: value, ...}, "label": ".."}, ...]. Values are read exactly
+// as in the model/heave sections (readValue); keys of other sections and null are refused.
+std::vector<ScenarioEvent> readEvents(const Json& arr, const Params& base,
+                                      const std::string& source) {
+    std::vector<ScenarioEvent> out;
+    std::size_t n = 0;
+    for (const Json& ev : arr) {
+        ++n;
+        const std::string who = "events[" + std::to_string(n - 1) + "]";
+        if (!ev.is_object()) fail(source, q(who) + " must be an object, not " + typeName(ev));
+        ScenarioEvent e;
+        bool hasT = false, hasSet = false;
+        for (const auto& item : ev.items()) {
+            const std::string& key = item.key();
+            const Json& v = item.value();
+            if (key == "t") {
+                if (!v.is_number())
+                    fail(source, q(who + ".t") + " has type " + typeName(v) + ", expected a number (s)");
+                e.t = v.get<double>();
+                hasT = true;
+            } else if (key == "label") {
+                if (!v.is_string()) fail(source, q(who + ".label") + " must be a string");
+                e.label = v.get<std::string>();
+            } else if (key == "set") {
+                if (!v.is_object()) fail(source, q(who + ".set") + " must be an object");
+                hasSet = true;
+                for (const auto& [pk, pv] : v.items()) {
+                    const ParamSpec* s = findParam(pk);
+                    const std::string where = who + ".set." + pk;
+                    if (s == nullptr)
+                        fail(source, "unknown parameter " + q(where) +
+                                         " (heavelab-cli params lists them)");
+                    if (s->group != ParamGroup::kModel && s->group != ParamGroup::kHeave)
+                        fail(source, "parameter " + q(where) + " of section \"" +
+                                         std::string(groupName(s->group)) +
+                                         "\" cannot be changed by an event (only model and heave keys)");
+                    if (pv.is_null())
+                        fail(source, q(where) + " is null; an event sets a value, it cannot "
+                                                "return a key to derived");
+                    Params scratch = base;
+                    readValue(scratch, *s, pv, where, source);
+                    e.set.emplace_back(s->id, scratch[s->id]);
+                }
+            } else {
+                fail(source, "unknown key " + q(who + "." + key) + " (allowed: t, set, label)");
+            }
+        }
+        if (!hasT) fail(source, q(who) + " has no \"t\" (s)");
+        if (!hasSet) fail(source, q(who) + " has no \"set\"");
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
 }  // namespace
 
 Scenario parseScenario(std::string_view text, const std::string& source) {
@@ -157,12 +211,15 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
         fail(source, "missing \"schema_version\" (this HeaveLab reads version " +
                          std::to_string(kSchemaVersion) + ")");
     const Json& ver = j["schema_version"];
-    if (!ver.is_number_integer() || ver.get<long long>() != kSchemaVersion)
+    if (!ver.is_number_integer() ||
+        (ver.get<long long>() != kSchemaVersion && ver.get<long long>() != kSchemaVersionEvents))
         fail(source, "unsupported schema_version " + valueText(ver) +
-                         " (this HeaveLab reads version " +
-                         std::to_string(kSchemaVersion) + ")");
+                         " (this HeaveLab reads versions " + std::to_string(kSchemaVersion) +
+                         " and " + std::to_string(kSchemaVersionEvents) + ")");
+    const long long version = ver.get<long long>();
 
     Scenario sc;
+    const Json* eventsJson = nullptr;
     for (const auto& item : j.items()) {
         // named copies, not structured bindings: clang 14 cannot capture those in a lambda
         const std::string& key = item.key();
@@ -171,6 +228,15 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
         if (key == "id" || key == "title" || key == "description") {
             if (!value.is_string()) fail(source, q(key) + " must be a string");
             (key == "id" ? sc.id : key == "title" ? sc.title : sc.description) = value.get<std::string>();
+            continue;
+        }
+        if (key == "events") {
+            if (version < kSchemaVersionEvents)
+                fail(source, "\"events\" needs schema_version " +
+                                 std::to_string(kSchemaVersionEvents) + " (the file says " +
+                                 std::to_string(version) + ")");
+            if (!value.is_array()) fail(source, "\"events\" must be an array, not " + typeName(value));
+            eventsJson = &value;
             continue;
         }
         const ParamSpec* run = findParam(key);
@@ -183,7 +249,7 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
         if (sec == kSections.end())
             fail(source, "unknown top-level key " + q(key) +
                              " (allowed: schema_version, id, title, description, model, heave, "
-                             "solver, metrics, t_end)");
+                             "solver, metrics, t_end, events)");
         if (!value.is_object()) fail(source, q(key) + " must be an object");
         for (const auto& [pk, pv] : value.items()) {
             const ParamSpec* s = findParam(pk);
@@ -200,6 +266,14 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
         sc.params.validate();
     } catch (const std::invalid_argument& e) {
         fail(source, e.what());
+    }
+    if (eventsJson != nullptr) {
+        sc.events = readEvents(*eventsJson, sc.params, source);
+        try {
+            validateEvents(sc.params, sc.events);
+        } catch (const std::invalid_argument& e) {
+            fail(source, e.what());
+        }
     }
     return sc;
 }
@@ -228,7 +302,7 @@ Scenario loadScenarioFile(const std::filesystem::path& path) {
 
 std::string scenarioToJson(const Scenario& sc) {
     Json j;
-    j["schema_version"] = kSchemaVersion;
+    j["schema_version"] = sc.events.empty() ? kSchemaVersion : kSchemaVersionEvents;
     j["id"] = sc.id;
     j["title"] = sc.title;
     j["description"] = sc.description;
@@ -239,6 +313,23 @@ std::string scenarioToJson(const Scenario& sc) {
         j[std::string(groupName(g))] = std::move(sec);
     }
     j["t_end"] = sc.params[P::t_end];
+    if (!sc.events.empty()) {
+        Json arr = Json::array();
+        for (const ScenarioEvent& e : sc.events) {
+            Json ev;
+            ev["t"] = e.t;
+            Json set = Json::object();
+            for (const auto& [k, v] : e.set) {
+                Params one;
+                one.setRaw(k, v);
+                set[std::string(paramSpec(k).key)] = valueToJson(one, paramSpec(k));
+            }
+            ev["set"] = std::move(set);
+            if (!e.label.empty()) ev["label"] = e.label;
+            arr.push_back(std::move(ev));
+        }
+        j["events"] = std::move(arr);
+    }
     return j.dump(2) + "\n";
 }
 

@@ -20,11 +20,16 @@
 #include <string_view>
 #include <vector>
 
+#include "events.h"
 #include "params.h"
 
 namespace heavelab {
 
+// Version 1: no events. Version 2 adds "events" (events.h):
+//   "events": [ {"t": 150.0, "set": {"active_on": false}, "label": "actuator failure"}, ... ]
+// Files are written as version 1 when they have no events (so v1 files stay v1), else as 2.
 inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersionEvents = 2;
 // Scenario files larger than this are refused before parsing (the presets are ~1 kB).
 inline constexpr std::size_t kMaxScenarioBytes = 4 * 1024 * 1024;
 
@@ -33,6 +38,7 @@ struct Scenario {
     std::string title;        // one line: "A3 - active compensation, 1200 m, very hard (Fig. 7)"
     std::string description;  // what it shows
     Params params;
+    std::vector<ScenarioEvent> events;  // in time order; empty for schema version 1
 };
 
 // Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.

@@ -9,6 +9,8 @@
 
 namespace heavelab {
 
+struct ScenarioEvent;  // events.h
+
 struct Signals {
     double bitLoad = 0;      // F_c, N (weight on bit, >= 0)
     double bitPos = 0;       // x_b, m
@@ -50,6 +52,8 @@ public:
     virtual ~SampleSink() = default;
     virtual void onSample(const Sample& sample) = 0;
     virtual void onEvent(const ContactEvent& /*event*/) {}
+    // A timed event (events.h) was applied at time t (s); called before the sample at or after t.
+    virtual void onScheduledEvent(const ScenarioEvent& /*event*/, double /*t*/) {}
 };
 
 }  // namespace heavelab

@@ -10,6 +10,7 @@
 
 #include "cvode_integrator.h"
 #include "dynamics.h"
+#include "events.h"
 #include "heave.h"
 
 namespace heavelab {
@@ -77,6 +78,7 @@ struct Simulation::Impl : OdeSystem {
     long rootsThisSecond = 0;
     double rootWindowStart = 0;
     CvodeIntegrator integ{kStateSize, kWitnessCount, *this};
+    EventSchedule schedule;  // timed events (events.h); empty = the run of a live-edit-only user
 
     // x1, x2 are the prescribed vessel heave z_h(t), z_h'(t) (spec 3.1). Integrating them from
     // a_h left a constant velocity error of ~1.6e-8 m/s at rtol 1e-8, i.e. a vessel position
@@ -137,6 +139,66 @@ struct Simulation::Impl : OdeSystem {
         integ.init(0.0, x.data(), settingsOf(params));
     }
 
+    // A continued edit (no re-balance) at time tt with state x (the last sample's, or the state
+    // at an event time): the actuator chain is engaged bumplessly or zeroed, the Pade line
+    // started in its ramp steady state, a new sea cross-faded, and CVODE re-initialised at tt.
+    void continueWith(const Params& np, ModelConstants nc, double tt, StateArray& xs) {
+        if (nc.active && !c.active) {
+            engageBumpless(nc, xs);
+        } else if (!nc.active) {
+            for (int i : {kX3Swash, kX4SwashRate, kX5ActPos, kX6ActVel, kZ1Pade, kZ2Pade}) xs[i] = 0.0;
+        } else if (nc.pade && !c.pade) {
+            // delay line starts in its ramp steady state: z2 = x3', z1 = x3 - a x3'
+            xs[kZ2Pade] = xs[kX4SwashRate];
+            xs[kZ1Pade] = xs[kX3Swash] - nc.padeA * xs[kX4SwashRate];
+        }
+        if (!nc.pade) xs[kZ1Pade] = xs[kZ2Pade] = 0.0;
+        if (anyHeaveKeyChanged(params, np)) {
+            // cross-fade to the new sea over one (new) wave period so the heave stays C2
+            const double blend = np.heaveType() == HeaveType::kRegular ? np[P::heave_T] : np[P::Tp];
+            heave.blendTo(np, tt, blend);
+        }
+        const bool newSettings = solverSettingsChanged(params, np);
+        params = np;
+        c = std::move(nc);
+        contact = contactOf(xs.data());
+        if (newSettings) {
+            integ.init(tt, xs.data(), settingsOf(params));  // statistics restart with the settings
+        } else {
+            integ.reinit(tt, xs.data());
+        }
+        ++reinits;
+    }
+
+    // Applies every scheduled event with t <= te to the state y at te (spec: events.h). Before
+    // the first sample (k < 0) the run simply starts with the new parameters, as setParams does.
+    void applyDueEvents(double te, StateArray& y, SampleSink& sink) {
+        while (const ScenarioEvent* e = schedule.next()) {
+            if (e->t > te) break;
+            Params np;
+            ModelConstants nc;
+            try {
+                np = applyEvent(params, *e);
+                np.validate();
+                nc = buildModelConstants(np);
+            } catch (const std::exception& err) {
+                fail("event at " + timeText(e->t) + ": " + err.what(), te);
+            }
+            if (editRestartsRun(params, c, np, nc))
+                fail("event at " + timeText(e->t) +
+                         " moves the static balance; an event may only change keys that continue the run",
+                     te);
+            schedule.markApplied();
+            if (k < 0) {
+                start(np, std::move(nc));
+                y = x;
+            } else {
+                continueWith(np, std::move(nc), te, y);
+            }
+            sink.onScheduledEvent(*e, te);
+        }
+    }
+
     [[noreturn]] void fail(const std::string& what, double when) {
         failed = true;
         throw SimulationError(what + " at t = " + timeText(when), when);
@@ -179,7 +241,28 @@ Simulation::~Simulation() = default;
 void Simulation::reset(const Params& params) {
     ModelConstants mc = buildModelConstants(params);  // throws before touching the run
     impl_->start(params, std::move(mc));
+    impl_->schedule.rewind();
 }
+
+void Simulation::setEventSchedule(EventSchedule schedule) {
+    auto& m = *impl_;
+    m.schedule = std::move(schedule);
+    m.schedule.rewind();
+    // events at or before the last emitted sample are past (an event at t = 0 before the first
+    // sample is not: it applies when the run starts)
+    while (const ScenarioEvent* e = m.schedule.next()) {
+        if (m.k < 0 || e->t > m.t) break;
+        m.schedule.markApplied();
+    }
+    // CVODE may have stepped beyond the last sample; restart it there so that the stop time of
+    // the next event is never behind it
+    if (m.k >= 0 && m.schedule.next() != nullptr && !m.failed) {
+        m.integ.reinit(m.t, m.x.data());
+        ++m.reinits;
+    }
+}
+
+const EventSchedule& Simulation::eventSchedule() const { return impl_->schedule; }
 
 void Simulation::reset() { reset(impl_->params); }
 
@@ -190,11 +273,13 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
                                   "; reset it before continuing",
                               m.t);
     const double dt = m.params[P::dt_out];
+    StateArray y{};
     if (m.k < 0) {
+        y = m.x;
+        m.applyDueEvents(0.0, y, sink);  // events at t = 0 precede the first sample
         m.k = 0;
         sink.onSample(m.makeSample());
     }
-    StateArray y{};
     for (;;) {
         const long kNext = m.k + 1;
         const double tNext = static_cast<double>(kNext) * dt;
@@ -202,14 +287,25 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
         for (;;) {
             double tr = 0;
             StepResult r{};
+            // A pending event is a CVODE stop time from the moment it is next, so no internal
+            // step ever passes it; without events the call is exactly the one of version 1.
+            const ScenarioEvent* ev = m.schedule.next();
+            const bool evHere = ev != nullptr && ev->t <= tNext;
+            const double target = evHere ? ev->t : tNext;
             try {
-                r = m.integ.advance(tNext, tr, y.data());
+                r = ev != nullptr ? m.integ.advance(target, tr, y.data(), ev->t)
+                                  : m.integ.advance(tNext, tr, y.data());
             } catch (const std::exception& e) {
                 m.fail(std::string("solver failure: ") + e.what(), m.integ.currentTime());
             }
             m.exactHeave(tr, y.data());
-            if (r == StepResult::kReachedTime) break;
-            m.handleRoot(tr, y.data(), sink);
+            if (r == StepResult::kRoot) {
+                m.handleRoot(tr, y.data(), sink);
+                continue;
+            }
+            if (!evHere) break;
+            m.applyDueEvents(ev->t, y, sink);  // events at t apply before the sample at t
+            if (target >= tNext) break;
         }
         if (!std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); }))
             m.fail("the state became non-finite (NaN or infinity)", tNext);
@@ -224,13 +320,10 @@ EditEffect Simulation::setParams(const Params& params) {
     auto& m = *impl_;
     if (params == m.params) return EditEffect::kNone;
     ModelConstants nc = buildModelConstants(params);  // throws: run unchanged
-    const Balance& a = m.c.bal;
-    const Balance& b = nc.bal;
-    const bool rebalance = a.x9 != b.x9 || a.x11 != b.x11 || a.x13 != b.x13 || a.x15 != b.x15 ||
-                           nc.sub != m.c.sub || params[P::dt_out] != m.params[P::dt_out] ||
-                           params[P::heave_ramp] != m.params[P::heave_ramp] || m.failed;
+    const bool rebalance = editRestartsRun(m.params, m.c, params, nc) || m.failed;
     if (rebalance) {
         m.start(params, std::move(nc));
+        m.schedule.rewind();  // the run starts again at t = 0: so do its events
         return EditEffect::kRestarted;
     }
     if (m.k < 0) {
@@ -239,32 +332,7 @@ EditEffect Simulation::setParams(const Params& params) {
         return EditEffect::kContinued;
     }
 
-    auto& x = m.x;
-    if (nc.active && !m.c.active) {
-        engageBumpless(nc, x);
-    } else if (!nc.active) {
-        for (int i : {kX3Swash, kX4SwashRate, kX5ActPos, kX6ActVel, kZ1Pade, kZ2Pade}) x[i] = 0.0;
-    } else if (nc.pade && !m.c.pade) {
-        // delay line starts in its ramp steady state: z2 = x3', z1 = x3 - a x3'
-        x[kZ2Pade] = x[kX4SwashRate];
-        x[kZ1Pade] = x[kX3Swash] - nc.padeA * x[kX4SwashRate];
-    }
-    if (!nc.pade) x[kZ1Pade] = x[kZ2Pade] = 0.0;
-    if (anyHeaveKeyChanged(m.params, params)) {
-        // cross-fade to the new sea over one (new) wave period so the heave stays C2
-        const double blend = params.heaveType() == HeaveType::kRegular ? params[P::heave_T] : params[P::Tp];
-        m.heave.blendTo(params, m.t, blend);
-    }
-    const bool newSettings = solverSettingsChanged(m.params, params);
-    m.params = params;
-    m.c = std::move(nc);
-    m.contact = m.contactOf(x.data());
-    if (newSettings) {
-        m.integ.init(m.t, x.data(), settingsOf(params));  // statistics restart with the settings
-    } else {
-        m.integ.reinit(m.t, x.data());
-    }
-    ++m.reinits;
+    m.continueWith(params, std::move(nc), m.t, m.x);
     return EditEffect::kContinued;
 }
 
@@ -296,6 +364,13 @@ SolverStats Simulation::stats() const {
 
 void runToEnd(const Params& params, SampleSink& sink) {
     Simulation sim(params);
+    sim.advanceTo(params[P::t_end], sink);
+}
+
+void runToEnd(const Params& params, const std::vector<ScenarioEvent>& events, SampleSink& sink) {
+    validateEvents(params, events);
+    Simulation sim(params);
+    sim.setEventSchedule(EventSchedule(events));
     sim.advanceTo(params[P::t_end], sink);
 }
 

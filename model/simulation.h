@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "events.h"
 #include "model_setup.h"
 #include "params.h"
 #include "signals.h"
@@ -70,6 +71,17 @@ public:
     // leaving the run unchanged.
     EditEffect setParams(const Params& params);
 
+    // Timed events (events.h) that advanceTo applies at exactly their times: CVODE stops there
+    // (stop time), the event's keys are applied as a continued live edit at that instant, the
+    // sink's onScheduledEvent is told, and integration goes on to the next output sample. Events
+    // at or before time() are taken as past (except t = 0 before the first sample). reset()
+    // rewinds the schedule; a restarting setParams edit rewinds it too (the run starts again at
+    // t = 0 with the edited parameters, and the events apply again from there). An event that
+    // would move the static balance fails the run with SimulationError (validateEvents refuses
+    // such schedules up front). Setting a schedule mid-run re-initialises CVODE at time().
+    void setEventSchedule(EventSchedule schedule);
+    const EventSchedule& eventSchedule() const;
+
     double time() const;                 // time of the last emitted sample, s
     long sampleIndex() const;            // k of the last emitted sample (-1 before the first)
     double endTime() const;              // params t_end, s
@@ -87,5 +99,7 @@ private:
 
 // Convenience: run params to t_end and return nothing but what the sink saw.
 void runToEnd(const Params& params, SampleSink& sink);
+// The same with timed events (validated first: throws std::invalid_argument).
+void runToEnd(const Params& params, const std::vector<ScenarioEvent>& events, SampleSink& sink);
 
 }  // namespace heavelab

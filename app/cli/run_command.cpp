@@ -91,7 +91,10 @@ void execute(const RunOptions& o) {
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<MetricsRecorder> recorder;
     try {
+        // --set / --t-end came after the file's own checks: the events must still fit
+        validateEvents(p, sc.events);
         sim = std::make_unique<Simulation>(p);
+        sim->setEventSchedule(EventSchedule(sc.events));
         recorder = std::make_unique<MetricsRecorder>(p);  // refuses a window it cannot keep
     } catch (const std::invalid_argument& e) {  // includes BalanceError
         throw CliError(ExitCode::kBadInput, e.what());

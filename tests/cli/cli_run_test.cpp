@@ -1,6 +1,7 @@
 // `heavelab-cli run`: metrics JSON, CSV trajectory, scenario round trip and input errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -195,6 +196,52 @@ TEST(CliRun, VersionAndHelp) {
     for (const char* opt : {"--preset", "--scenario", "--set", "--t-end", "--csv", "--metrics",
                             "--save-scenario", "--quiet"})
         EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+}
+
+TEST(CliRun, TimedEventSwitchesTheActuatorOffAndIsSaved) {
+    TempDir tmp;
+    const auto in = tmp.path("failure.json");
+    writeFile(in, R"({"schema_version": 2, "id": "failure", "model": {"k6": 1.2e6}, "t_end": 20,
+        "events": [{"t": 10.0025, "set": {"active_on": false}, "label": "actuator failure"}]})");
+    const auto csv = tmp.path("f.csv");
+    const auto saved = tmp.path("saved.json");
+    const auto r = runCli({"run", "--scenario", in.string(), "--csv", csv.string(), "--save-scenario",
+                           saved.string()}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto lines = splitLines(readFile(csv));
+    ASSERT_EQ(lines.size(), 1u + 4001u);
+    const auto cols = splitCsv(lines[0]);
+    const auto col = static_cast<std::size_t>(
+        std::find(cols.begin(), cols.end(), "act_force [kN]") - cols.begin());
+    ASSERT_LT(col, cols.size());
+    double maxBefore = 0;
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+        const auto f = splitCsv(lines[i]);
+        const double t = std::stod(f[0]);
+        const double fa = std::stod(f[col]);
+        if (t > 10.0025) {
+            ASSERT_EQ(fa, 0.0) << lines[i];
+        } else {
+            maxBefore = std::max(maxBefore, std::abs(fa));
+        }
+    }
+    EXPECT_GT(maxBefore, 1.0);  // kN: the actuator worked before the failure
+    const auto j = ordered_json::parse(readFile(saved));
+    EXPECT_EQ(j["schema_version"], 2);
+    EXPECT_EQ(j["events"][0]["label"], "actuator failure");
+    EXPECT_EQ(j["events"][0]["set"]["active_on"], false);
+    // the saved file reproduces the run bit for bit
+    const auto csv2 = tmp.path("g.csv");
+    const auto r2 = runCli({"run", "--scenario", saved.string(), "--csv", csv2.string()}, tmp);
+    ASSERT_EQ(r2.exitCode, 0) << r2.err;
+    EXPECT_EQ(readFile(csv2), readFile(csv));
+    // --t-end shorter than an event: refused with one line
+    const auto r3 = runCli({"run", "--scenario", in.string(), "--t-end", "5"}, tmp);
+    EXPECT_EQ(r3.exitCode, 2);
+    EXPECT_NE(r3.err.find("event 1 (t = 10.0025 s): t is outside the allowed range [0, t_end = 5] s"),
+              std::string::npos)
+        << r3.err;
+    EXPECT_EQ(countNewlines(r3.err), 1) << r3.err;
 }
 
 }  // namespace
