@@ -38,7 +38,9 @@ struct Scenario {
     std::string title;        // one line: "A3 - active compensation, 1200 m, very hard (Fig. 7)"
     std::string description;  // what it shows
     Params params;
-    std::vector<ScenarioEvent> events;  // in time order; empty for schema version 1
+    // in time order; empty for schema version 1. The {} keeps Scenario{id, title, desc, params}
+    // free of -Wmissing-field-initializers
+    std::vector<ScenarioEvent> events{};
 };
 
 // Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.
