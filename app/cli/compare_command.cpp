@@ -89,7 +89,8 @@ std::string cell(std::optional<double> v) {
 void execute(const CompareOptions& o) {
     std::vector<Lane> lanes;
     lanes.push_back({"A", resolveScenario(o.source), {}, {}, false});
-    const Params& a = lanes.front().scenario.params;
+    // a copy: lanes.push_back below may reallocate and leave a reference to lane A dangling
+    const Params a = lanes.front().scenario.params;
     for (std::size_t i = 0; i < o.with.size(); ++i) {
         if (i >= 25) throw CliError(ExitCode::kBadInput, "--with: at most 25 lanes besides A");
         Lane lane{std::string(1, static_cast<char>('B' + i)), loadLane(o.with[i]), {}, {}, false};
