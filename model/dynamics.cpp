@@ -37,7 +37,11 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
     if (c.active) {
         // swash-plate loop (3.2): integrator with washout, x3 ~ ks2 (x1 + ks3 x2)
         xd[kX3Swash] = x[kX4SwashRate];
-        xd[kX4SwashRate] = (c.ks1 * (c.ks2 * (c.ks3 * ah + x[kX2HeaveVel]) - c.ks4 * x[kX3Swash]) -
+        // the feed-forward sees the *measured* heave (issue 10): rate g z_h' + b, accel. g z_h''
+        const double ffIn = c.sensorFault
+                                ? c.sensorGain * (c.ks3 * ah + x[kX2HeaveVel]) + c.sensorBias
+                                : c.ks3 * ah + x[kX2HeaveVel];
+        xd[kX4SwashRate] = (c.ks1 * (c.ks2 * ffIn - c.ks4 * x[kX3Swash]) -
                             c.frs * x[kX4SwashRate]) / c.ms;
         // hydraulic-line delay (3.3), Pade(2,2); u_p = x3 - tau z2
         double up = x[kX3Swash];
@@ -118,7 +122,8 @@ void calcJacobian(const ModelConstants& c, const double* x, double* jac) {
     J(kX1HeavePos, kX2HeaveVel) = 1.0;
     if (c.active) {
         J(kX3Swash, kX4SwashRate) = 1.0;
-        J(kX4SwashRate, kX2HeaveVel) = c.ks1 * c.ks2 / c.ms;
+        J(kX4SwashRate, kX2HeaveVel) = c.sensorFault ? c.ks1 * c.ks2 * c.sensorGain / c.ms
+                                                     : c.ks1 * c.ks2 / c.ms;
         J(kX4SwashRate, kX3Swash) = -c.ks1 * c.ks4 / c.ms;
         J(kX4SwashRate, kX4SwashRate) = -c.frs / c.ms;
         J(kX5ActPos, kX6ActVel) = 1.0;

@@ -3,6 +3,8 @@
 //
 //   heave (3.1)      x1' = x2, x2' = a_h(t)
 //   swash (3.2)      x3' = x4, x4' = [ks1 (ks2 (ks3 a_h + x2) - ks4 x3) - frs x4]/ms
+//                    with a faulty heave sensor (issue 10) (ks3 a_h + x2) -> g (ks3 a_h + x2) + b
+//                    (g = sensor_gain, b = sensor_bias in m/s; hold: g = b = 0)
 //   Pade (3.3)       z1' = z2, z2' = (x3 - z1 - a z2)/b, u_p = x3 - tau z2   (a = tau/2, b = tau^2/12)
 //   pump (3.4)       x5' = x6, x6' = [kp1 u_p - kp2 x5 - frp x6|x6|]/mp                (T2)
 //   forces (3.5)     F_act = active k_h (x1 + x5 - x7)                                  (T7, T8)

@@ -182,7 +182,9 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
         m.B1(r, 0) = jacAt(s, kX2HeaveVel);  // c1 (+ seal DF), dolly DF, ks1 ks2/ms on the swash
     }
     // a_h enters only the swash row (3.2): ks1 ks2 ks3 a_h / ms
-    if (c.active) m.B2(m.stateIndex(kX4SwashRate), 0) = c.ks1 * c.ks2 * c.ks3 / c.ms;
+    if (c.active)
+        m.B2(m.stateIndex(kX4SwashRate), 0) =
+            c.sensorFault ? c.ks1 * c.ks2 * c.ks3 * c.sensorGain / c.ms : c.ks1 * c.ks2 * c.ks3 / c.ms;
     m.B0(m.stateIndex(kX8CompVel), 1) = c.invM1;
 
     const auto defs = outputDefs(c);

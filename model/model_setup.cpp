@@ -126,6 +126,9 @@ ModelConstants buildModelConstants(const Params& p) {
     c.ks2 = p[P::ks2];
     c.ks3 = p[P::ks3];
     c.ks4 = p[P::ks4];
+    c.sensorGain = p.flag(P::sensor_hold) ? 0.0 : p[P::sensor_gain];
+    c.sensorBias = p.flag(P::sensor_hold) ? 0.0 : p[P::sensor_bias];
+    c.sensorFault = c.sensorGain != 1.0 || c.sensorBias != 0.0;
     if (p.flag(P::ff_autotune)) {
         const FeedForwardGains ff = designFeedForward(p);
         c.ks2 = ff.ks2;

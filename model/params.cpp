@@ -85,6 +85,10 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::tau_d, "tau_d", "s", "Hydraulic transport delay", "Addition D5: swash-to-pump line delay, 2nd-order Pade; 0 (off) or 0.01-0.15 s.", 0.07, 0, 0.15, K::kReal, G::kModel, S::kLinear, false, 0.01, 0.15, 0},
     {P::ff_autotune, "ff_autotune", "-", "Feed-forward autotune", "1 = replace ks2, ks3 by the design rule of spec 6.3 on every parameter change.", 0, 0, 1, K::kBool},
     {P::ff_design, "ff_design", "-", "Feed-forward design", "Rule ff_autotune and Retune use: \"single\" = exact at 2 pi/heave_T (spec 6.3); \"spectrum\" = least spectrum-weighted rod-end motion over the JONSWAP sea (regular sea: as single).", 0, 0, 1, K::kChoice},
+    // ---- heave-sensor faults (issue 10): what the feed-forward measures, not what the vessel does
+    {P::sensor_gain, "sensor_gain", "-", "Heave sensor gain", "Scale error of the heave sensor feeding the feed-forward: measured rate and acceleration = gain x true (1 = healthy, 0 = dead sensor). The vessel still heaves.", 1, 0, 2, K::kReal, G::kModel, S::kLinear, false, 0.0, 1.5, 2},
+    {P::sensor_bias, "sensor_bias", "m/s", "Heave sensor rate bias", "Offset of the measured heave rate fed forward (m/s; a position offset would not reach the feed-forward, which uses rate and acceleration only).", 0, -0.5, 0.5, K::kReal, G::kModel, S::kLinear, false, -0.05, 0.05, 3},
+    {P::sensor_hold, "sensor_hold", "-", "Heave sensor dropout", "1 = the measurement holds its last value: its rate and acceleration are zero, so the feed-forward sees no heave (the swash integrator keeps its value and the washout drains it).", 0, 0, 1, K::kBool},
     // ---- 7.4 formation, bit weight, impedance sub
     {P::k6, "k6", "N/m", "Formation stiffness", "Bit-rock contact stiffness: soft 3.6e5, medium/hard 1.2e6, very hard 3.6e6 (paper Sec. 4).", 1.2e6, 1e4, 1e9, K::kReal, G::kModel, S::kLog, false, 100000, 1e+07, 0},
     {P::c6, "c6", "N*s/m", "Formation damping", "Addition D4: bit-rock damping, acts only in contact.", 1.0e5, 0, 1e7, K::kReal, G::kModel, S::kLinear, false, 0.0, 500000, 1},

@@ -34,6 +34,8 @@ enum class P : int {
     A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
     // 7.3 active subsystem
     active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design,
+    // heave-sensor faults of the feed-forward (issue 10)
+    sensor_gain, sensor_bias, sensor_hold,
     // 7.4 formation, bit weight, impedance sub
     k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
     // 7.5 heave input
