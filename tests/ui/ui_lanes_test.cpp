@@ -32,23 +32,16 @@
 using namespace heavelab;
 using namespace heavelab::ui;
 using heavelab::ui::test::waitUntil;
+using heavelab::ui::test::kDt;
+using heavelab::ui::test::loadAndWait;
+using heavelab::ui::test::runTo;
+
+namespace {
+std::unique_ptr<MainWindow> makeWindow() { return heavelab::ui::test::makeWindow(QSize(1600, 1000), false); }
+}  // namespace
 
 namespace {
 
-constexpr double kDt = 0.005;
-
-std::unique_ptr<MainWindow> makeWindow() {
-    MainWindow::Options o;
-    o.useSettings = false;
-    o.interactive = false;
-    auto w = std::make_unique<MainWindow>(o);
-    w->resize(1600, 1000);
-    w->show();
-    // the worker's first run is reported before any test step: a later restart is then
-    // told apart from it by its run id
-    waitUntil([&] { return w->controller().status().runId > 0; });
-    return w;
-}
 
 // A3 in lane A, I1 in lane B, both applied.
 bool twoLanes(MainWindow& w) {
@@ -61,17 +54,6 @@ bool twoLanes(MainWindow& w) {
     });
 }
 
-bool runTo(MainWindow& w, double t) {
-    w.setStopTime(t);
-    w.setSpeed(kAsFastAsPossible);
-    w.start();
-    return waitUntil([&] {
-        const RunStatus& st = w.controller().status();
-        return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
-               std::abs(w.controller().runStore(0).lastTime() - t) < 0.5 * kDt &&
-               std::abs(w.controller().runStore(1).lastTime() - t) < 0.5 * kDt;
-    }, 60000);
-}
 
 MetricList singleRun(const Params& p) {
     MetricsRecorder rec(p);

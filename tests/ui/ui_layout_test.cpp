@@ -52,43 +52,20 @@
 using namespace heavelab;
 using namespace heavelab::ui;
 using heavelab::ui::test::waitUntil;
+using heavelab::ui::test::kDt;
+using heavelab::ui::test::loadAndWait;
+using heavelab::ui::test::runTo;
+
+namespace {
+std::unique_ptr<MainWindow> makeWindow(QSize size, const QString& recordBase = QString()) {
+    return heavelab::ui::test::makeWindow(size, false, recordBase);
+}
+}  // namespace
 
 namespace {
 
-constexpr double kDt = 0.005;
 
-std::unique_ptr<MainWindow> makeWindow(QSize size, const QString& recordBase = QString()) {
-    MainWindow::Options o;
-    o.useSettings = false;
-    o.interactive = false;
-    o.recordBase = recordBase;
-    auto w = std::make_unique<MainWindow>(o);
-    w->resize(size);
-    w->show();
-    // the worker's first run is reported before any test step: a later restart is then
-    // told apart from it by its run id
-    waitUntil([&] { return w->controller().status().runId > 0; });
-    return w;
-}
 
-bool loadAndWait(MainWindow& w, const char* id) {
-    const auto before = w.controller().status().runId;
-    if (!w.loadPreset(QString::fromLatin1(id))) return false;
-    return waitUntil([&] {
-        return w.controller().status().runId > before && w.controller().params() == presetById(id).params;
-    });
-}
-
-bool runTo(MainWindow& w, double t) {
-    w.setStopTime(t);
-    w.setSpeed(kAsFastAsPossible);
-    w.start();
-    return waitUntil([&] {
-        const RunStatus& st = w.controller().status();
-        return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
-               std::abs(w.controller().runStore().lastTime() - t) < 0.5 * kDt;
-    }, 30000);
-}
 
 QImage chartsImage(MainWindow& w) {
     QTest::qWait(120);  // queued relayouts and a refresh tick

@@ -47,44 +47,18 @@
 using namespace heavelab;
 using namespace heavelab::ui;
 using heavelab::ui::test::waitUntil;
+using heavelab::ui::test::kDt;
+using heavelab::ui::test::loadAndWait;
+using heavelab::ui::test::runTo;
+
+namespace {
+std::unique_ptr<MainWindow> makeWindow() { return heavelab::ui::test::makeWindow(); }
+}  // namespace
 
 namespace {
 
-constexpr double kDt = 0.005;
 
-std::unique_ptr<MainWindow> makeWindow() {
-    MainWindow::Options o;
-    o.useSettings = false;
-    auto w = std::make_unique<MainWindow>(o);
-    w->resize(1600, 1000);
-    w->show();
-    // the worker's first run is reported before any test step: a later restart is then
-    // told apart from it by its run id
-    waitUntil([&] { return w->controller().status().runId > 0; });
-    return w;
-}
 
-// Loads a preset and waits until the worker runs it (new run, its parameters applied).
-bool loadAndWait(MainWindow& w, const char* id) {
-    const auto before = w.controller().status().runId;
-    if (!w.loadPreset(QString::fromLatin1(id))) return false;
-    const Params want = presetById(id).params;
-    return waitUntil([&] {
-        return w.controller().status().runId > before && w.controller().params() == want;
-    });
-}
-
-// Runs as fast as possible to t and waits until the run paused there.
-bool runTo(MainWindow& w, double t, int timeoutMs = 30000) {
-    w.setStopTime(t);
-    w.setSpeed(kAsFastAsPossible);
-    w.start();
-    return waitUntil([&] {
-        const RunStatus& st = w.controller().status();
-        return st.state == RunState::kPaused && std::abs(st.simTime - t) < 0.5 * kDt &&
-               std::abs(w.controller().runStore().lastTime() - t) < 0.5 * kDt;
-    }, timeoutMs);
-}
 
 QList<QMessageBox*> openBoxes(MainWindow& w) {
     QList<QMessageBox*> boxes;
