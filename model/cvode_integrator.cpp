@@ -34,8 +34,12 @@ public:
 template <int N>
 class FixedLu final : public LuBase {
 public:
+    // Zero entries are skipped (x - 0 * y == x): M = I - gamma J has ~60 of its 324 entries
+    // non-zero and little fill-in, so this does a fraction of the dense work with exactly its
+    // arithmetic (the same operations on the same numbers in the same order).
     int setup(const double* a) override {
         std::copy(a, a + N * N, lu_);
+        int rows[N];
         for (int k = 0; k < N; ++k) {
             // pivot: largest |entry| in column k at or below the diagonal
             int p = k;
@@ -47,40 +51,67 @@ public:
             if (p != k)
                 for (int j = 0; j < N; ++j) std::swap(at(k, j), at(p, j));
             const double inv = 1.0 / at(k, k);
-            for (int i = k + 1; i < N; ++i) at(i, k) *= inv;
+            int nr = 0;  // rows below the pivot where column k of L is non-zero
+            for (int i = k + 1; i < N; ++i)
+                if (at(i, k) != 0.0) at(i, k) *= inv, rows[nr++] = i;
+            if (nr == 0) continue;
+            const double* colk = &lu_[k * N];
             for (int j = k + 1; j < N; ++j) {
                 const double akj = at(k, j);
                 if (akj == 0.0) continue;
                 double* col = &lu_[j * N];
-                const double* colk = &lu_[k * N];
-                for (int i = k + 1; i < N; ++i) col[i] -= colk[i] * akj;
+                for (int r = 0; r < nr; ++r) col[rows[r]] -= colk[rows[r]] * akj;
             }
         }
+        compress();
         return 0;
     }
+    // The two triangular solves over the non-zeros of L and U only (same order as dense).
     void solve(double* b) const override {
-        double v[N];  // local copy: no aliasing with lu_, so the loops vectorise
+        double v[N];  // local copy: no aliasing with the factors
         std::copy(b, b + N, v);
         for (int k = 0; k < N; ++k)
             if (piv_[k] != k) std::swap(v[k], v[piv_[k]]);
         for (int j = 0; j < N; ++j) {  // L y = P b (unit diagonal), column oriented
             const double vj = v[j];
-            const double* col = &lu_[j * N];
-            for (int i = j + 1; i < N; ++i) v[i] -= col[i] * vj;
+            if (vj == 0.0) continue;
+            for (int e = lStart_[j]; e < lStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
         }
         for (int j = N - 1; j >= 0; --j) {  // U x = y
-            const double* col = &lu_[j * N];
-            v[j] /= col[j];
+            v[j] /= diag_[j];
             const double vj = v[j];
-            for (int i = 0; i < j; ++i) v[i] -= col[i] * vj;
+            if (vj == 0.0) continue;
+            for (int e = uStart_[j]; e < uStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
         }
         std::copy(v, v + N, b);
     }
 
 private:
     double& at(int i, int j) { return lu_[j * N + i]; }
+    // Packs the non-zeros of each column of L (below the diagonal) and of U (above it), rows
+    // ascending, so the solves touch nothing else.
+    void compress() {
+        int e = 0;
+        for (int j = 0; j < N; ++j) {
+            lStart_[j] = e;
+            for (int i = j + 1; i < N; ++i)
+                if (lu_[j * N + i] != 0.0) idx_[e] = i, val_[e++] = lu_[j * N + i];
+        }
+        lStart_[N] = e;
+        for (int j = 0; j < N; ++j) {
+            uStart_[j] = e;
+            for (int i = 0; i < j; ++i)
+                if (lu_[j * N + i] != 0.0) idx_[e] = i, val_[e++] = lu_[j * N + i];
+            diag_[j] = lu_[j * N + j];
+        }
+        uStart_[N] = e;
+    }
     double lu_[N * N];
     int piv_[N];
+    double diag_[N];
+    int lStart_[N + 1], uStart_[N + 1];
+    int idx_[N * N];
+    double val_[N * N];
 };
 
 // Any other size (not used by HeaveLab, kept so the wrapper stays general): Eigen.
@@ -129,7 +160,8 @@ SUNLinearSolver makeLuLinearSolver(std::size_t n, SUNContext ctx) {
 }
 
 // CVLS forms M = I - gamma J by copying the saved Jacobian and scaling it in place; the two
-// dense-matrix operations, done as plain loops.
+// dense-matrix operations, done as plain loops. CVLS clones the matrix for the saved Jacobian
+// (its copy is the one used at every reuse), so the clone gets the same operations.
 void installMatrixOps(SUNMatrix m) {
     m->ops->copy = [](SUNMatrix a, SUNMatrix b) {
         std::copy(SM_DATA_D(a), SM_DATA_D(a) + SM_LDATA_D(a), SM_DATA_D(b));
@@ -141,6 +173,15 @@ void installMatrixOps(SUNMatrix m) {
         for (sunindextype k = 0; k < rows * cols; ++k) d[k] *= c;
         for (sunindextype j = 0; j < std::min(rows, cols); ++j) d[j * rows + j] += 1.0;
         return 0;
+    };
+    m->ops->zero = [](SUNMatrix a) {
+        std::fill(SM_DATA_D(a), SM_DATA_D(a) + SM_LDATA_D(a), 0.0);
+        return 0;
+    };
+    m->ops->clone = [](SUNMatrix a) {
+        SUNMatrix b = SUNDenseMatrix(SM_ROWS_D(a), SM_COLUMNS_D(a), a->sunctx);
+        if (b != nullptr) installMatrixOps(b);
+        return b;
     };
 }
 
@@ -195,6 +236,27 @@ sunrealtype wsqrSum(N_Vector x, N_Vector w) {
 sunrealtype wrmsNorm(N_Vector x, N_Vector w) {
     return std::sqrt(wsqrSum(x, w) / static_cast<double>(len(x)));
 }
+// The fused operations, exactly as SUNDIALS' generic fallbacks compute them (one vector after
+// the other, z = c x + 1.0 y each time), minus a dispatch per vector: CVODE uses them in the
+// corrector, at every step's end (Nordsieck update) and for every output (interpolation).
+int linearCombination(int nvec, sunrealtype* c, N_Vector* xs, N_Vector z) {
+    scale(c[0], xs[0], z);
+    for (int i = 1; i < nvec; ++i) linearSum(c[i], xs[i], 1.0, z, z);
+    return 0;
+}
+int scaleAddMulti(int nvec, sunrealtype* a, N_Vector x, N_Vector* ys, N_Vector* zs) {
+    for (int i = 0; i < nvec; ++i) linearSum(a[i], x, 1.0, ys[i], zs[i]);
+    return 0;
+}
+int linearSumVectorArray(int nvec, sunrealtype a, N_Vector* xs, sunrealtype b, N_Vector* ys,
+                         N_Vector* zs) {
+    for (int i = 0; i < nvec; ++i) linearSum(a, xs[i], b, ys[i], zs[i]);
+    return 0;
+}
+int scaleVectorArray(int nvec, sunrealtype* c, N_Vector* xs, N_Vector* zs) {
+    for (int i = 0; i < nvec; ++i) scale(c[i], xs[i], zs[i]);
+    return 0;
+}
 void install(N_Vector v) {
     v->ops->nvlinearsum = linearSum;
     v->ops->nvscale = scale;
@@ -204,6 +266,10 @@ void install(N_Vector v) {
     v->ops->nvabs = absolute;
     v->ops->nvwrmsnorm = wrmsNorm;
     v->ops->nvwsqrsumlocal = wsqrSum;
+    v->ops->nvlinearcombination = linearCombination;
+    v->ops->nvscaleaddmulti = scaleAddMulti;
+    v->ops->nvlinearsumvectorarray = linearSumVectorArray;
+    v->ops->nvscalevectorarray = scaleVectorArray;
 }
 }  // namespace nv
 
@@ -222,6 +288,7 @@ struct CvodeIntegrator::Impl {
     std::string lastMessage;
     bool initialized = false;
     bool stopTimeSet = false;  // a CVodeSetStopTime is in force (it survives CVodeReInit)
+    double rtol = 1e-8, atol = 1e-9;  // read by ewtCb
     long baseStats[6] = {0, 0, 0, 0, 0, 0};  // accumulated across re-inits
 
     Impl(std::size_t size, int roots, OdeSystem& s) : n(size), numRoots(roots), sys(s) {}
@@ -245,6 +312,20 @@ struct CvodeIntegrator::Impl {
                      N_Vector, N_Vector, N_Vector) {
         auto* self = static_cast<Impl*>(user);
         return self->sys.jacobian(t, N_VGetArrayPointer(y), SM_DATA_D(j));
+    }
+    // Error weights 1 / (rtol |y_i| + atol): CVODE's scalar-tolerance formula (abs, scale, add,
+    // invert, i.e. the same arithmetic) in one pass instead of four vector operations per step.
+    static int ewtCb(N_Vector y, N_Vector w, void* user) {
+        const auto* self = static_cast<const Impl*>(user);
+        const double* yp = N_VGetArrayPointer(y);
+        double* wp = N_VGetArrayPointer(w);
+        const sunindextype n = N_VGetLength(y);
+        for (sunindextype i = 0; i < n; ++i) {
+            const double d = self->rtol * std::abs(yp[i]) + self->atol;
+            if (!(d > 0.0)) return -1;
+            wp[i] = 1.0 / d;
+        }
+        return 0;
     }
     static int rootCb(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
         auto* self = static_cast<Impl*>(user);
@@ -310,7 +391,11 @@ void CvodeIntegrator::init(double t0, const double* x0, const IntegratorSettings
     } else {
         m.check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
     }
-    m.check(CVodeSStolerances(m.mem, s.rtol, s.atol), "CVodeSStolerances");
+    if (!(s.rtol >= 0.0) || !(s.atol >= 0.0) || (s.rtol == 0.0 && s.atol == 0.0))
+        throw std::runtime_error("CVodeWFtolerances: rtol and atol must be >= 0, not both 0");
+    m.rtol = s.rtol;
+    m.atol = s.atol;
+    m.check(CVodeWFtolerances(m.mem, &Impl::ewtCb), "CVodeWFtolerances");
     m.check(CVodeSetMaxStep(m.mem, s.maxStep), "CVodeSetMaxStep");
     m.check(CVodeSetMaxNumSteps(m.mem, s.maxNumSteps), "CVodeSetMaxNumSteps");
     std::fill(std::begin(m.baseStats), std::end(m.baseStats), 0L);

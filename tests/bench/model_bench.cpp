@@ -1,9 +1,21 @@
 // Speed of the model (Google Benchmark): a 300 s run of A1, A3 and I1 at the spec's tolerances
 // (rtol 1e-8, atol 1e-9, max step 0.05 s, 200 Hz output), with the metrics recorder attached as
 // the CLI has it. Counters: real-time factor (simulated s per wall s), CVODE steps, RHS calls.
+// Issue 9 (speed): "A3 300 s case as in a sweep" (Simulation + MetricsRecorder + metrics(), CPU
+// time of the process, target <= 60 ms) and the whole `heavelab-cli run --preset A3` process
+// (fork/exec, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the in-process
+// case). The CLI path comes from HEAVELAB_CLI (default: the build tree's app/heavelab-cli).
 // Issue 8: the small-signal model and its frequency response for one lane (model built from the
 // parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
 #include <benchmark/benchmark.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
 
 #include "model/frequency_response.h"
 #include "model/linear_model.h"
@@ -35,6 +47,57 @@ void runPreset(benchmark::State& state, const char* id) {
 void BM_Run300s_A1(benchmark::State& s) { runPreset(s, "A1"); }
 void BM_Run300s_A3(benchmark::State& s) { runPreset(s, "A3"); }
 void BM_Run300s_I1(benchmark::State& s) { runPreset(s, "I1"); }
+
+// One case of a sweep: a fresh Simulation and recorder, run to t_end, metrics computed.
+void BM_SweepCase300s_A3(benchmark::State& state) {
+    const Params p = presetById("A3").params;
+    SolverStats st;
+    for (auto _ : state) {
+        MetricsRecorder rec(p);
+        Simulation sim(p);
+        sim.advanceTo(p[P::t_end], rec);
+        const MetricList m = rec.metrics();
+        benchmark::DoNotOptimize(m.data());
+        st = sim.stats();
+    }
+    state.counters["steps"] = static_cast<double>(st.steps);
+    state.counters["rhs_evals"] = static_cast<double>(st.rhsEvals);
+    state.counters["jac_evals"] = static_cast<double>(st.jacEvals);
+    state.counters["lin_setups"] = static_cast<double>(st.linSetups);
+}
+
+double cpuSeconds(const rusage& r) {
+    return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+// The whole `heavelab-cli run --preset A3 -q` process: its user + system CPU time (rusage of
+// the child) is reported as the iteration time (manual timing), page faults as a counter.
+void BM_CliRunProcess_A3(benchmark::State& state) {
+    const char* env = std::getenv("HEAVELAB_CLI");
+    const std::string cli = env != nullptr ? env : HEAVELAB_CLI_PATH;
+    double faults = 0;
+    for (auto _ : state) {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            const int null = open("/dev/null", O_WRONLY);
+            dup2(null, 1);
+            dup2(null, 2);
+            execl(cli.c_str(), cli.c_str(), "run", "--preset", "A3", "-q", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        int status = 0;
+        rusage ru{};
+        if (pid < 0 || wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) ||
+            WEXITSTATUS(status) != 0) {
+            state.SkipWithError(("cannot run " + cli).c_str());
+            break;
+        }
+        state.SetIterationTime(cpuSeconds(ru));
+        faults = static_cast<double>(ru.ru_minflt + ru.ru_majflt);
+    }
+    state.counters["page_faults"] = faults;
+}
 
 // One output-interval chunk as the GUI worker advances it (cost per 5 ms of simulated time).
 void BM_AdvanceChunk_A3(benchmark::State& state) {
@@ -81,6 +144,8 @@ BENCHMARK(BM_FreqLane400BothInputs_I1)->Unit(benchmark::kMillisecond)->Repetitio
 BENCHMARK(BM_Run300s_A1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_A3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_I1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK(BM_SweepCase300s_A3)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true)->MeasureProcessCPUTime();
+BENCHMARK(BM_CliRunProcess_A3)->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(9)->ReportAggregatesOnly(true)->UseManualTime();
 BENCHMARK(BM_AdvanceChunk_A3)->Unit(benchmark::kMicrosecond)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 
 BENCHMARK_MAIN();
