@@ -16,6 +16,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace heavelab {
 namespace {
@@ -74,13 +75,11 @@ public:
             if (piv_[k] != k) std::swap(v[k], v[piv_[k]]);
         for (int j = 0; j < N; ++j) {  // L y = P b (unit diagonal), column oriented
             const double vj = v[j];
-            if (vj == 0.0) continue;
             for (int e = lStart_[j]; e < lStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
         }
         for (int j = N - 1; j >= 0; --j) {  // U x = y
             v[j] /= diag_[j];
             const double vj = v[j];
-            if (vj == 0.0) continue;
             for (int e = uStart_[j]; e < uStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
         }
         std::copy(v, v + N, b);
@@ -289,6 +288,15 @@ struct CvodeIntegrator::Impl {
     bool initialized = false;
     bool stopTimeSet = false;  // a CVodeSetStopTime is in force (it survives CVodeReInit)
     double rtol = 1e-8, atol = 1e-9;  // read by ewtCb
+    long maxSteps = 100000;             // per advance() call, as CVODE's mxstep in CV_NORMAL
+    // advance() steps CVODE in CV_ONE_STEP mode and interpolates the outputs itself. tn is the
+    // end of the last step; fresh = no step since (re)init. A root found beyond the requested
+    // time is held (pendingRoot) until a later call reaches it.
+    double tn = 0;
+    bool fresh = true;
+    bool pendingRoot = false;
+    double rootT = 0;
+    std::vector<double> rootY;
     long baseStats[6] = {0, 0, 0, 0, 0, 0};  // accumulated across re-inits
 
     Impl(std::size_t size, int roots, OdeSystem& s) : n(size), numRoots(roots), sys(s) {}
@@ -398,6 +406,10 @@ void CvodeIntegrator::init(double t0, const double* x0, const IntegratorSettings
     m.check(CVodeWFtolerances(m.mem, &Impl::ewtCb), "CVodeWFtolerances");
     m.check(CVodeSetMaxStep(m.mem, s.maxStep), "CVodeSetMaxStep");
     m.check(CVodeSetMaxNumSteps(m.mem, s.maxNumSteps), "CVodeSetMaxNumSteps");
+    m.maxSteps = s.maxNumSteps;
+    m.tn = t0;
+    m.fresh = true;
+    m.pendingRoot = false;
     std::fill(std::begin(m.baseStats), std::end(m.baseStats), 0L);
 }
 
@@ -408,8 +420,17 @@ void CvodeIntegrator::reinit(double t0, const double* x0) {
     for (int i = 0; i < 6; ++i) m.baseStats[i] += cur[i];
     std::copy(x0, x0 + m.n, N_VGetArrayPointer(m.y));
     m.check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+    m.tn = t0;
+    m.fresh = true;
+    m.pendingRoot = false;
 }
 
+// CV_NORMAL would do the same steps (its step sizes never depend on tout, only the first step
+// after a (re)init does, through the tout it is given, which is passed on here unchanged) and
+// return CVodeGetDky(tout); but it also interpolates once more per output for the root check
+// of [t_prev_out, tout] and pays a full CVode call per output. Stepping in CV_ONE_STEP mode and
+// interpolating here gives the same outputs (root times can differ within the root tolerance,
+// since the root search brackets the whole step) at about 10 % less cost.
 StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x) {
     auto& m = *impl_;
     if (m.stopTimeSet) {
@@ -419,13 +440,55 @@ StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x) {
         m.stopTimeSet = false;
     }
     m.lastMessage.clear();
-    sunrealtype tret = 0;
-    const int flag = CVode(m.mem, tout, m.y, &tret, CV_NORMAL);
-    m.check(flag, "CVode");
-    tReached = tret;
-    const double* y = N_VGetArrayPointer(m.y);
+    double* y = N_VGetArrayPointer(m.y);
+    if (m.pendingRoot && tout >= m.rootT) {
+        m.pendingRoot = false;
+        std::copy(m.rootY.begin(), m.rootY.end(), x);
+        tReached = m.rootT;
+        return StepResult::kRoot;
+    }
+    if (m.fresh && tout == m.tn) {  // nothing to integrate: the (re)initial state
+        std::copy(y, y + m.n, x);
+        tReached = tout;
+        return StepResult::kReachedTime;
+    }
+    long steps = 0;
+    while (m.tn < tout && !m.pendingRoot) {
+        if (steps >= m.maxSteps) {
+            m.lastMessage = "CVode: at t = " + std::to_string(m.tn) + ", mxstep steps taken before reaching tout";
+            m.check(CV_TOO_MUCH_WORK, "CVode");
+        }
+        sunrealtype tret = 0;
+        const int flag = CVode(m.mem, tout, m.y, &tret, CV_ONE_STEP);
+        m.check(flag, "CVode");
+        ++steps;
+        m.fresh = false;
+        if (flag == CV_ROOT_RETURN) {
+            if (tret <= tout) {  // the root comes first
+                std::copy(y, y + m.n, x);
+                tReached = tret;
+                m.tn = tret;  // the caller re-initialises here
+                return StepResult::kRoot;
+            }
+            // outputs before the root first; the step's polynomial still covers them
+            m.pendingRoot = true;
+            m.rootT = tret;
+            m.rootY.assign(y, y + m.n);
+        } else if (flag == CV_TSTOP_RETURN && tret < tout) {  // as CV_NORMAL: stop there
+            m.tn = tret;
+            std::copy(y, y + m.n, x);
+            tReached = tret;
+            return StepResult::kReachedTime;
+        } else {
+            m.tn = tret;  // end of the step (or the stop time)
+        }
+        CVodeGetCurrentTime(m.mem, &tret);
+        m.tn = std::max(m.tn, tret);
+    }
+    m.check(CVodeGetDky(m.mem, tout, 0, m.y), "CVodeGetDky");
     std::copy(y, y + m.n, x);
-    return flag == CV_ROOT_RETURN ? StepResult::kRoot : StepResult::kReachedTime;
+    tReached = tout;
+    return StepResult::kReachedTime;
 }
 
 StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x, double tstop) {
