@@ -17,22 +17,21 @@ struct Stats {
     double mean = 0, pp = 0, std = 0, min = 0, max = 0;
 };
 
-template <class Get>
-Stats statsOf(const std::vector<MetricSample>& w, Get get) {
+// mean, extremes and population std of a stored column (two passes)
+Stats statsOf(const std::vector<double>& w) {
     Stats s;
     if (w.empty()) return s;
-    s.min = s.max = get(w.front());
+    s.min = s.max = w.front();
     double sum = 0;
-    for (const auto& m : w) {
-        const double v = get(m);
+    for (const double v : w) {
         sum += v;
         s.min = std::min(s.min, v);
         s.max = std::max(s.max, v);
     }
     s.mean = sum / static_cast<double>(w.size());
     double var = 0;
-    for (const auto& m : w) {
-        const double d = get(m) - s.mean;
+    for (const double v : w) {
+        const double d = v - s.mean;
         var += d * d;
     }
     s.std = std::sqrt(var / static_cast<double>(w.size()));  // population std
@@ -40,13 +39,49 @@ Stats statsOf(const std::vector<MetricSample>& w, Get get) {
     return s;
 }
 
-template <class Get>
-std::vector<double> column(const std::vector<MetricSample>& w, Get get) {
-    std::vector<double> v;
-    v.reserve(w.size());
-    for (const auto& m : w) v.push_back(get(m));
-    return v;
+// mean and extremes of a running column (no std: none of them is reported)
+Stats statsOf(const WindowColumns::Running& r) {
+    Stats s;
+    if (r.n == 0) return s;
+    s.min = r.min;
+    s.max = r.max;
+    s.mean = r.sum / static_cast<double>(r.n);
+    s.pp = r.max - r.min;
+    return s;
 }
+
+// HF RMS (see metrics.h) with one FFT plan and one set of buffers for both columns: the plan's
+// twiddles and the scratch vectors were a large share of the metrics' cost and page faults.
+class HfRms {
+public:
+    double operator()(const std::vector<double>& y, double dtOut, double fHf) {
+        const std::size_t n = y.size();
+        if (n < 2) return 0.0;
+        double mean = 0;
+        for (double v : y) mean += v;
+        mean /= static_cast<double>(n);
+        centred_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) centred_[i] = y[i] - mean;
+        fft_.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+        fft_.fwd(spec_, centred_);  // bins 0 .. n/2
+        const double nn = static_cast<double>(n);
+        double acc = 0;
+        for (std::size_t m = 1; 2 * m < n; ++m) {
+            const double f = static_cast<double>(m) / (nn * dtOut);
+            if (f >= fHf) acc += 2.0 * std::norm(spec_[m]);
+        }
+        if (n % 2 == 0) {
+            const double fNyq = 0.5 / dtOut;
+            if (fNyq >= fHf) acc += std::norm(spec_[n / 2]);
+        }
+        return std::sqrt(acc) / nn;
+    }
+
+private:
+    Eigen::FFT<double> fft_;
+    std::vector<double> centred_;
+    std::vector<std::complex<double>> spec_;
+};
 
 // Samples -> index k with t_k = k dt; robust to t/dt landing a hair below an integer.
 long ceilIndex(double t, double dt) { return static_cast<long>(std::ceil(t / dt - 1e-9)); }
@@ -62,64 +97,67 @@ MetricWindow metricWindow(const Params& p) {
 }
 
 double highFrequencyRms(const std::vector<double>& y, double dtOut, double fHf) {
-    const std::size_t n = y.size();
-    if (n < 2) return 0.0;
-    double mean = 0;
-    for (double v : y) mean += v;
-    mean /= static_cast<double>(n);
-    std::vector<double> centred(n);
-    for (std::size_t i = 0; i < n; ++i) centred[i] = y[i] - mean;
-    Eigen::FFT<double> fft;
-    fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-    std::vector<std::complex<double>> spec;
-    fft.fwd(spec, centred);  // bins 0 .. n/2
-    const double nn = static_cast<double>(n);
-    double acc = 0;
-    for (std::size_t m = 1; 2 * m < n; ++m) {
-        const double f = static_cast<double>(m) / (nn * dtOut);
-        if (f >= fHf) acc += 2.0 * std::norm(spec[m]);
+    return HfRms()(y, dtOut, fHf);
+}
+
+void WindowColumns::Running::add(double v) {
+    if (n++ == 0) {
+        min = max = v;
+    } else {
+        min = std::min(min, v);
+        max = std::max(max, v);
     }
-    if (n % 2 == 0) {
-        const double fNyq = 0.5 / dtOut;
-        if (fNyq >= fHf) acc += std::norm(spec[n / 2]);
-    }
-    return std::sqrt(acc) / nn;
+    sum += v;
+}
+
+void WindowColumns::add(const MetricSample& m) {
+    if (m.bitLoad <= 0.0) ++offBottom;
+    if (!bit.empty() && bit.back() > 0.0 && m.bitLoad <= 0.0) ++liftOffs;
+    bit.push_back(m.bitLoad);
+    rope.push_back(m.ropeLoad);
+    stroke.add(m.stroke);
+    act.add(m.actForce);
+    bitPos.add(m.bitPos);
+    comp.add(m.comp);
+    block.add(m.block);
+    subZ.add(m.subZ);
 }
 
 MetricList computeMetrics(const std::vector<MetricSample>& w, double dtOut, double fHf,
                           bool withSub) {
+    WindowColumns cols;
+    cols.bit.reserve(w.size());
+    cols.rope.reserve(w.size());
+    for (const auto& m : w) cols.add(m);
+    return computeMetrics(cols, dtOut, fHf, withSub);
+}
+
+MetricList computeMetrics(const WindowColumns& w, double dtOut, double fHf, bool withSub) {
     constexpr double kN = 1e-3;
     constexpr double mm = 1e3;
     MetricList out;
-    const Stats bit = statsOf(w, [](const MetricSample& m) { return m.bitLoad; });
-    const Stats rope = statsOf(w, [](const MetricSample& m) { return m.ropeLoad; });
-    const Stats stroke = statsOf(w, [](const MetricSample& m) { return m.stroke; });
-    const Stats act = statsOf(w, [](const MetricSample& m) { return m.actForce; });
-    const Stats bitPos = statsOf(w, [](const MetricSample& m) { return m.bitPos; });
-    const Stats comp = statsOf(w, [](const MetricSample& m) { return m.comp; });
-    const Stats block = statsOf(w, [](const MetricSample& m) { return m.block; });
-
-    long offBottom = 0, liftOffs = 0;
-    for (std::size_t i = 0; i < w.size(); ++i) {
-        if (w[i].bitLoad <= 0.0) ++offBottom;
-        if (i + 1 < w.size() && w[i].bitLoad > 0.0 && w[i + 1].bitLoad <= 0.0) ++liftOffs;
-    }
-    const double n = w.empty() ? 1.0 : static_cast<double>(w.size());
+    const Stats bit = statsOf(w.bit);
+    const Stats rope = statsOf(w.rope);
+    const Stats stroke = statsOf(w.stroke);
+    const Stats act = statsOf(w.act);
+    const Stats bitPos = statsOf(w.bitPos);
+    const Stats comp = statsOf(w.comp);
+    const Stats block = statsOf(w.block);
+    const double n = w.bit.empty() ? 1.0 : static_cast<double>(w.bit.size());
+    HfRms hf;
 
     out.emplace_back("bit_mean_kN", bit.mean * kN);
     out.emplace_back("bit_pp_kN", bit.pp * kN);
     out.emplace_back("bit_std_kN", bit.std * kN);
     out.emplace_back("bit_min_kN", bit.min * kN);
     out.emplace_back("bit_max_kN", bit.max * kN);
-    out.emplace_back("off_bottom_frac", static_cast<double>(offBottom) / n);
-    out.emplace_back("liftoffs", static_cast<double>(liftOffs));
-    out.emplace_back("bit_hf_rms_kN",
-                     highFrequencyRms(column(w, [](const MetricSample& m) { return m.bitLoad; }), dtOut, fHf) * kN);
+    out.emplace_back("off_bottom_frac", static_cast<double>(w.offBottom) / n);
+    out.emplace_back("liftoffs", static_cast<double>(w.liftOffs));
+    out.emplace_back("bit_hf_rms_kN", hf(w.bit, dtOut, fHf) * kN);
     out.emplace_back("rope_mean_kN", rope.mean * kN);
     out.emplace_back("rope_pp_kN", rope.pp * kN);
     out.emplace_back("rope_std_kN", rope.std * kN);
-    out.emplace_back("rope_hf_rms_kN",
-                     highFrequencyRms(column(w, [](const MetricSample& m) { return m.ropeLoad; }), dtOut, fHf) * kN);
+    out.emplace_back("rope_hf_rms_kN", hf(w.rope, dtOut, fHf) * kN);
     out.emplace_back("stroke_pp_m", stroke.pp);
     out.emplace_back("act_force_pp_kN", act.pp * kN);
     out.emplace_back("act_force_mean_kN", act.mean * kN);
@@ -127,7 +165,7 @@ MetricList computeMetrics(const std::vector<MetricSample>& w, double dtOut, doub
     out.emplace_back("comp_disp_pp_mm", comp.pp * mm);
     out.emplace_back("block_disp_pp_mm", block.pp * mm);
     if (withSub) {
-        const Stats z = statsOf(w, [](const MetricSample& m) { return m.subZ; });
+        const Stats z = statsOf(w.subZ);
         out.emplace_back("sub_z_mean_m", z.mean);
         out.emplace_back("sub_z_pp_mm", z.pp * mm);
     }
@@ -165,8 +203,11 @@ MetricsRecorder::MetricsRecorder(const Params& p)
             formatValue(tEnd_) + ") s at dt_out = " + formatValue(dtOut_) + " s holds " +
             std::to_string(n) + " samples, more than the " + std::to_string(kMaxMetricSamples) +
             " the metrics can keep; raise t_win0 or dt_out, or shorten t_end");
-    // grown as samples arrive (capped reserve): a run that stops early never holds the whole
-    window_.reserve(static_cast<std::size_t>(std::min(n, 1L << 16)));
+    // reserved up front (address space only: pages are touched as samples arrive), capped so
+    // a long window that stops early never holds the whole
+    const auto reserve = static_cast<std::size_t>(std::min(n, 1L << 20));
+    cols_.bit.reserve(reserve);
+    cols_.rope.reserve(reserve);
 }
 
 std::string MetricsRecorder::emptyWindowWarning() const {
@@ -181,12 +222,12 @@ std::string MetricsRecorder::emptyWindowWarning() const {
 void MetricsRecorder::onSample(const Sample& sample) {
     // samples arrive on the grid in order; index them rather than compare float times
     const long k = std::lround(sample.t / dtOut_);
-    if (k >= win_.k0 && k < win_.k1) window_.push_back(toMetricSample(sample.s));
+    if (k >= win_.k0 && k < win_.k1) cols_.add(toMetricSample(sample.s));
 }
 
 MetricList MetricsRecorder::metrics() const {
-    MetricList m = computeMetrics(window_, dtOut_, fHf_, withSub_);
-    if (window_.empty())
+    MetricList m = computeMetrics(cols_, dtOut_, fHf_, withSub_);
+    if (cols_.bit.empty())
         for (auto& entry : m) entry.second = std::numeric_limits<double>::quiet_NaN();
     return m;
 }

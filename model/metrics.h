@@ -39,7 +39,22 @@ double metricValue(const MetricList& m, const std::string& name);  // throws if 
 // The spec 12.3 names in output order (sub_z_* only withSub).
 std::vector<std::string> metricNames(bool withSub);
 
-// Largest metric window a recorder keeps (64 B per sample, so ~0.5 GB): 40 000 s at 5 ms.
+// Per-column running extremes and sum (in sample order, so the same sums as a pass over the
+// stored window) and the two columns whose std and HF RMS need the whole window.
+struct WindowColumns {
+    struct Running {
+        double min = 0, max = 0, sum = 0;
+        long n = 0;
+        void add(double v);
+    };
+    std::vector<double> bit, rope;  // F_c, T2 (N)
+    Running stroke, act, bitPos, comp, block, subZ;
+    long offBottom = 0, liftOffs = 0;
+    void add(const MetricSample& m);
+};
+MetricList computeMetrics(const WindowColumns& w, double dtOut, double fHf, bool withSub);
+
+// Largest metric window a recorder keeps (16 B per sample, so ~128 MB): 40 000 s at 5 ms.
 // The HF RMS needs the whole window at once (one FFT), so a longer window is refused up front
 // rather than failing with std::bad_alloc after hours of running.
 inline constexpr long kMaxMetricSamples = 8'000'000;
@@ -53,7 +68,7 @@ public:
     void onSample(const Sample& sample) override;
     // Every value NaN (JSON null) when the window is empty: no made-up numbers.
     MetricList metrics() const;
-    std::size_t count() const { return window_.size(); }
+    std::size_t count() const { return cols_.bit.size(); }
     // The window [k0, k1) has no sample (e.g. dt_out as long as the run); metrics() are NaN.
     bool windowEmpty() const { return win_.k1 <= win_.k0; }
     // One sentence for a warning when windowEmpty(), naming t_win0, t_end and dt_out.
@@ -62,7 +77,7 @@ private:
     MetricWindow win_;
     double tWin0_, tEnd_, dtOut_, fHf_;
     bool withSub_;
-    std::vector<MetricSample> window_;
+    WindowColumns cols_;  // only what the metrics need: 16 B per sample, not 64
 };
 
 MetricSample toMetricSample(const Signals& s);
