@@ -21,8 +21,17 @@ add_library(heavelab_model STATIC
   output_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# CVODE linked statically where the static libraries exist (speed, issue 9): its calls into the
+# vector and matrix operations become direct calls instead of PLT ones, and start-up loads one
+# shared library less. Falls back to the shared libraries.
+set(HEAVELAB_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static AND
+   TARGET SUNDIALS::sunmatrixdense_static AND TARGET SUNDIALS::sunlinsoldense_static)
+  set(HEAVELAB_SUNDIALS SUNDIALS::cvode_static SUNDIALS::nvecserial_static
+      SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static)
+endif()
 target_link_libraries(heavelab_model
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  PRIVATE ${HEAVELAB_SUNDIALS}
           nlohmann_json::nlohmann_json heavelab_preset_data)
 heavelab_warnings(heavelab_model)
