@@ -32,85 +32,142 @@ public:
     virtual void solve(double* bx) const = 0;  // in place: b in, x out
 };
 
+// For the model's structure: most rows of M are "position" rows x_p' = x_v, i.e. row p of M is
+// e_p - gamma e_v (one coupling entry m_p), or identity rows (frozen states, and the heave
+// velocity whose derivative is the input). Those are eliminated first, x_p = b_p - m_p x_v,
+// which leaves the Schur complement S = M_KK - M_KP diag(m) E on the remaining velocity-like
+// rows K (7 of 18 for A3: the second-order form I - gamma C - gamma^2 K of the mechanics), and
+// S is factorised by LU with partial pivoting. The structure is read from each M (a row that
+// does not fit stays in K), so any system is solved; it only gets faster with this shape.
+// Against a full 18 x 18 LU (~2 000 flops per setup, 324 per solve, a dependency chain of 18
+// divisions) this is ~10x less work; the results differ by rounding only (another elimination
+// order), which moves the metrics by < 1e-6 (golden tolerance 2e-4).
 template <int N>
-class FixedLu final : public LuBase {
+class ReducedLu final : public LuBase {
 public:
-    // Zero entries are skipped (x - 0 * y == x): M = I - gamma J has ~60 of its 324 entries
-    // non-zero and little fill-in, so this does a fraction of the dense work with exactly its
-    // arithmetic (the same operations on the same numbers in the same order).
     int setup(const double* a) override {
-        std::copy(a, a + N * N, lu_);
+        auto m = [a](int i, int j) { return a[j * N + i]; };
+        // classify rows: identity (only the unit diagonal), position (unit diagonal and one
+        // coupling entry in a column that is not itself a position row), the rest kept
+        int offCount[N], coupling[N];
+        for (int i = 0; i < N; ++i) {
+            offCount[i] = 0;
+            coupling[i] = -1;
+            for (int j = 0; j < N; ++j)
+                if (j != i && m(i, j) != 0.0) ++offCount[i], coupling[i] = j;
+        }
+        auto candidate = [&](int i) { return m(i, i) == 1.0 && offCount[i] == 1; };
+        nP_ = nK_ = 0;
+        for (int i = 0; i < N; ++i) {
+            if (m(i, i) == 1.0 && offCount[i] == 0) {
+                kind_[i] = kIdentity;
+            } else if (candidate(i) && !candidate(coupling[i])) {
+                kind_[i] = kPosition;
+                pRow_[nP_] = i;
+                pCol_[nP_] = coupling[i];
+                pVal_[nP_++] = m(i, coupling[i]);
+            } else {
+                kind_[i] = kKept;
+                kPos_[i] = nK_;
+                kRows_[nK_++] = i;
+            }
+        }
+        for (int q = 0; q < nP_; ++q) pColKept_[q] = kind_[pCol_[q]] == kKept;
+        // S = M_KK with the position columns substituted; the couplings to the eliminated
+        // unknowns go to the right-hand side (rhs_)
+        const int n = nK_;
+        for (int c = 0; c < n; ++c)
+            for (int r = 0; r < n; ++r) lu_[c * N + r] = m(kRows_[r], kRows_[c]);
+        nR_ = 0;
+        for (int r = 0; r < n; ++r) {
+            const int k = kRows_[r];
+            for (int j = 0; j < N; ++j) {
+                if (kind_[j] == kKept) continue;
+                const double mkj = m(k, j);
+                if (mkj == 0.0) continue;
+                rhsRow_[nR_] = r;
+                rhsCol_[nR_] = j;
+                rhsVal_[nR_++] = mkj;
+            }
+        }
+        for (int q = 0; q < nP_; ++q) {
+            if (!pColKept_[q]) continue;
+            const int c = kPos_[pCol_[q]];
+            for (int r = 0; r < n; ++r) {
+                const double mkp = m(kRows_[r], pRow_[q]);
+                if (mkp != 0.0) lu_[c * N + r] -= mkp * pVal_[q];
+            }
+        }
+        // LU with partial pivoting of S (zero entries skipped)
         int rows[N];
-        for (int k = 0; k < N; ++k) {
-            // pivot: largest |entry| in column k at or below the diagonal
+        for (int k = 0; k < n; ++k) {
             int p = k;
             double best = std::abs(at(k, k));
-            for (int i = k + 1; i < N; ++i)
+            for (int i = k + 1; i < n; ++i)
                 if (std::abs(at(i, k)) > best) best = std::abs(at(i, k)), p = i;
             piv_[k] = p;
             if (!(best > 0.0) || !std::isfinite(best)) return k + 1;  // singular: recoverable
             if (p != k)
-                for (int j = 0; j < N; ++j) std::swap(at(k, j), at(p, j));
+                for (int j = 0; j < n; ++j) std::swap(at(k, j), at(p, j));
             const double inv = 1.0 / at(k, k);
-            int nr = 0;  // rows below the pivot where column k of L is non-zero
-            for (int i = k + 1; i < N; ++i)
+            int nr = 0;
+            for (int i = k + 1; i < n; ++i)
                 if (at(i, k) != 0.0) at(i, k) *= inv, rows[nr++] = i;
             if (nr == 0) continue;
             const double* colk = &lu_[k * N];
-            for (int j = k + 1; j < N; ++j) {
+            for (int j = k + 1; j < n; ++j) {
                 const double akj = at(k, j);
                 if (akj == 0.0) continue;
                 double* col = &lu_[j * N];
                 for (int r = 0; r < nr; ++r) col[rows[r]] -= colk[rows[r]] * akj;
             }
         }
-        compress();
         return 0;
     }
-    // The two triangular solves over the non-zeros of L and U only (same order as dense).
+
     void solve(double* b) const override {
-        double v[N];  // local copy: no aliasing with the factors
-        std::copy(b, b + N, v);
-        for (int k = 0; k < N; ++k)
+        double x[N];
+        std::copy(b, b + N, x);
+        // identity rows: x_i = b_i; position rows coupled to an identity row: known now
+        for (int q = 0; q < nP_; ++q)
+            if (!pColKept_[q]) x[pRow_[q]] = b[pRow_[q]] - pVal_[q] * b[pCol_[q]];
+        // reduced right-hand side: b_K - M_K,I x_I - M_K,P (the known part of x_P)
+        double v[N];
+        const int n = nK_;
+        for (int r = 0; r < n; ++r) v[r] = b[kRows_[r]];
+        for (int e = 0; e < nR_; ++e) v[rhsRow_[e]] -= rhsVal_[e] * x[rhsCol_[e]];
+        for (int k = 0; k < n; ++k)
             if (piv_[k] != k) std::swap(v[k], v[piv_[k]]);
-        for (int j = 0; j < N; ++j) {  // L y = P b (unit diagonal), column oriented
+        for (int j = 0; j < n; ++j) {  // L y = P v (unit diagonal)
             const double vj = v[j];
-            for (int e = lStart_[j]; e < lStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
+            const double* col = &lu_[j * N];
+            for (int i = j + 1; i < n; ++i) v[i] -= col[i] * vj;
         }
-        for (int j = N - 1; j >= 0; --j) {  // U x = y
-            v[j] /= diag_[j];
+        for (int j = n - 1; j >= 0; --j) {  // U z = y
+            const double* col = &lu_[j * N];
+            v[j] /= col[j];
             const double vj = v[j];
-            for (int e = uStart_[j]; e < uStart_[j + 1]; ++e) v[idx_[e]] -= val_[e] * vj;
+            for (int i = 0; i < j; ++i) v[i] -= col[i] * vj;
         }
-        std::copy(v, v + N, b);
+        for (int r = 0; r < n; ++r) x[kRows_[r]] = v[r];
+        for (int q = 0; q < nP_; ++q)
+            if (pColKept_[q]) x[pRow_[q]] = b[pRow_[q]] - pVal_[q] * x[pCol_[q]];
+        std::copy(x, x + N, b);
     }
 
 private:
+    enum Kind : unsigned char { kIdentity, kPosition, kKept };
     double& at(int i, int j) { return lu_[j * N + i]; }
-    // Packs the non-zeros of each column of L (below the diagonal) and of U (above it), rows
-    // ascending, so the solves touch nothing else.
-    void compress() {
-        int e = 0;
-        for (int j = 0; j < N; ++j) {
-            lStart_[j] = e;
-            for (int i = j + 1; i < N; ++i)
-                if (lu_[j * N + i] != 0.0) idx_[e] = i, val_[e++] = lu_[j * N + i];
-        }
-        lStart_[N] = e;
-        for (int j = 0; j < N; ++j) {
-            uStart_[j] = e;
-            for (int i = 0; i < j; ++i)
-                if (lu_[j * N + i] != 0.0) idx_[e] = i, val_[e++] = lu_[j * N + i];
-            diag_[j] = lu_[j * N + j];
-        }
-        uStart_[N] = e;
-    }
-    double lu_[N * N];
+    Kind kind_[N];
+    int nP_ = 0, nK_ = 0, nR_ = 0;
+    int kRows_[N], kPos_[N];
+    int pRow_[N], pCol_[N];
+    bool pColKept_[N];
+    double pVal_[N];
+    int rhsRow_[N * N], rhsCol_[N * N];
+    double rhsVal_[N * N];
+    double lu_[N * N];  // LU of S, leading dimension N
     int piv_[N];
-    double diag_[N];
-    int lStart_[N + 1], uStart_[N + 1];
-    int idx_[N * N];
-    double val_[N * N];
 };
 
 // Any other size (not used by HeaveLab, kept so the wrapper stays general): Eigen.
@@ -153,7 +210,7 @@ SUNLinearSolver makeLuLinearSolver(std::size_t n, SUNContext ctx) {
         SUNLinSolFreeEmpty(ls);
         return 0;
     };
-    if (n == 18) s->content = new FixedLu<18>();
+    if (n == 18) s->content = new ReducedLu<18>();
     else s->content = new DynamicLu(static_cast<int>(n));
     return s;
 }
@@ -196,7 +253,15 @@ void linearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
     double* zp = at(z);
     const sunindextype n = len(x);
     if (n == 18) {  // HeaveLab's state: a constant trip count the compiler unrolls
-        for (int i = 0; i < 18; ++i) zp[i] = a * xp[i] + b * yp[i];
+        // CVODE's predictor is 15 calls of z = x + y per step: 1.0 * v == v exactly, so the
+        // special cases give the same numbers with fewer operations
+        if (a == 1.0 && b == 1.0) {
+            for (int i = 0; i < 18; ++i) zp[i] = xp[i] + yp[i];
+        } else if (b == 1.0) {
+            for (int i = 0; i < 18; ++i) zp[i] = a * xp[i] + yp[i];
+        } else {
+            for (int i = 0; i < 18; ++i) zp[i] = a * xp[i] + b * yp[i];
+        }
         return;
     }
     for (sunindextype i = 0; i < n; ++i) zp[i] = a * xp[i] + b * yp[i];
