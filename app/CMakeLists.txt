@@ -21,6 +21,11 @@ add_executable(heavelab-cli cli_main.cpp)
 target_compile_definitions(heavelab-cli PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavelab-cli PRIVATE heavelab_cli_core heavelab_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 heavelab_warnings(heavelab-cli)
+# start-up (issue 9): libstdc++/libgcc linked into the CLI save ~1.5 ms of dynamic symbol
+# binding per process (scripts call `run` many times); not with the sanitizer runtimes
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  target_link_options(heavelab-cli PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 if(HEAVELAB_BUILD_GUI)
   add_executable(heavelab gui_main.cpp)

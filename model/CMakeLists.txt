@@ -19,6 +19,7 @@ add_library(heavelab_model STATIC
   lanes.cpp
   text_limits.cpp
   output_file.cpp
+  huge_page_allocator.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # CVODE linked statically where the static libraries exist (speed, issue 9): its calls into the

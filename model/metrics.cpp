@@ -18,7 +18,8 @@ struct Stats {
 };
 
 // mean, extremes and population std of a stored column (two passes)
-Stats statsOf(const std::vector<double>& w) {
+template <class Vec>
+Stats statsOf(const Vec& w) {
     Stats s;
     if (w.empty()) return s;
     s.min = s.max = w.front();
@@ -54,7 +55,8 @@ Stats statsOf(const WindowColumns::Running& r) {
 // twiddles and the scratch vectors were a large share of the metrics' cost and page faults.
 class HfRms {
 public:
-    double operator()(const std::vector<double>& y, double dtOut, double fHf) {
+    template <class Vec>
+    double operator()(const Vec& y, double dtOut, double fHf) {
         const std::size_t n = y.size();
         if (n < 2) return 0.0;
         double mean = 0;
@@ -63,7 +65,8 @@ public:
         centred_.resize(n);
         for (std::size_t i = 0; i < n; ++i) centred_[i] = y[i] - mean;
         fft_.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-        fft_.fwd(spec_, centred_);  // bins 0 .. n/2
+        spec_.resize(n / 2 + 1);
+        fft_.fwd(spec_.data(), centred_.data(), static_cast<Eigen::Index>(n));  // bins 0 .. n/2
         const double nn = static_cast<double>(n);
         double acc = 0;
         for (std::size_t m = 1; 2 * m < n; ++m) {
@@ -79,8 +82,8 @@ public:
 
 private:
     Eigen::FFT<double> fft_;
-    std::vector<double> centred_;
-    std::vector<std::complex<double>> spec_;
+    std::vector<double, HugePageAllocator<double>> centred_;
+    std::vector<std::complex<double>, HugePageAllocator<std::complex<double>>> spec_;
 };
 
 // Samples -> index k with t_k = k dt; robust to t/dt landing a hair below an integer.

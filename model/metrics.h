@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "huge_page_allocator.h"
 #include "params.h"
 #include "signals.h"
 
@@ -47,7 +48,8 @@ struct WindowColumns {
         long n = 0;
         void add(double v);
     };
-    std::vector<double> bit, rope;  // F_c, T2 (N)
+    using Column = std::vector<double, HugePageAllocator<double>>;
+    Column bit, rope;  // F_c, T2 (N)
     Running stroke, act, bitPos, comp, block, subZ;
     long offBottom = 0, liftOffs = 0;
     void add(const MetricSample& m);

@@ -3,18 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
-
-#if defined(__GLIBC__) && defined(__linux__)
-#include <malloc.h>
-#include <sys/mman.h>
-#endif
 
 #include "model/csv_writer.h"
 #include "model/metrics.h"
@@ -74,29 +67,6 @@ void printStats(const SolverStats& s, double wallSeconds, double simSeconds) {
                  wallSeconds > 0 ? simSeconds / wallSeconds : 0.0);
 }
 
-// A page fault costs ~12 us on the virtual machines measured, and a fresh process meets one
-// for every 4 kB the run touches first (the metrics window, the FFT plan and buffers: ~2 MB,
-// ~450 faults, most of `run`'s cost over the same run inside a warm process). So the heap is
-// grown once, up front, by what the run will need, and asked to be backed by 2 MB pages
-// (transparent huge pages; the kernel ignores the advice where they are off), and freed blocks
-// stay in the heap instead of going back to the system between the two HF RMS columns.
-void reserveRunHeap(std::size_t bytes) {
-#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::size_t kHuge = std::size_t{2} << 20;
-    mallopt(M_MMAP_THRESHOLD, 256 << 20);  // large blocks from the heap, not fresh mappings
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);  // and kept there when freed
-    void* p = std::malloc(bytes + kHuge);
-    if (p == nullptr) return;
-    const auto a = reinterpret_cast<std::uintptr_t>(p);
-    const std::uintptr_t lo = (a + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t hi = (a + bytes + kHuge) & ~(kHuge - 1);
-    if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-    std::free(p);
-#else
-    (void)bytes;
-#endif
-}
-
 // Chunk ends on the output grid (k * dt_out), the last one exactly t_end.
 double chunkEnd(long chunk, long samplesPerChunk, double dtOut, double tEnd) {
     const double t = static_cast<double>(chunk * samplesPerChunk) * dtOut;
@@ -118,12 +88,6 @@ void execute(const RunOptions& o) {
         commitOutput(*f);
     }
 
-    {
-        // metrics window (2 columns) + FFT input, spectrum, plan and scratch: ~8 doubles/sample
-        const MetricWindow w = metricWindow(p);
-        const auto samples = static_cast<std::size_t>(std::clamp(w.k1 - w.k0, 0L, kMaxMetricSamples));
-        reserveRunHeap(samples * 8 * sizeof(double) + (std::size_t{1} << 20));
-    }
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<MetricsRecorder> recorder;
     try {
