@@ -1,17 +1,16 @@
 # Entry points. heavelab-cli links the model only (no Qt); heavelab is the desktop application.
-# The subcommands live in a small library so tests/cli can unit-test the sweep grid parsing.
+# The subcommands live in a small library (their engine is the model's study/ folder).
 add_library(heavelab_cli_core STATIC
   cli/cli_common.cpp
+  cli/cell_table.cpp
   cli/compare_command.cpp
   cli/freq_command.cpp
   cli/info_commands.cpp
   cli/merge_command.cpp
   cli/operability_command.cpp
-  cli/operability_study.cpp
   cli/progress.cpp
   cli/run_command.cpp
   cli/sweep_command.cpp
-  cli/sweep_grid.cpp
   cli/text_table.cpp
 )
 target_include_directories(heavelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

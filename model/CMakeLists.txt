@@ -19,6 +19,14 @@ add_library(heavelab_model STATIC
   lanes.cpp
   text_limits.cpp
   output_file.cpp
+  study/text_parse.cpp
+  study/axis.cpp
+  study/shard.cpp
+  study/case_run.cpp
+  study/runner.cpp
+  study/sweep.cpp
+  study/operability.cpp
+  study/study_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(heavelab_model

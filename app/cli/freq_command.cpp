@@ -10,7 +10,7 @@
 
 #include "model/frequency_response.h"
 #include "model/linear_model.h"
-#include "sweep_grid.h"
+#include "model/study/axis.h"
 #include "text_table.h"
 
 namespace heavelab::cli {
@@ -175,7 +175,7 @@ std::vector<double> parseFrequencies(const std::string& text) {
             throw badFreq(text, "the number of frequencies n = " + parts[2] +
                                     " is outside the allowed range [1, " +
                                     std::to_string(kFreqMaxCount) + "]");
-        return spacedValues(a, b, n, parts.size() == 4 && parts[3] == "log");
+        return study::spacedValues(a, b, n, parts.size() == 4 && parts[3] == "log");
     }
     std::vector<double> f;
     for (const auto& item : split(spec, ',')) {

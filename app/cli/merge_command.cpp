@@ -6,8 +6,9 @@
 #include <memory>
 #include <sstream>
 
+#include "cell_table.h"
 #include "model/metrics.h"
-#include "operability_study.h"
+#include "model/study/study_file.h"
 
 namespace heavelab::cli {
 namespace {
@@ -17,9 +18,17 @@ struct MergeOptions {
     std::string outFile;
 };
 
+enum class StudyKind { kOperability, kSweep };
+
+const char* kindName(StudyKind k) {
+    return k == StudyKind::kSweep ? "sweep" : "operability";
+}
+
+// One shard file: its identity lines, column line and rows.
 struct ShardFile {
     std::string name;
-    std::vector<std::string> header;  // the 5 comment lines and the column line
+    StudyKind kind = StudyKind::kOperability;
+    std::vector<std::string> header;  // the comment lines (without the column line)
     std::string studyId, definition, criterion, columns;
     std::size_t total = 0;
     std::vector<std::string> rows;  // verbatim, with '\n'
@@ -29,7 +38,7 @@ struct ShardFile {
     throw CliError(ExitCode::kBadInput, what);
 }
 
-// RFC 4180 fields (the error column may be quoted).
+// RFC 4180 fields (the error/status column may be quoted).
 std::vector<std::string> csvFields(const std::string& line) {
     std::vector<std::string> f(1);
     bool quoted = false;
@@ -55,10 +64,10 @@ std::vector<std::string> csvFields(const std::string& line) {
     return f;
 }
 
-std::string after(const std::string& line, const std::string& prefix, const std::string& file) {
+std::string after(const std::string& line, const std::string& prefix, const ShardFile& s) {
     if (line.rfind(prefix, 0) != 0)
-        refuse(file + ": not an operability CSV (expected a line starting '" + prefix + "', got '" +
-               line.substr(0, 60) + "')");
+        refuse(s.name + ": not an " + kindName(s.kind) + " CSV (expected a line starting '" +
+               prefix + "', got '" + line.substr(0, 60) + "')");
     return line.substr(prefix.size());
 }
 
@@ -70,36 +79,99 @@ ShardFile readShard(const std::string& name) {
     std::string line;
     std::vector<std::string> lines;
     while (std::getline(in, line)) lines.push_back(line);
-    if (lines.size() < 6 || lines[0] != kOperabilityMagic)
+    if (!lines.empty() && lines[0] == study::kSweepMagic) s.kind = StudyKind::kSweep;
+    // operability: magic, study, definition, criterion, shard; sweep: no criterion line
+    const std::size_t comments = s.kind == StudyKind::kSweep ? 4 : 5;
+    if (lines.size() < comments + 1 ||
+        (lines[0] != study::kOperabilityMagic && lines[0] != study::kSweepMagic))
         refuse(name + ": not an operability CSV (first line is not '" +
-               std::string(kOperabilityMagic) + "')");
-    s.header.assign(lines.begin(), lines.begin() + 6);
-    s.studyId = after(lines[1], "# study: ", name);
-    s.definition = after(lines[2], "# definition: ", name);
-    s.criterion = after(lines[3], "# criterion: ", name);
-    const std::string shard = after(lines[4], "# shard: ", name);
-    s.columns = lines[5];
-    if (fnv1a64Hex(s.definition) != s.studyId)
+               std::string(study::kOperabilityMagic) + "') nor a sweep shard (not '" +
+               std::string(study::kSweepMagic) + "')");
+    s.header.assign(lines.begin(), lines.begin() + static_cast<long>(comments));
+    s.studyId = after(lines[1], "# study: ", s);
+    s.definition = after(lines[2], "# definition: ", s);
+    if (s.kind == StudyKind::kOperability) s.criterion = after(lines[3], "# criterion: ", s);
+    const std::string& shardLine = lines[comments - 1];
+    const std::string shard = after(shardLine, "# shard: ", s);
+    s.columns = lines[comments];
+    if (study::fnv1a64Hex(s.definition) != s.studyId)
         refuse(name + ": study id " + s.studyId + " does not match its definition line (edited?)");
     const auto of = shard.rfind(" of ");
     const std::string t = of == std::string::npos ? "" : shard.substr(of + 4);
     const auto r = std::from_chars(t.data(), t.data() + t.size(), s.total);
     if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-        refuse(name + ": malformed shard line '" + lines[4] + "'");
-    for (std::size_t i = 6; i < lines.size(); ++i) s.rows.push_back(lines[i] + "\n");
+        refuse(name + ": malformed shard line '" + shardLine + "'");
+    for (std::size_t i = comments + 1; i < lines.size(); ++i) s.rows.push_back(lines[i] + "\n");
     return s;
+}
+
+// Merged operability study: header as one shard 1/1, and the cell summary.
+void finishOperability(const MergeOptions& o, const std::vector<ShardFile>& files,
+                       const std::vector<const std::string*>& byCase) {
+    const ShardFile& first = files.front();
+    const std::vector<std::string> columns = csvFields(first.columns);
+    std::string text;
+    for (const auto& h : first.header) {
+        if (h.rfind("# shard: ", 0) == 0) continue;
+        text += h + "\n";
+    }
+    text += study::shardLine({1, 1}, {0, first.total}, first.total);
+    text += first.columns + "\n";
+    for (const auto* row : byCase) text += *row;
+    writeOutput(o.outFile, text);
+
+    // summary of the merged study, from the rows as written
+    const std::vector<std::string> metrics(columns.begin() + 4, columns.end() - 1);
+    study::Criterion crit;
+    try {
+        crit = study::parseCriterion(first.criterion, metrics, "# criterion");
+    } catch (const std::invalid_argument& e) {
+        refuse(first.name + ": " + e.what());
+    }
+    std::size_t kpiCol = 0;
+    for (std::size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == crit.kpi) kpiCol = i;
+    std::vector<study::CaseKpi> kpis;
+    for (const auto* row : byCase) {
+        const auto f = csvFields(row->substr(0, row->size() - 1));
+        study::CaseKpi k{std::stod(f[1]), std::stod(f[2]), std::nullopt};
+        if (f.back().empty()) k.kpi = std::stod(f[kpiCol]);
+        kpis.push_back(k);
+    }
+    std::cout << "Merged " << files.size() << " files, " << first.total << " cases of study "
+              << first.studyId << " into " << o.outFile << ":\n";
+    printCellSummary(std::cout, study::summariseCells(kpis, crit), crit);
+}
+
+// Merged sweep: the plain table the unsharded sweep writes (column line and rows).
+void finishSweep(const MergeOptions& o, const std::vector<ShardFile>& files,
+                 const std::vector<const std::string*>& byCase) {
+    const ShardFile& first = files.front();
+    std::string text = first.columns + "\n";
+    std::size_t failed = 0;
+    for (const auto* row : byCase) {
+        text += *row;
+        if (!row->ends_with(",ok\n")) ++failed;
+    }
+    writeOutput(o.outFile, text);
+    std::cout << "Merged " << files.size() << " files, " << first.total << " cases of sweep "
+              << first.studyId << " into " << o.outFile << " (" << failed << " failed)\n";
 }
 
 void execute(const MergeOptions& o) {
     std::vector<ShardFile> files;
     for (const auto& name : o.inputs) files.push_back(readShard(name));
     const ShardFile& first = files.front();
-    const std::vector<std::string> columns = csvFields(first.columns);
+    const std::size_t columnCount = csvFields(first.columns).size();
     std::vector<const std::string*> byCase(first.total, nullptr);
     std::vector<const std::string*> fileOf(first.total, nullptr);
     for (const auto& f : files) {
+        if (f.kind != first.kind)
+            refuse(f.name + ": a " + kindName(f.kind) + " shard, but " + first.name + " is " +
+                   (first.kind == StudyKind::kSweep ? "a sweep" : "an operability") +
+                   " shard (mixed studies)");
         if (f.studyId != first.studyId || f.definition != first.definition ||
-            f.columns != first.columns || f.criterion != first.criterion)
+            f.columns != first.columns || f.criterion != first.criterion || f.total != first.total)
             refuse(f.name + ": study " + f.studyId + " is not " + first.name + "'s study " +
                    first.studyId + " (mixed studies)");
         for (const auto& row : f.rows) {
@@ -108,7 +180,7 @@ void execute(const MergeOptions& o) {
             const std::string& c = fields[0];
             const auto r = std::from_chars(c.data(), c.data() + c.size(), k);
             if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() ||
-                fields.size() != columns.size())
+                fields.size() != columnCount)
                 refuse(f.name + ": malformed row '" + row.substr(0, row.size() - 1).substr(0, 80) +
                        "'");
             if (k >= first.total)
@@ -126,30 +198,10 @@ void execute(const MergeOptions& o) {
                    " is missing: no input file has it (gap; " + std::to_string(files.size()) +
                    " files read, first " + first.name + ")");
 
-    std::string text;
-    for (std::size_t i = 0; i < 4; ++i) text += first.header[i] + "\n";
-    text += "# shard: 1/1, cases [0, " + std::to_string(first.total) + ") of " +
-            std::to_string(first.total) + "\n";
-    text += first.columns + "\n";
-    for (const auto* row : byCase) text += *row;
-    writeOutput(o.outFile, text);
-
-    // summary of the merged study, from the rows as written
-    const std::vector<std::string> metrics(columns.begin() + 4, columns.end() - 1);
-    const Criterion crit = parseCriterion(first.criterion, metrics);
-    std::size_t kpiCol = 0;
-    for (std::size_t i = 0; i < columns.size(); ++i)
-        if (columns[i] == crit.kpi) kpiCol = i;
-    std::vector<CaseKpi> kpis;
-    for (const auto* row : byCase) {
-        const auto f = csvFields(row->substr(0, row->size() - 1));
-        CaseKpi k{f[1], f[2], std::nullopt};
-        if (f.back().empty()) k.kpi = std::stod(f[kpiCol]);
-        kpis.push_back(std::move(k));
-    }
-    std::cout << "Merged " << files.size() << " files, " << first.total << " cases of study "
-              << first.studyId << " into " << o.outFile << ":\n";
-    printCellSummary(std::cout, kpis, crit);
+    if (first.kind == StudyKind::kSweep)
+        finishSweep(o, files, byCase);
+    else
+        finishOperability(o, files, byCase);
     std::cout << std::flush;
     if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the summary to stdout");
 }
@@ -160,9 +212,10 @@ Command addMergeCommand(CLI::App& app) {
     auto opts = std::make_shared<MergeOptions>();
     auto* sub = app.add_subcommand(
         "merge",
-        "Join the --shard CSVs of one operability study; refuses gaps, duplicates and "
-        "mixed studies");
-    sub->add_option("inputs", opts->inputs, "Shard CSVs written by `operability --out`")
+        "Join the --shard CSVs of one operability study or one sweep; refuses gaps, duplicates "
+        "and mixed studies");
+    sub->add_option("inputs", opts->inputs,
+                    "Shard CSVs written by `operability --out` or `sweep --shard`")
         ->required()
         ->type_name("FILE...");
     sub->add_option("-o,--out", opts->outFile, "Merged CSV (identical to the unsharded run's)")

@@ -1,17 +1,12 @@
 #include "operability_command.h"
 
-#include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <sstream>
-#include <thread>
 
-#include "model/metrics.h"
-#include "model/simulation.h"
-#include "operability_study.h"
+#include "cell_table.h"
+#include "model/study/operability.h"
+#include "model/study/study_file.h"
 
 namespace heavelab::cli {
 namespace {
@@ -28,155 +23,82 @@ struct OperabilityOptions {
     bool quiet = false;
 };
 
-struct CaseResult {
-    MetricList metrics;
-    std::string error;  // empty = ok
-    bool solverFailure = false;
-};
-
-CaseResult runCase(const Params& p) {
-    CaseResult r;
-    try {
-        Simulation sim(p);
-        MetricsRecorder recorder(p);
-        sim.advanceTo(p[P::t_end], recorder);
-        r.metrics = recorder.metrics();
-    } catch (const SimulationError& e) {
-        r.error = "simulation failed at t = " + formatNumber(e.time()) + " s: " + e.what();
-        r.solverFailure = true;
-    } catch (const std::exception& e) {
-        r.error = e.what();
-    }
-    return r;
-}
-
 // Progress of the study on stderr: a redrawn count on a terminal, else a line per quarter.
+// Called by the runner one case at a time (study::RunControl::progress).
 class StudyProgress {
   public:
     StudyProgress(std::size_t total, bool quiet)
         : total_(total), quiet_(quiet), terminal_(stderrIsTerminal()) {}
-    void caseDone() {
+    void caseDone(std::size_t done) {
         if (quiet_ || total_ == 0) return;
-        std::lock_guard lock(mutex_);
-        ++done_;
         if (terminal_) {
-            std::fprintf(stderr, "\roperability: %zu/%zu cases", done_, total_);
-            if (done_ == total_) std::fputc('\n', stderr);
+            std::fprintf(stderr, "\roperability: %zu/%zu cases", done, total_);
+            if (done == total_) std::fputc('\n', stderr);
         } else {
-            const std::size_t quarter = done_ * 4 / total_;
+            const std::size_t quarter = done * 4 / total_;
             if (quarter != lastQuarter_) {
                 lastQuarter_ = quarter;
-                std::fprintf(stderr, "operability: %zu/%zu cases\n", done_, total_);
+                std::fprintf(stderr, "operability: %zu/%zu cases\n", done, total_);
             }
         }
         std::fflush(stderr);
     }
 
   private:
-    std::size_t total_, done_ = 0, lastQuarter_ = 0;
+    std::size_t total_, lastQuarter_ = 0;
     bool quiet_, terminal_;
-    std::mutex mutex_;
 };
-
-std::string rowText(const StudyCase& c, const CaseResult& r,
-                    const std::vector<std::string>& columns) {
-    std::string row = std::to_string(c.index) + "," + formatNumber(c.hs) + "," +
-                      formatNumber(c.tp) + "," + std::to_string(c.seed);
-    for (const auto& name : columns) {
-        row += ",";
-        for (const auto& [n, v] : r.metrics)
-            if (n == name) row += formatNumber(v);
-    }
-    row += "," + csvField(r.error) + "\n";
-    return row;
-}
 
 void execute(const OperabilityOptions& o) {
     Scenario sc = resolveScenario(o.source);
-    Study study;
-    study.base = sc.params;
-    study.base.set(P::heave_type, static_cast<double>(HeaveType::kJonswap));
-    study.hs = parseStudyAxis(o.hs, "--hs", paramSpec(P::Hs));
-    study.tp = parseStudyAxis(o.tp, "--tp", paramSpec(P::Tp));
-    if (o.seeds < 1 || o.seeds > 1000000)
-        throw CliError(ExitCode::kBadInput,
-                       "--seeds " + std::to_string(o.seeds) + ": must be in [1, 1000000]");
-    study.seeds = o.seeds;
-    const double lastSeed = study.base[P::seed] + static_cast<double>(o.seeds - 1);
-    if (lastSeed > paramSpec(P::seed).max)
-        throw CliError(ExitCode::kBadInput, "--seeds " + std::to_string(o.seeds) +
-                                                ": seed + N - 1 exceeds the largest seed " +
-                                                formatNumber(paramSpec(P::seed).max));
-    study.criterion = parseCriterion(o.criterion, study.metricColumns());
-    if (o.jobs < 0 || o.jobs > 1024)
-        throw CliError(ExitCode::kBadInput,
-                       "-j " + std::to_string(o.jobs) + ": must be in [0, 1024] (0 = all cores)");
-    const StudyShard shard = parseStudyShard(o.shard);
-    const std::size_t total = study.caseCount();
-    if (total > 100000000)
-        throw CliError(ExitCode::kBadInput, "--hs x --tp x --seeds gives " + std::to_string(total) +
-                                                " cases; at most 100000000");
-    // every parameter set is checked before any case runs; the static balance does not depend
-    // on the sea, so one probe Simulation checks it for all
+    study::OperabilityStudy st;
+    study::Shard shard;
     try {
-        for (double hs : study.hs)
-            for (double tp : study.tp) study.paramsFor({0, hs, tp, study.baseSeed()}).validate();
-        Simulation probe(study.paramsFor(study.at(0)));
+        st = study::makeOperabilityStudy(sc.params, sc.events,
+                                         {o.hs, o.tp, o.seeds, o.criterion});
+        if (o.jobs < 0 || o.jobs > 1024)
+            throw std::invalid_argument("-j " + std::to_string(o.jobs) +
+                                        ": must be in [0, 1024] (0 = all cores)");
+        shard = study::parseShard(o.shard, "--shard");
     } catch (const std::invalid_argument& e) {
         throw CliError(ExitCode::kBadInput, e.what());
     }
-    const CaseBlock block = shardBlock(total, shard);
+    const std::size_t total = st.caseCount();
+    const study::CaseRange block = study::shardRange(total, shard);
     // the output is opened before the runs, so an unwritable path fails at once
     std::unique_ptr<OutputFile> out = openOutput(o.outFile);
 
-    const std::size_t n = block.end - block.begin;
-    std::vector<CaseResult> results(n);
-    StudyProgress progress(n, o.quiet);
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t threads =
-        std::min<std::size_t>(o.jobs == 0 ? cores : static_cast<std::size_t>(o.jobs), n);
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-        for (std::size_t i = next++; i < n; i = next++) {
-            results[i] = runCase(study.paramsFor(study.at(block.begin + i)));
-            progress.caseDone();
-        }
-    };
-    std::vector<std::thread> workers;
-    for (std::size_t w = 1; w < threads; ++w) workers.emplace_back(work);
-    work();
-    for (auto& t : workers) t.join();
+    StudyProgress progress(block.size(), o.quiet);
+    study::RunControl control;
+    control.jobs = static_cast<unsigned>(o.jobs);
+    control.progress = [&](const study::Progress& p) { progress.caseDone(p.done); };
+    const auto results = study::runOperability(st, control, block);
 
-    const auto columns = study.metricColumns();
-    std::vector<CaseKpi> kpis;
     bool anySolverFailure = false, anyFailure = false;
-    if (out) out->stream() << studyCsvHeader(study, shard, block);
-    for (std::size_t i = 0; i < n; ++i) {
-        const StudyCase c = study.at(block.begin + i);
-        const CaseResult& r = results[i];
-        if (out) out->stream() << rowText(c, r, columns);
-        CaseKpi k{formatNumber(c.hs), formatNumber(c.tp), std::nullopt};
-        if (r.error.empty()) {
-            k.kpi = metricValue(r.metrics, study.criterion.kpi);
-        } else {
+    if (out) out->stream() << study::operabilityCsvHeader(st, shard, block);
+    for (const auto& r : results) {
+        if (out) out->stream() << study::operabilityCsvRow(st, r);
+        if (!r.result.ok()) {
             anyFailure = true;
-            anySolverFailure = anySolverFailure || r.solverFailure;
-            std::cerr << "heavelab-cli: case " << c.index << " (Hs " << k.hs << " m, Tp " << k.tp
-                      << " s, seed " << c.seed << "): " << r.error << '\n';
+            anySolverFailure = anySolverFailure || r.result.solverFailure;
+            std::cerr << "heavelab-cli: case " << r.c.index << " (Hs " << formatNumber(r.c.hs)
+                      << " m, Tp " << formatNumber(r.c.tp) << " s, seed " << r.c.seed
+                      << "): " << r.result.error << '\n';
         }
-        kpis.push_back(std::move(k));
     }
     if (out) commitOutput(*out);
 
     std::cout << "Operability of " << sc.id << " (JONSWAP, gamma "
-              << formatNumber(study.base[P::gamma]) << ", seeds " << study.baseSeed() << ".."
-              << study.baseSeed() + static_cast<std::uint64_t>(study.seeds - 1) << ", t_end "
-              << formatNumber(study.base[P::t_end]) << " s), study " << study.id();
+              << formatNumber(st.base[P::gamma]) << ", seeds " << st.baseSeed() << ".."
+              << st.baseSeed() + static_cast<std::uint64_t>(st.seeds - 1) << ", t_end "
+              << formatNumber(st.base[P::t_end]) << " s), study " << st.id();
     if (shard.count > 1)
         std::cout << ", shard " << shard.index << "/" << shard.count << " (cases [" << block.begin
                   << ", " << block.end << ") of " << total << ")";
     std::cout << ":\n";
-    printCellSummary(std::cout, kpis, study.criterion);
+    printCellSummary(std::cout, study::summariseCells(study::caseKpis(results, st.criterion),
+                                                      st.criterion),
+                     st.criterion);
     std::cout << std::flush;
     if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the summary to stdout");
     if (anyFailure)

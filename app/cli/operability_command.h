@@ -2,7 +2,8 @@
 // one CSV row per case (--out) and a per-cell summary (mean and worst of a KPI over the seeds,
 // pass/fail against --criterion) on stdout. Parallel on -j threads, each case its own
 // Simulation, results in case order whatever -j; --shard i/N runs one contiguous block of the
-// case list. Conventions (case order, seeds, shards, CSV) in operability_study.h.
+// case list. Conventions (case order, seeds, shards, CSV) in model/study/operability.h and
+// model/study/study_file.h; this file is the command's I/O only.
 #pragma once
 
 #include "cli_common.h"

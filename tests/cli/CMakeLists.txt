@@ -1,9 +1,9 @@
 # heavelab-cli tests (ctest label "cli"): the built executable is run as a user would run it,
-# and its files and messages are checked; sweep_grid is also unit-tested directly.
+# and its files and messages are checked.
 include(GoogleTest)
 
 add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_test.cpp
-               cli_info_test.cpp cli_freq_test.cpp cli_compare_test.cpp sweep_grid_test.cpp
+               cli_info_test.cpp cli_freq_test.cpp cli_compare_test.cpp
                cli_operability_test.cpp cli_hostile_test.cpp)
 target_link_libraries(heavelab_cli_tests PRIVATE heavelab_cli_core heavelab_model
                       nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -1,10 +1,13 @@
-// Unit tests of the sweep case list (app/cli/sweep_grid): SPEC parsing, order and shards.
+// Unit tests of the study engine (model/study): sweep axis SPEC parsing, case order, shards.
 #include <gtest/gtest.h>
 
-#include "cli/cli_common.h"
-#include "cli/sweep_grid.h"
+#include <stdexcept>
 
-namespace heavelab::cli {
+#include "model/study/axis.h"
+#include "model/study/shard.h"
+#include "model/study/sweep.h"
+
+namespace heavelab::study {
 namespace {
 
 TEST(SweepGrid, LinearLogAndListSpecs) {
@@ -27,7 +30,7 @@ TEST(SweepGrid, LinearLogAndListSpecs) {
 TEST(SweepGrid, RejectsMalformedSpecs) {
     for (const char* bad : {"k6", "=1,2", "k6=", "k6=1,,2", "k6=1:2", "k6=1:2:x", "k6=1:2:3:sqrt",
                             "k6=a:2:3", "k6=1:2:0", "k6=-1:2:3:log", "nosuch=1"})
-        EXPECT_THROW(parseSweepAxis(bad), CliError) << bad;
+        EXPECT_THROW(parseSweepAxis(bad), std::invalid_argument) << bad;
 }
 
 TEST(SweepGrid, CasesAreRowMajorFirstAxisOuter) {
@@ -54,7 +57,7 @@ TEST(SweepGrid, ShardsCoverTheCasesOnceInOrder) {
     EXPECT_EQ(parseShard("2/5").index, 2);
     EXPECT_EQ(parseShard("2/5").count, 5);
     for (const char* bad : {"0/3", "4/3", "1/0", "-1/3", "1", "a/b", "1/2/3", "/2", "1/"})
-        EXPECT_THROW(parseShard(bad), CliError) << bad;
+        EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
 }
 
 // Issue 7, defect 8: total * i overflowed 64 bits; the slices must stay exact for any i/N.
@@ -77,4 +80,4 @@ TEST(SweepGrid, ShardRangeIsExactForHugeIndices) {
 }
 
 }  // namespace
-}  // namespace heavelab::cli
+}  // namespace heavelab::study

@@ -1,0 +1,145 @@
+// Swept and numeric study axes; spacing and formats in axis.h.
+#include "axis.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "model/text_limits.h"
+#include "text_parse.h"
+
+namespace heavelab::study {
+namespace {
+
+using detail::parseFiniteDouble;
+using detail::parseWholeLong;
+using detail::split;
+using detail::trim;
+
+std::invalid_argument bad(const std::string& field, const std::string& text,
+                          const std::string& why) {
+    return std::invalid_argument(field + " '" + text + "': " + why);
+}
+
+}  // namespace
+
+std::vector<double> spacedValues(double a, double b, long n, bool log) {
+    std::vector<double> v;
+    for (long i = 0; i < n; ++i) {
+        const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
+        v.push_back(log ? std::exp(std::log(a) + f * (std::log(b) - std::log(a)))
+                        : a + f * (b - a));
+    }
+    // end points exactly as typed, not as rounded by exp/log
+    if (!v.empty()) v.front() = a;
+    if (n > 1) v.back() = b;
+    return v;
+}
+
+SweepAxis parseSweepAxis(const std::string& text, const std::string& field) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument(field + ": expected key=value, got '" +
+                                    shortenForMessage(text, kMessageFieldChars) + "'");
+    const std::string key = text.substr(0, eq);
+    const std::string spec = text.substr(eq + 1);
+    SweepAxis axis;
+    axis.spec = findParam(key);
+    if (axis.spec == nullptr)
+        throw bad(field, text, "unknown parameter '" + key + "' (heavelab-cli params lists them)");
+    if (spec.find(':') != std::string::npos) {
+        const auto parts = split(spec, ':');
+        const bool shapeOk = parts.size() == 3 || parts.size() == 4;
+        const auto pa = shapeOk ? parseFiniteDouble(trim(parts[0])) : std::nullopt;
+        const auto pb = shapeOk ? parseFiniteDouble(trim(parts[1])) : std::nullopt;
+        const auto pn = shapeOk ? parseWholeLong(trim(parts[2])) : std::nullopt;
+        if (!pa || !pb || !pn ||
+            (parts.size() == 4 && trim(parts[3]) != "log" && trim(parts[3]) != "lin"))
+            throw bad(field, text, "expected a:b:n, a:b:n:log or v1,v2,...");
+        const double a = pa.value(), b = pb.value();
+        const long n = pn.value();
+        if (n < 1) throw bad(field, text, "the number of values n must be at least 1");
+        if (static_cast<std::size_t>(n) > kMaxSweepCases)
+            throw bad(field, text,
+                      std::string("the number of values n must be at most ")
+                          .append(std::to_string(kMaxSweepCases)));
+        const bool log = parts.size() == 4 && trim(parts[3]) == "log";
+        if (log && (a <= 0 || b <= 0)) throw bad(field, text, "log spacing needs positive end points");
+        for (double v : spacedValues(a, b, n, log)) axis.values.push_back(formatValue(v));
+        return axis;
+    }
+    for (const auto& part : split(spec, ',')) {
+        const auto v = trim(part);
+        if (v.empty()) throw bad(field, text, "empty value in the list");
+        axis.values.push_back(v);
+    }
+    return axis;
+}
+
+SweepAxis rangeAxis(const ParamSpec& spec, double a, double b, long n, bool log) {
+    const std::string what = std::string(spec.key) + " range";
+    if (n < 1 || static_cast<std::size_t>(n) > kMaxSweepCases)
+        throw std::invalid_argument(what + ": the number of values " + std::to_string(n) +
+                                    " must be in [1, " + std::to_string(kMaxSweepCases) + "]");
+    if (!std::isfinite(a) || !std::isfinite(b))
+        throw std::invalid_argument(what + ": the end points must be finite numbers");
+    if (log && (a <= 0 || b <= 0))
+        throw std::invalid_argument(what + ": log spacing needs positive end points");
+    SweepAxis axis{&spec, {}};
+    for (double v : spacedValues(a, b, n, log)) axis.values.push_back(formatValue(v));
+    return axis;
+}
+
+void checkAxisValues(const SweepAxis& axis, const Params& base, const std::string& field,
+                     const std::string& text) {
+    for (const auto& v : axis.values) {
+        Params p = base;
+        try {
+            p.setFromString(axis.spec->key, v);
+        } catch (const std::invalid_argument& e) {
+            throw bad(field, text, e.what());
+        }
+    }
+}
+
+std::vector<double> parseNumberAxis(const std::string& text, const std::string& field,
+                                    const ParamSpec& spec) {
+    // appended, not "[" + str: GCC 12 -Wrestrict false positive
+    std::string range("[");
+    range.append(formatValue(spec.min)).append(", ").append(formatValue(spec.max)).append("] ");
+    range.append(spec.unit);
+    std::vector<double> values;
+    const auto colon = split(text, ':');
+    if (colon.size() == 3) {
+        const auto a = parseFiniteDouble(colon[0]);
+        const auto b = parseFiniteDouble(colon[1]);
+        const auto n = parseWholeLong(colon[2]);
+        if (!a || !b)
+            throw bad(field, text, "expected a:b:n with numbers a, b (allowed range " + range + ")");
+        if (!n || *n < 1 || *n > kMaxStudyAxisValues)
+            throw bad(field, text,
+                      "n must be a whole number in [1, " + std::to_string(kMaxStudyAxisValues) + "]");
+        if (*n == 1 && *a != *b) throw bad(field, text, "n = 1 needs a = b");
+        for (long i = 0; i < *n; ++i)
+            values.push_back(i == *n - 1 ? *b
+                                         : *a + (*b - *a) * static_cast<double>(i) /
+                                                    static_cast<double>(*n - 1));
+    } else if (colon.size() == 1) {
+        for (const auto& item : split(text, ',')) {
+            const auto v = parseFiniteDouble(item);
+            if (!v)
+                throw bad(field, text, "'" + item + "' is not a number (expected a:b:n or v1,v2,...)");
+            values.push_back(*v);
+        }
+        if (static_cast<long>(values.size()) > kMaxStudyAxisValues)
+            throw bad(field, text, "at most " + std::to_string(kMaxStudyAxisValues) + " values");
+    } else {
+        throw bad(field, text, "expected a:b:n or v1,v2,...");
+    }
+    for (double v : values)
+        if (!(v >= spec.min && v <= spec.max))
+            throw bad(field, text,
+                      "value " + formatValue(v) + " is outside the allowed range " + range);
+    return values;
+}
+
+}  // namespace heavelab::study
