@@ -20,8 +20,8 @@ struct MergeOptions {
 
 enum class StudyKind { kOperability, kSweep };
 
-const char* kindName(StudyKind k) {
-    return k == StudyKind::kSweep ? "sweep" : "operability";
+const char* withArticle(StudyKind k) {
+    return k == StudyKind::kSweep ? "a sweep" : "an operability";
 }
 
 // One shard file: its identity lines, column line and rows.
@@ -66,7 +66,7 @@ std::vector<std::string> csvFields(const std::string& line) {
 
 std::string after(const std::string& line, const std::string& prefix, const ShardFile& s) {
     if (line.rfind(prefix, 0) != 0)
-        refuse(s.name + ": not an " + kindName(s.kind) + " CSV (expected a line starting '" +
+        refuse(s.name + ": not " + withArticle(s.kind) + " CSV (expected a line starting '" +
                prefix + "', got '" + line.substr(0, 60) + "')");
     return line.substr(prefix.size());
 }
@@ -167,9 +167,8 @@ void execute(const MergeOptions& o) {
     std::vector<const std::string*> fileOf(first.total, nullptr);
     for (const auto& f : files) {
         if (f.kind != first.kind)
-            refuse(f.name + ": a " + kindName(f.kind) + " shard, but " + first.name + " is " +
-                   (first.kind == StudyKind::kSweep ? "a sweep" : "an operability") +
-                   " shard (mixed studies)");
+            refuse(f.name + ": " + withArticle(f.kind) + " shard, but " + first.name + " is " +
+                   withArticle(first.kind) + " shard (mixed studies)");
         if (f.studyId != first.studyId || f.definition != first.definition ||
             f.columns != first.columns || f.criterion != first.criterion || f.total != first.total)
             refuse(f.name + ": study " + f.studyId + " is not " + first.name + "'s study " +

@@ -291,8 +291,11 @@ TEST(CliSweepShards, ExtremeShardIndicesAreExact) {
                      "--shard", big + "/" + big},
                     tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
+    // after the 4 identity lines and the column line: the last of N slices holds the last case
     auto lines = splitLines(r.out);
-    ASSERT_EQ(lines.size(), 1u) << r.out;  // the last of N slices holds the last case
+    ASSERT_EQ(lines.size(), 6u) << r.out;
+    EXPECT_EQ(lines[3], "# shard: " + big + "/" + big + ", cases [2, 3) of 3");
+    lines.erase(lines.begin(), lines.begin() + 5);
     EXPECT_TRUE(lines[0].starts_with("2,3e+06,")) << lines[0];
     // i = ceil(2N/3): floor(3 (i-1) / N) = 1, floor(3 i / N) = 2, so exactly case 1
     r = runCli({"sweep", "--preset", "A3", "--t-end", "0.5", "-q", "--param", "k6=1e6,2e6,3e6",
@@ -300,6 +303,7 @@ TEST(CliSweepShards, ExtremeShardIndicesAreExact) {
                tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     lines = splitLines(r.out);
-    ASSERT_EQ(lines.size(), 1u) << r.out;
+    ASSERT_EQ(lines.size(), 6u) << r.out;
+    lines.erase(lines.begin(), lines.begin() + 5);
     EXPECT_TRUE(lines[0].starts_with("1,2e+06,")) << lines[0];
 }

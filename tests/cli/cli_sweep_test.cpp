@@ -1,4 +1,5 @@
-// `heavelab-cli sweep`: row order, metric columns, physics trend, shards and failing cases.
+// `heavelab-cli sweep`: row order, metric columns, physics trend, shards (identity header,
+// merge, GNU parallel, refusals) and failing cases.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -27,7 +28,7 @@ std::size_t column(const std::vector<std::string>& header, const std::string& na
     return 0;
 }
 
-TEST(CliSweep, FormationSweepRowsInOrderAndShardsConcatenate) {
+TEST(CliSweep, FormationSweepRowsInOrderAndShardsMergeToTheTable) {
     TempDir tmp;
     const auto full = tmp.path("full.csv");
     auto r = runCli(with(kK6Sweep, {"--jobs", "2", "--out", full.string()}), tmp);
@@ -61,17 +62,35 @@ TEST(CliSweep, FormationSweepRowsInOrderAndShardsConcatenate) {
         lastPp = v;
     }
 
-    // two shards (one on stdout, one to a file, with different job counts) concatenate
+    // two shards (one on stdout, one to a file, with different job counts): each opens with
+    // the study identity, their data rows concatenate to the table's, and merge joins them into
+    // the unsharded table byte for byte
     r = runCli(with(kK6Sweep, {"--shard", "1/2", "--quiet"}), tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
-    const std::string shard1 = r.out;
+    const auto s1 = tmp.path("s1.csv");
+    writeFile(s1, r.out);
     const auto s2 = tmp.path("s2.csv");
     r = runCli(with(kK6Sweep, {"--shard", "2/2", "--jobs", "1", "-q", "--out", s2.string()}),
                tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(countNewlines(shard1), 2);  // header + case 0
-    EXPECT_EQ(shard1 + readFile(s2), table);
+    const auto a = splitLines(readFile(s1));
+    const auto b = splitLines(readFile(s2));
+    ASSERT_EQ(a.size(), 6u);  // 4 identity lines, the column line, case 0
+    ASSERT_EQ(b.size(), 7u);  // ..., cases 1 and 2
+    EXPECT_EQ(a[0], "# heavelab-cli sweep 1");
+    EXPECT_EQ(a[1], b[1]);  // same study id
+    EXPECT_EQ(a[3], "# shard: 1/2, cases [0, 1) of 3");
+    EXPECT_EQ(b[3], "# shard: 2/2, cases [1, 3) of 3");
+    EXPECT_EQ(a[4], lines[0]);
+    EXPECT_EQ(b[4], lines[0]);
+    EXPECT_EQ((std::vector<std::string>{a[5], b[5], b[6]}),
+              (std::vector<std::string>{lines[1], lines[2], lines[3]}));
+    const auto merged = tmp.path("merged.csv");
+    r = runCli({"merge", s2.string(), s1.string(), "-o", merged.string()}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readFile(merged), table);
+    EXPECT_NE(r.out.find("3 cases of sweep"), std::string::npos) << r.out;
 }
 
 TEST(CliSweep, RowEqualsTheMetricsOfTheSameRun) {
@@ -116,8 +135,10 @@ TEST(CliSweep, TwoParameterGridIsRowMajorWithGlobalIndicesPerShard) {
                            "--shard", "2/3", "--header"},
                           tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    const auto lines = splitLines(r.out);
-    ASSERT_EQ(lines.size(), 3u) << r.out;
+    auto lines = splitLines(r.out);
+    ASSERT_EQ(lines.size(), 7u) << r.out;  // 4 identity lines first
+    EXPECT_EQ(lines[3], "# shard: 2/3, cases [2, 4) of 6");
+    lines.erase(lines.begin(), lines.begin() + 4);
     EXPECT_TRUE(lines[0].starts_with("case,k6,heave_amp,bit_mean_kN,")) << lines[0];
     const auto a = splitCsv(lines[1]);
     const auto b = splitCsv(lines[2]);
