@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(heavelab_model_bench model_bench.cpp)
 target_link_libraries(heavelab_model_bench PRIVATE heavelab_model benchmark::benchmark)
 heavelab_warnings(heavelab_model_bench)
+
+# Issue 9: the study runner's scaling, 8 A3 cases with 1 and 2 jobs.
+add_executable(heavelab_study_bench study_bench.cpp)
+target_link_libraries(heavelab_study_bench PRIVATE heavelab_model benchmark::benchmark)
+heavelab_warnings(heavelab_study_bench)
