@@ -91,7 +91,9 @@ struct OperabilityCaseResult {
     StudyCase c;
     CaseResult result;
 };
-// Runs the cases of `range` (shardRange; default all) with runCases; onResult as in runSweep.
+// Runs the cases of `range` (shardRange, or {0, caseCount()} for all) with runCases; onResult
+// and progress as in runSweep (Progress::index range-relative). Returns the finished cases in
+// case order (all of them unless cancelled; *summary says how many).
 std::vector<OperabilityCaseResult> runOperability(
     const OperabilityStudy& study, const RunControl& control, CaseRange range,
     const std::function<void(const OperabilityCaseResult&)>& onResult = {},

@@ -76,7 +76,8 @@ struct SweepRun {
 // Runs the cases of `range` (default: all; shardRange gives a shard's) with runCases. onResult
 // (may be empty) is called on the calling thread in case order, as each result becomes
 // available in order (runCases' deliver); the same results are also returned. Safe to call from
-// a GUI's worker thread; see RunControl for progress and cancel.
+// a GUI's worker thread; see RunControl for progress and cancel. Progress counts the cases of
+// `range` (Progress::index is range-relative: the case is range.begin + index).
 SweepRun runSweep(const Sweep& sweep, const RunControl& control, CaseRange range,
                   const std::function<void(const SweepCaseResult&)>& onResult = {});
 SweepRun runSweep(const Sweep& sweep, const RunControl& control);
