@@ -54,8 +54,7 @@ void execute(const OperabilityOptions& o) {
     study::OperabilityStudy st;
     study::Shard shard;
     try {
-        st = study::makeOperabilityStudy(sc.params, sc.events,
-                                         {o.hs, o.tp, o.seeds, o.criterion});
+        st = study::makeOperabilityStudy(sc.params, sc.events, {o.hs, o.tp, o.seeds, o.criterion});
         if (o.jobs < 0 || o.jobs > 1024)
             throw std::invalid_argument("-j " + std::to_string(o.jobs) +
                                         ": must be in [0, 1024] (0 = all cores)");
@@ -96,8 +95,8 @@ void execute(const OperabilityOptions& o) {
         std::cout << ", shard " << shard.index << "/" << shard.count << " (cases [" << block.begin
                   << ", " << block.end << ") of " << total << ")";
     std::cout << ":\n";
-    printCellSummary(std::cout, study::summariseCells(study::caseKpis(results, st.criterion),
-                                                      st.criterion),
+    printCellSummary(std::cout,
+                     study::summariseCells(study::caseKpis(results, st.criterion), st.criterion),
                      st.criterion);
     std::cout << std::flush;
     if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the summary to stdout");

@@ -16,7 +16,7 @@ namespace {
 struct SweepOptions {
     ScenarioOptions source;
     std::vector<std::string> params;
-    unsigned jobs = 0;  // 0 = all cores
+    unsigned jobs = 0;                 // 0 = all cores
     std::optional<std::string> shard;  // given: the output carries the study identity
     std::string outFile;
     bool header = false;

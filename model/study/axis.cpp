@@ -63,7 +63,8 @@ SweepAxis parseSweepAxis(const std::string& text, const std::string& field) {
                       std::string("the number of values n must be at most ")
                           .append(std::to_string(kMaxSweepCases)));
         const bool log = parts.size() == 4 && trim(parts[3]) == "log";
-        if (log && (a <= 0 || b <= 0)) throw bad(field, text, "log spacing needs positive end points");
+        if (log && (a <= 0 || b <= 0))
+            throw bad(field, text, "log spacing needs positive end points");
         for (double v : spacedValues(a, b, n, log)) axis.values.push_back(formatValue(v));
         return axis;
     }
@@ -114,10 +115,12 @@ std::vector<double> parseNumberAxis(const std::string& text, const std::string& 
         const auto b = parseFiniteDouble(colon[1]);
         const auto n = parseWholeLong(colon[2]);
         if (!a || !b)
-            throw bad(field, text, "expected a:b:n with numbers a, b (allowed range " + range + ")");
-        if (!n || *n < 1 || *n > kMaxStudyAxisValues)
             throw bad(field, text,
-                      "n must be a whole number in [1, " + std::to_string(kMaxStudyAxisValues) + "]");
+                      "expected a:b:n with numbers a, b (allowed range " + range + ")");
+        if (!n || *n < 1 || *n > kMaxStudyAxisValues)
+            throw bad(
+                field, text,
+                "n must be a whole number in [1, " + std::to_string(kMaxStudyAxisValues) + "]");
         if (*n == 1 && *a != *b) throw bad(field, text, "n = 1 needs a = b");
         for (long i = 0; i < *n; ++i)
             values.push_back(i == *n - 1 ? *b
@@ -127,7 +130,8 @@ std::vector<double> parseNumberAxis(const std::string& text, const std::string& 
         for (const auto& item : split(text, ',')) {
             const auto v = parseFiniteDouble(item);
             if (!v)
-                throw bad(field, text, "'" + item + "' is not a number (expected a:b:n or v1,v2,...)");
+                throw bad(field, text,
+                          "'" + item + "' is not a number (expected a:b:n or v1,v2,...)");
             values.push_back(*v);
         }
         if (static_cast<long>(values.size()) > kMaxStudyAxisValues)

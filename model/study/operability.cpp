@@ -7,12 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "axis.h"
 #include "model/metrics.h"
 #include "model/scenario.h"
 #include "model/simulation.h"
 #include "study_file.h"
 #include "text_parse.h"
-#include "axis.h"
 
 namespace heavelab::study {
 
@@ -80,7 +80,9 @@ std::string OperabilityStudy::definitionLine() const {
     return j.dump();
 }
 
-std::string OperabilityStudy::id() const { return fnv1a64Hex(definitionLine()); }
+std::string OperabilityStudy::id() const {
+    return fnv1a64Hex(definitionLine());
+}
 
 std::vector<std::string> OperabilityStudy::metricColumns() const {
     return metricNames(base.flag(P::sub_on));

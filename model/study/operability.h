@@ -70,9 +70,9 @@ struct OperabilityStudy {
 
 // What a study is made of, as typed (CLI flags or GUI fields).
 struct OperabilityRequest {
-    std::string hs;         // "a:b:n" or "v1,v2,..." (m)
-    std::string tp;         // the same (s)
-    long seeds = 1;         // [1, kMaxSeeds], and seed + seeds - 1 within the seed range
+    std::string hs;  // "a:b:n" or "v1,v2,..." (m)
+    std::string tp;  // the same (s)
+    long seeds = 1;  // [1, kMaxSeeds], and seed + seeds - 1 within the seed range
     std::string criterion = "bit_pp_kN<=10";
 };
 // Field names used in messages (the CLI's flags by default; a GUI passes its labels).
@@ -114,7 +114,7 @@ struct CellSummary {
     std::size_t failedRuns = 0;  // cases without a KPI
     std::optional<double> mean;  // over the runs that worked; absent if none did
     std::optional<double> worst;
-    bool pass = false;           // no failed run and worst passes
+    bool pass = false;             // no failed run and worst passes
     std::optional<double> margin;  // criterion.margin(worst); absent if no run worked
 };
 // Cells in case order (Hs outer, Tp inner): the runs of consecutive cases with equal (hs, tp).

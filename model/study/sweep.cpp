@@ -47,7 +47,8 @@ std::vector<std::size_t> caseCoordinates(const std::vector<SweepAxis>& axes, std
 Params Sweep::paramsFor(std::size_t index) const {
     Params p = base;
     const auto c = coordinates(index);
-    for (std::size_t k = 0; k < axes.size(); ++k) p.setFromString(axes[k].spec->key, axes[k].values[c[k]]);
+    for (std::size_t k = 0; k < axes.size(); ++k)
+        p.setFromString(axes[k].spec->key, axes[k].values[c[k]]);
     return p;
 }
 
@@ -87,9 +88,13 @@ std::string Sweep::definitionLine() const {
     return j.dump();
 }
 
-std::string Sweep::id() const { return fnv1a64Hex(definitionLine()); }
+std::string Sweep::id() const {
+    return fnv1a64Hex(definitionLine());
+}
 
-std::vector<std::string> Sweep::metricColumns() const { return metricNames(true); }
+std::vector<std::string> Sweep::metricColumns() const {
+    return metricNames(true);
+}
 
 void checkSweep(const Sweep& sweep, const std::string& field) {
     if (sweep.axes.empty()) throw std::invalid_argument(field + ": no parameter to sweep");

@@ -29,9 +29,9 @@ std::size_t caseCount(const std::vector<SweepAxis>& axes);
 std::vector<std::size_t> caseCoordinates(const std::vector<SweepAxis>& axes, std::size_t index);
 
 struct Sweep {
-    Params base;                       // the resolved scenario's parameters
+    Params base;                        // the resolved scenario's parameters
     std::vector<ScenarioEvent> events;  // its timed events (empty for most scenarios)
-    std::vector<SweepAxis> axes;       // 1..kMaxSweepAxes, distinct keys
+    std::vector<SweepAxis> axes;        // 1..kMaxSweepAxes, distinct keys
 
     std::size_t caseCount() const { return study::caseCount(axes); }
     std::vector<std::size_t> coordinates(std::size_t index) const {
@@ -59,11 +59,11 @@ void checkSweep(const Sweep& sweep, const std::string& field = "sweep");
 
 // One finished case with the values that define it.
 struct SweepCaseResult {
-    std::size_t index = 0;                // global case index
+    std::size_t index = 0;                 // global case index
     std::vector<std::size_t> coordinates;  // value index per axis
-    std::vector<double> values;           // the swept parameters' values (SI; choice = index)
-    std::vector<std::string> valueTexts;  // the same as table text (choice names as names)
-    CaseResult result;                    // metrics or error
+    std::vector<double> values;            // the swept parameters' values (SI; choice = index)
+    std::vector<std::string> valueTexts;   // the same as table text (choice names as names)
+    CaseResult result;                     // metrics or error
 };
 
 // Runs case `index` (never throws for a bad case: a refused value is the case's error).

@@ -27,7 +27,8 @@ std::vector<std::string> split(const std::string& text, char sep) {
     std::size_t start = 0;
     for (;;) {
         const auto pos = text.find(sep, start);
-        out.push_back(text.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
+        out.push_back(
+            text.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
         if (pos == std::string::npos) return out;
         start = pos + 1;
     }

@@ -67,7 +67,12 @@ void BM_Sweep8xA3_300s(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Sweep8xA3_300s)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Repetitions(5)
-    ->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK(BM_Sweep8xA3_300s)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -17,9 +17,17 @@ namespace heavelab::cli::test {
 namespace {
 
 // 6 short cases of A1 (20 s, window [10, 20) s): k6 outer (3 values), heave_amp inner (2)
-const std::vector<std::string> kSweep{"sweep",   "--preset",  "A1",        "--param",
-                                      "k6=3.6e5:3.6e6:3:log", "--param", "heave_amp=0.3,0.6",
-                                      "--t-end", "20",        "--set",     "t_win0=10",
+const std::vector<std::string> kSweep{"sweep",
+                                      "--preset",
+                                      "A1",
+                                      "--param",
+                                      "k6=3.6e5:3.6e6:3:log",
+                                      "--param",
+                                      "heave_amp=0.3,0.6",
+                                      "--t-end",
+                                      "20",
+                                      "--set",
+                                      "t_win0=10",
                                       "-q"};
 
 std::vector<std::string> with(std::vector<std::string> base, std::vector<std::string> more) {
@@ -51,8 +59,7 @@ TEST(CliSweepShard, ShardOpensWithTheStudyIdentity) {
     ASSERT_TRUE(lines[1].starts_with("# study: "));
     ASSERT_TRUE(lines[2].starts_with("# definition: {"));
     EXPECT_EQ(lines[1].substr(9), fnv(lines[2].substr(14)));
-    EXPECT_NE(lines[2].find("\"axes\":[{\"key\":\"k6\",\"values\":[\"360000\","),
-              std::string::npos)
+    EXPECT_NE(lines[2].find("\"axes\":[{\"key\":\"k6\",\"values\":[\"360000\","), std::string::npos)
         << lines[2];
     EXPECT_EQ(lines[3], "# shard: 2/4, cases [1, 3) of 6");
     EXPECT_TRUE(lines[4].starts_with("case,k6,heave_amp,bit_mean_kN,")) << lines[4];
@@ -60,19 +67,19 @@ TEST(CliSweepShard, ShardOpensWithTheStudyIdentity) {
     EXPECT_TRUE(lines[6].starts_with("2,1138419.")) << lines[6];
 
     // the definition holds values as the table writes them: 3.6e5 and 360000 are one study
-    const auto a = runCli({"sweep", "--preset", "A1", "--param", "k6=3.6e5", "--t-end", "1", "-q",
-                           "--shard", "1/1"},
-                          tmp);
-    const auto b = runCli({"sweep", "--preset", "A1", "--param", "k6=360000", "--t-end", "1", "-q",
-                           "--shard", "1/1"},
-                          tmp);
+    const auto a = runCli(
+        {"sweep", "--preset", "A1", "--param", "k6=3.6e5", "--t-end", "1", "-q", "--shard", "1/1"},
+        tmp);
+    const auto b = runCli(
+        {"sweep", "--preset", "A1", "--param", "k6=360000", "--t-end", "1", "-q", "--shard", "1/1"},
+        tmp);
     ASSERT_EQ(a.exitCode, 0) << a.err;
     ASSERT_EQ(b.exitCode, 0) << b.err;
     EXPECT_EQ(splitLines(a.out)[1], splitLines(b.out)[1]);
     // another t_end is another study
-    const auto c = runCli({"sweep", "--preset", "A1", "--param", "k6=360000", "--t-end", "2", "-q",
-                           "--shard", "1/1"},
-                          tmp);
+    const auto c = runCli(
+        {"sweep", "--preset", "A1", "--param", "k6=360000", "--t-end", "2", "-q", "--shard", "1/1"},
+        tmp);
     ASSERT_EQ(c.exitCode, 0) << c.err;
     EXPECT_NE(splitLines(a.out)[1], splitLines(c.out)[1]);
 }
@@ -148,10 +155,12 @@ TEST(CliSweepShard, MergeRefusesGapsDuplicatesAndMixedStudies) {
                      tmp)
                   .exitCode,
               0);
-    expectRefusal({"merge", parts[0], op, "-o", out},
-                  op + ": an operability shard, but " + parts[0] + " is a sweep shard (mixed studies)");
-    expectRefusal({"merge", op, parts[0], "-o", out},
-                  parts[0] + ": a sweep shard, but " + op + " is an operability shard (mixed studies)");
+    expectRefusal(
+        {"merge", parts[0], op, "-o", out},
+        op + ": an operability shard, but " + parts[0] + " is a sweep shard (mixed studies)");
+    expectRefusal(
+        {"merge", op, parts[0], "-o", out},
+        parts[0] + ": a sweep shard, but " + op + " is an operability shard (mixed studies)");
     // an unsharded sweep table has no identity: not mergeable
     const auto plain = tmp.path("plain.csv").string();
     ASSERT_EQ(runCli(with(kSweep, {"--out", plain}), tmp).exitCode, 0);
