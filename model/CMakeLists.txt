@@ -20,6 +20,14 @@ add_library(heavelab_model STATIC
   text_limits.cpp
   output_file.cpp
   huge_page_allocator.cpp
+  study/text_parse.cpp
+  study/axis.cpp
+  study/shard.cpp
+  study/case_run.cpp
+  study/runner.cpp
+  study/sweep.cpp
+  study/operability.cpp
+  study/study_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # CVODE linked statically where the static libraries exist (speed, issue 9): its calls into the
