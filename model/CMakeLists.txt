@@ -8,6 +8,10 @@ add_library(heavelab_model STATIC
   cvode_integrator.cpp
   simulation.cpp
   events.cpp
+  faults.cpp
+  wob_setpoint.cpp
+  rig_instruments.cpp
+  scoring.cpp
   metrics.cpp
   plausibility.cpp
   modal.cpp

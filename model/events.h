@@ -23,10 +23,16 @@
 
 namespace heavelab {
 
+// Who made an event: the exercise / instructor (faults, sea changes) or the trainee (an action
+// the driller took: scenario files mark it "by": "trainee"; scoring.h measures reactions with
+// them). The model applies both alike.
+enum class EventSource { kInstructor, kTrainee };
+
 struct ScenarioEvent {
     double t = 0;                               // s, in [0, t_end]
     std::vector<std::pair<P, double>> set;      // keys and values as in the model section
     std::string label;                          // optional, for the instructor and the debrief
+    EventSource by{};                           // kInstructor unless the file says "trainee"
 
     bool operator==(const ScenarioEvent& o) const = default;
 };

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,6 +23,7 @@
 
 #include "events.h"
 #include "params.h"
+#include "scoring.h"
 
 namespace heavelab {
 
@@ -41,6 +43,8 @@ struct Scenario {
     // in time order; empty for schema version 1. The {} keeps Scenario{id, title, desc, params}
     // free of -Wmissing-field-initializers
     std::vector<ScenarioEvent> events{};
+    // schema version 2 only: how the run is assessed (scoring.h); absent = not an exercise
+    std::optional<ScoringConfig> scoring{};
 };
 
 // Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.
@@ -55,5 +59,14 @@ void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& pat
 // Presets of spec section 11, shipped as resources/scenarios/*.json and compiled in.
 std::span<const Scenario> presets();
 const Scenario& presetById(std::string_view id);  // throws std::invalid_argument listing ids
+
+// Training exercises (issue 10), shipped as resources/exercises/*.json and compiled in: events
+// (faults) and a scoring section, no trainee actions. In id order; id, title and description
+// make the menu.
+std::span<const Scenario> exercises();
+const Scenario& exerciseById(std::string_view id);  // throws std::invalid_argument listing ids
+// The same exercise with the right reactions as trainee events (resources/exercises/answers/):
+// the model answer for the debrief and the reference score.
+const Scenario& exerciseAnswerById(std::string_view id);
 
 }  // namespace heavelab

@@ -362,6 +362,58 @@ SolverStats Simulation::stats() const {
     return s;
 }
 
+// Snapshots (issue 10): CVODE's history cannot be copied, so a snapshot restarts it at the
+// snapshot instant here as well; original and restored then share a fresh solver start.
+SimulationSnapshot Simulation::snapshot() {
+    auto& m = *impl_;
+    if (m.failed)
+        throw SimulationError("cannot snapshot a run that stopped after a solver failure at t = " +
+                                  timeText(m.t),
+                              m.t);
+    if (m.k >= 0) {
+        m.integ.reinit(m.t, m.x.data());
+        ++m.reinits;
+    }
+    SimulationSnapshot s;
+    s.params = m.params;
+    s.constants = m.c;
+    s.heave = m.heave;
+    s.x = m.x;
+    s.t = m.t;
+    s.k = m.k;
+    s.contact = m.contact;
+    s.schedule = m.schedule;
+    s.roots = m.roots;
+    s.liftOffs = m.liftOffs;
+    s.touchDowns = m.touchDowns;
+    s.reinits = m.reinits;
+    s.rootsThisSecond = m.rootsThisSecond;
+    s.rootWindowStart = m.rootWindowStart;
+    return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+    auto& m = *impl_;
+    m.params = s.params;
+    m.c = s.constants;
+    m.heave = s.heave;
+    m.x = s.x;
+    m.t = s.t;
+    m.k = s.k;
+    m.contact = s.contact;
+    m.failed = false;
+    m.schedule = s.schedule;
+    m.roots = s.roots;
+    m.liftOffs = s.liftOffs;
+    m.touchDowns = s.touchDowns;
+    m.reinits = s.reinits;
+    m.rootsThisSecond = s.rootsThisSecond;
+    m.rootWindowStart = s.rootWindowStart;
+    // init (not reinit): the tolerances and max step are the snapshot's, whatever this object ran
+    // with; CVodeReInit + the same settings is the fresh start the original made at s.t
+    m.integ.init(s.k >= 0 ? s.t : 0.0, s.x.data(), settingsOf(s.params));
+}
+
 void runToEnd(const Params& params, SampleSink& sink) {
     Simulation sim(params);
     sim.advanceTo(params[P::t_end], sink);

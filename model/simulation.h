@@ -12,6 +12,7 @@
 #include <string>
 
 #include "events.h"
+#include "heave.h"
 #include "model_setup.h"
 #include "params.h"
 #include "signals.h"
@@ -44,6 +45,28 @@ enum class EditEffect {
     kNone,        // nothing changed
     kContinued,   // integration continues from the current state with the new constants
     kRestarted    // static balance changed (depths, bit weight, masses, sub...): restarted at t = 0
+};
+
+// Everything the future of a run depends on (issue 10: snapshots and backtrack), by value: the
+// parameters and their resolved constants, the sea with its cross-fade layers, the full state
+// at the last emitted sample, its time and index, the contact flag, the event schedule with its
+// cursor and the contact-guard counters. CVODE's step history is deliberately not in it (it
+// cannot be copied): Simulation::snapshot() re-initialises CVODE at the snapshot time in the
+// original run too, so the original and every restored copy continue from the same fresh
+// solver start with bit-identical state, hence bit-identical samples (model/README.md).
+// Copyable across threads (a value type like Params); restore it into any Simulation.
+struct SimulationSnapshot {
+    Params params;
+    ModelConstants constants;
+    HeaveInput heave;
+    StateArray x{};            // state at t (x1, x2 the analytic heave)
+    double t = 0;              // s, time of the last emitted sample
+    long k = -1;               // index of the last emitted sample (-1: nothing emitted yet)
+    bool contact = true;
+    EventSchedule schedule;    // with its cursor: events not yet applied are still pending
+    long roots = 0, liftOffs = 0, touchDowns = 0, reinits = 0;  // SolverStats counters
+    long rootsThisSecond = 0;  // chattering guard (spec 13.2 / architecture notes)
+    double rootWindowStart = 0;
 };
 
 class Simulation {
@@ -81,6 +104,17 @@ public:
     // such schedules up front). Setting a schedule mid-run re-initialises CVODE at time().
     void setEventSchedule(EventSchedule schedule);
     const EventSchedule& eventSchedule() const;
+
+    // Snapshot at time() (issue 10). Not const: CVODE is re-initialised at time() with the
+    // snapshot's state (as a continued live edit does), so this run and any restore of the
+    // snapshot continue identically. Before the first sample (sampleIndex() == -1) nothing is
+    // re-initialised (the solver is fresh anyway). Throws SimulationError on a failed run.
+    SimulationSnapshot snapshot();
+    // Continue from a snapshot (of this or any other Simulation): the run becomes exactly the
+    // snapshotted one and its next advanceTo emits the samples the original emits after the
+    // snapshot, bit for bit. Clears a failure. Solver statistics (steps, RHS calls, ...) count
+    // from the restore; the event and contact counters are the snapshot's.
+    void restore(const SimulationSnapshot& snap);
 
     double time() const;                 // time of the last emitted sample, s
     long sampleIndex() const;            // k of the last emitted sample (-1 before the first)

@@ -1,4 +1,8 @@
-# Writes OUT: a C++ file defining heavelab::detail::presetFiles() with the text of each DIR/*.json.
+# Writes OUT: a C++ file defining heavelab::detail::FUNC() (default presetFiles) with the text of
+# each DIR/*.json.
+if(NOT DEFINED FUNC)
+  set(FUNC presetFiles)
+endif()
 set(_body "")
 file(GLOB FILES ${DIR}/*.json)
 list(SORT FILES)
@@ -7,12 +11,12 @@ foreach(f IN LISTS FILES)
   get_filename_component(_name ${f} NAME)
   string(APPEND _body "    {\"${_name}\", R\"hljson(${_txt})hljson\"},\n")
 endforeach()
-file(WRITE ${OUT} "// Generated from resources/scenarios/*.json by embed_scenarios.cmake. Do not edit.
+file(WRITE ${OUT} "// Generated from ${DIR}/*.json by embed_scenarios.cmake. Do not edit.
 #include <string_view>
 #include <utility>
 #include <vector>
 namespace heavelab::detail {
-const std::vector<std::pair<std::string_view, std::string_view>>& presetFiles() {
+const std::vector<std::pair<std::string_view, std::string_view>>& ${FUNC}() {
   static const std::vector<std::pair<std::string_view, std::string_view>> files{
 ${_body}  };
   return files;
