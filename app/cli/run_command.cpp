@@ -12,6 +12,7 @@
 #include "model/csv_writer.h"
 #include "model/metrics.h"
 #include "model/output_file.h"
+#include "model/scoring.h"
 #include "model/simulation.h"
 #include "model/text_limits.h"
 #include "progress.h"
@@ -29,6 +30,8 @@ struct RunOptions {
     std::string csvFile;
     std::string metricsFile;
     std::string saveScenarioFile;
+    bool score = false;      // --score: assess the run (scoring.h), JSON to stdout or --score-out
+    std::string scoreFile;   // --score-out (implies --score)
     bool stats = false;
     bool quiet = false;
 };
@@ -36,10 +39,15 @@ struct RunOptions {
 // Feeds every sample to the CSV writer (if any) and the metrics recorder.
 class TeeSink : public SampleSink {
 public:
-    TeeSink(SampleSink* csv, SampleSink& metrics) : csv_(csv), metrics_(metrics) {}
+    TeeSink(SampleSink* csv, SampleSink& metrics, Scorer* scorer)
+        : csv_(csv), metrics_(metrics), scorer_(scorer) {}
     void onSample(const Sample& s) override {
         if (csv_ != nullptr) csv_->onSample(s);
         metrics_.onSample(s);
+        if (scorer_ != nullptr) scorer_->onSample(s);
+    }
+    void onScheduledEvent(const ScenarioEvent& e, double t) override {
+        if (scorer_ != nullptr) scorer_->onEvent(e, t);
     }
     void onEvent(const ContactEvent& e) override {
         if (csv_ != nullptr) csv_->onEvent(e);
@@ -48,6 +56,7 @@ public:
 private:
     SampleSink* csv_;
     SampleSink& metrics_;
+    Scorer* scorer_;
 };
 
 nlohmann::ordered_json metricsJson(const MetricList& metrics) {
@@ -74,10 +83,16 @@ double chunkEnd(long chunk, long samplesPerChunk, double dtOut, double tEnd) {
 }
 
 void execute(const RunOptions& o) {
-    // metrics go to stdout unless --metrics names a file, so stdout counts as an output then
+    // metrics go to stdout unless --metrics names a file, so stdout counts as an output then;
+    // with --score and no --score-out the score takes stdout and metrics need --metrics FILE
+    const bool score = o.score || !o.scoreFile.empty();
+    const std::string scorePath = score ? (o.scoreFile.empty() ? "-" : o.scoreFile) : "";
+    const std::string metricsPath =
+        !o.metricsFile.empty() ? o.metricsFile : (scorePath == "-" ? "" : "-");
     checkDistinctPaths({{"--scenario", o.source.scenarioFile, false},
                         {"--csv", o.csvFile, true},
-                        {"--metrics", o.metricsFile.empty() ? "-" : o.metricsFile, true},
+                        {"--metrics", metricsPath, true},
+                        {"--score-out", scorePath, true},
                         {"--save-scenario", o.saveScenarioFile, true}});
     Scenario sc = resolveScenario(o.source);
     const Params& p = sc.params;
@@ -90,12 +105,15 @@ void execute(const RunOptions& o) {
 
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<MetricsRecorder> recorder;
+    std::unique_ptr<Scorer> scorer;
     try {
         // --set / --t-end came after the file's own checks: the events must still fit
         validateEvents(p, sc.events);
         sim = std::make_unique<Simulation>(p);
         sim->setEventSchedule(EventSchedule(sc.events));
         recorder = std::make_unique<MetricsRecorder>(p);  // refuses a window it cannot keep
+        // a scenario without a "scoring" section is scored by the default rules
+        if (score) scorer = std::make_unique<Scorer>(sc.scoring.value_or(ScoringConfig{}), p, sc.events);
     } catch (const std::invalid_argument& e) {  // includes BalanceError
         throw CliError(ExitCode::kBadInput, e.what());
     }
@@ -105,9 +123,9 @@ void execute(const RunOptions& o) {
     std::unique_ptr<OutputFile> csvFile = openOutput(o.csvFile);
     std::unique_ptr<CsvSink> csv;
     if (csvFile) csv = std::make_unique<CsvSink>(csvFile->stream());
-    std::unique_ptr<OutputFile> metricsFile =
-        openOutput(o.metricsFile.empty() ? "-" : o.metricsFile);
-    TeeSink sink(csv.get(), *recorder);
+    std::unique_ptr<OutputFile> metricsFile = openOutput(metricsPath);
+    std::unique_ptr<OutputFile> scoreFile = openOutput(scorePath);
+    TeeSink sink(csv.get(), *recorder, scorer.get());
 
     const double tEnd = p[P::t_end];
     const double dtOut = p[P::dt_out];
@@ -133,8 +151,14 @@ void execute(const RunOptions& o) {
 
     if (csvFile) commitOutput(*csvFile);
     // NaN metrics (empty window) are written as null
-    metricsFile->stream() << metricsJson(recorder->metrics()).dump(2) << "\n";
-    commitOutput(*metricsFile);
+    if (metricsFile) {
+        metricsFile->stream() << metricsJson(recorder->metrics()).dump(2) << "\n";
+        commitOutput(*metricsFile);
+    }
+    if (scoreFile) {
+        scoreFile->stream() << scoreReportToJson(scorer->report());
+        commitOutput(*scoreFile);
+    }
 }
 
 }  // namespace
@@ -153,9 +177,16 @@ Command addRunCommand(CLI::App& app) {
     sub->add_option("--save-scenario", opts->saveScenarioFile,
                     "Write the fully resolved scenario (every key) that reproduces this run")
         ->type_name("FILE");
+    sub->add_flag("--score", opts->score,
+                  "Score the run (the scenario's \"scoring\" section, else the default rules): "
+                  "JSON {\"score\", \"rules\"} to stdout, which then carries no metrics");
+    sub->add_option("--score-out", opts->scoreFile,
+                    "Write the score JSON here (implies --score; - = stdout)")
+        ->type_name("FILE");
     sub->add_flag("--stats", opts->stats, "Print solver statistics and wall time on stderr");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
-    sub->footer("Example: heavelab-cli run --preset A1 --set k6=2e6 --t-end 120 --csv a1.csv --stats");
+    sub->footer("Example: heavelab-cli run --preset A1 --set k6=2e6 --t-end 120 --csv a1.csv --stats\n"
+                "Exercise: heavelab-cli run --scenario resources/exercises/EX1.json --score");
     return {sub, [opts] { execute(*opts); }};
 }
 
