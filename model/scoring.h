@@ -29,7 +29,10 @@
 //                "rope_peaks": {"weight": 10, "limit": 3, "threshold_N": 1.38e6} },
 //     "reactions": [ {"fault": "actuator failure", "action": {"key": "active_on", "equals": true},
 //                     "within_s": 30, "weight": 20} ] }
-// "rules" absent: all five with the defaults below; present: only the rules it lists count.
+// "rules" absent: all five with the defaults (ScoringConfig::defaultRules: wob_band weight 40,
+// limit 10 kN; liftoffs 15 / 10; off_bottom 15 / 5 s; stroke_hits 15 / 3 at 0.9; rope_peaks
+// 15 / 3 at 1.1 T2_bal); present: only the rules it lists count, keys it omits take those
+// defaults. A reaction defaults to within_s 30, weight 20.
 // "fault" is an event label (the first instructor event with it) or an index into "events".
 // "action": "key" and at most one of "equals", "at_least", "at_most" (none: any change of key).
 // Trainee actions are events with "by": "trainee" (events.h) or live edits the GUI reports.

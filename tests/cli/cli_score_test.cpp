@@ -39,8 +39,8 @@ TEST(CliScore, ExerciseScoreOnStdoutIsTheModelsScore) {
 TEST(CliScore, ScoreOutWritesTheFileAndKeepsMetricsOnStdout) {
     TempDir tmp;
     const auto out = tmp.path("score.json");
-    const auto r = runCli({"run", "--preset", "A1", "--t-end", "40", "--score-out", out.string(), "-q"},
-                          tmp);
+    const auto r =
+        runCli({"run", "--preset", "A1", "--t-end", "40", "--score-out", out.string(), "-q"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto metrics = ordered_json::parse(r.out);
     EXPECT_TRUE(metrics.contains("bit_mean_kN"));
@@ -60,7 +60,9 @@ TEST(CliScore, ScoreOutWritesTheFileAndKeepsMetricsOnStdout) {
 TEST(CliScore, ScoringSectionErrorNamesTheKey) {
     TempDir tmp;
     const auto f = tmp.path("bad.json");
-    writeFile(f, R"({"schema_version": 2, "t_end": 10, "scoring": {"rules": {"wob_band": {"wieght": 1}}}})");
+    writeFile(
+        f,
+        R"({"schema_version": 2, "t_end": 10, "scoring": {"rules": {"wob_band": {"wieght": 1}}}})");
     const auto r = runCli({"run", "--scenario", f.string(), "--score"}, tmp);
     EXPECT_NE(r.exitCode, 0);
     EXPECT_NE(r.err.find("scoring.rules.wob_band.wieght"), std::string::npos) << r.err;

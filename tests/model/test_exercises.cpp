@@ -16,9 +16,9 @@ ScoreReport scoreOf(const Scenario& sc) {
     return scoreRun(sc.params, sc.events, sc.scoring.value_or(ScoringConfig{}));
 }
 std::size_t countTrainee(const Scenario& sc) {
-    return static_cast<std::size_t>(std::count_if(sc.events.begin(), sc.events.end(), [](const ScenarioEvent& e) {
-        return e.by == EventSource::kTrainee;
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(sc.events.begin(), sc.events.end(),
+                      [](const ScenarioEvent& e) { return e.by == EventSource::kTrainee; }));
 }
 }  // namespace
 

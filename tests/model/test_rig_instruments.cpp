@@ -97,7 +97,7 @@ TEST(RigInstruments, StaticWobIndicatorEqualsWWithAndWithoutTheSub) {
             RigInstruments inst(p, sim.constants(), set);
             InstrumentReading r;
             for (const Sample& s : col.samples) r = inst.update(s);
-            EXPECT_NEAR(r.wobIndicator, p[P::W_bit], 1e-3);   // N
+            EXPECT_NEAR(r.wobIndicator, p[P::W_bit], 1e-3);  // N
             EXPECT_NEAR(r.bitLoad, p[P::W_bit], 1e-3);
             // downhole string load sensor: F_sub + B m_bs g with the sub (F_sub0 = W - B m_bs g)
             EXPECT_NEAR(r.stringLoadWob, p[P::W_bit], 1e-3);

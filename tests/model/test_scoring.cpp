@@ -18,7 +18,9 @@ namespace {
 
 constexpr double kDt = 0.01;
 
-Params base() { return presetById("A3").params; }
+Params base() {
+    return presetById("A3").params;
+}
 
 RuleConfig rule(RuleKind k, double weight, double limit) {
     RuleConfig r;
@@ -63,7 +65,8 @@ std::string errorOf(const std::string& json) {
 std::string withScoring(const std::string& scoring) {
     return R"({"schema_version": 2, "model": {"D_sea": 1200, "k6": 3.6e6}, "t_end": 300,
               "events": [{"t": 100, "set": {"active_on": false}, "label": "actuator failure"}],
-              "scoring": )" + scoring + "}";
+              "scoring": )" +
+           scoring + "}";
 }
 
 }  // namespace
@@ -131,7 +134,7 @@ TEST(Scoring, StrokeHitsAndRopePeaksCountExcursions) {
 }
 
 TEST(Scoring, FromExcludesTheStart) {
-    std::vector<Sample> v = healthy(1000);  // 0 .. 9.99 s
+    std::vector<Sample> v = healthy(1000);                                       // 0 .. 9.99 s
     for (int k = 0; k < 200; ++k) v[static_cast<std::size_t>(k)].s.bitLoad = 0;  // before 2 s
     ScoringConfig c;
     c.fromS = 2.0;
@@ -294,32 +297,45 @@ TEST(ScoringSection, ErrorsNameTheKey) {
         const char* scoring;
         const char* expect;
     };
-    for (const Case& k : std::vector<Case>{
-             {R"({"weights": 1})", "unknown key \"scoring.weights\""},
-             {R"({"rules": {"wob": {}}})", "unknown scoring rule \"scoring.rules.wob\""},
-             {R"({"rules": {"wob_band": {"weight": -1}}})", "\"scoring.rules.wob_band.weight\" = -1"},
-             {R"({"rules": {"liftoffs": {"limit": 0}}})", "\"scoring.rules.liftoffs.limit\" = 0"},
-             {R"({"rules": {"liftoffs": {"fraction": 0.5}}})", "unknown key \"scoring.rules.liftoffs.fraction\""},
-             {R"({"rules": {"stroke_hits": {"fraction": 1.5}}})", "\"scoring.rules.stroke_hits.fraction\""},
-             {R"({"from_s": "x"})", "\"scoring.from_s\" has type string"},
-             {R"({"reactions": [{"action": {"key": "active_on"}}]})", "\"scoring.reactions[0]\" has no \"fault\""},
-             {R"({"reactions": [{"fault": "a"}]})", "\"scoring.reactions[0]\" has no \"action\""},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "active_on"}, "when": 1}]})", "unknown key \"scoring.reactions[0].when\""},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "nope"}}]})", "\"scoring.reactions[0].action.key\" = \"nope\""},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "dt_out"}}]})", "not a model or heave parameter"},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "active_on", "equals": 1, "at_most": 0}}]})", "at most one of"},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "k6", "equals": -5}}]})", "k6"},
-             {R"({"reactions": [{"fault": -1, "action": {"key": "k6"}}]})", "\"scoring.reactions[0].fault\" must be"},
-             {R"({"reactions": [{"fault": "a", "action": {"key": "k6"}, "within_s": 0}]})", "\"scoring.reactions[0].within_s\" = 0"},
-             {R"([])", "\"scoring\" must be an object"},
-         }) {
+    for (
+        const Case& k : std::vector<Case>{
+            {R"({"weights": 1})", "unknown key \"scoring.weights\""},
+            {R"({"rules": {"wob": {}}})", "unknown scoring rule \"scoring.rules.wob\""},
+            {R"({"rules": {"wob_band": {"weight": -1}}})",
+             "\"scoring.rules.wob_band.weight\" = -1"},
+            {R"({"rules": {"liftoffs": {"limit": 0}}})", "\"scoring.rules.liftoffs.limit\" = 0"},
+            {R"({"rules": {"liftoffs": {"fraction": 0.5}}})",
+             "unknown key \"scoring.rules.liftoffs.fraction\""},
+            {R"({"rules": {"stroke_hits": {"fraction": 1.5}}})",
+             "\"scoring.rules.stroke_hits.fraction\""},
+            {R"({"from_s": "x"})", "\"scoring.from_s\" has type string"},
+            {R"({"reactions": [{"action": {"key": "active_on"}}]})",
+             "\"scoring.reactions[0]\" has no \"fault\""},
+            {R"({"reactions": [{"fault": "a"}]})", "\"scoring.reactions[0]\" has no \"action\""},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "active_on"}, "when": 1}]})",
+             "unknown key \"scoring.reactions[0].when\""},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "nope"}}]})",
+             "\"scoring.reactions[0].action.key\" = \"nope\""},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "dt_out"}}]})",
+             "not a model or heave parameter"},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "active_on", "equals": 1, "at_most": 0}}]})",
+             "at most one of"},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "k6", "equals": -5}}]})", "k6"},
+            {R"({"reactions": [{"fault": -1, "action": {"key": "k6"}}]})",
+             "\"scoring.reactions[0].fault\" must be"},
+            {R"({"reactions": [{"fault": "a", "action": {"key": "k6"}, "within_s": 0}]})",
+             "\"scoring.reactions[0].within_s\" = 0"},
+            {R"([])", "\"scoring\" must be an object"},
+        }) {
         const std::string msg = errorOf(withScoring(k.scoring));
         EXPECT_NE(msg.find(k.expect), std::string::npos) << k.scoring << " -> " << msg;
         EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     }
-    EXPECT_NE(errorOf(R"({"schema_version": 1, "scoring": {}})").find("\"scoring\" needs schema_version 2"),
+    EXPECT_NE(errorOf(R"({"schema_version": 1, "scoring": {}})")
+                  .find("\"scoring\" needs schema_version 2"),
               std::string::npos);
-    EXPECT_NE(errorOf(R"({"schema_version": 2, "events": [{"t": 1, "set": {"F1": 1}, "by": "driller"}]})")
-                  .find("\"events[0].by\" is \"driller\""),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(R"({"schema_version": 2, "events": [{"t": 1, "set": {"F1": 1}, "by": "driller"}]})")
+            .find("\"events[0].by\" is \"driller\""),
+        std::string::npos);
 }
