@@ -8,6 +8,7 @@
 
 #include "model/scenario.h"
 #include "model/scoring.h"
+#include "model/simulation.h"
 
 using namespace heavelab;
 
@@ -75,4 +76,33 @@ TEST(Exercises, ModelAnswerScoresHigherThanNoReactionAndTheFaultCosts) {
         std::printf("%s: no fault %.2f, fault unanswered %.2f, answered %.2f\n", sc.id.c_str(),
                     none.score, without.score, with.score);
     }
+}
+
+TEST(Exercises, BacktrackWithASnapshotAndACopiedScorerGivesTheSameScore) {
+    const Scenario& sc = exerciseAnswerById("EX1");
+    struct Sink : SampleSink {
+        Scorer* s;
+        void onSample(const Sample& x) override { s->onSample(x); }
+        void onScheduledEvent(const ScenarioEvent& e, double t) override { s->onEvent(e, t); }
+    } sink;
+    Scorer scorer(*sc.scoring, sc.params, sc.events);
+    sink.s = &scorer;
+    Simulation sim(sc.params);
+    sim.setEventSchedule(EventSchedule(sc.events));
+    sim.advanceTo(100.0, sink);
+    const SimulationSnapshot snap = sim.snapshot();
+    const Scorer saved = scorer;
+    sim.advanceTo(200.0, sink);
+    const ScoreReport first = scorer.report();
+    scorer = saved;
+    sim.restore(snap);
+    sim.advanceTo(200.0, sink);
+    const ScoreReport again = scorer.report();
+    EXPECT_EQ(first.score, again.score);
+    ASSERT_EQ(first.rules.size(), again.rules.size());
+    for (std::size_t i = 0; i < first.rules.size(); ++i) {
+        EXPECT_EQ(first.rules[i].points, again.rules[i].points);
+        EXPECT_EQ(first.rules[i].value, again.rules[i].value) << first.rules[i].name;
+    }
+    EXPECT_EQ(first.rules.back().value, 10.0);  // restarted at 130 s, 10 s after the failure
 }
