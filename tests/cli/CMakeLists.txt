@@ -8,7 +8,8 @@ add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_t
 target_link_libraries(heavelab_cli_tests PRIVATE heavelab_cli_core heavelab_model
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(heavelab_cli_tests PRIVATE
-  HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>")
+  HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>"
+  HEAVELAB_EXERCISE_DIR="${PROJECT_SOURCE_DIR}/resources/exercises")
 add_dependencies(heavelab_cli_tests heavelab-cli)
 heavelab_warnings(heavelab_cli_tests)
 gtest_discover_tests(heavelab_cli_tests PROPERTIES LABELS cli TIMEOUT 120)
