@@ -21,10 +21,8 @@
 namespace heavelab {
 namespace {
 
-// Direct linear solver for CVODE's Newton matrix M = I - gamma J: LU with partial pivoting
-// (the algorithm of SUNLinSol_Dense), written for a size fixed at compile time so the loops
-// unroll and vectorise. Debian's generic GETRF/GETRS took ~55 ms of a 250 ms A3 run; this
-// setup + solve ~22 ms of an 85 ms one, with the same step counts (same arithmetic).
+// Direct linear solvers for CVODE's Newton matrix M = I - gamma J. Debian's generic
+// GETRF/GETRS took ~55 ms of a 250 ms A3 run, a fixed-size dense LU ~22 ms of an 85 ms one.
 class LuBase {
 public:
     virtual ~LuBase() = default;

@@ -1,7 +1,9 @@
-// RAII wrapper around SUNDIALS CVODE (6.x): BDF, Newton iteration, dense direct linear solver
-// (our own SUNLinearSolver: LU with partial pivoting) with a user Jacobian, and root finding.
-// The hot serial N_Vector and dense-matrix operations are replaced by plain loops (speed only). Spec 13.1: rtol 1e-8, atol 1e-9, max step 0.05 s,
-// mxstep >= 1e5 per output interval. Owns the SUNContext, so one instance per thread.
+// RAII wrapper around SUNDIALS CVODE (6.x): BDF, Newton iteration, direct linear solver (our
+// own SUNLinearSolver: position rows eliminated, LU with partial pivoting on the rest) with a
+// user Jacobian, and root finding. CVODE steps in CV_ONE_STEP mode and outputs are interpolated
+// here (what CV_NORMAL returns); the hot serial N_Vector and dense-matrix operations are plain
+// loops (speed only). Spec 13.1: rtol 1e-8, atol 1e-9, max step 0.05 s, mxstep >= 1e5 per
+// output interval. Owns the SUNContext, so one instance per thread.
 #pragma once
 
 #include <cstddef>
