@@ -2,6 +2,7 @@
 //   heavelab [--preset ID | --scenario FILE] [--compare ID|FILE]... [--speed 0.1|1|10|max]
 //            [--run-for S [--quit]] [--start]
 //   heavelab --preset A3 --run-for 60 --screenshot shot.png [--size 1600x1000]   (headless)
+//   heavelab --preset A3 [--compare I1] --run-for 300 --report report.pdf          (headless)
 // The window opens paused (press Start, F5); --start runs at once. --run-for S --quit runs the
 // real window to S at --speed and exits 0 (for timing the live speed from outside).
 // --help and --version work without a display. Without a display, a screenshot run switches
@@ -61,6 +62,10 @@ struct Cli {
                                               "ID or a scenario FILE. Repeatable (twice at most)."),
                                QStringLiteral("ID|FILE")};
     QCommandLineOption startNow{QStringLiteral("start"), QStringLiteral("Start running at launch.")};
+    QCommandLineOption report{QStringLiteral("report"),
+                              QStringLiteral("Run as fast as possible to --run-for (default: the scenario's "
+                                             "t_end), write the PDF report and exit."),
+                              QStringLiteral("FILE")};
     QCommandLineOption quit{QStringLiteral("quit"),
                             QStringLiteral("With --run-for: run to that time at --speed, print the "
                                            "wall time and exit.")};
@@ -71,7 +76,7 @@ struct Cli {
             "simulated live (Hatleskog & Dunnigan model)."));
         p.addHelpOption();
         p.addVersionOption();
-        p.addOptions({preset, scenario, compare, speed, runFor, screenshot, size, paused, startNow, quit});
+        p.addOptions({preset, scenario, compare, speed, runFor, screenshot, report, size, paused, startNow, quit});
     }
 };
 
@@ -131,7 +136,7 @@ int main(int argc, char** argv) {
         parser.process(app);  // prints and exits 0
         return 0;
     }
-    const bool wantsScreenshot = argPresent(argc, argv, {"--screenshot"});
+    const bool wantsScreenshot = argPresent(argc, argv, {"--screenshot", "--report"});
     if (!hasDisplay() && !argPresent(argc, argv, {"-platform"})) {
         if (wantsScreenshot) {
             qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -174,7 +179,7 @@ int main(int argc, char** argv) {
     if (!sizeMatch.hasMatch()) return fail(QStringLiteral("--size must look like 1600x1000"));
     const QSize size(sizeMatch.captured(1).toInt(), sizeMatch.captured(2).toInt());
 
-    const bool headless = parser.isSet(cli.screenshot);
+    const bool headless = parser.isSet(cli.screenshot) || parser.isSet(cli.report);
     const bool quitAtStop = parser.isSet(cli.quit);
     if (quitAtStop && !parser.isSet(cli.runFor)) return fail(QStringLiteral("--quit needs --run-for SECONDS"));
     heavelab::ui::MainWindow::Options options;
@@ -194,9 +199,12 @@ int main(int argc, char** argv) {
         if (!window.addLane(lane)) return fail(window.lastError());
     window.show();
 
+    if (parser.isSet(cli.report) && !parser.isSet(cli.runFor))
+        runFor = window.laneScenario(0).params[heavelab::P::t_end];
     if (headless || quitAtStop) {
         heavelab::ui::HeadlessRun run(window, runFor, parser.value(cli.screenshot),
                                       headless && !parser.isSet(cli.speed) ? kAsFastAsPossible : speed);
+        run.setReportPath(parser.value(cli.report));
         QObject::connect(&run, &heavelab::ui::HeadlessRun::finished, &app,
                          [](int code) { QCoreApplication::exit(code); });
         QTimer::singleShot(0, &run, &heavelab::ui::HeadlessRun::begin);

@@ -9,6 +9,7 @@ add_library(heavelab_model STATIC
   simulation.cpp
   events.cpp
   metrics.cpp
+  metric_text.cpp
   plausibility.cpp
   modal.cpp
   linear_model.cpp

@@ -51,3 +51,7 @@ endif()
 add_executable(heavelab_ui_perf ui_perf.cpp)
 target_link_libraries(heavelab_ui_perf PRIVATE heavelab_ui)
 heavelab_warnings(heavelab_ui_perf)
+# the one-click report: KPIs = heavelab-cli run/compare, vector charts, pages, atomic writes
+heavelab_ui_test(ui_report_test 240)
+add_dependencies(ui_report_test heavelab-cli heavelab)
+target_compile_definitions(ui_report_test PRIVATE HEAVELAB_GUI_PATH="$<TARGET_FILE:heavelab>")

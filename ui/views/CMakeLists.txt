@@ -7,6 +7,7 @@ add_library(heavelab_views STATIC
   charts/chart_overlays.h charts/chart_overlays.cpp
   charts/chart_widget.h charts/chart_widget.cpp
   charts/bode_chart.h charts/bode_chart.cpp
+  charts/chart_render.h charts/chart_render.cpp
   plot_panel.h plot_panel.cpp
   bode_panel.h bode_panel.cpp
   display_units.h display_units.cpp
@@ -17,12 +18,24 @@ add_library(heavelab_views STATIC
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
   headless_run.h headless_run.cpp
+  report/report_document.h report/report_document.cpp
+  report/report_charts.h report/report_charts.cpp
+  report/run_report.h report/run_report.cpp
 )
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)
 target_link_libraries(heavelab_views
   PUBLIC heavelab_session Qt6::Gui Qt6::Widgets
   PRIVATE Qt6::Charts Qt6::Svg)
 heavelab_warnings(heavelab_views)
+# version and git revision for the report (cmake/build_info.cmake, refreshed at every build)
+set(_build_info_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(heavelab_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${_build_info_dir}/heavelab_build_info.h
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${_build_info_dir}/heavelab_build_info.h
+  COMMENT "HeaveLab build info (git revision)" VERBATIM)
+add_dependencies(heavelab_views heavelab_build_info)
+target_include_directories(heavelab_views PRIVATE ${_build_info_dir})
 # the name the app and the UI tests link
 add_library(heavelab_ui INTERFACE)
 target_link_libraries(heavelab_ui INTERFACE heavelab_views heavelab_session)

@@ -7,6 +7,7 @@
 
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/report/run_report.h"
 #include "ui/session/sim_controller.h"
 
 namespace heavelab::ui {
@@ -55,6 +56,20 @@ void HeadlessRun::capture(int exitCode) {
         } else {
             std::fprintf(stdout, "heavelab: screenshot %s (%dx%d)\n", qPrintable(path_), shot.width(),
                          shot.height());
+        }
+    }
+    if (!reportPath_.isEmpty()) {
+        RunReportTimings rt;
+        const QString err = writeRunReport(window_, reportPath_, &rt);
+        if (!err.isEmpty()) {
+            std::fprintf(stderr, "heavelab: %s\n", qPrintable(err));
+            exitCode = 2;
+        } else {
+            std::fprintf(stdout,
+                         "heavelab: report %s (%d pages, %lld bytes; content %.0f ms of which KPI runs %.0f ms, "
+                         "PDF %.0f ms)\n",
+                         qPrintable(reportPath_), rt.pages, static_cast<long long>(rt.bytes), rt.buildMs, rt.metricsMs,
+                         rt.renderMs);
         }
     }
     std::fflush(stdout);

@@ -1,10 +1,11 @@
 // HeadlessRun: the real window run to a stop time, then exit —
 //   heavelab --preset ID --run-for S --quit [--speed max]        (time the live speed)
 //   heavelab --preset ID --run-for S --screenshot FILE.png        (also saves the window)
+//   heavelab --preset ID --run-for S --report FILE.pdf            (also writes the PDF report)
 // Loads nothing itself: the window has its scenario already. Starts the run at the given speed,
 // lets the charts and KPIs catch up when the stop time is reached, optionally saves the whole
 // window (QWidget::grab), prints the simulated and wall time and reports an exit code through
-// finished() (0 reached, 1 solver failure, 2 screenshot not written, 3 watchdog).
+// finished() (0 reached, 1 solver failure, 2 screenshot or report not written, 3 watchdog).
 // Works with QT_QPA_PLATFORM=offscreen and under a real X server alike. Thread: UI thread.
 #pragma once
 
@@ -26,6 +27,7 @@ public:
     HeadlessRun(MainWindow& window, double runFor, QString screenshotPath, double speed,
                 QObject* parent = nullptr);
     void begin();
+    void setReportPath(const QString& path) { reportPath_ = path; }
 
 signals:
     void finished(int exitCode);
@@ -36,6 +38,7 @@ private:
     MainWindow& window_;
     double runFor_;
     QString path_;
+    QString reportPath_;
     double speed_;
     QTimer watchdog_;
     QElapsedTimer wall_;

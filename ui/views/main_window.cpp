@@ -38,6 +38,7 @@
 #include "ui/views/kpi_panel.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/report/run_report.h"
 #include "ui/session/sim_controller.h"
 #include "ui/session/sim_worker.h"
 #include "ui/views/wheel_guard.h"
@@ -187,6 +188,12 @@ void MainWindow::buildMenus() {
     QAction* csv = file->addAction(tr("Export run data as &CSV\u2026"), this,
                                    [this] { exportDialog(QStringLiteral("csv")); });
     csv->setStatusTip(tr("The whole run since t = 0, in the heavelab-cli CSV format"));
+    QAction* report = file->addAction(tr("&Report\u2026"), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Report"), exportBaseName() + QStringLiteral("-report.pdf"),
+                                                          tr("PDF document (*.pdf)"));
+        if (!path.isEmpty()) exportReport(path);
+    });
+    report->setStatusTip(tr("A PDF: changed keys, charts, KPIs (as heavelab-cli run), Bode, modes, parameters"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -751,6 +758,23 @@ void MainWindow::exportCsv(const QString& path) {
     csvProgress_->show();
     csvCancel_->show();
     controller_->exportCsv(path);
+}
+
+Scenario MainWindow::laneScenario(int lane) const {
+    if (lane <= 0 || lane >= lanes_) {
+        Scenario s = document_.base();
+        s.params = controller_->params(0);
+        return s;
+    }
+    Scenario s = laneScenario_[static_cast<std::size_t>(lane)];
+    s.params = controller_->params(lane);
+    s.events.clear();
+    return s;
+}
+
+bool MainWindow::exportReport(const QString& path) {
+    plot_->refreshNow();
+    return finishExport(tr("report"), path, writeRunReport(*this, path));
 }
 
 QString MainWindow::exportBaseName() const {

@@ -70,6 +70,9 @@ public:
     void removeLane(int lane);
     int laneCount() const { return lanes_; }
     bool saveLaneScenario(int lane, const QString& path);
+    // What lane `lane` runs: lane A the document's scenario (its events included) with the
+    // applied parameters; lanes B, C their source scenario on lane A's sea, without events.
+    Scenario laneScenario(int lane) const;
     const ScenarioDocument& document() const { return document_; }
 
     // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with
@@ -78,6 +81,8 @@ public:
     bool exportChartsSvg(const QString& path);
     bool exportChartsPdf(const QString& path);
     void exportCsv(const QString& path);
+    // The one-click PDF report (ui/views/report/run_report.h), written atomically.
+    bool exportReport(const QString& path);
 
     void setSpeed(double speed);   // 0.1, 1, 10 or kAsFastAsPossible
     double speed() const { return speed_; }

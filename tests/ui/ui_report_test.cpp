@@ -1,0 +1,252 @@
+// The one-click report (issue 9): the PDF of A3 + lane I1 says, for every spec 12.3 KPI, exactly
+// the text `heavelab-cli run` (lane A) and `heavelab-cli compare --json` (lane B) print; its
+// page count is the footers' "page i of n" and pdfinfo's; its charts are vector (pdfimages
+// lists no image, the axis titles are text); it is written atomically (a failed write leaves
+// the old file; the scenario file is never overwritten); the headless --report run works.
+// Needs poppler-utils (pdftotext, pdfinfo, pdfimages; tools/install-deps.sh).
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <sys/resource.h>
+#include <csignal>
+#include <memory>
+
+#include "model/lanes.h"
+#include "model/metrics.h"
+#include "ui/views/report/report_document.h"
+#include "ui/views/report/run_report.h"
+#include "ui_test_util.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+using namespace heavelab::ui::test;
+
+namespace {
+
+QString tool(const char* name) { return QStandardPaths::findExecutable(QString::fromLatin1(name)); }
+
+QString runTool(const QString& program, const QStringList& args, int* exitCode = nullptr) {
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(120000)) return {};
+    if (exitCode != nullptr) *exitCode = p.exitCode();
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+// "name": value pairs of a JSON text as the CLI printed them (the value's exact characters)
+std::vector<std::pair<QString, QString>> jsonNumbers(const QString& json) {
+    std::vector<std::pair<QString, QString>> out;
+    static const QRegularExpression re(QStringLiteral("\"([A-Za-z0-9_]+)\": (-?[0-9][0-9.eE+-]*|null)"));
+    for (auto it = re.globalMatch(json); it.hasNext();) {
+        const auto m = it.next();
+        out.emplace_back(m.captured(1), m.captured(2));
+    }
+    return out;
+}
+
+// The text between the first `from` at or after `start` and the following `to`.
+QString between(const QString& text, const QString& from, const QString& to, qsizetype start = 0) {
+    const qsizetype a = text.indexOf(from, start);
+    if (a < 0) return {};
+    const qsizetype b = text.indexOf(to, a + from.size());
+    return text.mid(a, b < 0 ? -1 : b - a);
+}
+
+bool twoLanes(MainWindow& w) {
+    if (!loadAndWait(w, "A3")) return false;
+    if (!w.addLane(QStringLiteral("I1"))) return false;
+    return waitUntil([&] {
+        return w.controller().laneCount() == 2 &&
+               w.controller().params(1) == onTheSeaOf(presetById("I1").params, presetById("A3").params);
+    });
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+}  // namespace
+
+class UiReportTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void kpisEqualTheCliAndChartsAreVector();
+    void documentLayoutBreaksPagesAndRepeatsHeaders();
+    void failedWriteKeepsTheOldFileAndInputsAreRefused();
+    void headlessReportFlag();
+};
+
+void UiReportTest::initTestCase() {
+    if (tool("pdftotext").isEmpty() || tool("pdfinfo").isEmpty() || tool("pdfimages").isEmpty())
+        QFAIL("poppler-utils (pdftotext, pdfinfo, pdfimages) missing: run tools/install-deps.sh");
+}
+
+void UiReportTest::kpisEqualTheCliAndChartsAreVector() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(twoLanes(*w));
+    const double tEnd = presetById("A3").params[P::t_end];
+    QVERIFY(runTo(*w, tEnd, 120000));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("a3.pdf"));
+    RunReportTimings t;
+    QCOMPARE(writeRunReport(*w, pdf, &t), QString());
+    qInfo("A3 + I1 report: %d pages, %lld bytes; content %.0f ms (KPI runs %.0f ms), PDF %.0f ms", t.pages,
+          static_cast<long long>(t.bytes), t.buildMs, t.metricsMs, t.renderMs);
+
+    int rc = -1;
+    const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")}, &rc);
+    QCOMPARE(rc, 0);
+    const QString cliA = runTool(QStringLiteral(HEAVELAB_CLI_PATH),
+                                 {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("-q")}, &rc);
+    QCOMPARE(rc, 0);
+    const QString cliCompare = runTool(QStringLiteral(HEAVELAB_CLI_PATH),
+                                       {QStringLiteral("compare"), QStringLiteral("--preset"), QStringLiteral("A3"),
+                                        QStringLiteral("--with"), QStringLiteral("I1"), QStringLiteral("--json")}, &rc);
+    QCOMPARE(rc, 0);
+    const auto a = jsonNumbers(cliA);
+    const bool subA = presetById("A3").params.flag(P::sub_on), subB = presetById("I1").params.flag(P::sub_on);
+    QVERIFY(!subA && subB);  // A3 without the impedance sub, I1 with it
+    QCOMPARE(static_cast<std::size_t>(a.size()), metricNames(subA).size());
+    // compare --json: lane A's metrics, then lane B's (then B - A deltas, ignored)
+    const auto cmp = jsonNumbers(between(cliCompare, QStringLiteral("\"lane\": \"B\""), QStringLiteral("\"differences\"")));
+
+    const qsizetype kpis = text.indexOf(QStringLiteral("KPIs (spec 12.3)"));
+    QVERIFY(kpis > 0);
+    const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"), kpis);
+    const QString laneB = between(text, QStringLiteral("Lane B (I1)"), QStringLiteral("Frequency response"), kpis);
+    QVERIFY(!laneA.isEmpty() && !laneB.isEmpty());
+    int checked = 0;
+    for (const auto& [name, value] : a) {
+        const QRegularExpression row(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)")
+                                         .arg(QRegularExpression::escape(name), QRegularExpression::escape(value)));
+        QVERIFY2(row.match(laneA).hasMatch(), qPrintable(QStringLiteral("lane A: %1 %2 not in the PDF").arg(name, value)));
+        ++checked;
+    }
+    int checkedB = 0;
+    for (const auto& [name, value] : cmp) {
+        const QRegularExpression row(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)")
+                                         .arg(QRegularExpression::escape(name), QRegularExpression::escape(value)));
+        QVERIFY2(row.match(laneB).hasMatch(), qPrintable(QStringLiteral("lane B: %1 %2 not in the PDF").arg(name, value)));
+        ++checkedB;
+    }
+    QCOMPARE(static_cast<std::size_t>(checked), metricNames(subA).size());
+    QCOMPARE(static_cast<std::size_t>(checkedB), metricNames(subB).size());
+
+    // page count: pdfinfo, the writer and the footers agree
+    const QString info = runTool(tool("pdfinfo"), {pdf});
+    const auto pages = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
+    QVERIFY(pages.hasMatch());
+    QCOMPARE(pages.captured(1).toInt(), t.pages);
+    QVERIFY(text.contains(QStringLiteral("page %1 of %1").arg(t.pages)));
+    QVERIFY(!text.contains(QStringLiteral("page %1 of").arg(t.pages + 1)));
+    QVERIFY(t.pages >= 4 && t.pages <= 8);
+    // vector charts: no image at all in the file, and the charts' axis titles are text
+    const QString images = runTool(tool("pdfimages"), {QStringLiteral("-list"), pdf});
+    QCOMPARE(images.trimmed().split(QLatin1Char('\n')).size(), 2);  // the two header lines only
+    QVERIFY(!readAll(pdf).contains("/Subtype /Image"));
+    QVERIFY(text.contains(QStringLiteral("Force [kN]")));
+    QVERIFY(text.contains(QStringLiteral("Phase [")));
+    // title page facts
+    QVERIFY(text.contains(QStringLiteral("HeaveLab version")));
+    QVERIFY(text.contains(QStringLiteral("Git revision")));
+    // the full parameter table: every key
+    const QString params = text.mid(text.lastIndexOf(QStringLiteral("Parameters")));
+    for (const ParamSpec& s : paramTable())
+        QVERIFY2(QRegularExpression(QStringLiteral("(^|\\n)\\s*%1\\s").arg(QRegularExpression::escape(QString::fromLatin1(s.key.data(), static_cast<qsizetype>(s.key.size())))))
+                     .match(params).hasMatch(),
+                 s.key.data());
+}
+
+void UiReportTest::documentLayoutBreaksPagesAndRepeatsHeaders() {
+    // 200 rows of ~4.5 mm cannot fit one A4 body (267 mm): the table breaks and repeats its
+    // header on every page
+    ReportDocument doc(QStringLiteral("Layout"));
+    std::vector<QStringList> rows;
+    for (int i = 0; i < 200; ++i) rows.push_back({QStringLiteral("row%1").arg(i), QString::number(i * 1.5)});
+    doc.addTable({QStringLiteral("nameheader"), QStringLiteral("valueheader")}, rows);
+    doc.addPageBreak();
+    doc.addParagraph(QStringLiteral("after the break"));
+    const auto r = doc.renderPdf();
+    QCOMPARE(r.error, QString());
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("l.pdf"));
+    QCOMPARE(writeReportPdf(doc, pdf), QString());
+    const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    const int headers = static_cast<int>(text.count(QStringLiteral("nameheader")));
+    QVERIFY2(r.pages >= 4, qPrintable(QString::number(r.pages)));
+    QCOMPARE(headers, r.pages - 1);  // every table page; the last page holds only the paragraph
+    const QStringList pagesText = text.split(QLatin1Char('\f'));
+    QVERIFY(pagesText.value(r.pages - 1).contains(QStringLiteral("after the break")));
+    QVERIFY(!pagesText.value(r.pages - 2).contains(QStringLiteral("after the break")));
+    for (int i = 0; i < 200; ++i) QVERIFY(text.contains(QStringLiteral("row%1 ").arg(i)));
+    QVERIFY(doc.plainText().contains(QStringLiteral("row199\t298.5")));
+}
+
+void UiReportTest::failedWriteKeepsTheOldFileAndInputsAreRefused() {
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("old.pdf"));
+    {
+        QFile f(pdf);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("old report");
+    }
+    ReportDocument doc(QStringLiteral("Big"));
+    for (int i = 0; i < 50; ++i) doc.addParagraph(QStringLiteral("paragraph %1 with some words in it").arg(i));
+    // a file-size limit makes the temporary file's write fail (also as root); the old file stays
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit old{};
+    QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
+    rlimit small = old;
+    small.rlim_cur = 2000;
+    QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+    const QString err = writeReportPdf(doc, pdf);
+    QCOMPARE(setrlimit(RLIMIT_FSIZE, &old), 0);
+    QVERIFY2(!err.isEmpty(), "a write beyond the size limit must fail");
+    QVERIFY2(err.contains(QStringLiteral("old.pdf")), qPrintable(err));
+    QCOMPARE(readAll(pdf), QByteArray("old report"));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);  // no temporary left
+    // and without the limit it is replaced whole
+    QCOMPARE(writeReportPdf(doc, pdf), QString());
+    QVERIFY(readAll(pdf).startsWith("%PDF-"));
+
+    // the scenario file the window has open is an input: never overwritten by the report
+    auto w = makeWindow(QSize(1200, 800), false);
+    QVERIFY(loadAndWait(*w, "A1"));
+    const QString scen = dir.filePath(QStringLiteral("a1.json"));
+    QVERIFY(w->saveScenario(scen));
+    const QByteArray before = readAll(scen);
+    QVERIFY(!w->exportReport(scen));
+    QVERIFY2(w->lastError().contains(QStringLiteral("input")), qPrintable(w->lastError()));
+    QCOMPARE(readAll(scen), before);
+}
+
+void UiReportTest::headlessReportFlag() {
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("h.pdf"));
+    QProcess p;
+    p.start(QStringLiteral(HEAVELAB_GUI_PATH), {QStringLiteral("--preset"), QStringLiteral("A1"), QStringLiteral("--run-for"),
+                                                QStringLiteral("20"), QStringLiteral("--report"), pdf});
+    QVERIFY(p.waitForFinished(120000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
+    QVERIFY2(out.contains(QStringLiteral("report ")), qPrintable(out));
+    const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(text.contains(QStringLiteral("HeaveLab run report")));
+    QVERIFY(text.contains(QStringLiteral("0 \u2013 20 s")));  // the charts show the run to 20 s
+    // the KPIs are still those of run --preset A1 (to t_end)
+    const auto cli = jsonNumbers(runTool(QStringLiteral(HEAVELAB_CLI_PATH),
+                                         {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A1"), QStringLiteral("-q")}));
+    QVERIFY(!cli.empty());
+    for (const auto& [name, value] : cli)
+        QVERIFY2(QRegularExpression(QStringLiteral("\\n\\s*%1\\s+%2\\s*\\n").arg(name, QRegularExpression::escape(value))).match(text).hasMatch(),
+                 qPrintable(name));
+}
+
+QTEST_MAIN(UiReportTest)
+#include "ui_report_test.moc"
