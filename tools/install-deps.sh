@@ -6,7 +6,7 @@ pkgs=(build-essential cmake ninja-build pkg-config
       qt6-base-dev qt6-charts-dev qt6-svg-dev libxkbcommon-dev
       libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libgmock-dev libbenchmark-dev
-      qt6-qpa-plugins fonts-dejavu-core xvfb xauth parallel)
+      qt6-qpa-plugins fonts-dejavu-core xvfb xauth parallel poppler-utils)
 # clang build check (tools/sanitizers.sh) and libFuzzer + clang's sanitizer runtimes (preset
 # fuzz); without recommends, which would pull in the whole LLVM development kit
 lean=(clang libclang-rt-14-dev)

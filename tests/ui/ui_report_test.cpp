@@ -17,6 +17,7 @@
 
 #include "model/lanes.h"
 #include "model/metrics.h"
+#include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 #include "ui/views/report/run_report.h"
 #include "ui_test_util.h"
@@ -78,6 +79,7 @@ private slots:
     void initTestCase();
     void kpisEqualTheCliAndChartsAreVector();
     void documentLayoutBreaksPagesAndRepeatsHeaders();
+    void laneChartKeepsThePeaksAndIsVector();
     void failedWriteKeepsTheOldFileAndInputsAreRefused();
     void headlessReportFlag();
 };
@@ -186,6 +188,45 @@ void UiReportTest::documentLayoutBreaksPagesAndRepeatsHeaders() {
     QVERIFY(!pagesText.value(r.pages - 2).contains(QStringLiteral("after the break")));
     for (int i = 0; i < 200; ++i) QVERIFY(text.contains(QStringLiteral("row%1 ").arg(i)));
     QVERIFY(doc.plainText().contains(QStringLiteral("row199\t298.5")));
+}
+
+void UiReportTest::laneChartKeepsThePeaksAndIsVector() {
+    // the debrief's building block: signals of two lanes over a window, from the run record
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(twoLanes(*w));
+    QVERIFY(runTo(*w, 60.0));
+    const RunStore& a = w->controller().runStore(0);
+    const RunStore& b = w->controller().runStore(1);
+    const TimeChartSpec spec = timeChartOfStores({&a, &b}, {Sig::bit_load, Sig::stroke}, 20.0, 40.0);
+    QCOMPARE(spec.lines.size(), std::size_t{4});      // 2 signals x 2 lanes
+    QCOMPARE(spec.lines[0].axis, 0);                   // force on the left
+    QCOMPARE(spec.lines[1].axis, 1);                   // length on the right
+    QCOMPARE(spec.lines[2].style, Qt::DashLine);       // lane B dashed
+    QVERIFY(spec.yTitle[0].contains(QStringLiteral("kN")));
+    // min/max decimation keeps lane A's bit-load extremes of [20, 40] s exactly (kN)
+    double lo = 1e300, hi = -1e300;
+    for (long k = a.lowerBound(20.0); k < a.rows() && a.time(k) <= 40.0; ++k) {
+        lo = std::min(lo, static_cast<double>(a.value(k, Sig::bit_load)) * 1e-3);
+        hi = std::max(hi, static_cast<double>(a.value(k, Sig::bit_load)) * 1e-3);
+    }
+    double plo = 1e300, phi = -1e300;
+    for (const QPointF& p : spec.points[0]) {
+        QVERIFY(p.x() >= 20.0 - 1e-9 && p.x() <= 40.0 + 0.01);
+        plo = std::min(plo, p.y());
+        phi = std::max(phi, p.y());
+    }
+    QCOMPARE(plo, lo);
+    QCOMPARE(phi, hi);
+    QVERIFY(spec.y[0].lo <= lo && spec.y[0].hi >= hi);
+    ReportDocument doc(QStringLiteral("Chart"));
+    doc.addChart(spec, QStringLiteral("Bit load and stroke, 20-40 s"));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("c.pdf"));
+    QCOMPARE(writeReportPdf(doc, pdf), QString());
+    QCOMPARE(runTool(tool("pdfimages"), {QStringLiteral("-list"), pdf}).trimmed().split(QLatin1Char('\n')).size(), 2);
+    const QString text = runTool(tool("pdftotext"), {pdf, QStringLiteral("-")});
+    QVERIFY(text.contains(spec.yTitle[0]));
+    QVERIFY(text.contains(spec.yTitle[1]));
 }
 
 void UiReportTest::failedWriteKeepsTheOldFileAndInputsAreRefused() {
