@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <future>
 
 #include "heavelab_build_info.h"
 #include "model/events.h"
@@ -193,11 +194,14 @@ ReportDocument buildRunReport(MainWindow& window, RunReportTimings* timings) {
     doc.addHeading(QStringLiteral("KPIs (spec 12.3)"), 1);
     QElapsedTimer mclock;
     mclock.start();
+    // the lanes' runs are independent models: one thread each (two lanes, two cores)
+    std::vector<std::future<MetricList>> runs;
+    for (const Scenario& s : sc) runs.push_back(std::async(std::launch::async, [&s] { return runScenarioMetrics(s); }));
     for (int l = 0; l < lanes; ++l) {
         const Scenario& s = sc[static_cast<std::size_t>(l)];
         const QString cap = QStringLiteral("Lane %1 (%2)").arg(laneName(l), qstr(s.id));
         try {
-            const MetricList m = runScenarioMetrics(s);
+            const MetricList m = runs[static_cast<std::size_t>(l)].get();
             std::vector<QStringList> rows;
             for (const auto& [name, value] : m) rows.push_back({qstr(name), qstr(metricText(value))});
             doc.addTable({QStringLiteral("metric"), QStringLiteral("value")}, std::move(rows), cap, {false, true});

@@ -10,7 +10,7 @@
 // values are formatted by model/metric_text.h, the CLI's JSON number format. So they do not
 // depend on how far, how fast or with which live edits the window has run: the report says so.
 // Lanes B and C are on lane A's sea (model/lanes.h) without events, as `heavelab-cli compare`.
-// Thread: UI thread.
+// Thread: UI thread (the lanes' KPI runs go to one std::async thread each, joined before it returns).
 #pragma once
 
 #include <QString>
