@@ -55,3 +55,6 @@ heavelab_warnings(heavelab_ui_perf)
 heavelab_ui_test(ui_report_test 240)
 add_dependencies(ui_report_test heavelab-cli heavelab)
 target_compile_definitions(ui_report_test PRIVATE HEAVELAB_GUI_PATH="$<TARGET_FILE:heavelab>")
+# sweep and operability tabs: CSV = heavelab-cli sweep, cancel, tables = heavelab-cli operability
+heavelab_ui_test(ui_study_test 300)
+add_dependencies(ui_study_test heavelab-cli)

@@ -21,6 +21,11 @@ add_library(heavelab_views STATIC
   report/report_document.h report/report_document.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp
+  study/study_job.h study/study_job.cpp
+  study/heat_map.h study/heat_map.cpp
+  study/sweep_view.h study/sweep_view.cpp
+  study/operability_view.h study/operability_view.cpp
+  study/study_tabs.h study/study_tabs.cpp
 )
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)
 target_link_libraries(heavelab_views

@@ -39,6 +39,7 @@
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
 #include "ui/views/report/run_report.h"
+#include "ui/views/study/study_tabs.h"
 #include "ui/session/sim_controller.h"
 #include "ui/session/sim_worker.h"
 #include "ui/views/wheel_guard.h"
@@ -93,6 +94,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     tabs_->setTabToolTip(1, tr("Small-signal response from heave or seal force to bit load, rope load "
                                "and stroke; follows every edit"));
     setCentralWidget(tabs_);
+    addStudyTabs(*this);  // Sweep, Operability (ui/views/study)
     buildActions();
     buildMenus();
     buildToolBar();
@@ -770,6 +772,22 @@ Scenario MainWindow::laneScenario(int lane) const {
     s.params = controller_->params(lane);
     s.events.clear();
     return s;
+}
+
+bool MainWindow::addLaneScenario(const Scenario& s) {
+    if (lanes_ >= kMaxLanes) {
+        showError(tr("Lanes"), tr("At most %1 lanes (A, B, C)").arg(kMaxLanes));
+        return false;
+    }
+    laneScenario_[static_cast<std::size_t>(lanes_)] = s;
+    controller_->addLane(s.params);
+    showInfo(tr("Lane %1: %2 on lane A's sea; every lane restarts at t = 0").arg(laneName(lanes_), qstr(s.title)));
+    return true;
+}
+
+void MainWindow::loadLaneParams(int lane, const Params& p) {
+    if (lane < 0 || lane >= lanes_) return;
+    controller_->loadParams(lane, p);
 }
 
 bool MainWindow::exportReport(const QString& path) {

@@ -73,6 +73,10 @@ public:
     // What lane `lane` runs: lane A the document's scenario (its events included) with the
     // applied parameters; lanes B, C their source scenario on lane A's sea, without events.
     Scenario laneScenario(int lane) const;
+    // A new lane running this scenario's parameters on lane A's sea (a sweep case, a study cell).
+    bool addLaneScenario(const Scenario& s);
+    // New parameters for one lane (lane A's sea becomes every lane's); every lane restarts.
+    void loadLaneParams(int lane, const Params& p);
     const ScenarioDocument& document() const { return document_; }
 
     // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with

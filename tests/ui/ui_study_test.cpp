@@ -1,0 +1,249 @@
+// The study tabs (issue 9): a 2 x 2 sweep in the GUI gives exactly `heavelab-cli sweep`'s CSV;
+// Cancel stops it and shows the finished part (each shown KPI equal to a lone run of its case);
+// the operability tables of a tiny study equal `heavelab-cli operability`'s per-cell table
+// (mean, worst, PASS/FAIL) and CSV, for lane A and lane B side by side; clicking a case or a
+// cell loads its parameters. With HEAVELAB_DOCS_DIR set, also writes the README's picture
+// operability.png of the tables (J1 without sub, I1 with sub on J1's sea).
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTableWidget>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "model/lanes.h"
+#include "model/metrics.h"
+#include "model/study/case_run.h"
+#include "ui/views/charts/chart_widget.h"
+#include "ui/views/study/heat_map.h"
+#include "ui/views/study/operability_view.h"
+#include "ui/views/study/sweep_view.h"
+#include "ui/session/messages.h"
+#include "ui_test_util.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+using namespace heavelab::ui::test;
+
+namespace {
+
+struct Cli {
+    QString out;
+    int code = -1;
+    double wallSeconds = 0;
+};
+
+Cli runCli(const QStringList& args) {
+    QProcess p;
+    QElapsedTimer t;
+    t.start();
+    p.start(QStringLiteral(HEAVELAB_CLI_PATH), args);
+    Cli r;
+    if (!p.waitForFinished(300000)) return r;
+    r.wallSeconds = static_cast<double>(t.nsecsElapsed()) * 1e-9;
+    r.code = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    if (r.code != 0) r.out += QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+SweepView* sweepOf(MainWindow& w) { return w.findChild<SweepView*>(QStringLiteral("sweepView")); }
+OperabilityView* operabilityOf(MainWindow& w) { return w.findChild<OperabilityView*>(QStringLiteral("operabilityView")); }
+
+QString g4(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return QString::fromLatin1(b);
+}
+
+}  // namespace
+
+class UiStudyTest : public QObject {
+    Q_OBJECT
+private slots:
+    void sweep2x2EqualsTheCli();
+    void cancelStopsAndShowsThePart();
+    void operabilityTablesEqualTheCli();
+};
+
+void UiStudyTest::sweep2x2EqualsTheCli() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(loadAndWait(*w, "I1"));
+    SweepView* v = sweepOf(*w);
+    QVERIFY(v != nullptr);
+    w->centralTabs()->setCurrentWidget(v);
+    v->setAxes({QStringLiteral("k6"), 1.2e6, 3.6e6, 2, false}, SweepView::AxisInput{QStringLiteral("k_bs"), 1e4, 3e4, 2, false});
+    v->setKpi(QStringLiteral("bit_pp_kN"));
+    v->setJobs(1);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(v->start());
+    QVERIFY(waitUntil([&] { return !v->running(); }, 120000));
+    const double gui = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    QCOMPARE(v->finishedCount(), std::size_t{4});
+    QCOMPARE(v->progressBar()->value(), 4);
+    QCOMPARE(v->progressBar()->maximum(), 4);
+    const Cli cli = runCli({QStringLiteral("sweep"), QStringLiteral("--preset"), QStringLiteral("I1"), QStringLiteral("--param"),
+                            QStringLiteral("k6=1.2e6:3.6e6:2"), QStringLiteral("--param"), QStringLiteral("k_bs=1e4:3e4:2"),
+                            QStringLiteral("-j"), QStringLiteral("1"), QStringLiteral("-q")});
+    QCOMPARE(cli.code, 0);
+    qInfo("2x2 sweep of I1 (300 s cases), 1 job: GUI %.2f s (live view running), CLI %.2f s (process)", gui, cli.wallSeconds);
+    QCOMPARE(v->csvText(), cli.out);  // every column, every digit
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("s.csv"));
+    QCOMPARE(v->exportCsv(csv), QString());
+    QCOMPARE(QString::fromUtf8(readAll(csv)), cli.out);
+    QCOMPARE(v->exportPng(dir.filePath(QStringLiteral("s.png"))), QString());
+    QVERIFY(readAll(dir.filePath(QStringLiteral("s.png"))).startsWith("\x89PNG"));
+    QCOMPARE(v->exportSvg(dir.filePath(QStringLiteral("s.svg"))), QString());
+    QVERIFY(readAll(dir.filePath(QStringLiteral("s.svg"))).contains("<svg"));
+
+    // the heat map: rows k6, columns k_bs; the cell colours follow the KPI's order
+    HeatMap* heat = v->heatMap();
+    QCOMPARE(heat->rows(), 2);
+    QCOMPARE(heat->columns(), 2);
+    for (std::size_t i = 0; i < 4; ++i) QCOMPARE(heat->value(static_cast<int>(i / 2), static_cast<int>(i % 2)), v->kpiOf(i));
+    QVERIFY2(v->caseText(3).contains(qstr(v->sweep().label(3))), qPrintable(v->caseText(3)));
+    QVERIFY(v->caseText(3).contains(QStringLiteral("bit_pp_kN = ")));
+    // clicking case 3 (k6 3.6e6, k_bs 3e4) adds it as lane B: its parameters on lane A's sea
+    const Params want = onTheSeaOf(v->sweep().paramsFor(3), w->controller().params(0));
+    QVERIFY(waitUntil([&] { return heat->isVisible() && heat->width() > 100; }));
+    QTest::mouseClick(heat, Qt::LeftButton, {}, heat->cellRect(1, 1).center().toPoint());
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2 && w->controller().params(1) == want; }));
+    QCOMPARE(w->controller().params(1)[P::k6], 3.6e6);
+    QCOMPARE(w->controller().params(1)[P::k_bs], 3e4);
+}
+
+void UiStudyTest::cancelStopsAndShowsThePart() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    SweepView* v = sweepOf(*w);
+    w->centralTabs()->setCurrentWidget(v);
+    v->setAxes({QStringLiteral("k6"), 1e6, 4e6, 12, true});
+    v->setKpi(QStringLiteral("bit_pp_kN"));
+    v->setJobs(1);
+    QVERIFY(v->start());
+    QVERIFY(waitUntil([&] { return v->finishedCount() >= 1; }, 60000));
+    QVERIFY(v->cancelButton()->isEnabled());
+    v->cancel();
+    QVERIFY(waitUntil([&] { return !v->running(); }, 60000));
+    const std::size_t n = v->finishedCount();
+    QVERIFY2(n >= 1 && n < 12, qPrintable(QString::number(n)));
+    QVERIFY(v->statusText().contains(QStringLiteral("Cancelled")));
+    QVERIFY(!v->cancelButton()->isEnabled());
+    // the line plot shows exactly the finished cases, each equal to a lone run of its case
+    const QList<QPointF> pts = v->lineChart()->linePoints(0);
+    QCOMPARE(static_cast<std::size_t>(pts.size()), n);
+    for (std::size_t i = 0; i < 12; ++i) {
+        if (!v->results()[i]) continue;
+        const study::CaseResult lone = study::runCase(v->sweep().paramsFor(i));
+        QCOMPARE(v->kpiOf(i), metricValue(lone.metrics, "bit_pp_kN"));
+    }
+    // the partial CSV holds the finished cases only
+    QCOMPARE(v->csvText().count(QLatin1Char('\n')), static_cast<qsizetype>(n + 1));
+    // a 1-D sweep of k6 (not a sea key) loads a case as a new lane
+    std::size_t first = 0;
+    while (!v->results()[first]) ++first;
+    QVERIFY(v->loadCase(first));
+    QVERIFY(waitUntil([&] {
+        return w->controller().laneCount() == 2 &&
+               w->controller().params(1) == onTheSeaOf(v->sweep().paramsFor(first), w->controller().params(0));
+    }));
+}
+
+void UiStudyTest::operabilityTablesEqualTheCli() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(loadAndWait(*w, "J1"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    OperabilityView* v = operabilityOf(*w);
+    QVERIFY(v != nullptr);
+    w->centralTabs()->setCurrentWidget(v);
+    const QString hs = QStringLiteral("0.8:1.6:3"), tp = QStringLiteral("8:12:3");
+    const char* crit = "bit_pp_kN<=15";
+    const bool docs = !qEnvironmentVariableIsEmpty("HEAVELAB_DOCS_DIR");
+    const int seeds = 2;
+    const double tEnd = docs ? 300 : 120;
+    v->setRequest(hs, tp, seeds, QLatin1String(crit), tEnd);
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(v->start());
+    QVERIFY(waitUntil([&] { return !v->running(); }, 300000));
+    qInfo("operability 3 x 3 x %d seeds x 2 lanes, t_end %g s: %.2f s in the GUI", seeds, tEnd,
+          static_cast<double>(clock.nsecsElapsed()) * 1e-9);
+    QCOMPARE(v->studyCount(), 2);
+    QTemporaryDir dir;
+    const QString laneB = dir.filePath(QStringLiteral("laneB.json"));
+    QVERIFY(w->saveLaneScenario(1, laneB));
+    const QStringList source[2] = {{QStringLiteral("--preset"), QStringLiteral("J1")}, {QStringLiteral("--scenario"), laneB}};
+    int passes[2] = {0, 0};
+    for (int lane = 0; lane < 2; ++lane) {
+        const QString csv = dir.filePath(QStringLiteral("op%1.csv").arg(lane));
+        const Cli cli = runCli(QStringList{QStringLiteral("operability")} + source[lane] +
+                               QStringList{QStringLiteral("--hs"), hs, QStringLiteral("--tp"), tp, QStringLiteral("--seeds"),
+                                           QString::number(seeds), QStringLiteral("--criterion"), QLatin1String(crit),
+                                           QStringLiteral("--t-end"), QString::number(tEnd), QStringLiteral("--out"), csv});
+        QVERIFY2(cli.code == 0, qPrintable(cli.out));
+        // CSV: the same study identity and rows
+        QCOMPARE(v->csvText(lane), QString::fromUtf8(readAll(csv)));
+        // the per-cell table: Hs, Tp, seeds, mean, worst, PASS/FAIL
+        static const QRegularExpression row(
+            QStringLiteral("^\\s*([0-9.]+)\\s+([0-9.]+)\\s+(\\d+)\\s+(\\S+)\\s+(\\S+)\\s+(PASS|FAIL)"), QRegularExpression::MultilineOption);
+        const auto cells = v->cells(lane);
+        QCOMPARE(cells.size(), std::size_t{9});
+        std::size_t k = 0;
+        for (auto it = row.globalMatch(cli.out); it.hasNext(); ++k) {
+            const auto m = it.next();
+            QVERIFY(k < cells.size());
+            const study::CellSummary& c = cells[k];
+            QCOMPARE(m.captured(1).toDouble(), c.hs);
+            QCOMPARE(m.captured(2).toDouble(), c.tp);
+            QCOMPARE(m.captured(3).toULongLong(), static_cast<qulonglong>(c.seeds));
+            QCOMPARE(m.captured(4), g4(*c.mean));
+            QCOMPARE(m.captured(5), g4(*c.worst));
+            QCOMPARE(m.captured(6) == QLatin1String("PASS"), c.pass);
+            passes[lane] += c.pass ? 1 : 0;
+            // the table cell: rows Hs, columns Tp, "mean / worst", green when it passes
+            const int r = static_cast<int>(k / 3), col = static_cast<int>(k % 3);
+            const QTableWidgetItem* item = v->table(lane)->item(r, col);
+            QCOMPARE(item->text(), QStringLiteral("%1 / %2").arg(g4(*c.mean), g4(*c.worst)));
+            const QColor bg = item->background().color();
+            QVERIFY2(c.pass ? bg.green() > bg.red() || bg.red() > 200 : bg.red() > bg.green(), qPrintable(bg.name()));
+            QCOMPARE(bg, OperabilityView::marginColor(c, v->study(lane).criterion));
+        }
+        QCOMPARE(k, std::size_t{9});
+    }
+    qInfo("cells passing %s: lane A (J1, no sub) %d of 9, lane B (I1, sub) %d of 9", crit, passes[0], passes[1]);
+    if (docs) {
+        v->resize(1400, 520);
+        w->resize(1500, 700);
+        QTest::qWait(100);
+        const QString png = QDir(qEnvironmentVariable("HEAVELAB_DOCS_DIR")).filePath(QStringLiteral("operability.png"));
+        QCOMPARE(v->exportPng(png), QString());
+    }
+    // double-clicking a cell puts every lane on its sea: lane A takes the cell's parameters
+    const study::StudyCase c = v->study(0).at((2 * 3 + 1) * seeds);  // Hs 1.6, Tp 10, seed j = 0
+    const Params want = v->study(0).paramsFor(c);
+    QVERIFY(v->loadCell(1, 2, 1));
+    QVERIFY(waitUntil([&] { return w->controller().params(0) == want; }));
+    QCOMPARE(w->controller().params(0)[P::Hs], 1.6);
+    QCOMPARE(w->controller().params(0)[P::Tp], 10.0);
+    QVERIFY(waitUntil([&] { return w->controller().params(1)[P::Hs] == 1.6 && w->controller().params(1)[P::Tp] == 10.0; }));
+}
+
+QTEST_MAIN(UiStudyTest)
+#include "ui_study_test.moc"

@@ -1,0 +1,392 @@
+#include "ui/views/study/operability_view.h"
+
+#include <QBuffer>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPixmap>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "model/metrics.h"
+#include "model/output_file.h"
+#include "model/study/study_file.h"
+#include "ui/session/messages.h"
+#include "ui/session/session_types.h"
+#include "ui/views/study/study_job.h"
+
+namespace heavelab::ui {
+namespace {
+
+QString writeBytes(const QByteArray& bytes, const QString& path) {
+    try {
+        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
+}
+
+QColor mix(const QColor& a, const QColor& b, double f) {
+    f = std::clamp(f, 0.0, 1.0);
+    return QColor::fromRgbF(static_cast<float>(a.redF() * (1 - f) + b.redF() * f),
+                            static_cast<float>(a.greenF() * (1 - f) + b.greenF() * f),
+                            static_cast<float>(a.blueF() * (1 - f) + b.blueF() * f));
+}
+
+const QColor kGreen(46, 160, 67), kYellow(240, 220, 90), kRed(215, 48, 39), kGrey(215, 215, 215);
+
+}  // namespace
+
+OperabilityView::OperabilityView(Source source, QWidget* parent)
+    : QWidget(parent), source_(std::move(source)), jobs_(StudyJob::defaultJobs()) {
+    job_ = new StudyJob(this);
+    auto* col = new QVBoxLayout(this);
+    auto* form = new QHBoxLayout;
+    auto field = [&](const QString& label, QWidget* w, const QString& tip) {
+        auto* l = new QLabel(label, this);
+        l->setBuddy(w);
+        w->setToolTip(tip);
+        form->addWidget(l);
+        form->addWidget(w);
+    };
+    hs_ = new QLineEdit(QStringLiteral("0.5:3:6"), this);
+    tp_ = new QLineEdit(QStringLiteral("6:14:5"), this);
+    seeds_ = new QSpinBox(this);
+    seeds_->setRange(1, 1000);
+    seeds_->setValue(3);
+    criterion_ = new QLineEdit(QStringLiteral("bit_pp_kN<=10"), this);
+    tEnd_ = new QLineEdit(this);
+    tEnd_->setPlaceholderText(tr("scenario's"));
+    field(tr("Hs [m]"), hs_, tr("Significant wave heights: a:b:n (n values, linear) or v1,v2,..."));
+    field(tr("Tp [s]"), tp_, tr("Peak periods: a:b:n or v1,v2,..."));
+    field(tr("Seeds"), seeds_, tr("Random seas per cell: seed j = the scenario's seed + j (j = 0 is its own sea)"));
+    field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, a spec 12.3 metric"));
+    field(tr("t_end [s]"), tEnd_, tr("Run length of every case (empty: the scenario's t_end)"));
+    runButton_ = new QPushButton(tr("Run study"), this);
+    cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->setEnabled(false);
+    form->addWidget(runButton_);
+    form->addWidget(cancelButton_);
+    col->addLayout(form);
+    auto* row = new QHBoxLayout;
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    progress_->setFormat(QStringLiteral("%v/%m"));
+    row->addWidget(progress_, 1);
+    status_ = new QLabel(tr("One table per lane; every lane runs on its own configuration."), this);
+    row->addWidget(status_, 2);
+    col->addLayout(row);
+    tables_ = new QWidget(this);
+    tables_->setAutoFillBackground(true);
+    tablesLayout_ = new QHBoxLayout(tables_);
+    col->addWidget(tables_, 1);
+    auto* bottom = new QHBoxLayout;
+    auto* legend = new QLabel(this);
+    legend->setTextFormat(Qt::RichText);
+    legend->setText(tr("Cells: KPI mean / worst over the seeds. "
+                       "<span style='background:%1'>&nbsp;passes with room&nbsp;</span> "
+                       "<span style='background:%2'>&nbsp;at the limit&nbsp;</span> "
+                       "<span style='background:%3;color:white'>&nbsp;fails&nbsp;</span> "
+                       "<span style='background:%4'>&nbsp;not run&nbsp;</span> "
+                       "(green at a margin of 50 % of the limit or more). Double-click a cell to load it as a lane.")
+                        .arg(kGreen.name(), kYellow.name(), kRed.name(), kGrey.name()));
+    legend->setWordWrap(true);
+    bottom->addWidget(legend, 1);
+    auto* csv = new QPushButton(tr("Export CSV\u2026"), this);
+    auto* png = new QPushButton(tr("Export PNG\u2026"), this);
+    bottom->addWidget(csv);
+    bottom->addWidget(png);
+    col->addLayout(bottom);
+
+    connect(runButton_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancelButton_, &QPushButton::clicked, this, &OperabilityView::cancel);
+    connect(csv, &QPushButton::clicked, this, [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export operability CSV"), QStringLiteral("operability.csv"),
+                                                       tr("CSV table (*.csv)"));
+        if (!p.isEmpty()) {
+            const QString err = exportCsv(p);
+            setStatus(err.isEmpty() ? tr("Saved %1").arg(p) : err);
+        }
+    });
+    connect(png, &QPushButton::clicked, this, [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export operability tables"), QStringLiteral("operability.png"),
+                                                       tr("PNG image (*.png)"));
+        if (!p.isEmpty()) {
+            const QString err = exportPng(p);
+            setStatus(err.isEmpty() ? tr("Saved %1").arg(p) : err);
+        }
+    });
+    connect(job_, &StudyJob::progressed, this, [this](std::size_t done, std::size_t) {
+        progress_->setValue(static_cast<int>(done));
+        setStatus(progressText(*job_));
+    });
+    connect(job_, &StudyJob::finished, this, [this](bool cancelled, const QString& error) {
+        wallSeconds_ = job_->elapsedSeconds();
+        runButton_->setEnabled(true);
+        cancelButton_->setEnabled(false);
+        std::size_t n = 0, total = 0;
+        for (int l = 0; l < studyCount(); ++l) {
+            n += finishedCases(l);
+            total += study(l).caseCount();
+            updateTable(l);
+        }
+        if (!error.isEmpty()) setStatus(tr("Study failed: %1").arg(shortMessage(error)));
+        else if (cancelled) setStatus(tr("Cancelled: %1 of %2 cases ran (shown).").arg(n).arg(total));
+        else setStatus(tr("%1 cases in %2 s on %3 jobs.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_));
+        emit studyFinished(cancelled);
+    });
+}
+
+OperabilityView::~OperabilityView() = default;
+
+void OperabilityView::setRequest(const QString& hs, const QString& tp, int seeds, const QString& criterion, double tEnd) {
+    hs_->setText(hs);
+    tp_->setText(tp);
+    seeds_->setValue(seeds);
+    criterion_->setText(criterion);
+    tEnd_->setText(tEnd > 0 ? qstr(formatValue(tEnd)) : QString());
+}
+
+bool OperabilityView::running() const { return job_->running(); }
+void OperabilityView::cancel() { job_->cancel(); }
+
+bool OperabilityView::start() {
+    if (job_->running()) return false;
+    error_.clear();
+    std::vector<Lane> lanes;
+    const int n = source_.laneCount ? std::max(1, source_.laneCount()) : 1;
+    try {
+        study::OperabilityRequest req;
+        req.hs = hs_->text().trimmed().toStdString();
+        req.tp = tp_->text().trimmed().toStdString();
+        req.seeds = seeds_->value();
+        req.criterion = criterion_->text().trimmed().toStdString();
+        const study::OperabilityFields fields{"Hs", "Tp", "Seeds", "Criterion"};
+        for (int l = 0; l < n; ++l) {
+            Lane lane;
+            lane.scenario = source_.laneScenario ? source_.laneScenario(l) : Scenario{};
+            Params base = lane.scenario.params;
+            if (!tEnd_->text().trimmed().isEmpty()) {
+                try {
+                    base.setFromString("t_end", tEnd_->text().trimmed().toStdString());
+                } catch (const std::invalid_argument& e) {
+                    throw std::invalid_argument(std::string("t_end: ") + e.what());
+                }
+            }
+            lane.study = study::makeOperabilityStudy(base, lane.scenario.events, req, fields);
+            lane.results.assign(lane.study.caseCount(), std::nullopt);
+            lanes.push_back(std::move(lane));
+        }
+    } catch (const std::exception& e) {
+        error_ = (n > 1 ? tr("lane %1: ").arg(laneName(static_cast<int>(lanes.size()))) : QString()) + shortMessage(e.what());
+        setStatus(error_);
+        return false;
+    }
+    lanes_ = std::move(lanes);
+    rebuildTables();
+    std::size_t total = 0;
+    std::vector<study::OperabilityStudy> studies;
+    for (const Lane& l : lanes_) {
+        total += l.study.caseCount();
+        studies.push_back(l.study);
+    }
+    progress_->setRange(0, static_cast<int>(total));
+    progress_->setValue(0);
+    runButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    setStatus(tr("0/%1 cases on %2 jobs").arg(total).arg(jobs_));
+    StudyJob* job = job_;
+    job_->start(
+        total,
+        [this, job, studies, total](const study::RunControl& control) {
+            // the lanes one after another, each on every job; progress counts over all lanes
+            std::size_t offset = 0;
+            for (std::size_t l = 0; l < studies.size(); ++l) {
+                if (control.cancel != nullptr && control.cancel->load()) break;
+                study::RunControl c = control;
+                c.progress = [&control, offset, total](const study::Progress& p) {
+                    if (control.progress) control.progress({p.done + offset, total, p.index + offset});
+                };
+                const study::OperabilityStudy& s = studies[l];
+                study::runOperability(s, c, study::CaseRange{0, s.caseCount()},
+                                      [this, job, l](const study::OperabilityCaseResult& r) {
+                                          job->post([this, l, r] {
+                                              if (l >= lanes_.size() || r.c.index >= lanes_[l].results.size()) return;
+                                              lanes_[l].results[r.c.index] = r;
+                                              updateTable(static_cast<int>(l));
+                                          });
+                                      });
+                offset += s.caseCount();
+            }
+        },
+        jobs_);
+    return true;
+}
+
+std::vector<study::CellSummary> OperabilityView::cells(int lane) const {
+    const Lane& l = lanes_[static_cast<std::size_t>(lane)];
+    std::vector<study::OperabilityCaseResult> done;
+    for (const auto& r : l.results)
+        if (r) done.push_back(*r);
+    return study::summariseCells(study::caseKpis(done, l.study.criterion), l.study.criterion);
+}
+
+std::size_t OperabilityView::finishedCases(int lane) const {
+    const Lane& l = lanes_[static_cast<std::size_t>(lane)];
+    return static_cast<std::size_t>(std::count_if(l.results.begin(), l.results.end(), [](const auto& r) { return r.has_value(); }));
+}
+
+QTableWidget* OperabilityView::table(int lane) const { return lanes_[static_cast<std::size_t>(lane)].table; }
+
+QColor OperabilityView::marginColor(const study::CellSummary& cell, const study::Criterion& c) {
+    if (!cell.margin) return kGrey;
+    const double scale = std::max(std::abs(c.value), 1e-9);
+    const double m = *cell.margin / scale;  // fraction of the limit
+    if (!cell.pass) return mix(mix(kYellow, kRed, 0.6), kRed, -m / 0.5);
+    return mix(kYellow, kGreen, m / 0.5);
+}
+
+QString OperabilityView::cellText(const study::CellSummary& cell) {
+    if (!cell.mean || !cell.worst) return cell.failedRuns > 0 ? tr("%1 failed").arg(cell.failedRuns) : QStringLiteral("\u2013");
+    // %.4g, as the table of heavelab-cli operability
+    char mean[32], worst[32];
+    std::snprintf(mean, sizeof mean, "%.4g", *cell.mean);
+    std::snprintf(worst, sizeof worst, "%.4g", *cell.worst);
+    QString t = QStringLiteral("%1 / %2").arg(QLatin1String(mean), QLatin1String(worst));
+    if (cell.failedRuns > 0) t += tr(" (%1 failed)").arg(cell.failedRuns);
+    return t;
+}
+
+void OperabilityView::rebuildTables() {
+    for (QWidget* w : tables_->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) delete w;
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& l = lanes_[i];
+        auto* box = new QWidget(tables_);
+        auto* v = new QVBoxLayout(box);
+        v->setContentsMargins(0, 0, 0, 0);
+        l.title = new QLabel(tr("<b>Lane %1</b>: %2 \u2014 %3 (%4 seeds)")
+                                 .arg(laneName(static_cast<int>(i)),
+                                      qstr(l.scenario.title.empty() ? l.scenario.id : l.scenario.title),
+                                      qstr(l.study.criterion.text()))
+                                 .arg(l.study.seeds),
+                             box);
+        l.title->setWordWrap(true);
+        v->addWidget(l.title);
+        l.table = new QTableWidget(static_cast<int>(l.study.hs.size()), static_cast<int>(l.study.tp.size()), box);
+        l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        QStringList rows, cols;
+        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(qstr(formatValue(h)));
+        for (double t : l.study.tp) cols << tr("Tp %1 s").arg(qstr(formatValue(t)));
+        l.table->setVerticalHeaderLabels(rows);
+        l.table->setHorizontalHeaderLabels(cols);
+        l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+        for (int r = 0; r < l.table->rowCount(); ++r)
+            for (int c = 0; c < l.table->columnCount(); ++c) {
+                auto* item = new QTableWidgetItem(QStringLiteral("\u2013"));
+                item->setTextAlignment(Qt::AlignCenter);
+                item->setBackground(kGrey);
+                l.table->setItem(r, c, item);
+            }
+        const int lane = static_cast<int>(i);
+        connect(l.table, &QTableWidget::cellDoubleClicked, this, [this, lane](int r, int c) { loadCell(lane, r, c); });
+        v->addWidget(l.table, 1);
+        tablesLayout_->addWidget(box, 1);
+    }
+}
+
+void OperabilityView::updateTable(int lane) {
+    Lane& l = lanes_[static_cast<std::size_t>(lane)];
+    if (l.table == nullptr) return;
+    for (const study::CellSummary& cell : cells(lane)) {
+        const auto r = std::find(l.study.hs.begin(), l.study.hs.end(), cell.hs) - l.study.hs.begin();
+        const auto c = std::find(l.study.tp.begin(), l.study.tp.end(), cell.tp) - l.study.tp.begin();
+        QTableWidgetItem* item = l.table->item(static_cast<int>(r), static_cast<int>(c));
+        if (item == nullptr) continue;
+        const bool complete = cell.seeds == static_cast<std::size_t>(l.study.seeds);
+        item->setText(cellText(cell) + (complete ? QString() : tr(" (%1 of %2 seeds)").arg(cell.seeds).arg(l.study.seeds)));
+        const QColor bg = marginColor(cell, l.study.criterion);
+        item->setBackground(bg);
+        item->setForeground(bg.lightnessF() < 0.45 ? Qt::white : Qt::black);
+        const QString unit = qstr(l.study.criterion.kpi).section(QLatin1Char('_'), -1);
+        item->setToolTip(tr("Hs %1 m, Tp %2 s: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10")
+                             .arg(qstr(formatValue(cell.hs)), qstr(formatValue(cell.tp)), qstr(l.study.criterion.kpi))
+                             .arg(cell.seeds)
+                             .arg(cell.mean ? QString::number(*cell.mean, 'g', 6) : QStringLiteral("-"),
+                                  cell.worst ? QString::number(*cell.worst, 'g', 6) : QStringLiteral("-"),
+                                  cell.pass ? tr("pass") : tr("fail"),
+                                  cell.margin ? QString::number(*cell.margin, 'g', 4) : QStringLiteral("-"), unit,
+                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString()));
+    }
+}
+
+QString OperabilityView::csvText(int lane) const {
+    const Lane& l = lanes_[static_cast<std::size_t>(lane)];
+    const study::CaseRange all{0, l.study.caseCount()};
+    std::string out = study::operabilityCsvHeader(l.study, study::Shard{1, 1}, all);
+    for (const auto& r : l.results)
+        if (r) out += study::operabilityCsvRow(l.study, *r);
+    return qstr(out);
+}
+
+QString OperabilityView::exportCsv(const QString& path) const {
+    if (lanes_.empty()) return tr("no study to export");
+    for (int l = 0; l < studyCount(); ++l) {
+        QString p = path;
+        if (studyCount() > 1) {
+            const QFileInfo fi(path);
+            const QString suffix = fi.suffix().isEmpty() ? QString() : QStringLiteral(".") + fi.suffix();
+            p = fi.dir().filePath(fi.completeBaseName() + QStringLiteral("-") + laneName(l) + suffix);
+        }
+        const QString err = writeBytes(csvText(l).toUtf8(), p);
+        if (!err.isEmpty()) return err;
+    }
+    return {};
+}
+
+QString OperabilityView::exportPng(const QString& path) {
+    const QPixmap shot = tables_->grab();
+    QBuffer buf;
+    buf.open(QIODevice::WriteOnly);
+    if (!shot.save(&buf, "PNG")) return tr("cannot encode %1 as PNG").arg(path);
+    return writeBytes(buf.data(), path);
+}
+
+bool OperabilityView::loadCell(int lane, int row, int col) {
+    if (lane < 0 || lane >= studyCount() || !source_.loadIntoLaneA) return false;
+    // the sea is lane A's for every lane: lane A's study gives the cell's parameters
+    const Lane& l = lanes_.front();
+    if (row < 0 || col < 0 || row >= static_cast<int>(l.study.hs.size()) || col >= static_cast<int>(l.study.tp.size()))
+        return false;
+    // the cell's first case: seed j = 0, the scenario's own seed
+    const std::size_t index = (static_cast<std::size_t>(row) * l.study.tp.size() + static_cast<std::size_t>(col)) *
+                              static_cast<std::size_t>(l.study.seeds);
+    const study::StudyCase c = l.study.at(index);
+    source_.loadIntoLaneA(l.study.paramsFor(c));
+    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3")
+                  .arg(qstr(formatValue(c.hs)), qstr(formatValue(c.tp)))
+                  .arg(c.seed));
+    return true;
+}
+
+void OperabilityView::setStatus(const QString& text) { status_->setText(text); }
+QString OperabilityView::statusText() const { return status_->text(); }
+
+}  // namespace heavelab::ui

@@ -1,0 +1,114 @@
+// OperabilityView (the "Operability" tab, issue 9): "up to which sea state can we drill within
+// the criterion, with and without the sub?" — an operability study (model/study/operability.h:
+// JONSWAP runs for every Hs x Tp x seed, seed j = the scenario's seed + j) of every lane, run in
+// the background (StudyJob, max(1, cores - 1) jobs) with progress and Cancel. One classic table
+// per lane, side by side: rows Hs, columns Tp, each cell "mean / worst" of the KPI over the seeds,
+// coloured by the margin to the criterion (green: passes with room, yellow: at the limit, red:
+// fails; grey: not run). Double-clicking a cell puts every lane on that cell's sea (seed j = 0):
+// lane A takes its study's parameters of that cell, and lanes B, C take lane A's sea as always.
+// Exports: CSV per lane (the rows of `heavelab-cli operability --out`, via the model's writer)
+// and PNG of the tables.
+// Thread: UI thread only.
+#pragma once
+
+#include <QColor>
+#include <QString>
+#include <QWidget>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "model/scenario.h"
+#include "model/study/operability.h"
+
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QHBoxLayout;
+
+namespace heavelab::ui {
+
+class StudyJob;
+
+class OperabilityView : public QWidget {
+    Q_OBJECT
+public:
+    struct Source {
+        std::function<int()> laneCount;
+        std::function<Scenario(int lane)> laneScenario;
+        std::function<void(const Params&)> loadIntoLaneA;  // lane A's parameters (every lane's sea)
+    };
+
+    explicit OperabilityView(Source source, QWidget* parent = nullptr);
+    ~OperabilityView() override;
+
+    // The form: Hs and Tp as "a:b:n" or "v1,v2,...", seeds, "KPI<=VALUE"; tEnd <= 0 keeps the
+    // scenario's t_end (like the CLI's --t-end).
+    void setRequest(const QString& hs, const QString& tp, int seeds, const QString& criterion, double tEnd = 0);
+    void setJobs(unsigned jobs) { jobs_ = jobs; }
+    bool start();  // false (lastError()) for a bad field
+    void cancel();
+    bool running() const;
+
+    int studyCount() const { return static_cast<int>(lanes_.size()); }
+    const study::OperabilityStudy& study(int lane) const { return lanes_[static_cast<std::size_t>(lane)].study; }
+    // Cells summarised from the cases finished so far (all of them once the study is done).
+    std::vector<study::CellSummary> cells(int lane) const;
+    std::size_t finishedCases(int lane) const;
+    QTableWidget* table(int lane) const;
+    QWidget* tablesWidget() const { return tables_; }
+    // Colour of a cell (tests, legend): by margin / |criterion value|.
+    static QColor marginColor(const study::CellSummary& cell, const study::Criterion& c);
+    static QString cellText(const study::CellSummary& cell);
+
+    QString csvText(int lane) const;
+    // One lane: path; several: "-A", "-B" before the extension. "" or a one-line error.
+    QString exportCsv(const QString& path) const;
+    QString exportPng(const QString& path);
+    bool loadCell(int lane, int row, int col);
+
+    QString lastError() const { return error_; }
+    QString statusText() const;
+    double lastWallSeconds() const { return wallSeconds_; }
+    QProgressBar* progressBar() const { return progress_; }
+
+signals:
+    void studyFinished(bool cancelled);
+
+private:
+    struct Lane {
+        Scenario scenario;
+        study::OperabilityStudy study;
+        std::vector<std::optional<study::OperabilityCaseResult>> results;
+        QTableWidget* table = nullptr;
+        QLabel* title = nullptr;
+    };
+    void rebuildTables();
+    void updateTable(int lane);
+    void setStatus(const QString& text);
+
+    Source source_;
+    std::vector<Lane> lanes_;
+    unsigned jobs_;
+    double wallSeconds_ = 0;
+    QString error_;
+
+    QLineEdit* hs_ = nullptr;
+    QLineEdit* tp_ = nullptr;
+    QSpinBox* seeds_ = nullptr;
+    QLineEdit* criterion_ = nullptr;
+    QLineEdit* tEnd_ = nullptr;
+    QPushButton* runButton_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* status_ = nullptr;
+    QWidget* tables_ = nullptr;
+    QHBoxLayout* tablesLayout_ = nullptr;
+    StudyJob* job_ = nullptr;
+};
+
+}  // namespace heavelab::ui
