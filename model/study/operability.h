@@ -70,9 +70,9 @@ struct OperabilityStudy {
 
 // What a study is made of, as typed (CLI flags or GUI fields).
 struct OperabilityRequest {
-    std::string hs;         // "a:b:n" or "v1,v2,..." (m)
-    std::string tp;         // the same (s)
-    long seeds = 1;         // [1, kMaxSeeds], and seed + seeds - 1 within the seed range
+    std::string hs;  // "a:b:n" or "v1,v2,..." (m)
+    std::string tp;  // the same (s)
+    long seeds = 1;  // [1, kMaxSeeds], and seed + seeds - 1 within the seed range
     std::string criterion = "bit_pp_kN<=10";
 };
 // Field names used in messages (the CLI's flags by default; a GUI passes its labels).
@@ -91,7 +91,9 @@ struct OperabilityCaseResult {
     StudyCase c;
     CaseResult result;
 };
-// Runs the cases of `range` (shardRange; default all) with runCases; onResult as in runSweep.
+// Runs the cases of `range` (shardRange, or {0, caseCount()} for all) with runCases; onResult
+// and progress as in runSweep (Progress::index range-relative). Returns the finished cases in
+// case order (all of them unless cancelled; *summary says how many).
 std::vector<OperabilityCaseResult> runOperability(
     const OperabilityStudy& study, const RunControl& control, CaseRange range,
     const std::function<void(const OperabilityCaseResult&)>& onResult = {},
@@ -112,7 +114,7 @@ struct CellSummary {
     std::size_t failedRuns = 0;  // cases without a KPI
     std::optional<double> mean;  // over the runs that worked; absent if none did
     std::optional<double> worst;
-    bool pass = false;           // no failed run and worst passes
+    bool pass = false;             // no failed run and worst passes
     std::optional<double> margin;  // criterion.margin(worst); absent if no run worked
 };
 // Cells in case order (Hs outer, Tp inner): the runs of consecutive cases with equal (hs, tp).
