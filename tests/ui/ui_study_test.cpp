@@ -167,15 +167,18 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
 
 void UiStudyTest::operabilityTablesEqualTheCli() {
     auto w = makeWindow(QSize(1600, 1000), false);
-    QVERIFY(loadAndWait(*w, "J1"));
+    // A3 and I1: the same rig and formation without and with the impedance sub
+    QVERIFY(loadAndWait(*w, "A3"));
     QVERIFY(w->addLane(QStringLiteral("I1")));
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
     OperabilityView* v = operabilityOf(*w);
     QVERIFY(v != nullptr);
     w->centralTabs()->setCurrentWidget(v);
-    const QString hs = QStringLiteral("0.8:1.6:3"), tp = QStringLiteral("8:12:3");
-    const char* crit = "bit_pp_kN<=15";
     const bool docs = !qEnvironmentVariableIsEmpty("HEAVELAB_DOCS_DIR");
+    const QString hs = docs ? QStringLiteral("0.5,1,1.5,2") : QStringLiteral("0.8:1.6:3");
+    const QString tp = docs ? QStringLiteral("6,8,10,12") : QStringLiteral("8:12:3");
+    const std::size_t nHs = docs ? 4 : 3, nTp = docs ? 4 : 3;
+    const char* crit = "bit_pp_kN<=10";  // within +-5 kN of the weight on bit
     const int seeds = 2;
     const double tEnd = docs ? 300 : 120;
     v->setRequest(hs, tp, seeds, QLatin1String(crit), tEnd);
@@ -183,13 +186,20 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
     clock.start();
     QVERIFY(v->start());
     QVERIFY(waitUntil([&] { return !v->running(); }, 300000));
-    qInfo("operability 3 x 3 x %d seeds x 2 lanes, t_end %g s: %.2f s in the GUI", seeds, tEnd,
+    qInfo("operability %zu x %zu x %d seeds x 2 lanes, t_end %g s: %.2f s in the GUI", nHs, nTp, seeds, tEnd,
           static_cast<double>(clock.nsecsElapsed()) * 1e-9);
     QCOMPARE(v->studyCount(), 2);
+    if (docs) {  // the README's picture only (the CLI comparison runs in the normal test)
+        w->resize(1500, 640);
+        QTest::qWait(200);
+        const QString png = QDir(qEnvironmentVariable("HEAVELAB_DOCS_DIR")).filePath(QStringLiteral("operability.png"));
+        QCOMPARE(v->exportPng(png), QString());
+        return;
+    }
     QTemporaryDir dir;
     const QString laneB = dir.filePath(QStringLiteral("laneB.json"));
     QVERIFY(w->saveLaneScenario(1, laneB));
-    const QStringList source[2] = {{QStringLiteral("--preset"), QStringLiteral("J1")}, {QStringLiteral("--scenario"), laneB}};
+    const QStringList source[2] = {{QStringLiteral("--preset"), QStringLiteral("A3")}, {QStringLiteral("--scenario"), laneB}};
     int passes[2] = {0, 0};
     for (int lane = 0; lane < 2; ++lane) {
         const QString csv = dir.filePath(QStringLiteral("op%1.csv").arg(lane));
@@ -204,7 +214,7 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
         static const QRegularExpression row(
             QStringLiteral("^\\s*([0-9.]+)\\s+([0-9.]+)\\s+(\\d+)\\s+(\\S+)\\s+(\\S+)\\s+(PASS|FAIL)"), QRegularExpression::MultilineOption);
         const auto cells = v->cells(lane);
-        QCOMPARE(cells.size(), std::size_t{9});
+        QCOMPARE(cells.size(), nHs * nTp);
         std::size_t k = 0;
         for (auto it = row.globalMatch(cli.out); it.hasNext(); ++k) {
             const auto m = it.next();
@@ -218,31 +228,29 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
             QCOMPARE(m.captured(6) == QLatin1String("PASS"), c.pass);
             passes[lane] += c.pass ? 1 : 0;
             // the table cell: rows Hs, columns Tp, "mean / worst", green when it passes
-            const int r = static_cast<int>(k / 3), col = static_cast<int>(k % 3);
+            const int r = static_cast<int>(k / nTp), col = static_cast<int>(k % nTp);
             const QTableWidgetItem* item = v->table(lane)->item(r, col);
             QCOMPARE(item->text(), QStringLiteral("%1 / %2").arg(g4(*c.mean), g4(*c.worst)));
             const QColor bg = item->background().color();
             QVERIFY2(c.pass ? bg.green() > bg.red() || bg.red() > 200 : bg.red() > bg.green(), qPrintable(bg.name()));
             QCOMPARE(bg, OperabilityView::marginColor(c, v->study(lane).criterion));
         }
-        QCOMPARE(k, std::size_t{9});
+        QCOMPARE(k, nHs * nTp);
     }
-    qInfo("cells passing %s: lane A (J1, no sub) %d of 9, lane B (I1, sub) %d of 9", crit, passes[0], passes[1]);
-    if (docs) {
-        v->resize(1400, 520);
-        w->resize(1500, 700);
-        QTest::qWait(100);
-        const QString png = QDir(qEnvironmentVariable("HEAVELAB_DOCS_DIR")).filePath(QStringLiteral("operability.png"));
-        QCOMPARE(v->exportPng(png), QString());
-    }
+    qInfo("cells passing %s: lane A (A3, no sub) %d of %zu, lane B (I1, sub) %d of %zu", crit, passes[0], nHs * nTp,
+          passes[1], nHs * nTp);
     // double-clicking a cell puts every lane on its sea: lane A takes the cell's parameters
-    const study::StudyCase c = v->study(0).at((2 * 3 + 1) * seeds);  // Hs 1.6, Tp 10, seed j = 0
+    const study::StudyCase c = v->study(0).at((2 * nTp + 1) * seeds);  // row 2, column 1, seed j = 0
     const Params want = v->study(0).paramsFor(c);
+    QCOMPARE(c.hs, v->study(0).hs[2]);
+    QCOMPARE(c.tp, v->study(0).tp[1]);
+    QCOMPARE(c.seed, v->study(0).baseSeed());
     QVERIFY(v->loadCell(1, 2, 1));
     QVERIFY(waitUntil([&] { return w->controller().params(0) == want; }));
-    QCOMPARE(w->controller().params(0)[P::Hs], 1.6);
-    QCOMPARE(w->controller().params(0)[P::Tp], 10.0);
-    QVERIFY(waitUntil([&] { return w->controller().params(1)[P::Hs] == 1.6 && w->controller().params(1)[P::Tp] == 10.0; }));
+    QCOMPARE(w->controller().params(0)[P::Hs], c.hs);
+    QCOMPARE(w->controller().params(0)[P::Tp], c.tp);
+    QVERIFY(waitUntil([&] { return w->controller().params(1)[P::Hs] == c.hs && w->controller().params(1)[P::Tp] == c.tp; }));
+    QCOMPARE(w->controller().params(1)[P::sub_on], 1.0);  // lane B is still the sub
 }
 
 QTEST_MAIN(UiStudyTest)

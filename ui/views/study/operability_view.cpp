@@ -282,22 +282,25 @@ void OperabilityView::rebuildTables() {
         auto* box = new QWidget(tables_);
         auto* v = new QVBoxLayout(box);
         v->setContentsMargins(0, 0, 0, 0);
-        l.title = new QLabel(tr("<b>Lane %1</b>: %2 \u2014 %3 (%4 seeds)")
+        l.title = new QLabel(tr("<b>Lane %1</b>: %2<br>%3, mean / worst over %4 seeds")
                                  .arg(laneName(static_cast<int>(i)),
-                                      qstr(l.scenario.title.empty() ? l.scenario.id : l.scenario.title),
-                                      qstr(l.study.criterion.text()))
+                                      qstr(l.scenario.title.empty() ? l.scenario.id : l.scenario.title).toHtmlEscaped(),
+                                      qstr(l.study.criterion.text()).toHtmlEscaped())
                                  .arg(l.study.seeds),
                              box);
+        l.title->setTextFormat(Qt::RichText);
         l.title->setWordWrap(true);
         v->addWidget(l.title);
         l.table = new QTableWidget(static_cast<int>(l.study.hs.size()), static_cast<int>(l.study.tp.size()), box);
         l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
         QStringList rows, cols;
-        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(qstr(formatValue(h)));
-        for (double t : l.study.tp) cols << tr("Tp %1 s").arg(qstr(formatValue(t)));
+        // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
+        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(h, 0, 'g', 6);
+        for (double t : l.study.tp) cols << tr("Tp %1 s").arg(t, 0, 'g', 6);
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
         l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+        l.table->verticalHeader()->setSectionResizeMode(QHeaderView::Stretch);
         for (int r = 0; r < l.table->rowCount(); ++r)
             for (int c = 0; c < l.table->columnCount(); ++c) {
                 auto* item = new QTableWidgetItem(QStringLiteral("\u2013"));
