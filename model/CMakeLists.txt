@@ -13,6 +13,7 @@ add_library(heavelab_model STATIC
   rig_instruments.cpp
   scoring.cpp
   metrics.cpp
+  metric_text.cpp
   plausibility.cpp
   modal.cpp
   linear_model.cpp

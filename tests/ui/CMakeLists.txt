@@ -51,3 +51,10 @@ endif()
 add_executable(heavelab_ui_perf ui_perf.cpp)
 target_link_libraries(heavelab_ui_perf PRIVATE heavelab_ui)
 heavelab_warnings(heavelab_ui_perf)
+# the one-click report: KPIs = heavelab-cli run/compare, vector charts, pages, atomic writes
+heavelab_ui_test(ui_report_test 240)
+add_dependencies(ui_report_test heavelab-cli heavelab)
+target_compile_definitions(ui_report_test PRIVATE HEAVELAB_GUI_PATH="$<TARGET_FILE:heavelab>")
+# sweep and operability tabs: CSV = heavelab-cli sweep, cancel, tables = heavelab-cli operability
+heavelab_ui_test(ui_study_test 300)
+add_dependencies(ui_study_test heavelab-cli)
