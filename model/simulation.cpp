@@ -264,6 +264,31 @@ void Simulation::setEventSchedule(EventSchedule schedule) {
 
 const EventSchedule& Simulation::eventSchedule() const { return impl_->schedule; }
 
+double Simulation::nextQuietEventTime() const {
+    const auto& m = *impl_;
+    const double dt = m.params[P::dt_out];
+    if (m.k < 0) return 0.0;  // nothing integrated yet: any time is quiet
+    const double tSolver = std::max(m.t, m.integ.currentTime());
+    long k = static_cast<long>(std::floor(tSolver / dt)) + 1;
+    if (k <= m.k) k = m.k + 1;
+    while (static_cast<double>(k) * dt <= tSolver) ++k;  // strictly beyond CVODE's time
+    return static_cast<double>(k) * dt;
+}
+
+void Simulation::addEvent(ScenarioEvent e) {
+    auto& m = *impl_;
+    const double earliest = nextQuietEventTime();
+    if (!(e.t >= earliest))
+        throw std::invalid_argument("event at t = " + timeText(e.t) + " is before the earliest quiet time " +
+                                    timeText(earliest));
+    // every applied event is at or before time() < e.t, so it stays applied after the stable sort
+    const std::size_t applied = m.schedule.appliedCount();
+    std::vector<ScenarioEvent> all = m.schedule.events();
+    all.push_back(std::move(e));
+    m.schedule = EventSchedule(std::move(all));
+    for (std::size_t i = 0; i < applied; ++i) m.schedule.markApplied();
+}
+
 void Simulation::reset() { reset(impl_->params); }
 
 void Simulation::advanceTo(double tEnd, SampleSink& sink) {

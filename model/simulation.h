@@ -82,6 +82,16 @@ public:
     void setEventSchedule(EventSchedule schedule);
     const EventSchedule& eventSchedule() const;
 
+    // Live actions as exact events (issue 10: a trainee's console action must score as the same
+    // action written as an event in the file). CVODE may already have stepped beyond the last
+    // sample; an event added at or before its internal time would change a step taken without
+    // it. nextQuietEventTime() is the first output time k * dt_out beyond both the last sample
+    // and CVODE's internal time; addEvent(e) with e.t at or after it joins the schedule WITHOUT
+    // re-initialising CVODE, so the run stays bit for bit the one that knew e from the start
+    // (setEventSchedule re-initialises). Throws std::invalid_argument if e.t is earlier.
+    double nextQuietEventTime() const;
+    void addEvent(ScenarioEvent e);
+
     double time() const;                 // time of the last emitted sample, s
     long sampleIndex() const;            // k of the last emitted sample (-1 before the first)
     double endTime() const;              // params t_end, s

@@ -18,6 +18,7 @@ add_executable(heavelab_model_tests
   test_hostile_input.cpp
   test_events.cpp
   test_sensor.cpp
+  test_quiet_events.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)

@@ -14,8 +14,13 @@ add_library(heavelab_session STATIC
   scenario_document.h scenario_document.cpp
   sim_worker.h sim_worker.cpp
   sim_controller.h sim_controller.cpp
+  console_types.h
+  alarm_latch.h alarm_latch.cpp
+  session_file.h session_file.cpp
+  console_feed.h console_feed.cpp
+  session_replay.h session_replay.cpp
 )
 set_target_properties(heavelab_session PROPERTIES AUTOMOC ON)
 target_include_directories(heavelab_session PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(heavelab_session PUBLIC heavelab_model Qt6::Core)
+target_link_libraries(heavelab_session PUBLIC heavelab_model Qt6::Core PRIVATE nlohmann_json::nlohmann_json)
 heavelab_warnings(heavelab_session)

@@ -56,20 +56,24 @@ private:
 };
 
 // Replays one recipe into out; false if it could not be recomputed (err says why).
-bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
+bool replayInto(const RunRecipe& recipe, long rows, SampleSink& out, const std::function<long()>& count,
+                const std::function<bool()>& stopped, QString& err) {
     try {
         Simulation sim(recipe.initial);
+        // the run's timed events, known from t = 0: the live run added them quietly
+        // (Simulation::addEvent), so this is the same trajectory
+        if (!recipe.events.empty()) sim.setEventSchedule(EventSchedule(recipe.events));
         const double dt = recipe.initial[P::dt_out];
         sim.advanceTo(0.0, out);
         for (const RecipeEdit& e : recipe.edits) {
-            if (e.k >= rows || out.stopped()) break;
+            if (e.k >= rows || stopped()) break;
             // the output does not depend on where advanceTo() chunks end (tests/model)
-            while (sim.sampleIndex() < e.k && !out.stopped())
+            while (sim.sampleIndex() < e.k && !stopped())
                 sim.advanceTo(static_cast<double>(std::min(e.k, sim.sampleIndex() + 20000)) * dt, out);
             sim.setParams(e.params);
         }
         const double dtNow = sim.params()[P::dt_out];
-        while (out.count() < rows && !out.stopped())
+        while (count() < rows && !stopped())
             sim.advanceTo(static_cast<double>(std::min(rows - 1, sim.sampleIndex() + 20000)) * dtNow, out);
     } catch (const SimulationError&) {
         // the live run failed at the same point: what was recorded is what we write
@@ -78,6 +82,10 @@ bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
         return false;
     }
     return true;
+}
+
+bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
+    return replayInto(recipe, rows, out, [&] { return out.count(); }, [&] { return out.stopped(); }, err);
 }
 
 }  // namespace
@@ -126,6 +134,30 @@ QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
                        const std::function<void(long, long)>& progress,
                        const std::atomic<bool>& cancel) {
     return writeLanesCsv({{QString(), recipe}}, rows, path, progress, cancel);
+}
+
+}  // namespace heavelab::ui
+
+namespace heavelab::ui {
+
+QString replayRecipe(const RunRecipe& recipe, long rows, SampleSink& sink, const std::atomic<bool>& cancel) {
+    struct Counted : SampleSink {
+        SampleSink& to;
+        long rows, n = 0;
+        Counted(SampleSink& t, long r) : to(t), rows(r) {}
+        void onSample(const Sample& s) override {
+            if (n < rows) to.onSample(s);
+            ++n;
+        }
+        void onEvent(const ContactEvent& e) override { to.onEvent(e); }
+        void onScheduledEvent(const ScenarioEvent& e, double t) override {
+            if (n < rows) to.onScheduledEvent(e, t);
+        }
+    } counted(sink, rows);
+    QString err;
+    if (!replayInto(recipe, rows, counted, [&] { return counted.n; }, [&] { return cancel.load(); }, err)) return err;
+    if (cancel.load()) return QStringLiteral("cancelled");
+    return {};
 }
 
 }  // namespace heavelab::ui

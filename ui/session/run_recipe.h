@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "model/events.h"
 #include "model/params.h"
+#include "model/signals.h"
 
 namespace heavelab::ui {
 
@@ -26,6 +28,7 @@ struct RecipeEdit {
 struct RunRecipe {
     Params initial;   // as the worker runs it (open-ended t_end)
     std::vector<RecipeEdit> edits;
+    std::vector<ScenarioEvent> events{};  // timed events of the run (scenario's and added live)
 };
 
 struct LaneRecipe {
@@ -45,5 +48,9 @@ QString writeLanesCsv(const std::vector<LaneRecipe>& lanes, long rows, const QSt
 QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
                        const std::function<void(long, long)>& progress,
                        const std::atomic<bool>& cancel);
+
+// Recomputes samples 0 .. rows-1 of the recipe into sink (with the events applied on the way);
+// cancel aborts. Returns an empty string on success, else a one-line message.
+QString replayRecipe(const RunRecipe& recipe, long rows, SampleSink& sink, const std::atomic<bool>& cancel);
 
 }  // namespace heavelab::ui

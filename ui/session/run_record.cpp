@@ -56,6 +56,12 @@ void RecordWriter::append(const Sample& s) {
     if (buffer_.size() >= kFlushFloats) flush();
 }
 
+void RecordWriter::appendRow(const double* values) {
+    if (failed()) return;
+    for (std::size_t i = 0; i < kRowFloats; ++i) buffer_.push_back(static_cast<float>(values[i]));
+    if (buffer_.size() >= kFlushFloats) flush();
+}
+
 bool RecordWriter::openSegment(long seg) {
     closeSegment();
     const QByteArray path = QFile::encodeName(recordSegmentPath(dir_, runId_, seg));

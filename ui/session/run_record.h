@@ -43,6 +43,8 @@ public:
     // Removes the files of the previous run and starts run runId at row 0.
     void begin(std::uint64_t runId);
     void append(const Sample& s);
+    // One row of signal-table values (kRowFloats, SI), stored as float32: a session replay.
+    void appendRow(const double* values);
     // Writes the buffered rows; false (and error()) on an I/O failure, after which appends are
     // dropped (the charts stop; the CSV export still recomputes the whole run).
     bool flush();

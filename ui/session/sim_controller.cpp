@@ -23,6 +23,7 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
     qRegisterMetaType<KpiResult>();
     qRegisterMetaType<ParamsReport>();
     qRegisterMetaType<Params>();
+    qRegisterMetaType<ConsoleReport>();
 
     worker_ = new SimWorker(mailbox_, dir_.path(), this);
     worker_->moveToThread(&thread_);
@@ -90,6 +91,18 @@ void SimController::setKpiMode(KpiMode mode) { post([w = worker_, mode] { w->set
 
 void SimController::setKpiPeriods(double periods) {
     post([w = worker_, periods] { w->setKpiPeriods(periods); });
+}
+
+void SimController::postConsoleAction(const ConsoleAction& action) {
+    post([w = worker_, action] { w->applyConsoleAction(action); });
+}
+
+void SimController::setConsoleScenario(const Scenario& scenario) {
+    post([w = worker_, scenario] { w->setConsoleScenario(scenario); });
+}
+
+void SimController::saveSession(const QString& path, const Scenario& meta) {
+    post([w = worker_, path, meta] { w->saveSession(path, meta); });
 }
 
 void SimController::postEdit(int lane, P id, double value) {

@@ -20,6 +20,8 @@
 #include <atomic>
 #include <memory>
 
+#include "model/scenario.h"
+#include "ui/session/console_types.h"
 #include "ui/session/record_directory.h"
 #include "ui/session/run_store.h"
 #include "ui/session/session_types.h"
@@ -60,6 +62,14 @@ public:
     void cancelCsvExport();
     bool csvExportRunning() const { return csvCancel_ != nullptr; }
 
+    // The driller's console (lane A): consoleReady() ~10 Hz while running; actions become exact
+    // events of the run (SimWorker::applyConsoleAction).
+    void postConsoleAction(const ConsoleAction& action);
+    void setConsoleScenario(const Scenario& scenario);  // what the scorer judges (t_end, scoring)
+    // Asynchronous: sessionSaved() when the file is written (the record is recomputed).
+    void saveSession(const QString& path, const Scenario& meta);
+    const ConsoleReport& lastConsole() const { return console_; }
+
     const RunStatus& status() const { return status_; }
     // what the model runs with, per lane (A = 0)
     const Params& params(int lane = 0) const { return params_[static_cast<std::size_t>(lane)]; }
@@ -80,6 +90,8 @@ signals:
     void stopTimeReached(double simTime);
     void csvProgress(long done, long total);
     void csvExported(const QString& path, bool ok, const QString& message);
+    void consoleReady(const heavelab::ui::ConsoleReport& report);
+    void sessionSaved(const QString& path, bool ok, const QString& message);
 
 private:
     friend class SimWorker;
@@ -93,6 +105,11 @@ private:
     void deliverStopTimeReached(double t) { emit stopTimeReached(t); }
     void deliverCsvProgress(long done, long total) { emit csvProgress(done, total); }
     void deliverCsvExported(const QString& path, bool ok, const QString& message);
+    void deliverConsoleReady(const ConsoleReport& r) {
+        console_ = r;
+        emit consoleReady(r);
+    }
+    void deliverSessionSaved(const QString& path, bool ok, const QString& message) { emit sessionSaved(path, ok, message); }
 
     template <typename F>
     void post(F&& f);
@@ -105,6 +122,7 @@ private:
     RunStatus status_;
     std::array<Params, kMaxLanes> params_;
     std::shared_ptr<std::atomic<bool>> csvCancel_;  // non-null while an export runs
+    ConsoleReport console_;
 };
 
 }  // namespace heavelab::ui

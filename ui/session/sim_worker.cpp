@@ -1,15 +1,21 @@
 #include "ui/session/sim_worker.h"
 
 #include <QDir>
+#include <QFile>
 #include <QThreadPool>
 #include <QTimer>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 
+#include "model/feedforward.h"
 #include "model/lanes.h"
+#include "model/model_setup.h"
+#include "model/signal_table.h"
 #include "model/plausibility.h"
+#include "ui/session/console_feed.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_record.h"
@@ -21,6 +27,7 @@ namespace {
 constexpr qint64 kBatchPeriodNs = 25'000'000;   // extents to the UI at ~40 Hz
 constexpr qint64 kStatusPeriodNs = 100'000'000;
 constexpr qint64 kKpiPeriodNs = 500'000'000;
+constexpr qint64 kConsolePeriodNs = 100'000'000;  // the driller's console at ~10 Hz
 constexpr qint64 kRtfPeriodNs = 500'000'000;
 constexpr qint64 kFirstRtfPeriodNs = 100'000'000;  // right after a (re)start: a first figure soon
 constexpr double kMaxChunk = 0.5;               // s of simulated time per advanceTo call
@@ -43,12 +50,18 @@ ParamsReport report(int lane, EditEffect effect, QStringList keys, const Params&
 
 const QStringList kAll{QStringLiteral("*")};
 
+// The keys a WOB-setpoint change of the console sets, to reach `setpoint` (N) from p.
+std::vector<std::pair<P, double>> wobSetpointEdit(const Params& /*p*/, double setpoint) {
+    return {{P::W_bit, setpoint}};
+}
+
 }  // namespace
 
 class SimWorker::Sink : public SampleSink {
 public:
     Sink(SimWorker& w, Lane& lane) : w_(w), lane_(lane) {}
     void onSample(const Sample& s) override { w_.onSample(lane_, s); }
+    void onScheduledEvent(const ScenarioEvent& e, double t) override { w_.onEventApplied(lane_, e, t); }
 
 private:
     SimWorker& w_;
@@ -221,6 +234,7 @@ void SimWorker::pause() {
     flushBatch();
     emitStatus();
     emitKpi();
+    emitConsole(false);
 }
 
 void SimWorker::step() {
@@ -233,6 +247,7 @@ void SimWorker::step() {
     flushBatch();
     emitStatus();
     emitKpi();
+    emitConsole(false);
 }
 
 void SimWorker::reset() {
@@ -298,6 +313,17 @@ void SimWorker::configureKpi() {
 
 void SimWorker::newRun() {
     ++runId_;
+    if (ready() && !traineeEvents_.empty()) {
+        // the trainee's actions belonged to the old run (the sim is at t = 0, before its first
+        // sample: setting the schedule re-initialises nothing)
+        std::vector<ScenarioEvent> keep;
+        for (const ScenarioEvent& e : simA().eventSchedule().events())
+            if (std::find(traineeEvents_.begin(), traineeEvents_.end(), e) == traineeEvents_.end()) keep.push_back(e);
+        simA().setEventSchedule(EventSchedule(std::move(keep)));
+    }
+    traineeEvents_.clear();
+    actions_.clear();
+    edits_.clear();
     for (const auto& lp : lanes_) {
         Lane& l = *lp;
         l.samples = 0;
@@ -310,8 +336,9 @@ void SimWorker::newRun() {
         l.kpi.clear();
         l.scenarioKpi.configure(l.params);
         l.record->begin(runId_);
-        l.recipe = RunRecipe{runParams(l.params), {}};
+        l.recipe = RunRecipe{runParams(l.params), {}, l.sim->eventSchedule().events()};
     }
+    restartConsole();
     configureKpi();
     targetTime_ = 0;
     rtfWallNs_ = wall_.nsecsElapsed();
@@ -400,6 +427,11 @@ void SimWorker::drainEdits() {
             if (keys[i].isEmpty()) continue;
             Lane& l = *lanes_[i];
             l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
+            if (l.index == 0) {
+                SessionEdit se{t, {}};
+                for (const QString& k : keys[i]) se.keys.push_back(k.toStdString());
+                edits_.push_back(std::move(se));
+            }
             const QString what = (lanes_.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString()) +
                                  keys[i].join(QStringLiteral(", "));
             l.pending.markers.push_back({t, 0.0, MarkerKind::kEdit, what});
@@ -460,6 +492,7 @@ void SimWorker::tick() {
         flushBatch();
         emitStatus();
         emitKpi();
+        emitConsole(true);
         toUi(&SimController::deliverStopTimeReached, simA().time());
         return;
     }
@@ -467,6 +500,7 @@ void SimWorker::tick() {
     flushSoon_ = false;
     if (after - lastStatusNs_ >= kStatusPeriodNs) emitStatus();
     if (kpiDirty_ && after - lastKpiNs_ >= kKpiPeriodNs) emitKpi();
+    if (after - lastConsoleNs_ >= kConsolePeriodNs) emitConsole(false);
 }
 
 bool SimWorker::advanceTo(double t) {
@@ -518,6 +552,8 @@ void SimWorker::onSample(Lane& l, const Sample& s) {
     l.scenarioKpi.push(k, ms);
     warnings_ |= checkPlausibility(l.sim->constants(), s.s);
     kpiDirty_ = true;
+    if (l.index == 0 && k == 0) firstSampleA_ = s;
+    if (l.index == 0 && console_) console_->onSample(s);
 }
 
 void SimWorker::fail(const QString& what, double t) {
@@ -574,6 +610,153 @@ void SimWorker::emitKpi() {
         r.lane = l->index;
         toUi(&SimController::deliverKpiReady, r);
     }
+}
+
+// ---- the driller's console
+
+void SimWorker::restartConsole() {
+    if (!ready()) return;
+    Scenario sc = consoleScenario_;
+    sc.params = a().params;  // what lane A runs with; the scenario's t_end (the scorer's window)
+    sc.events.clear();       // the feed hears of each event when the run applies it
+    console_ = std::make_unique<ConsoleFeed>(sc);
+    lastConsoleNs_ = 0;
+}
+
+void SimWorker::setConsoleScenario(const Scenario& scenario) {
+    consoleScenario_ = scenario;
+    // otherwise from the next run (a scenario load restarts the run right after this)
+    if (ready() && simA().sampleIndex() <= 0) {
+        restartConsole();
+        if (simA().sampleIndex() == 0) console_->onSample(firstSampleA_);
+    }
+}
+
+void SimWorker::emitConsole(bool final) {
+    lastConsoleNs_ = wall_.nsecsElapsed();
+    if (!console_ || !ready()) return;
+    toUi(&SimController::deliverConsoleReady, console_->report(runId_, final));
+}
+
+void SimWorker::onEventApplied(Lane& l, const ScenarioEvent& e, double t) {
+    try {
+        l.params = applyEvent(l.params, e);  // the user-facing set follows the run
+    } catch (const std::exception&) {
+        // the model applied it, so it is valid; keep the old mirror otherwise
+    }
+    l.pending.markers.push_back({t, 0.0, MarkerKind::kEdit, QString::fromStdString(e.label)});
+    flushSoon_ = true;
+    QStringList keys;
+    for (const auto& [id, v] : e.set) keys << qstr(paramSpec(id).key);
+    toUi(&SimController::deliverParamsApplied, report(l.index, EditEffect::kContinued, keys, l.params, {}, t));
+    if (l.index != 0) return;
+    if (console_) console_->onEvent(e, t, l.params);
+    const auto it = std::find(traineeEvents_.begin(), traineeEvents_.end(), e);
+    if (it != traineeEvents_.end())
+        for (const auto& [id, v] : e.set) actions_.push_back({t, std::string(paramSpec(id).key), v, e.label});
+}
+
+void SimWorker::applyConsoleAction(const ConsoleAction& action) {
+    drainEdits();  // edits posted before the action apply first
+    if (!ready() || state_ == RunState::kFailed) return;
+    Lane& l = a();
+    // the parameters once the trainee's pending actions have applied
+    Params now = l.params;
+    for (const ScenarioEvent& e : traineeEvents_)
+        if (e.t > simA().time()) now = applyEvent(now, e);
+    ScenarioEvent e;
+    e.t = simA().nextQuietEventTime();
+    try {
+        switch (action.kind) {
+            case ConsoleActionKind::kSetWobSetpoint:
+                e.set = wobSetpointEdit(now, action.value);
+                e.label = "trainee: WOB setpoint " + std::to_string(static_cast<long>(std::lround(action.value * 1e-3))) + " kN";
+                break;
+            case ConsoleActionKind::kSetActive:
+                e.set = {{P::active_on, action.value != 0.0 ? 1.0 : 0.0}};
+                e.label = action.value != 0.0 ? "trainee: active compensation on" : "trainee: active compensation off";
+                break;
+            case ConsoleActionKind::kRetune: {
+                // the parameter panel's Retune: the model's design rule for the present delay and sea
+                const FeedForwardGains g = designFeedForward(now);
+                e.set = {{P::ks2, g.ks2}, {P::ks3, g.ks3}};
+                e.label = "trainee: retune feed-forward";
+                break;
+            }
+        }
+        Params next = applyEvent(now, e);
+        next.validate();
+        if (editRestartsRun(runParams(now), buildModelConstants(runParams(now)), runParams(next),
+                            buildModelConstants(runParams(next))))
+            throw std::invalid_argument("it would move the static balance");
+        simA().addEvent(e);
+    } catch (const std::exception& ex) {
+        toUi(&SimController::deliverParamsRejected,
+             report(0, EditEffect::kNone, {}, l.params,
+                    QStringLiteral("%1 refused: %2").arg(QString::fromStdString(e.label), shortMessage(ex.what())),
+                    simA().time()));
+        return;
+    }
+    traineeEvents_.push_back(e);
+    l.recipe.events = simA().eventSchedule().events();
+    if (state_ != RunState::kRunning) {
+        // paused: show the action at once (one sample step takes it to its time)
+        advanceUntil(e.t, wall_.nsecsElapsed() + 200'000'000);
+        flushBatch();
+        emitStatus();
+        emitConsole(false);
+    }
+}
+
+void SimWorker::saveSession(const QString& path, const Scenario& meta) {
+    if (!ready() || a().samples < 2) {
+        toUi(&SimController::deliverSessionSaved, path, false, QStringLiteral("nothing recorded yet: run the exercise first"));
+        return;
+    }
+    const Lane& l = a();
+    const double dt = l.params[P::dt_out];
+    const long rows = l.samples;
+    const double tLast = static_cast<double>(rows - 1) * dt;
+    auto data = std::make_shared<SessionData>();
+    data->scenario = meta;
+    data->scenario.params = l.recipe.initial;
+    data->scenario.params.setRaw(P::t_end, tLast);
+    data->scenario.events.clear();
+    for (const ScenarioEvent& e : l.recipe.events) {
+        if (e.t > tLast) continue;  // not reached: not part of this session
+        data->scenario.events.push_back(e);
+        const bool trainee = std::find(traineeEvents_.begin(), traineeEvents_.end(), e) != traineeEvents_.end();
+        data->eventSources.push_back(trainee ? "trainee" : "scenario");
+    }
+    data->actions = actions_;
+    data->edits = edits_;
+    data->scoreJson = console_ ? console_->scoreJson() : std::string();
+    data->dt = dt;
+    data->rows = rows;
+    const RunRecipe recipe = l.recipe;
+    QThreadPool::globalInstance()->start([this, data, recipe, rows, path] {
+        // a pool thread: emits only (queued to the controller), touches no member
+        struct Rows : SampleSink {
+            std::vector<double>& out;
+            explicit Rows(std::vector<double>& o) : out(o) {}
+            void onSample(const Sample& s) override {
+                for (const SignalSpec& sp : signalTable()) out.push_back(sp.read(s));
+            }
+        } sink(data->samples);
+        data->samples.reserve(static_cast<std::size_t>(rows) * kSignalCount);
+        const std::atomic<bool> never{false};
+        QString err = replayRecipe(recipe, rows, sink, never);
+        if (err.isEmpty() && data->samples.size() != static_cast<std::size_t>(rows) * kSignalCount)
+            err = QStringLiteral("the run could not be recomputed to its last sample");
+        if (err.isEmpty()) {
+            try {
+                saveSessionFile(*data, std::filesystem::path(QFile::encodeName(path).toStdString()));
+            } catch (const std::exception& e) {
+                err = shortMessage(e.what());
+            }
+        }
+        toUi(&SimController::deliverSessionSaved, path, err.isEmpty(), err);
+    });
 }
 
 }  // namespace heavelab::ui

@@ -36,9 +36,11 @@
 #include <atomic>
 #include <memory>
 
+#include "ui/session/console_types.h"
 #include "ui/session/event_detectors.h"
 #include "ui/session/kpi_window.h"
 #include "ui/session/run_recipe.h"
+#include "ui/session/session_file.h"
 #include "ui/session/session_types.h"
 
 class QTimer;
@@ -49,6 +51,7 @@ class SimController;
 
 namespace heavelab::ui {
 
+class ConsoleFeed;
 class EditMailbox;
 class RecordWriter;
 
@@ -92,6 +95,19 @@ public:
     // One lane: exactly heavelab-cli's CSV; several: a leading "lane" column (A, B, C).
     void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
 
+    // ---- the driller's console (issue 10), lane A
+    // A trainee action becomes an event of the run at the next quiet output time
+    // (Simulation::addEvent), so the run, its record and its score are exactly those of the same
+    // scenario with the action written as an event (heavelab-cli run --score).
+    void applyConsoleAction(const ConsoleAction& action);
+    // Sets the scenario the console's scorer judges (its t_end and scoring section; the params
+    // come from the run). Restarts the console feed.
+    void setConsoleScenario(const Scenario& scenario);
+    // Saves the current run of lane A as a session file (session_file.h): the header is taken
+    // here, the record is recomputed from the recipe on a pool thread (float64, bit for bit the
+    // live run). meta: id, title, description of the scenario.
+    void saveSession(const QString& path, const Scenario& meta);
+
 private:
     // Worker -> UI: a queued call of the controller's deliver...() on the UI thread. The report
     // signals are declared once, on the SimController; the worker has none of its own.
@@ -106,6 +122,9 @@ private:
     struct Lane;
     void tick();
     void onSample(Lane& lane, const Sample& s);
+    void onEventApplied(Lane& lane, const ScenarioEvent& e, double t);
+    void emitConsole(bool final);
+    void restartConsole();
     Lane& a();
     Simulation& simA();
     bool ready() const { return !lanes_.empty(); }
@@ -152,6 +171,16 @@ private:
 
     KpiMode kpiMode_ = KpiMode::kLastPeriods;
     double kpiPeriods_ = 5;
+
+    // console (lane A): the feed, the trainee's events not yet applied and the session log
+    std::unique_ptr<ConsoleFeed> console_;
+    Scenario consoleScenario_;
+    std::vector<ScenarioEvent> traineeEvents_;  // added by applyConsoleAction (this run)
+    std::vector<SessionAction> actions_;        // applied trainee actions (this run)
+    std::vector<SessionEdit> edits_;            // continued live edits of lane A (this run)
+    qint64 lastConsoleNs_ = 0;
+    Sample firstSampleA_;                       // lane A's t = 0 sample (a late console restart)
+    bool paramsChanged_ = false;                // an event changed lane parameters: report them
 };
 
 }  // namespace heavelab::ui

@@ -17,6 +17,12 @@ add_library(heavelab_views STATIC
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
   headless_run.h headless_run.cpp
+  console/bar_gauge.h console/bar_gauge.cpp
+  console/alarm_lamp.h console/alarm_lamp.cpp
+  console/score_panel.h console/score_panel.cpp
+  console/console_panel.h console/console_panel.cpp
+  console/debrief.h console/debrief.cpp
+  main_window_training.cpp
 )
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)
 target_link_libraries(heavelab_views

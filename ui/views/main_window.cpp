@@ -39,6 +39,7 @@
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
 #include "ui/session/sim_controller.h"
+#include "ui/session/session_replay.h"
 #include "ui/session/sim_worker.h"
 #include "ui/views/wheel_guard.h"
 
@@ -98,6 +99,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     buildDocks();
     buildStatusBar();
     connectController();
+    buildTraining();
     resize(1600, 1000);
     if (options_.useSettings) restoreSettings();
     updateTitle();
@@ -671,6 +673,7 @@ bool MainWindow::loadPreset(const QString& id) {
         showError(tr("Unknown preset"), QString::fromUtf8(e.what()));
         return false;
     }
+    controller_->setConsoleScenario(document_.base());
     controller_->loadParams(document_.params());
     kpi_->clear();
     updateTitle();
@@ -689,6 +692,7 @@ bool MainWindow::openScenario(const QString& path) {
         return false;
     }
     document_.setFile(s, path);
+    controller_->setConsoleScenario(document_.base());
     controller_->loadParams(document_.params());
     kpi_->clear();
     lastDir_ = QFileInfo(path).absolutePath();

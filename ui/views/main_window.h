@@ -26,13 +26,17 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QToolButton;
+class QSlider;
 class QSpinBox;
 class QTabWidget;
+class QToolBar;
 
 namespace heavelab::ui {
 
 class BodePanel;
+class ConsolePanel;
 class KpiPanel;
+class SessionReplay;
 class ParameterPanel;
 class PlotPanel;
 class SimController;
@@ -83,6 +87,17 @@ public:
     double speed() const { return speed_; }
     void setStopTime(double t);    // kNoStopTime = never
 
+    // ---- training (issue 10; main_window_training.cpp): the driller's console window, session
+    // record/replay, debrief. saveSession is asynchronous: sessionSaveFinished().
+    ConsolePanel* consolePanel() const { return console_; }
+    QWidget* consoleWindow() const { return consoleWindow_; }
+    void showConsole();
+    void saveSession(const QString& path);
+    bool openSession(const QString& path);   // enters replay mode
+    void leaveReplay();                      // back to the live run
+    SessionReplay* replay() const { return replay_.get(); }
+    bool writeDebrief(const QString& path);  // of the replayed session; false + lastError()
+
     QString lastError() const { return lastError_; }
     QStringList recentFiles() const { return recent_; }
 
@@ -94,6 +109,7 @@ public slots:
 
 signals:
     void csvExportFinished(bool ok, const QString& message);
+    void sessionSaveFinished(bool ok, const QString& message);
     void errorReported(const QString& message);
 
 protected:
@@ -128,6 +144,11 @@ private:
     void openScenarioDialog();
     void saveScenarioDialog();
     void exportDialog(const QString& kind);
+    void buildTraining();
+    void saveSessionDialog();
+    void openSessionDialog();
+    void debriefDialog();
+    void updateReplayBar(double t);
 
     Options options_;
     std::unique_ptr<SimController> controller_;
@@ -168,6 +189,18 @@ private:
     QLabel* recordLabel_ = nullptr;
     QProgressBar* csvProgress_ = nullptr;
     QToolButton* csvCancel_ = nullptr;
+
+    // training
+    ConsolePanel* console_ = nullptr;
+    QWidget* consoleWindow_ = nullptr;
+    std::unique_ptr<SessionReplay> replay_;
+    QString replayPath_;
+    int replayCount_ = 0;
+    QToolBar* replayBar_ = nullptr;
+    QSlider* replaySlider_ = nullptr;
+    QLabel* replayTime_ = nullptr;
+    QComboBox* replaySpeed_ = nullptr;
+    QAction* actReplayPlay_ = nullptr;
 };
 
 }  // namespace heavelab::ui

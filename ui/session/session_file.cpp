@@ -1,0 +1,224 @@
+#include "ui/session/session_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <bit>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "model/output_file.h"
+#include "model/signal_table.h"
+
+namespace heavelab::ui {
+namespace {
+
+using nlohmann::json;
+
+static_assert(std::endian::native == std::endian::little, "session files are written little-endian");
+static_assert(sizeof(double) == 8);
+
+std::uint64_t fnv1a64(const char* p, std::size_t n) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::size_t i = 0; i < n; ++i) {
+        h ^= static_cast<unsigned char>(p[i]);
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+template <typename T>
+void put(std::string& out, T v) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    out.append(b, sizeof(T));
+}
+
+template <typename T>
+T get(std::string_view in, std::size_t at) {
+    T v{};
+    std::memcpy(&v, in.data() + at, sizeof(T));
+    return v;
+}
+
+[[noreturn]] void refuse(const std::string& source, const std::string& what) {
+    throw std::invalid_argument(source + ": " + what);
+}
+
+std::string bytesText(std::uint64_t n) { return std::to_string(n) + " bytes"; }
+
+// A required header field of the given JSON type.
+const json& field(const json& o, const char* key, json::value_t type, const char* typeName,
+                  const std::string& source, const std::string& where = "header") {
+    const auto it = o.find(key);
+    if (it == o.end()) refuse(source, where + " has no \"" + key + "\"");
+    const bool ok = it->type() == type ||
+                    (type == json::value_t::number_float && it->is_number()) ||
+                    (type == json::value_t::number_unsigned && it->is_number_integer() && *it >= 0);
+    if (!ok) refuse(source, where + " field \"" + key + "\" must be " + typeName);
+    return *it;
+}
+
+}  // namespace
+
+std::size_t SessionData::columns() { return kSignalCount; }
+
+std::string sessionToBytes(const SessionData& s) {
+    if (s.samples.size() != static_cast<std::size_t>(s.rows) * SessionData::columns())
+        throw std::invalid_argument("session: the record has " + std::to_string(s.samples.size()) +
+                                    " values, rows x columns = " + std::to_string(s.rows * static_cast<long>(SessionData::columns())));
+    if (s.eventSources.size() != s.scenario.events.size())
+        throw std::invalid_argument("session: one source per event is needed");
+    json h;
+    h["format"] = "heavelab-session";
+    h["version"] = kSessionFormatVersion;
+    h["scenario"] = json::parse(scenarioToJson(s.scenario));
+    h["event_sources"] = s.eventSources;
+    json actions = json::array();
+    for (const SessionAction& a : s.actions)
+        actions.push_back({{"t", a.t}, {"key", a.key}, {"value", a.value}, {"label", a.label}});
+    h["actions"] = actions;
+    json edits = json::array();
+    for (const SessionEdit& e : s.edits) edits.push_back({{"t", e.t}, {"keys", e.keys}});
+    h["edits"] = edits;
+    h["score"] = s.scoreJson.empty() ? json(nullptr) : json::parse(s.scoreJson);
+    json cols = json::array();
+    for (const SignalSpec& sp : signalTable()) cols.push_back(std::string(sp.key));
+    h["record"] = {{"dt", s.dt}, {"rows", s.rows}, {"columns", cols}, {"encoding", "float64le"}};
+    const std::string header = h.dump(1);
+
+    std::string out;
+    const std::size_t dataBytes = s.samples.size() * sizeof(double);
+    out.reserve(kSessionPreambleBytes + header.size() + dataBytes + 8);
+    out.append(kSessionMagic);
+    put<std::uint32_t>(out, kSessionFormatVersion);
+    put<std::uint32_t>(out, 0);
+    put<std::uint64_t>(out, header.size());
+    out.append(header);
+    const std::size_t at = out.size();
+    out.append(reinterpret_cast<const char*>(s.samples.data()), dataBytes);
+    put<std::uint64_t>(out, fnv1a64(out.data() + at, dataBytes));
+    return out;
+}
+
+SessionData sessionFromBytes(std::string_view in, const std::string& src) {
+    if (in.size() < kSessionPreambleBytes)
+        refuse(src, "truncated: " + bytesText(in.size()) + ", a session file starts with " +
+                        bytesText(kSessionPreambleBytes));
+    if (in.substr(0, kSessionMagic.size()) != kSessionMagic)
+        refuse(src, "not a HeaveLab session file (it does not start with \"HEAVELAB-SESSION\")");
+    const auto version = get<std::uint32_t>(in, 16);
+    if (version == 0 || version > kSessionFormatVersion)
+        refuse(src, "session format version " + std::to_string(version) + " is not supported (this program reads 1 to " +
+                        std::to_string(kSessionFormatVersion) + ")");
+    const auto headerBytes = get<std::uint64_t>(in, 24);
+    if (headerBytes > kMaxSessionHeaderBytes)
+        refuse(src, "header length " + bytesText(headerBytes) + " exceeds the limit of " + bytesText(kMaxSessionHeaderBytes));
+    if (headerBytes > in.size() - kSessionPreambleBytes)
+        refuse(src, "truncated: the header needs " + bytesText(headerBytes) + ", the file has " +
+                        bytesText(in.size() - kSessionPreambleBytes) + " after the preamble");
+    json h;
+    try {
+        h = json::parse(in.substr(kSessionPreambleBytes, headerBytes));
+    } catch (const json::exception& e) {
+        refuse(src, std::string("header is not valid JSON: ") + e.what());
+    }
+    if (!h.is_object()) refuse(src, "header must be a JSON object");
+    if (field(h, "format", json::value_t::string, "a string", src) != "heavelab-session")
+        refuse(src, "header field \"format\" must be \"heavelab-session\"");
+
+    SessionData s;
+    try {
+        s.scenario = parseScenario(field(h, "scenario", json::value_t::object, "an object", src).dump(), src + " scenario");
+    } catch (const std::invalid_argument& e) {
+        refuse(src, std::string("bad scenario: ") + e.what());
+    }
+    for (const json& v : field(h, "event_sources", json::value_t::array, "an array", src)) {
+        if (!v.is_string()) refuse(src, "header field \"event_sources\" must hold strings");
+        s.eventSources.push_back(v.get<std::string>());
+    }
+    if (s.eventSources.size() != s.scenario.events.size())
+        refuse(src, "\"event_sources\" has " + std::to_string(s.eventSources.size()) + " entries for " +
+                        std::to_string(s.scenario.events.size()) + " events");
+    for (const json& a : field(h, "actions", json::value_t::array, "an array", src)) {
+        if (!a.is_object()) refuse(src, "each action must be an object");
+        SessionAction act;
+        act.t = field(a, "t", json::value_t::number_float, "a number", src, "action").get<double>();
+        act.key = field(a, "key", json::value_t::string, "a string", src, "action").get<std::string>();
+        act.value = field(a, "value", json::value_t::number_float, "a number", src, "action").get<double>();
+        act.label = field(a, "label", json::value_t::string, "a string", src, "action").get<std::string>();
+        if (findParam(act.key) == nullptr) refuse(src, "action key \"" + act.key + "\" is not a parameter");
+        s.actions.push_back(std::move(act));
+    }
+    for (const json& e : field(h, "edits", json::value_t::array, "an array", src)) {
+        if (!e.is_object()) refuse(src, "each edit must be an object");
+        SessionEdit ed;
+        ed.t = field(e, "t", json::value_t::number_float, "a number", src, "edit").get<double>();
+        for (const json& k : field(e, "keys", json::value_t::array, "an array", src, "edit")) {
+            if (!k.is_string()) refuse(src, "edit keys must be strings");
+            ed.keys.push_back(k.get<std::string>());
+        }
+        s.edits.push_back(std::move(ed));
+    }
+    if (const auto it = h.find("score"); it != h.end() && !it->is_null()) {
+        if (!it->is_object()) refuse(src, "header field \"score\" must be an object or null");
+        s.scoreJson = it->dump();
+    }
+    const json& rec = field(h, "record", json::value_t::object, "an object", src);
+    s.dt = field(rec, "dt", json::value_t::number_float, "a number", src, "record").get<double>();
+    if (!(s.dt == s.scenario.params[P::dt_out]))
+        refuse(src, "record dt " + formatValue(s.dt) + " s differs from the scenario's dt_out " +
+                        formatValue(s.scenario.params[P::dt_out]) + " s");
+    const std::uint64_t rows = field(rec, "rows", json::value_t::number_unsigned, "a non-negative integer", src, "record")
+                                   .get<std::uint64_t>();
+    if (field(rec, "encoding", json::value_t::string, "a string", src, "record") != "float64le")
+        refuse(src, "record encoding must be \"float64le\"");
+    const json& cols = field(rec, "columns", json::value_t::array, "an array", src, "record");
+    if (cols.size() != kSignalCount)
+        refuse(src, "record has " + std::to_string(cols.size()) + " columns, this program's signal table has " +
+                        std::to_string(kSignalCount));
+    for (std::size_t i = 0; i < kSignalCount; ++i)
+        if (!cols[i].is_string() || cols[i].get<std::string>() != signalTable()[i].key)
+            refuse(src, "record column " + std::to_string(i + 1) + " is " + cols[i].dump() + ", expected \"" +
+                            std::string(signalTable()[i].key) + "\"");
+
+    const std::size_t at = kSessionPreambleBytes + headerBytes;
+    const std::uint64_t have = in.size() - at;
+    if (rows > (kMaxSessionRecordBytes / 8) / kSignalCount)
+        refuse(src, "record of " + std::to_string(rows) + " rows exceeds the limit of " + bytesText(kMaxSessionRecordBytes));
+    const std::uint64_t need = rows * kSignalCount * 8 + 8;
+    if (have < need)
+        refuse(src, "truncated: the record of " + std::to_string(rows) + " rows needs " + bytesText(need) +
+                        " (with its checksum), the file has " + bytesText(have));
+    if (have > need) refuse(src, bytesText(have - need) + " of unexpected data after the record");
+    const std::size_t dataBytes = static_cast<std::size_t>(need - 8);
+    if (get<std::uint64_t>(in, at + dataBytes) != fnv1a64(in.data() + at, dataBytes))
+        refuse(src, "record checksum mismatch: the file is damaged");
+    s.rows = static_cast<long>(rows);
+    s.samples.resize(static_cast<std::size_t>(rows) * kSignalCount);
+    std::memcpy(s.samples.data(), in.data() + at, dataBytes);
+    return s;
+}
+
+void saveSessionFile(const SessionData& s, const std::filesystem::path& path) {
+    writeFileAtomically(path, sessionToBytes(s));
+}
+
+SessionData loadSessionFile(const std::filesystem::path& path) {
+    const std::string src = path.filename().string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) refuse(src, "is a directory, not a session file");
+    std::ifstream f(path, std::ios::binary);
+    if (!f) refuse(src, "cannot be opened for reading");
+    f.seekg(0, std::ios::end);
+    const auto size = static_cast<std::uint64_t>(f.tellg());
+    if (size > kMaxSessionHeaderBytes + kMaxSessionRecordBytes + kSessionPreambleBytes + 8)
+        refuse(src, "file of " + bytesText(size) + " exceeds the session size limit");
+    f.seekg(0);
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    f.read(bytes.data(), static_cast<std::streamsize>(size));
+    if (!f) refuse(src, "read error");
+    return sessionFromBytes(bytes, src);
+}
+
+}  // namespace heavelab::ui

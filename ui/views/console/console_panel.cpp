@@ -1,0 +1,254 @@
+#include "ui/views/console/console_panel.h"
+
+#include <QComboBox>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/views/console/alarm_lamp.h"
+#include "ui/views/console/bar_gauge.h"
+#include "ui/views/console/score_panel.h"
+
+namespace heavelab::ui {
+namespace {
+
+constexpr double kN = 1e-3;  // display: kN
+const QColor kAmber(0xe0, 0x9a, 0x1f);
+const QColor kRed(0xd6, 0x2b, 0x2b);
+const double kSteps[] = {1e3, 2e3, 5e3, 10e3, 20e3};  // N
+
+QPushButton* bigButton(const QString& text, QWidget* parent) {
+    auto* b = new QPushButton(text, parent);
+    QFont f = b->font();
+    f.setPixelSize(16);
+    f.setBold(true);
+    b->setFont(f);
+    b->setMinimumHeight(40);
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    return b;
+}
+
+}  // namespace
+
+ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("consolePanel"));
+    setAutoFillBackground(true);
+    QPalette pal = palette();
+    pal.setColor(QPalette::Window, QColor(0x14, 0x18, 0x1d));
+    pal.setColor(QPalette::WindowText, QColor(0xe8, 0xec, 0xf0));
+    setPalette(pal);
+
+    hook_ = new BarGauge(tr("Hook load"), tr("kN"), Qt::Vertical, this);
+    hook_->setObjectName(QStringLiteral("hookGauge"));
+    hook_->setCaption(tr("hook-load cell"));
+    wob_ = new BarGauge(tr("WOB indicator"), tr("kN"), Qt::Vertical, this);
+    wob_->setObjectName(QStringLiteral("wobGauge"));
+    wob_->setCaption(tr("rig: off-bottom zero \u2212 hook load"));
+    wob_->setDecimals(1);
+    bit_ = new BarGauge(tr("True bit load"), tr("kN"), Qt::Vertical, this);
+    bit_->setObjectName(QStringLiteral("bitGauge"));
+    bit_->setCaption(tr("simulator truth"));
+    bit_->setDecimals(1);
+    sensor_ = new BarGauge(tr("String load sensor"), tr("kN"), Qt::Vertical, this);
+    sensor_->setObjectName(QStringLiteral("sensorGauge"));
+    sensor_->setCaption(tr("below the impedance sub"));
+    sensor_->setDecimals(1);
+    sensor_->setUnavailableText(tr("no sub"));
+    stroke_ = new BarGauge(tr("Compensator stroke"), tr("m"), Qt::Horizontal, this);
+    stroke_->setObjectName(QStringLiteral("strokeGauge"));
+    stroke_->setDecimals(2);
+
+    badge_ = new QLabel(this);
+    badge_->setObjectName(QStringLiteral("replayBadge"));
+    badge_->setStyleSheet(QStringLiteral("QLabel { background: #7a4fd0; color: white; font-weight: bold; padding: 2px 8px; }"));
+    badge_->hide();
+    difference_ = new QLabel(this);
+    difference_->setObjectName(QStringLiteral("wobDifference"));
+    difference_->setStyleSheet(QStringLiteral("color: #e8ecf0;"));
+    difference_->setToolTip(tr("WOB indicator minus the true bit load: what the rig's reading gets wrong"));
+
+    auto* gauges = new QHBoxLayout;
+    gauges->setSpacing(6);
+    for (BarGauge* g : {hook_, wob_, bit_, sensor_}) gauges->addWidget(g, 1);
+
+    // alarms
+    auto* alarms = new QHBoxLayout;
+    const QString names[kConsoleAlarmCount] = {tr("Stroke limit"), tr("Bit off bottom"), tr("Rope overload")};
+    for (int i = 0; i < kConsoleAlarmCount; ++i) {
+        lamps_[static_cast<std::size_t>(i)] = new AlarmLamp(names[i], this);
+        lamps_[static_cast<std::size_t>(i)]->setObjectName(QStringLiteral("alarmLamp%1").arg(i));
+        alarms->addWidget(lamps_[static_cast<std::size_t>(i)], 2);
+    }
+    ack_ = bigButton(tr("Acknowledge"), this);
+    ack_->setObjectName(QStringLiteral("acknowledgeButton"));
+    ack_->setShortcut(QKeySequence(Qt::Key_Space));
+    ack_->setToolTip(tr("Acknowledge the flashing alarms (Space)"));
+    connect(ack_, &QPushButton::clicked, this, &ConsolePanel::acknowledge);
+    alarms->addWidget(ack_, 1);
+
+    // trainee controls
+    auto* controls = new QGroupBox(tr("Driller's controls"), this);
+    controls->setStyleSheet(QStringLiteral("QGroupBox { color: #e8ecf0; font-weight: bold; }"));
+    auto* cg = new QGridLayout(controls);
+    cg->setContentsMargins(6, 10, 6, 6);
+    cg->setVerticalSpacing(6);
+    auto* spTitle = new QLabel(tr("WOB setpoint"), controls);
+    spTitle->setStyleSheet(QStringLiteral("color: #a9b4c0; font-weight: bold;"));
+    setpoint_ = new QLabel(controls);
+    setpoint_->setObjectName(QStringLiteral("setpointLabel"));
+    setpoint_->setStyleSheet(QStringLiteral("color: #ffd14a; font-weight: bold; font-size: 26px;"));
+    step_ = new QComboBox(controls);
+    step_->setObjectName(QStringLiteral("stepBox"));
+    for (double s : kSteps) step_->addItem(tr("step %1 kN").arg(s * kN, 0, 'f', 0));
+    step_->setCurrentIndex(2);
+    slackOff_ = bigButton(tr("\u25bc Slack off"), controls);
+    slackOff_->setObjectName(QStringLiteral("slackOffButton"));
+    slackOff_->setToolTip(tr("Lower the string: more weight on bit (setpoint + step)"));
+    pickUp_ = bigButton(tr("\u25b2 Pick up"), controls);
+    pickUp_->setObjectName(QStringLiteral("pickUpButton"));
+    pickUp_->setToolTip(tr("Raise the string: less weight on bit (setpoint \u2212 step)"));
+    active_ = bigButton(tr("Active compensation"), controls);
+    active_->setObjectName(QStringLiteral("activeButton"));
+    active_->setCheckable(true);
+    active_->setToolTip(tr("Switch the active heave compensation on or off"));
+    retune_ = bigButton(tr("Retune"), controls);
+    retune_->setObjectName(QStringLiteral("retuneButton"));
+    retune_->setToolTip(tr("Retune the feed-forward gains ks2, ks3 for the present delay and sea "
+                           "(the design rule of the parameter panel's Retune)"));
+    cg->addWidget(spTitle, 0, 0);
+    cg->addWidget(setpoint_, 0, 1);
+    cg->addWidget(step_, 0, 2);
+    cg->addWidget(pickUp_, 1, 0, 1, 1);
+    cg->addWidget(slackOff_, 1, 1, 1, 2);
+    cg->addWidget(active_, 2, 0, 1, 2);
+    cg->addWidget(retune_, 2, 2);
+    cg->setColumnStretch(0, 1);
+    cg->setColumnStretch(1, 1);
+    cg->setColumnStretch(2, 1);
+    connect(slackOff_, &QPushButton::clicked, this, [this] {
+        emit actionRequested({ConsoleActionKind::kSetWobSetpoint, last_.setup.wobSetpoint + stepSize()});
+    });
+    connect(pickUp_, &QPushButton::clicked, this, [this] {
+        emit actionRequested({ConsoleActionKind::kSetWobSetpoint, std::max(0.0, last_.setup.wobSetpoint - stepSize())});
+    });
+    connect(active_, &QPushButton::clicked, this, [this](bool on) {
+        active_->setChecked(last_.setup.activeOn);  // shows the model's state until it answers
+        emit actionRequested({ConsoleActionKind::kSetActive, on ? 1.0 : 0.0});
+    });
+    connect(retune_, &QPushButton::clicked, this, [this] { emit actionRequested({ConsoleActionKind::kRetune, 0.0}); });
+
+    score_ = new ScorePanel(this);
+
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(controls, 3);
+    bottom->addWidget(score_, 2);
+
+    auto* v = new QVBoxLayout(this);
+    v->setContentsMargins(8, 6, 8, 8);
+    v->setSpacing(6);
+    auto* head = new QHBoxLayout;
+    head->addWidget(difference_, 1);
+    head->addWidget(badge_);
+    v->addLayout(head);
+    v->addLayout(gauges, 5);
+    v->addWidget(stroke_, 2);
+    v->addLayout(alarms);
+    v->addLayout(bottom, 3);
+
+    blinkTimer_ = new QTimer(this);
+    blinkTimer_->setInterval(kBlinkMs);
+    connect(blinkTimer_, &QTimer::timeout, this, [this] {
+        blink_ = !blink_;
+        for (AlarmLamp* l : lamps_) l->setBlinkPhase(blink_);
+    });
+    blinkTimer_->start();
+    clear();
+}
+
+double ConsolePanel::stepSize() const {
+    const int i = std::clamp(step_->currentIndex(), 0, static_cast<int>(std::size(kSteps)) - 1);
+    return kSteps[i];
+}
+
+void ConsolePanel::clear() {
+    last_ = ConsoleReport{};
+    latch_.clear();
+    for (BarGauge* g : {hook_, wob_, bit_, sensor_, stroke_}) g->setValue(std::nan(""));
+    score_->clear();
+    difference_->clear();
+    updateLamps();
+    updateControls();
+}
+
+void ConsolePanel::setReplay(bool replay) {
+    replay_ = replay;
+    badge_->setText(tr("REPLAY"));
+    badge_->setVisible(replay);
+    updateControls();
+}
+
+void ConsolePanel::acknowledge() {
+    latch_.acknowledge();
+    updateLamps();
+}
+
+void ConsolePanel::setReport(const ConsoleReport& r) {
+    if (r.runId != last_.runId) latch_.clear();
+    last_ = r;
+    const ConsoleSetup& su = r.setup;
+    const ConsoleReading& n = r.now;
+
+    const double hookMax = su.hookLoadMax > 0 ? su.hookLoadMax * kN : std::max(100.0, n.hookLoad * kN * 1.5);
+    hook_->setRange(0, hookMax);
+    hook_->setValue(n.hookLoad * kN);
+    // one scale for the three WOB readings, so they compare at a glance
+    const double wobMax = std::max(50.0, std::ceil(std::max(2.0 * su.wobSetpoint, 1.2 * n.bitLoad) * kN / 50.0) * 50.0);
+    for (BarGauge* g : {wob_, bit_, sensor_}) {
+        g->setRange(0, wobMax);
+        g->setSetpoint(su.wobSetpoint * kN, su.wobBand * kN);
+    }
+    wob_->setValue(n.wobIndicator * kN);
+    bit_->setValue(n.bitLoad * kN);
+    wob_->setReference(n.bitLoad * kN, tr("true"));
+    sensor_->setValue(su.subFitted ? n.stringSensor * kN : std::nan(""));
+    sensor_->setEnabled(su.subFitted);
+    difference_->setText(tr("WOB indicator \u2212 true bit load: <b>%1 kN</b>")
+                             .arg((n.wobIndicator - n.bitLoad) * kN, 0, 'f', 1));
+
+    const double sMax = su.strokeMax > 0 ? su.strokeMax : 1.0;
+    stroke_->setRange(-sMax, sMax);
+    const double alarmAt = su.strokeAlarm > 0 ? su.strokeAlarm : 0.9 * sMax;
+    stroke_->setBands({{-sMax, -alarmAt, kRed}, {-alarmAt, -0.8 * alarmAt, kAmber},
+                       {0.8 * alarmAt, alarmAt, kAmber}, {alarmAt, sMax, kRed}});
+    stroke_->setValue(n.stroke);
+    stroke_->setCaption(tr("limit bands at \u00b1%1 m of \u00b1%2 m").arg(alarmAt, 0, 'f', 2).arg(sMax, 0, 'f', 2));
+
+    latch_.update(n.alarms, r.raised);
+    updateLamps();
+    score_->setScore(r.score);
+    updateControls();
+}
+
+void ConsolePanel::updateLamps() {
+    for (int i = 0; i < kConsoleAlarmCount; ++i) lamps_[static_cast<std::size_t>(i)]->setState(latch_.state(i), latch_.count(i));
+    ack_->setEnabled(latch_.anyUnacknowledged());
+}
+
+void ConsolePanel::updateControls() {
+    const bool live = !replay_ && last_.runId != 0;
+    const ConsoleSetup& su = last_.setup;
+    setpoint_->setText(tr("%1 kN").arg(su.wobSetpoint * kN, 0, 'f', 1));
+    active_->setChecked(su.activeOn);
+    active_->setText(su.activeOn ? tr("Active compensation: ON") : tr("Active compensation: OFF"));
+    for (QWidget* w : std::initializer_list<QWidget*>{slackOff_, pickUp_, active_, step_}) w->setEnabled(live);
+    retune_->setEnabled(live && su.activeOn);
+}
+
+}  // namespace heavelab::ui
