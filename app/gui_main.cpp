@@ -2,6 +2,8 @@
 //   heavelab [--preset ID | --scenario FILE] [--compare ID|FILE]... [--speed 0.1|1|10|max]
 //            [--run-for S [--quit]] [--start]
 //   heavelab --preset A3 --run-for 60 --screenshot shot.png [--size 1600x1000]   (headless)
+//   heavelab --session run.hlsession --debrief debrief.pdf                           (headless)
+//   heavelab --console [--session run.hlsession]   the driller's console window (and a replay)
 // The window opens paused (press Start, F5); --start runs at once. --run-for S --quit runs the
 // real window to S at --speed and exits 0 (for timing the live speed from outside).
 // --help and --version work without a display. Without a display, a screenshot run switches
@@ -61,6 +63,12 @@ struct Cli {
                                               "ID or a scenario FILE. Repeatable (twice at most)."),
                                QStringLiteral("ID|FILE")};
     QCommandLineOption startNow{QStringLiteral("start"), QStringLiteral("Start running at launch.")};
+    QCommandLineOption session{QStringLiteral("session"),
+                               QStringLiteral("Open a saved training session in replay mode."), QStringLiteral("FILE")};
+    QCommandLineOption debrief{QStringLiteral("debrief"),
+                               QStringLiteral("With --session: write the debrief PDF and exit (headless)."),
+                               QStringLiteral("OUT.pdf")};
+    QCommandLineOption console{QStringLiteral("console"), QStringLiteral("Open the driller's console window.")};
     QCommandLineOption quit{QStringLiteral("quit"),
                             QStringLiteral("With --run-for: run to that time at --speed, print the "
                                            "wall time and exit.")};
@@ -71,7 +79,8 @@ struct Cli {
             "simulated live (Hatleskog & Dunnigan model)."));
         p.addHelpOption();
         p.addVersionOption();
-        p.addOptions({preset, scenario, compare, speed, runFor, screenshot, size, paused, startNow, quit});
+        p.addOptions({preset, scenario, compare, speed, runFor, screenshot, size, paused, startNow, quit, session, debrief,
+                      console});
     }
 };
 
@@ -131,7 +140,7 @@ int main(int argc, char** argv) {
         parser.process(app);  // prints and exits 0
         return 0;
     }
-    const bool wantsScreenshot = argPresent(argc, argv, {"--screenshot"});
+    const bool wantsScreenshot = argPresent(argc, argv, {"--screenshot", "--debrief"});
     if (!hasDisplay() && !argPresent(argc, argv, {"-platform"})) {
         if (wantsScreenshot) {
             qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -174,6 +183,19 @@ int main(int argc, char** argv) {
     if (!sizeMatch.hasMatch()) return fail(QStringLiteral("--size must look like 1600x1000"));
     const QSize size(sizeMatch.captured(1).toInt(), sizeMatch.captured(2).toInt());
 
+    if (parser.isSet(cli.debrief)) {
+        // headless debrief of a saved session: no run, no remembered layout, no message boxes
+        if (!parser.isSet(cli.session)) return fail(QStringLiteral("--debrief needs --session FILE"));
+        heavelab::ui::MainWindow::Options o;
+        o.useSettings = false;
+        o.interactive = false;
+        heavelab::ui::MainWindow window(o);
+        window.resize(size);
+        if (!window.openSession(parser.value(cli.session))) return fail(window.lastError());
+        if (!window.writeDebrief(parser.value(cli.debrief))) return fail(window.lastError());
+        std::printf("debrief written to %s\n", qPrintable(parser.value(cli.debrief)));
+        return 0;
+    }
     const bool headless = parser.isSet(cli.screenshot);
     const bool quitAtStop = parser.isSet(cli.quit);
     if (quitAtStop && !parser.isSet(cli.runFor)) return fail(QStringLiteral("--quit needs --run-for SECONDS"));
@@ -202,6 +224,8 @@ int main(int argc, char** argv) {
         QTimer::singleShot(0, &run, &heavelab::ui::HeadlessRun::begin);
         return app.exec();
     }
+    if (parser.isSet(cli.session) && !window.openSession(parser.value(cli.session))) return fail(window.lastError());
+    if (parser.isSet(cli.console)) window.showConsole();
     window.setSpeed(speed);
     if (!std::isinf(runFor)) window.setStopTime(runFor);
     if (parser.isSet(cli.startNow)) window.start();
