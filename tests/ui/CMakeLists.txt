@@ -28,6 +28,11 @@ add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with
 heavelab_ui_test(ui_layout_test 120)
 # lanes on the same sea: exact single-run metrics, CSV with a lane column, aligned restarts
 heavelab_ui_test(ui_lanes_test 180)
+# issue 10: the driller's console = the model's instruments, live score = CLI score, session
+# record/replay bit for bit, damaged session files refused, the console at 1024x700
+heavelab_ui_test(ui_console_test 180)
+add_dependencies(ui_console_test heavelab-cli)
+target_link_libraries(ui_console_test PRIVATE nlohmann_json::nlohmann_json)
 # responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
 # a latency probe: alone on the machine, not beside another test's model at full speed

@@ -3,43 +3,90 @@
 #include <cmath>
 #include <limits>
 
+#include <algorithm>
+
+#include "model/model_setup.h"
+#include "model/rig_instruments.h"
+#include "model/scoring.h"
 #include "model/signal_table.h"
 #include "model/state.h"
+#include "model/wob_setpoint.h"
 
 namespace heavelab::ui {
 
 struct ConsoleFeed::Impl {
     Params params;
-    Sample last;
+    ModelConstants c;
+    std::unique_ptr<RigInstruments> inst;
+    std::unique_ptr<Scorer> scorer;
+    double wobBand = 0;
+    InstrumentReading last;
+    bool any = false;
     unsigned raised = 0;
 };
 
-ConsoleFeed::ConsoleFeed(const Scenario& scenario) : d_(std::make_unique<Impl>()) { d_->params = scenario.params; }
+namespace {
+
+unsigned alarmBits(const RigAlarms& a) {
+    return (a.strokeLimit ? kAlarmStrokeLimit : 0u) | (a.bitOffBottom ? kAlarmBitOffBottom : 0u) |
+           (a.ropeOverload ? kAlarmRopeOverload : 0u);
+}
+
+}  // namespace
+
+ConsoleFeed::ConsoleFeed(const Scenario& scenario) : d_(std::make_unique<Impl>()) {
+    d_->params = scenario.params;
+    d_->c = buildModelConstants(d_->params);
+    d_->inst = std::make_unique<RigInstruments>(d_->params, d_->c);
+    // as heavelab-cli run --score: a scenario without a "scoring" section gets the default rules
+    const ScoringConfig cfg = scenario.scoring.value_or(ScoringConfig{});
+    d_->scorer = std::make_unique<Scorer>(cfg, d_->params, scenario.events);
+    for (const RuleConfig& r : cfg.rules)
+        if (r.kind == RuleKind::kWobBand) d_->wobBand = r.limit;
+}
+
 ConsoleFeed::~ConsoleFeed() = default;
 
 void ConsoleFeed::onSample(const Sample& s) {
-    d_->last = s;
+    d_->last = d_->inst->update(s);
+    d_->any = true;
+    d_->raised |= alarmBits(d_->last.alarms);
+    d_->scorer->onSample(s);
     ++samples_;
 }
 
-void ConsoleFeed::onEvent(const ScenarioEvent&, double, const Params& params) { d_->params = params; }
+void ConsoleFeed::onEvent(const ScenarioEvent& e, double t, const Params& params) {
+    d_->params = params;
+    d_->c = buildModelConstants(params);
+    d_->inst->setParams(params, d_->c);
+    d_->scorer->onEvent(e, t);
+}
 
 ConsoleReading ConsoleFeed::reading() const {
     ConsoleReading r;
-    const Sample& s = d_->last;
-    r.t = s.t;
-    r.hookLoad = s.s.hookLoad;
-    r.bitLoad = s.s.bitLoad;
-    r.wobIndicator = std::numeric_limits<double>::quiet_NaN();
-    r.stroke = s.s.stroke;
-    r.ropeLoad = s.s.ropeLoad;
+    const InstrumentReading& m = d_->last;
+    r.t = m.t;
+    r.hookLoad = m.hookLoad;
+    r.wobIndicator = m.wobIndicator;
+    r.bitLoad = m.bitLoad;
+    r.stringSensor = d_->params.flag(P::sub_on) ? m.stringLoadWob : std::numeric_limits<double>::quiet_NaN();
+    r.stroke = m.stroke;
+    r.ropeLoad = m.ropeLoad;
+    r.alarms = alarmBits(m.alarms);
     return r;
 }
 
 ConsoleSetup ConsoleFeed::setup() const {
     ConsoleSetup u;
-    u.wobSetpoint = d_->params[P::W_bit];
+    const InstrumentReading& m = d_->last;
+    u.wobSetpoint = d_->any ? m.wobSetpoint : wobSetpoint(d_->params, d_->c);
+    u.wobBand = d_->wobBand;
     u.strokeMax = 0.5 * d_->params[P::stroke_max];
+    u.strokeWarn = m.strokeWarn;
+    u.strokeAlarm = m.strokeLimit;
+    u.ropeLimit = m.ropeOverloadLimit;
+    // full scale: the off-bottom hook load with a third to spare, in 250 kN steps
+    u.hookLoadMax = std::max(250e3, std::ceil(1.35 * m.hookLoadZero / 250e3) * 250e3);
     u.activeOn = d_->params.flag(P::active_on);
     u.subFitted = d_->params.flag(P::sub_on);
     return u;
@@ -51,8 +98,24 @@ unsigned ConsoleFeed::takeRaised() {
     return r;
 }
 
-ScoreSnapshot ConsoleFeed::score(bool) const { return {}; }
-std::string ConsoleFeed::scoreJson() const { return {}; }
+ScoreSnapshot ConsoleFeed::score(bool final) const {
+    ScoreSnapshot out;
+    const ScoreReport rep = d_->scorer->report();
+    out.valid = true;
+    out.t = d_->last.t;
+    out.score = rep.score;
+    out.final = final;
+    for (const RuleScore& r : rep.rules)
+        out.rules.push_back({QString::fromStdString(r.name), r.value, QString::fromStdString(r.unit == "-" ? std::string() : r.unit),
+                             r.points, r.maxPoints});
+    return out;
+}
+
+std::string ConsoleFeed::scoreJson() const { return scoreReportToJson(d_->scorer->report()); }
+
+ScoreReport ConsoleFeed::scoreReport() const { return d_->scorer->report(); }
+
+InstrumentReading ConsoleFeed::instruments() const { return d_->last; }
 
 ConsoleReport ConsoleFeed::report(std::uint64_t runId, bool final) {
     ConsoleReport r;

@@ -12,6 +12,7 @@
 
 #include "model/events.h"
 #include "model/params.h"
+#include "model/rig_instruments.h"
 #include "model/scenario.h"
 #include "model/signals.h"
 #include "ui/session/console_types.h"
@@ -39,6 +40,8 @@ public:
     // The score as `heavelab-cli run --score` prints it ("" if there is no scorer).
     std::string scoreJson() const;
     long samples() const { return samples_; }
+    ScoreReport scoreReport() const;
+    InstrumentReading instruments() const;  // the model's last reading, unconverted
 
     // A full report (takes the raised bits).
     ConsoleReport report(std::uint64_t runId, bool final);

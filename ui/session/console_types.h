@@ -43,7 +43,8 @@ struct ConsoleSetup {
     double wobSetpoint = 0;    // N
     double wobBand = 0;        // N: half width of the band the scorer counts as "on target"
     double strokeMax = 0;      // m: usable stroke (symmetric about mid, +-)
-    double strokeAlarm = 0;    // m: |stroke| from which the stroke-limit alarm sounds
+    double strokeWarn = 0;     // m: |stroke| from which the stroke is in its amber band
+    double strokeAlarm = 0;    // m: |stroke| from which the stroke-limit alarm sounds (red band)
     double ropeLimit = 0;      // N: rope overload alarm limit
     double hookLoadMax = 0;    // N: full scale of the hook-load gauge
     bool activeOn = false;

@@ -14,6 +14,7 @@
 #include "model/lanes.h"
 #include "model/model_setup.h"
 #include "model/signal_table.h"
+#include "model/wob_setpoint.h"
 #include "model/plausibility.h"
 #include "ui/session/console_feed.h"
 #include "ui/session/edit_mailbox.h"
@@ -50,9 +51,10 @@ ParamsReport report(int lane, EditEffect effect, QStringList keys, const Params&
 
 const QStringList kAll{QStringLiteral("*")};
 
-// The keys a WOB-setpoint change of the console sets, to reach `setpoint` (N) from p.
-std::vector<std::pair<P, double>> wobSetpointEdit(const Params& /*p*/, double setpoint) {
-    return {{P::W_bit, setpoint}};
+// A WOB-setpoint change of the console: the drill line (y_ref_offset) trimmed so that the static
+// bit load becomes `setpoint` (N), the model's rule (wob_setpoint.h; W_bit itself re-balances).
+std::vector<std::pair<P, double>> wobSetpointEdit(const Params& p, double setpoint) {
+    return {{P::y_ref_offset, trimForWob(p, buildModelConstants(p), setpoint)}};
 }
 
 }  // namespace
@@ -618,8 +620,14 @@ void SimWorker::restartConsole() {
     if (!ready()) return;
     Scenario sc = consoleScenario_;
     sc.params = a().params;  // what lane A runs with; the scenario's t_end (the scorer's window)
-    sc.events.clear();       // the feed hears of each event when the run applies it
-    console_ = std::make_unique<ConsoleFeed>(sc);
+    // the run's events (a "fault" given as an index refers to them); the feed hears of each
+    // event when the run applies it
+    sc.events = simA().eventSchedule().events();
+    try {
+        console_ = std::make_unique<ConsoleFeed>(sc);
+    } catch (const std::exception&) {
+        console_.reset();  // a bad scoring section: no console figures for this run
+    }
     lastConsoleNs_ = 0;
 }
 
@@ -666,11 +674,12 @@ void SimWorker::applyConsoleAction(const ConsoleAction& action) {
         if (e.t > simA().time()) now = applyEvent(now, e);
     ScenarioEvent e;
     e.t = simA().nextQuietEventTime();
+    e.by = EventSource::kTrainee;  // the scorer's reactions count trainee events
     try {
         switch (action.kind) {
             case ConsoleActionKind::kSetWobSetpoint:
                 e.set = wobSetpointEdit(now, action.value);
-                e.label = "trainee: WOB setpoint " + std::to_string(static_cast<long>(std::lround(action.value * 1e-3))) + " kN";
+                e.label = "trainee: WOB setpoint " + formatValue(std::round(action.value * 10e-3) / 10.0) + " kN";
                 break;
             case ConsoleActionKind::kSetActive:
                 e.set = {{P::active_on, action.value != 0.0 ? 1.0 : 0.0}};
@@ -719,14 +728,15 @@ void SimWorker::saveSession(const QString& path, const Scenario& meta) {
     const double tLast = static_cast<double>(rows - 1) * dt;
     auto data = std::make_shared<SessionData>();
     data->scenario = meta;
+    data->scenario.scoring = consoleScenario_.scoring;
     data->scenario.params = l.recipe.initial;
     data->scenario.params.setRaw(P::t_end, tLast);
     data->scenario.events.clear();
     for (const ScenarioEvent& e : l.recipe.events) {
         if (e.t > tLast) continue;  // not reached: not part of this session
         data->scenario.events.push_back(e);
-        const bool trainee = std::find(traineeEvents_.begin(), traineeEvents_.end(), e) != traineeEvents_.end();
-        data->eventSources.push_back(trainee ? "trainee" : "scenario");
+        const bool mine = std::find(traineeEvents_.begin(), traineeEvents_.end(), e) != traineeEvents_.end();
+        data->eventSources.push_back(mine || e.by == EventSource::kTrainee ? "trainee" : "scenario");
     }
     data->actions = actions_;
     data->edits = edits_;

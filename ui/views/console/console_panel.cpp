@@ -225,10 +225,13 @@ void ConsolePanel::setReport(const ConsoleReport& r) {
     const double sMax = su.strokeMax > 0 ? su.strokeMax : 1.0;
     stroke_->setRange(-sMax, sMax);
     const double alarmAt = su.strokeAlarm > 0 ? su.strokeAlarm : 0.9 * sMax;
-    stroke_->setBands({{-sMax, -alarmAt, kRed}, {-alarmAt, -0.8 * alarmAt, kAmber},
-                       {0.8 * alarmAt, alarmAt, kAmber}, {alarmAt, sMax, kRed}});
+    const double warnAt = su.strokeWarn > 0 ? su.strokeWarn : 0.8 * alarmAt;
+    stroke_->setBands({{-sMax, -alarmAt, kRed}, {-alarmAt, -warnAt, kAmber}, {warnAt, alarmAt, kAmber}, {alarmAt, sMax, kRed}});
     stroke_->setValue(n.stroke);
-    stroke_->setCaption(tr("limit bands at \u00b1%1 m of \u00b1%2 m").arg(alarmAt, 0, 'f', 2).arg(sMax, 0, 'f', 2));
+    stroke_->setCaption(tr("amber beyond \u00b1%1 m, limit \u00b1%2 m, stroke \u00b1%3 m")
+                            .arg(warnAt, 0, 'f', 2)
+                            .arg(alarmAt, 0, 'f', 2)
+                            .arg(sMax, 0, 'f', 2));
 
     latch_.update(n.alarms, r.raised);
     updateLamps();

@@ -1,0 +1,386 @@
+// The driller's console, live score, session record/replay (issue 10):
+//  * the console shows the model's instruments (RigInstruments on a headless run of the same
+//    scenario, to the same sample) — bit for bit;
+//  * the live score at the stop time equals `heavelab-cli run --scenario X --score` of the saved
+//    session's scenario, where the trainee's console actions are events — the same JSON text;
+//  * the saved session's record re-runs exactly: the model run of its scenario (with the actions
+//    as events) reproduces every stored float64 sample bit for bit;
+//  * save -> open: the replayed samples equal the originals bit for bit (float64 in the file, the
+//    live float32 record on the charts), the replay console equals the live one at the end;
+//  * damaged session files are refused with one line naming what is wrong;
+//  * the console window at 1024x700: every control and gauge inside the window, none overlapping,
+//    no button text clipped.
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "model/rig_instruments.h"
+#include "model/scenario.h"
+#include "model/scoring.h"
+#include "model/signal_table.h"
+#include "model/simulation.h"
+#include "ui/session/alarm_latch.h"
+#include "ui/session/console_feed.h"
+#include "ui/session/session_file.h"
+#include "ui/session/session_replay.h"
+#include "ui/views/console/alarm_lamp.h"
+#include "ui/views/console/bar_gauge.h"
+#include "ui/views/console/console_panel.h"
+#include "ui/views/console/score_panel.h"
+#include "ui_test_util.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+using namespace heavelab::ui::test;
+
+namespace {
+
+std::filesystem::path fsPath(const QString& p) { return std::filesystem::path(QFile::encodeName(p).toStdString()); }
+
+void writeFile(const QString& path, const std::string& bytes) {
+    std::ofstream f(fsPath(path), std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// The exercise used below: EX1's rig and scoring (very hard rock, A3's compensator), 60 s.
+Scenario exercise() {
+    Scenario s = exerciseById("EX1");
+    s.id = "console-test";
+    s.events.clear();  // the trainee's actions are the only events (the worker adds them)
+    s.params.set(P::t_end, 60.0);
+    return s;
+}
+
+struct Rows : SampleSink {
+    std::vector<double> v;
+    std::vector<Sample> samples;
+    void onSample(const Sample& s) override {
+        for (const SignalSpec& sp : signalTable()) v.push_back(sp.read(s));
+        samples.push_back(s);
+    }
+};
+
+bool waitConsoleAt(MainWindow& w, double t) {
+    return waitUntil([&] { return std::abs(w.controller().lastConsole().now.t - t) < 1e-9; }, 20000);
+}
+
+}  // namespace
+
+class UiConsoleTest : public QObject {
+    Q_OBJECT
+private slots:
+    void alarmLatchSequence();
+    void sessionFileRoundTripAndRefusals();
+    void consoleShowsTheModelsInstruments();
+    void liveScoreSessionReplayAndRerun();
+    void consoleLayoutAt1024x700();
+};
+
+void UiConsoleTest::alarmLatchSequence() {
+    AlarmLatch l;
+    l.update(0, kAlarmRopeOverload);  // a spike between two refreshes, gone again
+    QCOMPARE(l.state(2), LampState::kUnacknowledged);
+    QCOMPARE(l.count(2), 1);
+    l.update(0, 0);
+    QCOMPARE(l.state(2), LampState::kUnacknowledged);  // latched until acknowledged
+    l.acknowledge();
+    QCOMPARE(l.state(2), LampState::kOff);
+    l.update(kAlarmStrokeLimit, kAlarmStrokeLimit);
+    l.acknowledge();
+    QCOMPARE(l.state(0), LampState::kAcknowledged);  // steady while active
+    l.update(kAlarmStrokeLimit, kAlarmStrokeLimit);
+    QCOMPARE(l.count(0), 1);  // still the same occurrence
+    l.update(0, 0);
+    QCOMPARE(l.state(0), LampState::kOff);
+    QVERIFY(!l.anyUnacknowledged());
+}
+
+void UiConsoleTest::sessionFileRoundTripAndRefusals() {
+    SessionData d;
+    d.scenario = exercise();
+    d.scenario.params.set(P::t_end, 2.0);
+    d.scenario.events = {{1.0, {{P::active_on, 0.0}}, "trainee: active compensation off", EventSource::kTrainee}};
+    d.eventSources = {"trainee"};
+    d.actions = {{1.0, "active_on", 0.0, "trainee: active compensation off"}};
+    d.edits = {{0.5, {"k6"}}};
+    d.dt = d.scenario.params[P::dt_out];
+    Rows r;
+    runToEnd(d.scenario.params, d.scenario.events, r);
+    d.rows = static_cast<long>(r.samples.size());
+    QCOMPARE(d.rows, 401L);
+    d.samples = r.v;
+    d.scoreJson = R"({"score":50.0,"rules":[]})";
+
+    const std::string bytes = sessionToBytes(d);
+    const SessionData back = sessionFromBytes(bytes, "s.hlsession");
+    QCOMPARE(back.rows, d.rows);
+    QVERIFY(std::memcmp(back.samples.data(), d.samples.data(), d.samples.size() * sizeof(double)) == 0);
+    QVERIFY(back.scenario.events == d.scenario.events);
+    QVERIFY(back.scenario.params == d.scenario.params);
+    QVERIFY(back.actions == d.actions);
+    QVERIFY(back.edits == d.edits);
+    QVERIFY(!back.exactRerun());
+    QCOMPARE(back.eventSources, d.eventSources);
+    QCOMPARE(sessionToBytes(back), bytes);  // deterministic
+
+    auto refusal = [](const std::string& b) {
+        try {
+            sessionFromBytes(b, "s.hlsession");
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    const auto contains = [](const std::string& s, const char* what) { return s.find(what) != std::string::npos; };
+    // truncated anywhere: in the preamble, the header, the record, the checksum
+    for (std::size_t cut : {std::size_t{10}, std::size_t{40}, bytes.size() / 2, bytes.size() - 9, bytes.size() - 1}) {
+        const std::string m = refusal(bytes.substr(0, cut));
+        QVERIFY2(contains(m, "truncated") || contains(m, "header is not valid JSON"), m.c_str());
+        QVERIFY2(m.find('\n') == std::string::npos, m.c_str());
+        QVERIFY2(m.rfind("s.hlsession: ", 0) == 0, m.c_str());
+    }
+    QVERIFY(contains(refusal(bytes.substr(0, bytes.size() - 1)), "truncated: the record of 401 rows needs"));
+    QVERIFY(contains(refusal("HEAVELAB-SESSIOX" + bytes.substr(16)), "not a HeaveLab session file"));
+    std::string v9 = bytes;
+    v9[16] = 9;
+    QVERIFY(contains(refusal(v9), "session format version 9 is not supported"));
+    std::string damaged = bytes;
+    damaged[bytes.size() - 100] ^= 0x01;
+    QVERIFY(contains(refusal(damaged), "checksum mismatch"));
+    QVERIFY(contains(refusal(bytes + "x"), "1 bytes of unexpected data after the record"));
+
+    // through the window: refused with one line, nothing replayed
+    QTemporaryDir dir;
+    const QString cut = dir.filePath(QStringLiteral("cut.hlsession"));
+    writeFile(cut, bytes.substr(0, bytes.size() / 2));
+    auto w = makeWindow(QSize(1200, 800), false);
+    QVERIFY(!w->openSession(cut));
+    QVERIFY2(w->lastError().contains(QStringLiteral("cut.hlsession: truncated")), qPrintable(w->lastError()));
+    QVERIFY(!w->lastError().contains(QLatin1Char('\n')));
+    QVERIFY(w->replay() == nullptr);
+}
+
+void UiConsoleTest::consoleShowsTheModelsInstruments() {
+    auto w = makeWindow(QSize(1200, 800), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 25.0));
+    QVERIFY(waitConsoleAt(*w, 25.0));
+    const ConsoleReport live = w->controller().lastConsole();
+
+    // independently: the model's instruments over a headless run of the same preset
+    const Params p = presetById("A3").params;
+    Simulation sim(p);
+    RigInstruments inst(p, buildModelConstants(p));
+    struct Feed : SampleSink {
+        RigInstruments& i;
+        InstrumentReading last;
+        explicit Feed(RigInstruments& r) : i(r) {}
+        void onSample(const Sample& s) override { last = i.update(s); }
+    } feed(inst);
+    sim.advanceTo(25.0, feed);
+    const InstrumentReading& m = feed.last;
+    QCOMPARE(live.now.t, m.t);
+    QCOMPARE(live.now.hookLoad, m.hookLoad);
+    QCOMPARE(live.now.wobIndicator, m.wobIndicator);
+    QCOMPARE(live.now.bitLoad, m.bitLoad);
+    QCOMPARE(live.now.stroke, m.stroke);
+    QCOMPARE(live.now.ropeLoad, m.ropeLoad);
+    QVERIFY(std::isnan(live.now.stringSensor));  // A3 has no sub: no string load sensor
+    QCOMPARE(live.setup.wobSetpoint, m.wobSetpoint);
+    QCOMPARE(live.setup.strokeAlarm, m.strokeLimit);
+    // the paper's point, visible: the WOB indicator (hook-load based) is not the bit load
+    QVERIFY(std::abs(live.now.wobIndicator - live.now.bitLoad) > 1.0);
+
+    // and the console widgets show these numbers (kN)
+    ConsolePanel* c = w->consolePanel();
+    QCOMPARE(c->hookGauge()->value(), m.hookLoad * 1e-3);
+    QCOMPARE(c->wobGauge()->value(), m.wobIndicator * 1e-3);
+    QCOMPARE(c->bitGauge()->value(), m.bitLoad * 1e-3);
+    QCOMPARE(c->strokeGauge()->value(), m.stroke);
+    QCOMPARE(c->sensorGauge()->valueText(), QStringLiteral("no sub"));
+    QCOMPARE(c->setpointLabel()->text(), QStringLiteral("%1 kN").arg(m.wobSetpoint * 1e-3, 0, 'f', 1));
+}
+
+void UiConsoleTest::liveScoreSessionReplayAndRerun() {
+    QTemporaryDir dir;
+    const Scenario ex = exercise();
+    const QString exPath = dir.filePath(QStringLiteral("exercise.json"));
+    saveScenarioFile(ex, fsPath(exPath));
+    auto w = makeWindow(QSize(1200, 800), false);
+    const auto before = w->controller().status().runId;
+    QVERIFY(w->openScenario(exPath));
+    QVERIFY(waitUntil([&] { return w->controller().status().runId > before && w->controller().params() == ex.params; }));
+
+    // the trainee: compensation off at ~20 s, slack off 5 kN at ~30 s, compensation on at ~40 s
+    ConsolePanel* c = w->consolePanel();
+    QVERIFY(runTo(*w, 20.0));
+    QVERIFY(waitConsoleAt(*w, 20.0));
+    QVERIFY(c->activeButton()->isEnabled());
+    QVERIFY(c->activeButton()->isChecked());
+    c->activeButton()->click();
+    QVERIFY(waitUntil([&] { return !w->controller().params().flag(P::active_on); }));
+    QVERIFY(runTo(*w, 30.0));
+    QVERIFY(waitConsoleAt(*w, 30.0));
+    const double sp0 = w->controller().lastConsole().setup.wobSetpoint;
+    c->slackOffButton()->click();  // step 5 kN (the default)
+    QVERIFY(waitUntil([&] { return std::abs(w->controller().lastConsole().setup.wobSetpoint - (sp0 + 5e3)) < 1e-6; }));
+    QVERIFY(runTo(*w, 40.0));
+    QVERIFY(waitConsoleAt(*w, 40.0));
+    c->activeButton()->click();
+    QVERIFY(waitUntil([&] { return w->controller().params().flag(P::active_on); }));
+    QVERIFY(runTo(*w, 60.0));  // the scenario's t_end
+    QVERIFY(waitConsoleAt(*w, 60.0));
+    const ConsoleReport end = w->controller().lastConsole();
+    QVERIFY(end.score.valid);
+    QVERIFY(end.score.final);
+    QVERIFY(end.score.score > 0 && end.score.score <= 100);
+    QCOMPARE(c->scorePanel()->scoreText(), QString::number(end.score.score, 'f', 1));
+    QVERIFY(c->scorePanel()->table()->rowCount() == static_cast<int>(end.score.rules.size()));
+
+    // save the session
+    const QString sessionPath = dir.filePath(QStringLiteral("run.hlsession"));
+    QSignalSpy saved(w.get(), &MainWindow::sessionSaveFinished);
+    w->saveSession(sessionPath);
+    QVERIFY(saved.wait(30000));
+    QVERIFY2(saved.front().at(0).toBool(), qPrintable(saved.front().at(1).toString()));
+    const SessionData s = loadSessionFile(fsPath(sessionPath));
+    QCOMPARE(s.rows, 12001L);
+    QVERIFY(s.exactRerun());
+    QCOMPARE(static_cast<int>(s.scenario.events.size()), 3);
+    QCOMPARE(static_cast<int>(s.actions.size()), 3);
+    for (const ScenarioEvent& e : s.scenario.events) QVERIFY(e.by == EventSource::kTrainee);
+    QCOMPARE(s.actions[0].key, std::string("active_on"));
+    QCOMPARE(s.actions[1].key, std::string("y_ref_offset"));
+    QVERIFY(s.actions[0].t > 20.0 && s.actions[0].t <= 20.0 + 0.05 + 0.005 + 1e-9);  // the next quiet time
+    QCOMPARE(s.scenario.params[P::t_end], 60.0);
+
+    // the live score equals heavelab-cli run --score of the session's scenario, as text
+    const QString scPath = dir.filePath(QStringLiteral("session-scenario.json"));
+    saveScenarioFile(s.scenario, fsPath(scPath));
+    const QString cli = QStringLiteral(HEAVELAB_CLI_PATH);
+    QVERIFY(QFile::exists(cli));
+    QProcess proc;
+    proc.start(cli, {QStringLiteral("run"), QStringLiteral("--scenario"), scPath, QStringLiteral("--score"), QStringLiteral("--quiet")});
+    QVERIFY(proc.waitForFinished(60000));
+    QCOMPARE(proc.exitCode(), 0);
+    const std::string cliScore = proc.readAllStandardOutput().toStdString();
+    // (the CLI lists the rules in the order the scenario file's "rules" object comes back from
+    // the scenario writer, alphabetical; the values are compared rule by rule, exactly)
+    const auto liveJ = nlohmann::json::parse(s.scoreJson), cliJ = nlohmann::json::parse(cliScore);
+    QCOMPARE(liveJ["score"].get<double>(), cliJ["score"].get<double>());
+    QCOMPARE(liveJ["rules"].size(), cliJ["rules"].size());
+    for (const auto& lr : liveJ["rules"]) {
+        bool found = false;
+        for (const auto& cr : cliJ["rules"]) {
+            if (cr["name"] != lr["name"]) continue;
+            found = true;
+            QVERIFY2(cr == lr, lr.dump().c_str());
+        }
+        QVERIFY2(found, lr.dump().c_str());
+    }
+    // and the live panel shows that score
+    QCOMPARE(end.score.score, cliJ["score"].get<double>());
+    qInfo("live score %.14g = heavelab-cli run --score %.14g", end.score.score, cliJ["score"].get<double>());
+
+    // the record re-runs exactly: the model with the actions as events, bit for bit
+    Rows rerun;
+    runToEnd(s.scenario.params, s.scenario.events, rerun);
+    QCOMPARE(rerun.v.size(), s.samples.size());
+    QVERIFY(std::memcmp(rerun.v.data(), s.samples.data(), s.samples.size() * sizeof(double)) == 0);
+
+    // open it: replay mode, the charts' record equals the live float32 record bit for bit
+    const RunStore& liveStore = w->controller().runStore();
+    std::vector<float> liveRows;
+    for (long k = 0; k < liveStore.rows(); ++k) liveRows.insert(liveRows.end(), liveStore.row(k), liveStore.row(k) + kRowFloats);
+    QCOMPARE(static_cast<long>(liveRows.size() / kRowFloats), 12001L);
+    QVERIFY(w->openSession(sessionPath));
+    SessionReplay* r = w->replay();
+    QVERIFY(r != nullptr);
+    QCOMPARE(r->duration(), 60.0);
+    QCOMPARE(r->store().rows(), 12001L);
+    bool same = true;
+    for (long k = 0; k < 12001 && same; ++k) same = std::memcmp(r->store().row(k), &liveRows[static_cast<std::size_t>(k) * kRowFloats], kRowBytes) == 0;
+    QVERIFY(same);
+    QVERIFY(c->isReplay());
+    QVERIFY(!c->activeButton()->isEnabled());
+    // the replay console at the end equals the live console at the end
+    const ConsoleReport& rep = r->consoleAt(60.0);
+    QCOMPARE(rep.now.hookLoad, end.now.hookLoad);
+    QCOMPARE(rep.now.wobIndicator, end.now.wobIndicator);
+    QCOMPARE(rep.now.bitLoad, end.now.bitLoad);
+    QCOMPARE(rep.score.score, end.score.score);
+    QVERIFY(rep.score.final);
+    // scrub: half way, the charts end there and the console shows that time
+    r->seek(30.0);
+    QCOMPARE(r->store().rows(), 6001L);
+    QCOMPARE(r->consoleAt(30.0).now.t, 30.0);
+    QCOMPARE(c->report().now.t, 30.0);
+    // play at 50x: it moves on by about 50 s per second
+    r->setSpeed(50.0);
+    r->play();
+    QTest::qWait(300);
+    r->pause();
+    QVERIFY2(r->cursor() > 34.0 && r->cursor() <= 60.0, qPrintable(QString::number(r->cursor())));
+    w->leaveReplay();
+    QVERIFY(w->replay() == nullptr);
+    QVERIFY(!c->isReplay());
+}
+
+void UiConsoleTest::consoleLayoutAt1024x700() {
+    auto w = makeWindow(QSize(1024, 700), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 5.0));
+    QVERIFY(waitConsoleAt(*w, 5.0));
+    w->showConsole();
+    QWidget* win = w->consoleWindow();
+    win->resize(1024, 700);
+    QVERIFY(QTest::qWaitForWindowExposed(win));
+    QTest::qWait(50);
+    QCOMPARE(win->size(), QSize(1024, 700));
+    ConsolePanel* c = w->consolePanel();
+    std::vector<QWidget*> parts = {c->hookGauge(), c->wobGauge(), c->bitGauge(), c->sensorGauge(), c->strokeGauge(),
+                                   c->acknowledgeButton(), c->slackOffButton(), c->pickUpButton(), c->activeButton(),
+                                   c->retuneButton(), c->stepBox(), c->setpointLabel(), c->scorePanel()};
+    for (int i = 0; i < kConsoleAlarmCount; ++i) parts.push_back(c->lamp(i));
+    const QRect area = win->rect();
+    std::vector<QRect> rects;
+    for (QWidget* p : parts) {
+        QVERIFY2(p->isVisible(), qPrintable(p->objectName()));
+        const QRect g(p->mapTo(win, QPoint(0, 0)), p->size());
+        QVERIFY2(area.contains(g), qPrintable(p->objectName()));
+        // not squeezed below what it needs
+        QVERIFY2(p->width() >= p->minimumSizeHint().width() && p->height() >= p->minimumSizeHint().height(),
+                 qPrintable(QStringLiteral("%1 %2x%3 < %4x%5").arg(p->objectName()).arg(p->width()).arg(p->height())
+                                .arg(p->minimumSizeHint().width()).arg(p->minimumSizeHint().height())));
+        rects.push_back(g);
+    }
+    for (std::size_t i = 0; i < rects.size(); ++i)
+        for (std::size_t j = i + 1; j < rects.size(); ++j) {
+            if (parts[i]->isAncestorOf(parts[j]) || parts[j]->isAncestorOf(parts[i])) continue;
+            QVERIFY2(!rects[i].intersects(rects[j]), qPrintable(parts[i]->objectName() + QStringLiteral(" overlaps ") + parts[j]->objectName()));
+        }
+    // button texts fit (not clipped)
+    for (QPushButton* b : {c->acknowledgeButton(), c->slackOffButton(), c->pickUpButton(), c->activeButton(), c->retuneButton()})
+        QVERIFY2(b->fontMetrics().horizontalAdvance(b->text()) + 12 <= b->width(), qPrintable(b->objectName()));
+    // the big gauges are big: at least 20 px digits
+    QVERIFY(c->hookGauge()->height() >= 200);
+    QVERIFY(c->strokeGauge()->height() >= 96);
+}
+
+QTEST_MAIN(UiConsoleTest)
+#include "ui_console_test.moc"
