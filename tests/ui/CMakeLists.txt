@@ -29,6 +29,9 @@ heavelab_ui_test(ui_layout_test 120)
 # lanes on the same sea: exact single-run metrics, CSV with a lane column, aligned restarts
 heavelab_ui_test(ui_lanes_test 180)
 # responsiveness while the model runs as fast as possible
+# issue 10, instructor station: events live at exact times, trigger now, timeline, backtrack
+heavelab_ui_test(ui_instructor_test 180)
+add_dependencies(ui_instructor_test heavelab-cli)
 heavelab_ui_test(ui_latency_test 60)
 # a latency probe: alone on the machine, not beside another test's model at full speed
 set_tests_properties(ui_latency_test PROPERTIES RUN_SERIAL TRUE)

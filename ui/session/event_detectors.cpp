@@ -26,7 +26,7 @@ std::optional<Marker> StrokeReversalDetector::feed(double t, double stroke) {
     // moved back far enough: the extremum was a reversal
     if ((direction_ > 0 && extV_ - stroke > threshold_) ||
         (direction_ < 0 && stroke - extV_ > threshold_)) {
-        const Marker m{extT_, extV_, MarkerKind::kStrokeReversal, {}};
+        const Marker m{extT_, extV_, MarkerKind::kStrokeReversal, {}, {}};
         direction_ = -direction_;
         extT_ = t;
         extV_ = stroke;
@@ -39,7 +39,7 @@ std::optional<Marker> LiftOffDetector::feed(double t, double bitLoad) {
     const bool lift = hasPrev_ && prev_ > 0.0 && bitLoad <= 0.0;
     hasPrev_ = true;
     prev_ = bitLoad;
-    if (lift) return Marker{t, 0.0, MarkerKind::kLiftOff, {}};
+    if (lift) return Marker{t, 0.0, MarkerKind::kLiftOff, {}, {}};
     return std::nullopt;
 }
 

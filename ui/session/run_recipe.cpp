@@ -59,6 +59,7 @@ private:
 bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
     try {
         Simulation sim(recipe.initial);
+        if (!recipe.events.empty()) sim.setEventSchedule(EventSchedule(recipe.events));
         const double dt = recipe.initial[P::dt_out];
         sim.advanceTo(0.0, out);
         for (const RecipeEdit& e : recipe.edits) {
@@ -67,6 +68,8 @@ bool replay(const RunRecipe& recipe, long rows, CsvOut& out, QString& err) {
             while (sim.sampleIndex() < e.k && !out.stopped())
                 sim.advanceTo(static_cast<double>(std::min(e.k, sim.sampleIndex() + 20000)) * dt, out);
             sim.setParams(e.params);
+            if (e.reschedule) sim.setEventSchedule(EventSchedule(e.events));
+            if (e.snapshot) (void)sim.snapshot();
         }
         const double dtNow = sim.params()[P::dt_out];
         while (out.count() < rows && !out.stopped())

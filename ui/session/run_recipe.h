@@ -3,7 +3,10 @@
 // and its output does not depend on where advanceTo() chunks end (tests/model), so replaying
 // the recipe reproduces every sample bit for bit; the CSV export uses it, which keeps the
 // export byte-identical to `heavelab-cli run --csv` without storing doubles while running.
-// Edits that restart the run (re-balancing) start a new recipe.
+// Edits that restart the run (re-balancing) start a new recipe. Timed events (an exercise, schema
+// v2) are part of the recipe: the schedule the run started with, and every re-schedule (an
+// instructor's timeline edit while running) at the sample where it was made, so the replay
+// stops CVODE at the same event times and re-initialises it at the same instants.
 // Thread: value type; built by the SimWorker, replayed on a pool thread.
 #pragma once
 
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "model/events.h"
 #include "model/params.h"
 
 namespace heavelab::ui {
@@ -21,11 +25,17 @@ namespace heavelab::ui {
 struct RecipeEdit {
     long k = 0;       // applied right after sample k
     Params params;    // the whole parameter set from then on
+    // a new event schedule set right after the parameters (Simulation::setEventSchedule)
+    bool reschedule = false;
+    std::vector<ScenarioEvent> events{};
+    // a snapshot was taken here: Simulation::snapshot() re-initialises CVODE, so the replay does too
+    bool snapshot = false;
 };
 
 struct RunRecipe {
     Params initial;   // as the worker runs it (open-ended t_end)
     std::vector<RecipeEdit> edits;
+    std::vector<ScenarioEvent> events{};  // the schedule the run started with
 };
 
 struct LaneRecipe {

@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFile>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -48,6 +49,33 @@ void RecordWriter::begin(std::uint64_t runId) {
     rows_ = firstRow_ = 0;
     buffer_.clear();
     error_.clear();
+}
+
+void RecordWriter::restart(std::uint64_t runId, long keepRows) {
+    flush();
+    closeSegment();
+    keepRows = std::clamp(keepRows, firstRow_, rows_);
+    std::vector<float> kept(static_cast<std::size_t>((keepRows - firstRow_) * static_cast<long>(kRowFloats)));
+    const long first = firstRow_;
+    bool ok = !failed();
+    for (long k = first; ok && k < keepRows;) {
+        const long seg = k / kSegmentRows;
+        const long n = std::min(keepRows, (seg + 1) * kSegmentRows) - k;
+        QFile f(recordSegmentPath(dir_, runId_, seg));
+        ok = f.open(QIODevice::ReadOnly) && f.seek((k - seg * kSegmentRows) * kRowBytes);
+        const auto bytes = n * kRowBytes;
+        ok = ok && f.read(reinterpret_cast<char*>(kept.data() + (k - first) * static_cast<long>(kRowFloats)), bytes) == bytes;
+        k += n;
+    }
+    begin(runId);
+    if (!ok) {
+        error_ = QStringLiteral("cannot copy the run record for the backtrack");
+        return;
+    }
+    rows_ = firstRow_ = first;  // segment-aligned: the copy starts a segment like the original
+    buffer_ = std::move(kept);
+    flush();
+    buffer_.reserve(kFlushFloats + kRowFloats);
 }
 
 void RecordWriter::append(const Sample& s) {

@@ -42,6 +42,9 @@ public:
 
     // Removes the files of the previous run and starts run runId at row 0.
     void begin(std::uint64_t runId);
+    // Starts run runId with the current run's rows [firstRow, keepRows) (a backtrack): they are
+    // copied into new files, the old run's files are removed (readers keep their maps).
+    void restart(std::uint64_t runId, long keepRows);
     void append(const Sample& s);
     // Writes the buffered rows; false (and error()) on an I/O failure, after which appends are
     // dropped (the charts stop; the CSV export still recomputes the whole run).

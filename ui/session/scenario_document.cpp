@@ -32,7 +32,12 @@ ScenarioDocument::ScenarioDocument() {
 void ScenarioDocument::setPreset(const Scenario& s) {
     base_ = s;
     params_ = s.params;
+    events_ = s.events;
     path_.clear();
+}
+
+void ScenarioDocument::setEvents(std::vector<ScenarioEvent> events) {
+    events_ = EventSchedule(std::move(events)).events();
 }
 
 void ScenarioDocument::setFile(const Scenario& s, const QString& path) {
@@ -40,6 +45,7 @@ void ScenarioDocument::setFile(const Scenario& s, const QString& path) {
     if (base_.id.empty()) base_.id = QFileInfo(path).completeBaseName().toStdString();
     if (base_.title.empty()) base_.title = base_.id;
     params_ = s.params;
+    events_ = s.events;
     path_ = QFileInfo(path).absoluteFilePath();
 }
 
@@ -53,10 +59,18 @@ QStringList ScenarioDocument::changedKeys() const {
 Scenario ScenarioDocument::toSave(const QString& path, const QString& title) const {
     Scenario s = base_;
     s.params = params_;
+    s.events = events_;
     const QStringList keys = changedKeys();
-    if (!keys.isEmpty() || !title.isEmpty()) s.id = QFileInfo(path).completeBaseName().toStdString();
+    const bool modified = !keys.isEmpty() || eventsModified();
+    if (modified || !title.isEmpty()) s.id = QFileInfo(path).completeBaseName().toStdString();
     if (!title.isEmpty()) s.title = title.toStdString();
-    else if (!keys.isEmpty()) s.title = base_.title + " (modified)";
+    else if (modified) s.title = base_.title + " (modified)";
+    if (keys.isEmpty() && eventsModified())
+        s.description = QStringLiteral("Timeline changed from %1 (%2 events). %1: %3")
+                            .arg(qstr(base_.id))
+                            .arg(events_.size())
+                            .arg(qstr(base_.description))
+                            .toStdString();
     if (!keys.isEmpty()) {
         QStringList changes;
         for (const QString& k : keys) {

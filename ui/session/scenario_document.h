@@ -21,11 +21,16 @@ public:
     void setFile(const Scenario& s, const QString& path);
     // The parameters the model now runs with (from the worker's reports).
     void setParams(const Params& p) { params_ = p; }
+    // The exercise's timeline (schema v2 events), as edited by the instructor; a timeline that
+    // differs from the base's marks the document modified. Kept sorted by t (stable).
+    const std::vector<ScenarioEvent>& events() const { return events_; }
+    void setEvents(std::vector<ScenarioEvent> events);
+    bool eventsModified() const { return events_ != base_.events; }
 
     const Scenario& base() const { return base_; }
     const Params& params() const { return params_; }
     QString filePath() const { return path_; }
-    bool isModified() const { return !changedKeys().isEmpty(); }
+    bool isModified() const { return !changedKeys().isEmpty() || eventsModified(); }
     QStringList changedKeys() const;
     // What would be saved now: new identity when modified (see above).
     Scenario toSave(const QString& path, const QString& title = QString()) const;
@@ -38,6 +43,7 @@ public:
 private:
     Scenario base_;
     Params params_;
+    std::vector<ScenarioEvent> events_;
     QString path_;
 };
 

@@ -32,14 +32,23 @@ inline constexpr double kAsFastAsPossible = std::numeric_limits<double>::infinit
 // "No stop time".
 inline constexpr double kNoStopTime = std::numeric_limits<double>::infinity();
 
-// Chart markers: a stroke reversal at (t, stroke), a lift-off at (t, 0), or an applied edit.
-enum class MarkerKind { kStrokeReversal, kLiftOff, kEdit };
+// Chart markers: a stroke reversal at (t, stroke), a lift-off at (t, 0), an applied live edit,
+// or an exercise event (a scheduled event of the scenario, or a fault triggered now).
+enum class MarkerKind { kStrokeReversal, kLiftOff, kEdit, kEvent };
 
 struct Marker {
     double t = 0;
     double value = 0;  // SI value of the marked signal (stroke in m, bit load in N)
     MarkerKind kind = MarkerKind::kStrokeReversal;
-    QString label;     // edits: what changed
+    QString label;     // edits: what changed; events: the event's label (or its keys)
+    QString keys;      // edits and events: "key=value, ..." as applied (the event log's column)
+};
+
+// A snapshot the worker holds (the model's full state of every lane at time t).
+struct SnapshotInfo {
+    int id = 0;
+    QString name;
+    double t = 0;
 };
 
 using SignalRow = std::array<float, kSignalCount>;
@@ -106,6 +115,9 @@ struct ParamsReport {
     Params params;           // the parameters the model now runs with (authoritative)
     QString message;         // why an edit was refused (empty if accepted)
     double t = 0;            // simulated time at which it took effect
+    // The start parameters plus the live edits, without the exercise's events: what a saved
+    // scenario starts from (ScenarioDocument), and what Reset restarts with.
+    Params base;
 };
 
 }  // namespace heavelab::ui
@@ -115,3 +127,4 @@ Q_DECLARE_METATYPE(heavelab::ui::RunStatus)
 Q_DECLARE_METATYPE(heavelab::ui::KpiResult)
 Q_DECLARE_METATYPE(heavelab::ui::ParamsReport)
 Q_DECLARE_METATYPE(heavelab::Params)
+Q_DECLARE_METATYPE(heavelab::ui::SnapshotInfo)

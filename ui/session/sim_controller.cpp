@@ -106,6 +106,26 @@ void SimController::addLane(const Params& params) {
     post([w = worker_, params] { w->addLane(params); });
 }
 
+void SimController::loadScenario(const Params& params, const std::vector<ScenarioEvent>& events) {
+    post([w = worker_, params, events] { w->loadScenario(0, params, events); });
+}
+
+void SimController::setEvents(const std::vector<ScenarioEvent>& events) {
+    post([w = worker_, events] { w->setEvents(events); });
+}
+
+void SimController::triggerNow(const ScenarioEvent& event) {
+    post([w = worker_, event] { w->triggerNow(event); });
+}
+
+void SimController::takeSnapshot(const QString& name) {
+    post([w = worker_, name] { w->takeSnapshot(name); });
+}
+
+void SimController::backtrack(int snapshotId) {
+    post([w = worker_, snapshotId] { w->backtrack(snapshotId); });
+}
+
 void SimController::removeLane(int lane) {
     post([w = worker_, lane] { w->removeLane(lane); });
 }

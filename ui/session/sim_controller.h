@@ -19,6 +19,9 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <vector>
+
+#include "model/events.h"
 
 #include "ui/session/record_directory.h"
 #include "ui/session/run_store.h"
@@ -54,6 +57,15 @@ public:
     void loadParams(int lane, const Params& params);  // restarts every lane
     void loadParams(const Params& params) { loadParams(0, params); }
     void addLane(const Params& params);  // on lane A's sea; restarts every lane
+    // The exercise (issue 10, sim_worker.h): a scenario with its events (restarts every lane);
+    // a new timeline for the run going on (future events follow it); a fault applied now; and
+    // snapshots of the whole session with backtrack to one of them.
+    void loadScenario(const Params& params, const std::vector<ScenarioEvent>& events);
+    void setEvents(const std::vector<ScenarioEvent>& events);
+    void triggerNow(const ScenarioEvent& event);
+    void takeSnapshot(const QString& name);
+    void backtrack(int snapshotId);
+    const std::vector<SnapshotInfo>& snapshots() const { return snapshots_; }
     void removeLane(int lane);
     // Asynchronous (recomputes the run on a pool thread): csvProgress(), then csvExported().
     void exportCsv(const QString& path);
@@ -80,6 +92,7 @@ signals:
     void stopTimeReached(double simTime);
     void csvProgress(long done, long total);
     void csvExported(const QString& path, bool ok, const QString& message);
+    void snapshotsChanged();
 
 private:
     friend class SimWorker;
@@ -93,6 +106,10 @@ private:
     void deliverStopTimeReached(double t) { emit stopTimeReached(t); }
     void deliverCsvProgress(long done, long total) { emit csvProgress(done, total); }
     void deliverCsvExported(const QString& path, bool ok, const QString& message);
+    void deliverSnapshots(const std::vector<SnapshotInfo>& list) {
+        snapshots_ = list;
+        emit snapshotsChanged();
+    }
 
     template <typename F>
     void post(F&& f);
@@ -105,6 +122,7 @@ private:
     RunStatus status_;
     std::array<Params, kMaxLanes> params_;
     std::shared_ptr<std::atomic<bool>> csvCancel_;  // non-null while an export runs
+    std::vector<SnapshotInfo> snapshots_;           // the worker's, oldest first
 };
 
 }  // namespace heavelab::ui

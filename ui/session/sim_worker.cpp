@@ -10,6 +10,7 @@
 
 #include "model/lanes.h"
 #include "model/plausibility.h"
+#include "model/events.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_record.h"
@@ -30,7 +31,7 @@ constexpr double kMaxWallStep = 0.1;            // after a stall, do not try to 
 double gridFloor(double t, double dt) { return std::floor(t / dt + 1e-9) * dt; }
 
 ParamsReport report(int lane, EditEffect effect, QStringList keys, const Params& p, QString message,
-                    double t) {
+                    double t, const Params* base = nullptr) {
     ParamsReport r;
     r.lane = lane;
     r.effect = effect;
@@ -38,7 +39,19 @@ ParamsReport report(int lane, EditEffect effect, QStringList keys, const Params&
     r.params = p;
     r.message = std::move(message);
     r.t = t;
+    r.base = base != nullptr ? *base : p;
     return r;
+}
+
+// "active_on=0, F1=3000": the keys an event or edit set, for the event log
+QString keyValues(const std::vector<std::pair<P, double>>& set) {
+    QStringList parts;
+    for (const auto& [id, v] : set) parts << QStringLiteral("%1=%2").arg(qstr(paramSpec(id).key), qstr(formatValue(v)));
+    return parts.join(QStringLiteral(", "));
+}
+
+QString eventLabel(const ScenarioEvent& e) {
+    return e.label.empty() ? keyValues(e.set) : QString::fromStdString(e.label);
 }
 
 const QStringList kAll{QStringLiteral("*")};
@@ -49,6 +62,7 @@ class SimWorker::Sink : public SampleSink {
 public:
     Sink(SimWorker& w, Lane& lane) : w_(w), lane_(lane) {}
     void onSample(const Sample& s) override { w_.onSample(lane_, s); }
+    void onScheduledEvent(const ScenarioEvent& e, double t) override { w_.onScheduledEvent(lane_, e, t); }
 
 private:
     SimWorker& w_;
@@ -57,7 +71,8 @@ private:
 
 struct SimWorker::Lane {
     int index = 0;
-    Params params;  // user-facing (scenario t_end kept)
+    Params params;  // user-facing (scenario t_end kept), the exercise's events included
+    Params base;    // start + live edits, without events: what Reset restarts from
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<Sink> sink;
     std::unique_ptr<RecordWriter> record;
@@ -68,6 +83,27 @@ struct SimWorker::Lane {
     KpiWindow kpi;
     ScenarioKpiWindow scenarioKpi;
     long samples = 0;
+    std::vector<Marker> history;  // every marker of this run (re-sent after a backtrack)
+};
+
+// What a lane needs to continue exactly from a snapshot: the model's state, and the worker's
+// bookkeeping of the run so far (the record itself is copied from the files at backtrack).
+struct SimWorker::LaneSnapshot {
+    SimulationSnapshot sim;
+    Params params, base;
+    RunRecipe recipe;
+    StrokeReversalDetector reversals;
+    LiftOffDetector liftOffs;
+    KpiWindow kpi;
+    ScenarioKpiWindow scenarioKpi;
+    long samples = 0;
+    std::size_t markers = 0;  // history size
+};
+
+struct SimWorker::Snapshot {
+    SnapshotInfo info;
+    std::vector<ScenarioEvent> events;  // the timeline in force when it was taken
+    std::vector<LaneSnapshot> lanes;
 };
 
 SimWorker::Lane& SimWorker::a() { return *lanes_.front(); }
@@ -91,8 +127,10 @@ Params SimWorker::runParams(const Params& p) const {
 std::unique_ptr<SimWorker::Lane> SimWorker::makeLane(int index, const Params& params) {
     auto lane = std::make_unique<Lane>();
     lane->index = index;
-    lane->params = index == 0 ? params : onTheSeaOf(params, a().params);
+    lane->params = index == 0 ? params : onTheSeaOf(params, a().base);
+    lane->base = lane->params;
     lane->sim = std::make_unique<Simulation>(runParams(lane->params));  // throws on bad input
+    if (!events_.empty()) lane->sim->setEventSchedule(EventSchedule(events_));
     lane->sink = std::make_unique<Sink>(*this, *lane);
     const QString dir = laneRecordDir(recordDir_, index);
     QDir().mkpath(dir);
@@ -128,7 +166,7 @@ void SimWorker::shutdown() {
 
 void SimWorker::reportAll() {
     for (const auto& l : lanes_)
-        toUi(&SimController::deliverParamsApplied, report(l->index, EditEffect::kRestarted, kAll, l->params, {}, 0));
+        toUi(&SimController::deliverParamsApplied, report(l->index, EditEffect::kRestarted, kAll, l->params, {}, 0, &l->base));
 }
 
 void SimWorker::restartAll() {
@@ -138,19 +176,28 @@ void SimWorker::restartAll() {
     if (state_ == RunState::kRunning) start();  // re-arms the paced clock at t = 0
 }
 
-void SimWorker::loadParams(int lane, const Params& params) {
+void SimWorker::loadParams(int lane, const Params& params) { loadScenario(lane, params, events_); }
+
+void SimWorker::loadScenario(int lane, const Params& params, std::vector<ScenarioEvent> events) {
     if (!ready() || lane < 0 || lane >= static_cast<int>(lanes_.size())) return;
     try {
-        const Params p = lane == 0 ? params : onTheSeaOf(params, a().params);
+        const Params p = lane == 0 ? params : onTheSeaOf(params, a().base);
+        if (lane == 0) {
+            validateEvents(p, events);  // throws "event N (t = ...): ..." before touching the run
+            for (std::size_t i = 1; i < lanes_.size(); ++i) validateEvents(onTheSeaOf(lanes_[i]->base, p), events);
+        }
         lanes_[static_cast<std::size_t>(lane)]->sim->reset(runParams(p));
         lanes_[static_cast<std::size_t>(lane)]->params = p;
+        lanes_[static_cast<std::size_t>(lane)]->base = p;
         if (lane == 0) {
             // the new sea applies to every lane
             for (std::size_t i = 1; i < lanes_.size(); ++i) {
                 Lane& l = *lanes_[i];
-                l.params = onTheSeaOf(l.params, p);
+                l.base = l.params = onTheSeaOf(l.base, p);
                 l.sim->reset(runParams(l.params));
             }
+            events_ = EventSchedule(std::move(events)).events();  // sorted (stable)
+            for (const auto& l : lanes_) l->sim->setEventSchedule(EventSchedule(events_));
         }
     } catch (const std::exception& e) {
         toUi(&SimController::deliverParamsRejected, report(lane, EditEffect::kNone, kAll,
@@ -239,7 +286,11 @@ void SimWorker::reset() {
     if (!ready()) return;
     drainEdits();
     try {
-        for (const auto& l : lanes_) l->sim->reset(runParams(l->params));
+        // the exercise starts over: events and faults triggered now are undone, edits kept
+        for (const auto& l : lanes_) {
+            l->sim->reset(runParams(l->base));
+            l->params = l->base;
+        }
     } catch (const std::exception& e) {
         fail(shortMessage(e.what()), 0.0);
         return;
@@ -247,6 +298,7 @@ void SimWorker::reset() {
     if (state_ == RunState::kFailed) state_ = RunState::kPaused;
     newRun();
     if (state_ == RunState::kRunning) start();  // re-arms the paced clock at t = 0
+    reportAll();  // the events' keys are back at their start values
     emitStatus();
 }
 
@@ -310,8 +362,11 @@ void SimWorker::newRun() {
         l.kpi.clear();
         l.scenarioKpi.configure(l.params);
         l.record->begin(runId_);
-        l.recipe = RunRecipe{runParams(l.params), {}};
+        l.recipe = RunRecipe{runParams(l.params), {}, events_};
+        l.history.clear();
     }
+    snapshots_.clear();  // a snapshot belongs to the run it was taken in
+    emitSnapshots();
     configureKpi();
     targetTime_ = 0;
     rtfWallNs_ = wall_.nsecsElapsed();
@@ -328,9 +383,13 @@ void SimWorker::drainEdits() {
     if (edits.empty()) return;
 
     // the sea is lane A's: a sea key edited on any lane applies to every lane
-    std::vector<Params> next;
-    for (const auto& l : lanes_) next.push_back(l->params);
+    std::vector<Params> next, nextBase;  // base: the same edits without the events
+    for (const auto& l : lanes_) {
+        next.push_back(l->params);
+        nextBase.push_back(l->base);
+    }
     std::vector<QStringList> keys(lanes_.size());
+    std::vector<std::vector<std::pair<P, double>>> sets(lanes_.size());
     QString refused;
     for (const ParamEdit& e : edits) {
         if (e.lane < 0 || e.lane >= static_cast<int>(lanes_.size())) continue;
@@ -339,7 +398,9 @@ void SimWorker::drainEdits() {
             for (std::size_t i = 0; i < lanes_.size(); ++i) {
                 if (!shared && static_cast<int>(i) != e.lane) continue;
                 next[i].set(e.id, e.value);
+                nextBase[i].set(e.id, e.value);
                 keys[i] << qstr(paramSpec(e.id).key);
+                sets[i].emplace_back(e.id, e.value);
             }
         } catch (const std::exception& ex) {
             refused += shortMessage(ex.what()) + QLatin1Char('\n');
@@ -366,7 +427,8 @@ void SimWorker::drainEdits() {
                 continue;
             }
             lanes_[i]->params = next[i];
-            toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), EditEffect::kNone, keys[i], next[i], refused.trimmed(), t));
+            lanes_[i]->base = nextBase[i];
+            toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), EditEffect::kNone, keys[i], next[i], refused.trimmed(), t, &nextBase[i]));
         }
         return;
     }
@@ -387,12 +449,16 @@ void SimWorker::drainEdits() {
             continue;
         }
         l.params = next[i];
+        l.base = nextBase[i];
         restart = restart || effects[i] == EditEffect::kRestarted;
     }
     if (restart) {
         flushBatch();  // the old run's last extents go out under the old runId
-        for (std::size_t i = 0; i < lanes_.size(); ++i)
-            if (effects[i] != EditEffect::kRestarted) lanes_[i]->sim->reset(runParams(lanes_[i]->params));
+        // from t = 0 again: the start parameters with the edits, the events to come
+        for (const auto& l : lanes_) {
+            l->params = l->base;
+            l->sim->reset(runParams(l->params));
+        }
         newRun();
     } else {
         configureKpi();
@@ -402,14 +468,16 @@ void SimWorker::drainEdits() {
             l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
             const QString what = (lanes_.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString()) +
                                  keys[i].join(QStringLiteral(", "));
-            l.pending.markers.push_back({t, 0.0, MarkerKind::kEdit, what});
+            const Marker m{t, 0.0, MarkerKind::kEdit, what, keyValues(sets[i])};
+            l.pending.markers.push_back(m);
+            l.history.push_back(m);
         }
     }
     flushSoon_ = true;  // the first samples with the edit go out at the next tick
     for (std::size_t i = 0; i < lanes_.size(); ++i)
         if (!keys[i].isEmpty())
             toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), restart ? EditEffect::kRestarted : effects[i], keys[i],
-                                      lanes_[i]->params, refused.trimmed(), restart ? 0.0 : t));
+                                      lanes_[i]->params, refused.trimmed(), restart ? 0.0 : t, &lanes_[i]->base));
     emitStatus();
 }
 
@@ -511,8 +579,14 @@ void SimWorker::onSample(Lane& l, const Sample& s) {
     if (k == 0)
         for (std::size_t i = 0; i < kSignalCount; ++i)
             l.pending.staticRow[i] = static_cast<float>(signalTable()[i].read(s));
-    if (auto m = l.reversals.feed(s.t, s.s.stroke)) l.pending.markers.push_back(*m);
-    if (auto m = l.liftOffs.feed(s.t, s.s.bitLoad)) l.pending.markers.push_back(*m);
+    if (auto m = l.reversals.feed(s.t, s.s.stroke)) {
+        l.pending.markers.push_back(*m);
+        l.history.push_back(*m);
+    }
+    if (auto m = l.liftOffs.feed(s.t, s.s.bitLoad)) {
+        l.pending.markers.push_back(*m);
+        l.history.push_back(*m);
+    }
     const MetricSample ms = toMetricSample(s.s);
     l.kpi.push(k, ms);
     l.scenarioKpi.push(k, ms);
@@ -574,6 +648,176 @@ void SimWorker::emitKpi() {
         r.lane = l->index;
         toUi(&SimController::deliverKpiReady, r);
     }
+}
+
+
+// ---- the exercise: events, faults triggered now, snapshots (issue 10)
+
+void SimWorker::onScheduledEvent(Lane& l, const ScenarioEvent& e, double t) {
+    // the model applied the event's keys (Simulation params); mirror them, t_end stays the user's
+    Params p = l.sim->params();
+    p.setRaw(P::t_end, l.params[P::t_end]);
+    l.params = p;
+    const Marker m{t, 0.0, MarkerKind::kEvent, eventLabel(e), keyValues(e.set)};
+    l.pending.markers.push_back(m);
+    l.history.push_back(m);
+    flushSoon_ = true;
+    QStringList keys;
+    for (const auto& kv : e.set) keys << qstr(paramSpec(kv.first).key);
+    toUi(&SimController::deliverParamsApplied, report(l.index, EditEffect::kContinued, keys, l.params, {}, t, &l.base));
+    if (l.index == 0) configureKpi();  // a sea-state event changes the KPI period
+}
+
+void SimWorker::setEvents(std::vector<ScenarioEvent> events) {
+    if (!ready()) return;
+    events = EventSchedule(std::move(events)).events();
+    try {
+        for (const auto& l : lanes_) validateEvents(l->base, events);
+    } catch (const std::exception& e) {
+        toUi(&SimController::deliverParamsRejected,
+             report(0, EditEffect::kNone, {QStringLiteral("events")}, a().params,
+                    QStringLiteral("timeline not applied: %1").arg(shortMessage(e.what())), simA().time(), &a().base));
+        return;
+    }
+    events_ = std::move(events);
+    for (const auto& l : lanes_) {
+        const bool started = l->sim->sampleIndex() >= 0;
+        l->sim->setEventSchedule(EventSchedule(events_));  // past events stay past
+        if (!started) {
+            l->recipe.events = events_;
+        } else {
+            RecipeEdit re{l->sim->sampleIndex(), runParams(l->params)};
+            re.reschedule = true;
+            re.events = events_;
+            l->recipe.edits.push_back(std::move(re));
+        }
+    }
+}
+
+void SimWorker::triggerNow(const ScenarioEvent& ev) {
+    if (!ready() || state_ == RunState::kFailed) return;
+    const double t = std::max(0.0, simA().time());
+    ScenarioEvent e = ev;
+    e.t = t;
+    std::vector<Params> next;
+    try {
+        for (const auto& l : lanes_) {
+            validateEvents(runParams(l->params), {e});  // keys that continue the run only
+            next.push_back(applyEvent(l->params, e));
+        }
+    } catch (const std::exception& ex) {
+        toUi(&SimController::deliverParamsRejected,
+             report(0, EditEffect::kNone, {}, a().params, QStringLiteral("%1 not triggered: %2").arg(eventLabel(e), shortMessage(ex.what())), t, &a().base));
+        return;
+    }
+    QStringList keys;
+    for (const auto& kv : e.set) keys << qstr(paramSpec(kv.first).key);
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& l = *lanes_[i];
+        try {
+            l.sim->setParams(runParams(next[i]));  // continues (validated above)
+        } catch (const std::exception& ex) {
+            fail(shortMessage(ex.what()), t);
+            return;
+        }
+        l.params = next[i];
+        l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
+        const Marker m{t, 0.0, MarkerKind::kEvent, eventLabel(e), keyValues(e.set)};
+        l.pending.markers.push_back(m);
+        l.history.push_back(m);
+        toUi(&SimController::deliverParamsApplied, report(l.index, EditEffect::kContinued, keys, l.params, {}, t, &l.base));
+    }
+    configureKpi();
+    flushSoon_ = true;
+    if (state_ != RunState::kRunning) flushBatch();
+    emitStatus();
+}
+
+void SimWorker::takeSnapshot(const QString& name) {
+    if (!ready() || state_ == RunState::kFailed) return;
+    flushBatch();  // the record holds every sample up to now
+    Snapshot snap;
+    snap.info.id = nextSnapshotId_++;
+    snap.info.t = std::max(0.0, simA().time());
+    snap.events = events_;
+    snap.info.name = name.isEmpty() ? QStringLiteral("t = %1 s").arg(snap.info.t, 0, 'f', 2) : name;
+    for (const auto& lp : lanes_) {
+        Lane& l = *lp;
+        SimulationSnapshot ms;
+        try {
+            ms = l.sim->snapshot();  // re-initialises CVODE at time(): the recipe says so too
+        } catch (const std::exception& e) {
+            fail(shortMessage(e.what()), snap.info.t);
+            return;
+        }
+        RecipeEdit re{l.sim->sampleIndex(), runParams(l.params)};
+        re.snapshot = true;
+        l.recipe.edits.push_back(std::move(re));
+        snap.lanes.push_back(LaneSnapshot{std::move(ms), l.params, l.base, l.recipe, l.reversals, l.liftOffs, l.kpi,
+                                          l.scenarioKpi, l.samples, l.history.size()});
+    }
+    snapshots_.push_back(std::move(snap));
+    emitSnapshots();
+}
+
+void SimWorker::backtrack(int snapshotId) {
+    if (!ready()) return;
+    auto it = std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.id == snapshotId; });
+    if (it == snapshots_.end() || it->lanes.size() != lanes_.size()) return;
+    flushBatch();  // the old run's last extents go out under the old run id
+    mailbox_->take();  // edits aimed at the future that is discarded
+    ++runId_;
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& l = *lanes_[i];
+        const LaneSnapshot& s = it->lanes[i];
+        l.sim->restore(s.sim);
+        l.params = s.params;
+        l.base = s.base;
+        l.recipe = s.recipe;
+        l.reversals = s.reversals;
+        l.liftOffs = s.liftOffs;
+        l.kpi = s.kpi;
+        l.scenarioKpi = s.scenarioKpi;
+        l.samples = s.samples;
+        l.history.resize(s.markers);
+        // the record of the new run id: the old rows up to the snapshot (copied, so the UI's
+        // maps of the old files stay valid until it has switched)
+        l.record->restart(runId_, s.samples);
+        const SignalRow st = l.pending.staticRow;
+        l.pending = SimBatch{};
+        l.pending.runId = runId_;
+        l.pending.lane = l.index;
+        l.pending.dt = l.params[P::dt_out];
+        l.pending.staticRow = st;
+        l.pending.markers = l.history;
+        if (it->events != events_) {
+            // the timeline was edited since: the future follows the current one
+            l.sim->setEventSchedule(EventSchedule(events_));
+            RecipeEdit re{l.sim->sampleIndex(), runParams(l.params)};
+            re.reschedule = true;
+            re.events = events_;
+            l.recipe.edits.push_back(std::move(re));
+        }
+    }
+    const double t = it->info.t;
+    snapshots_.erase(std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.t > t; }),
+                     snapshots_.end());
+    if (state_ == RunState::kFailed) state_ = RunState::kPaused;
+    targetTime_ = simA().time();
+    rtfWallNs_ = wall_.nsecsElapsed();
+    rtfSimTime_ = simA().time();
+    configureKpi();
+    flushBatch();
+    reportAll();
+    emitSnapshots();
+    emitStatus();
+    emitKpi();
+}
+
+void SimWorker::emitSnapshots() {
+    std::vector<SnapshotInfo> list;
+    for (const Snapshot& s : snapshots_) list.push_back(s.info);
+    toUi(&SimController::deliverSnapshots, list);
 }
 
 }  // namespace heavelab::ui

@@ -26,6 +26,18 @@
 //    The samples themselves go to the run record files (run_record.h), not through signals.
 //  * CSV export: a copy of the run recipe is replayed on a QThreadPool thread (its own
 //    Simulation); progress and the result come back as queued signals; cancel is an atomic.
+//  * EXERCISE (issue 10): the worker owns the event schedule (events_, lane A's scenario's
+//    events; every lane gets the same schedule: faults are part of the exercise) and the
+//    snapshots. Each lane keeps two parameter sets: params (what the model runs with now, events
+//    included) and base (start parameters + live edits, no events): Reset and re-balancing
+//    edits restart from base, and the schedule applies again from t = 0. Scheduled events and
+//    faults triggered now are markers of kind kEvent; live edits of kind kEdit (at the sample
+//    time where the worker applied them).
+//  * Snapshots: the full model state of every lane plus the worker's per-lane bookkeeping (run
+//    recipe, detectors, KPI windows, markers) at a sample time. Backtrack restores them all and
+//    starts a new run id whose record is the old record's rows up to the snapshot (copied), so
+//    the charts and the CSV export continue from there; later snapshots are discarded with the
+//    future they belonged to. Any restart at t = 0 discards every snapshot.
 #pragma once
 
 #include <QElapsedTimer>
@@ -35,6 +47,9 @@
 
 #include <atomic>
 #include <memory>
+#include <vector>
+
+#include "model/events.h"
 
 #include "ui/session/event_detectors.h"
 #include "ui/session/kpi_window.h"
@@ -75,6 +90,17 @@ public:
     // Replace a lane's parameters (preset / scenario file) and restart every lane at t = 0 (run
     // state kept). Lane A's sea applies to all lanes.
     void loadParams(int lane, const heavelab::Params& params);
+    // The same, with the exercise's events (lane 0 only; they apply to every lane).
+    void loadScenario(int lane, const heavelab::Params& params, std::vector<ScenarioEvent> events);
+    // A new timeline while the run goes on: events after the current time follow it, events
+    // already applied stay in the run (Reset replays the whole new timeline). Refused (with a
+    // ParamsReport naming the event) if the schedule does not validate for a lane.
+    void setEvents(std::vector<ScenarioEvent> events);
+    // Applies e's keys now (at the last sample time) to every lane, as an event: marker kEvent,
+    // not part of base (Reset undoes it). Refused like an edit if a key would re-balance.
+    void triggerNow(const ScenarioEvent& e);
+    void takeSnapshot(const QString& name);
+    void backtrack(int snapshotId);
     // A new lane (at most kMaxLanes) with these parameters on A's sea; restarts every lane.
     void addLane(const heavelab::Params& params);
     void removeLane(int lane);  // B or C; restarts every lane
@@ -104,6 +130,10 @@ private:
 
     class Sink;
     struct Lane;
+    struct LaneSnapshot;
+    struct Snapshot;
+    void onScheduledEvent(Lane& lane, const ScenarioEvent& e, double t);
+    void emitSnapshots();
     void tick();
     void onSample(Lane& lane, const Sample& s);
     Lane& a();
@@ -152,6 +182,10 @@ private:
 
     KpiMode kpiMode_ = KpiMode::kLastPeriods;
     double kpiPeriods_ = 5;
+
+    std::vector<ScenarioEvent> events_;  // the exercise (validated, sorted)
+    std::vector<Snapshot> snapshots_;
+    int nextSnapshotId_ = 1;
 };
 
 }  // namespace heavelab::ui

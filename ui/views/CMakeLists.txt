@@ -16,6 +16,9 @@ add_library(heavelab_views STATIC
   kpi_panel.h kpi_panel.cpp
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
+  main_window_instructor.cpp
+  event_log_panel.h event_log_panel.cpp
+  instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp
 )
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)

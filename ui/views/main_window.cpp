@@ -35,6 +35,8 @@
 #include "ui/views/bode_panel.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/display_units.h"
+#include "ui/views/event_log_panel.h"
+#include "ui/views/instructor_panel.h"
 #include "ui/views/kpi_panel.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
@@ -97,6 +99,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     buildToolBar();
     buildDocks();
     buildStatusBar();
+    buildInstructor();
     connectController();
     resize(1600, 1000);
     if (options_.useSettings) restoreSettings();
@@ -227,6 +230,7 @@ void MainWindow::buildMenus() {
     view->setObjectName(QStringLiteral("viewMenu"));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->setObjectName(QStringLiteral("helpMenu"));
     help->addAction(tr("&About HeaveLab"), this, [this] {
         QMessageBox::about(this, tr("About HeaveLab"),
                            tr("<b>HeaveLab</b> %1<br>Drill string with active heave compensation "
@@ -417,6 +421,7 @@ void MainWindow::onBatch(const SimBatch& b) {
         kpi_->clear();
     }
     plot_->onBatch(b);
+    eventLog_->refresh();
 }
 
 void MainWindow::setSpeed(double speed) {
@@ -494,7 +499,7 @@ void MainWindow::updateRunActions() {
 }
 
 void MainWindow::onParamsApplied(const ParamsReport& r) {
-    if (r.lane == 0) document_.setParams(r.params);
+    if (r.lane == 0) document_.setParams(r.base);  // without the exercise's events
     if (r.lane == params_->lane()) params_->setParams(r.params);
     if (r.lane >= 0) bode_->setParams(r.lane, r.params);  // the frequency response follows every edit
     updateTitle();
@@ -514,7 +519,7 @@ void MainWindow::onParamsApplied(const ParamsReport& r) {
 }
 
 void MainWindow::onParamsRejected(const ParamsReport& r) {
-    if (r.lane == 0) document_.setParams(r.params);
+    if (r.lane == 0) document_.setParams(r.base);
     if (r.lane == params_->lane()) params_->setParams(controller_->params(params_->lane()));  // controls back
     showError(tr("Parameter refused"), r.message);
 }
@@ -545,6 +550,7 @@ void MainWindow::setLanes(int n) {
     std::vector<const RunStore*> stores;
     for (int l = 0; l < n; ++l) stores.push_back(&controller_->runStore(l));
     plot_->setStores(stores);
+    eventLog_->setStores(stores);
     params_->setLaneCount(n);
     kpi_->setLanes(laneTitles());
     bode_->setLaneCount(n);
@@ -671,7 +677,8 @@ bool MainWindow::loadPreset(const QString& id) {
         showError(tr("Unknown preset"), QString::fromUtf8(e.what()));
         return false;
     }
-    controller_->loadParams(document_.params());
+    controller_->loadScenario(document_.params(), document_.events());
+    instructor_->setEvents(document_.events());
     kpi_->clear();
     updateTitle();
     showInfo(tr("Preset %1 loaded: %2").arg(id, qstr(document_.base().description)));
@@ -689,7 +696,8 @@ bool MainWindow::openScenario(const QString& path) {
         return false;
     }
     document_.setFile(s, path);
-    controller_->loadParams(document_.params());
+    controller_->loadScenario(document_.params(), document_.events());
+    instructor_->setEvents(document_.events());
     kpi_->clear();
     lastDir_ = QFileInfo(path).absolutePath();
     addRecent(path);
@@ -786,7 +794,9 @@ bool MainWindow::mayDiscardEdits(const QString& what) {
     const auto answer = QMessageBox::question(
         this, tr("Unsaved changes"),
         tr("The scenario has unsaved changes (%1). Discard them and %2?")
-            .arg(document_.changedKeys().join(QStringLiteral(", ")), what),
+            .arg((document_.changedKeys() + (document_.eventsModified() ? QStringList{tr("timeline")} : QStringList{}))
+                     .join(QStringLiteral(", ")),
+                 what),
         QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
     return answer == QMessageBox::Discard;
 }

@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 
+#include "model/faults.h"
 #include "model/scenario.h"
 #include "ui/session/scenario_document.h"
 #include "ui/session/session_types.h"
@@ -32,6 +33,8 @@ class QTabWidget;
 namespace heavelab::ui {
 
 class BodePanel;
+class EventLogPanel;
+class InstructorPanel;
 class KpiPanel;
 class ParameterPanel;
 class PlotPanel;
@@ -72,6 +75,19 @@ public:
     bool saveLaneScenario(int lane, const QString& path);
     const ScenarioDocument& document() const { return document_; }
 
+    // The instructor station (issue 10; main_window_instructor.cpp). Each returns false (and
+    // reports lastError()) if refused.
+    InstructorPanel* instructorPanel() const { return instructor_; }
+    EventLogPanel* eventLog() const { return eventLog_; }
+    bool loadExercise(const QString& id);  // resources/exercises: menu Exercises
+    bool triggerFault(FaultId fault, double size);
+    bool addFaultToExercise(FaultId fault, double size, double t);
+    // A new timeline for the document (marks it modified) and the run (future events follow).
+    bool setTimeline(const std::vector<ScenarioEvent>& events);
+    void takeSnapshot(const QString& name);
+    void backtrack(int snapshotId);
+    void freeze(bool frozen);  // pause / resume the simulation clock
+
     // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with
     // progress and Cancel in the status bar): csvExportFinished().
     bool exportChartsPng(const QString& path);
@@ -105,6 +121,8 @@ private:
     void buildToolBar();
     void buildDocks();
     void buildStatusBar();
+    void buildInstructor();       // docks "Instructor" and "Event log", menu "Exercises"
+    void showTimeInCharts(double t);
     void connectController();
     void restoreSettings();
     void saveSettings();
@@ -136,6 +154,8 @@ private:
     KpiPanel* kpi_ = nullptr;
     BodePanel* bode_ = nullptr;
     QTabWidget* tabs_ = nullptr;
+    InstructorPanel* instructor_ = nullptr;
+    EventLogPanel* eventLog_ = nullptr;
     ScenarioDocument document_;
     std::uint64_t runId_ = 0;   // newest run seen (batches, KPIs)
     int lanes_ = 1;

@@ -507,7 +507,7 @@ void PlotPanel::Impl::updateYAxes(Chart& c, double now) {
 }
 
 void PlotPanel::Impl::updateMarkers(double a, double b) {
-    std::vector<std::pair<double, QString>> events;
+    std::vector<std::pair<double, QString>> events, exercise;
     for (Chart& c : charts) {
         for (std::size_t l = 0; l < stores.size(); ++l) {
             const auto& ms = stores[l]->markers();
@@ -516,7 +516,14 @@ void PlotPanel::Impl::updateMarkers(double a, double b) {
             for (; it != ms.end() && it->t <= b; ++it) {
                 if (it->kind == MarkerKind::kStrokeReversal) rev.append(QPointF(it->t, it->value));
                 else if (it->kind == MarkerKind::kLiftOff) lift.append(QPointF(it->t, it->value));
-                else if (&c == &charts.front()) events.emplace_back(it->t, it->label);
+                else if (&c != &charts.front()) continue;
+                else if (it->kind == MarkerKind::kEvent) {
+                    // the same event in every lane: one line
+                    if (exercise.empty() || exercise.back().first != it->t || exercise.back().second != it->label)
+                        exercise.emplace_back(it->t, it->label);
+                } else {
+                    events.emplace_back(it->t, it->label);
+                }
             }
             const SignalRow& st = stores[l]->staticRow();
             auto place = [&](int scatter, const QList<QPointF>& pts, Sig sig) {
@@ -534,7 +541,12 @@ void PlotPanel::Impl::updateMarkers(double a, double b) {
         }
     }
     std::sort(events.begin(), events.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (Chart& c : charts) c.w->setEventLines(events);
+    std::sort(exercise.begin(), exercise.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    exercise.erase(std::unique(exercise.begin(), exercise.end()), exercise.end());
+    for (Chart& c : charts) {
+        c.w->setEventLines(events);
+        c.w->setExerciseLines(exercise);
+    }
 }
 
 void PlotPanel::Impl::updateCursor() {

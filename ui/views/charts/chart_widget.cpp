@@ -148,6 +148,8 @@ struct ChartWidget::Impl {
     double cursorT = std::nan("");
     std::vector<std::pair<double, QString>> events;
     std::unique_ptr<charts::VerticalMarkers> eventLines;
+    std::vector<std::pair<double, QString>> exercise;  // scheduled events and faults
+    std::unique_ptr<charts::VerticalMarkers> exerciseLines;
     bool timeLabels = false;
     QWidget* corner = nullptr;
     double t0 = 0, t1 = 1;
@@ -172,6 +174,9 @@ struct ChartWidget::Impl {
         }
         if (!eventLines) eventLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(120, 40, 160), Qt::DashDotLine, 90);
         eventLines->place(events, xOf, area, t0, t1, true);
+        // exercise events in red, solid, labels one row lower so they do not sit on the edits'
+        if (!exerciseLines) exerciseLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(200, 30, 30), Qt::SolidLine, 92);
+        exerciseLines->place(exercise, xOf, area.adjusted(0, 10, 0, 0), t0, t1, true, 2);
     }
     void relayout() {
         const QRectF want = wantedArea();
@@ -371,6 +376,15 @@ double ChartWidget::timeAtX(double x) const {
 double ChartWidget::xOfTime(double t) const {
     return d_->chart->mapToPosition(QPointF(t, 0), d_->anchor).x() + d_->view->pos().x();
 }
+
+void ChartWidget::setExerciseLines(const std::vector<std::pair<double, QString>>& lines) {
+    if (lines == d_->exercise) return;
+    d_->exercise = lines;
+    d_->placeOverlays();
+}
+
+const std::vector<std::pair<double, QString>>& ChartWidget::eventLines() const { return d_->events; }
+const std::vector<std::pair<double, QString>>& ChartWidget::exerciseLines() const { return d_->exercise; }
 
 void ChartWidget::setEventLines(const std::vector<std::pair<double, QString>>& lines) {
     d_->events = lines;

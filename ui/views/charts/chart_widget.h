@@ -72,6 +72,10 @@ public:
     double xOfTime(double t) const;
     // Vertical labelled lines (edits, events) at these times.
     void setEventLines(const std::vector<std::pair<double, QString>>& lines);
+    // Exercise events (scheduled events, faults triggered now): red lines with their labels.
+    void setExerciseLines(const std::vector<std::pair<double, QString>>& lines);
+    const std::vector<std::pair<double, QString>>& eventLines() const;     // as last set
+    const std::vector<std::pair<double, QString>>& exerciseLines() const;
     void setCursorTime(double t);  // NaN hides
     void renderTo(QPainter& painter, const QRectF& target);
     // A small widget kept in the top-right corner (the chart's options button).
