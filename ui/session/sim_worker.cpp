@@ -474,6 +474,7 @@ void SimWorker::drainEdits() {
         }
     }
     flushSoon_ = true;  // the first samples with the edit go out at the next tick
+    if (state_ != RunState::kRunning) flushBatch();  // paused: its marker now (no tick comes)
     for (std::size_t i = 0; i < lanes_.size(); ++i)
         if (!keys[i].isEmpty())
             toUi(&SimController::deliverParamsApplied, report(static_cast<int>(i), restart ? EditEffect::kRestarted : effects[i], keys[i],
