@@ -72,6 +72,7 @@ void EventLogPanel::refresh() {
                 table_->setItem(r, c, item);
             }
             item->setText(cells[c]);
+            item->setToolTip(c >= 3 ? cells[c] : QString());
             item->setForeground(event ? QColor(170, 20, 20) : QColor(100, 30, 140));
         }
         times_.push_back(row.t);

@@ -183,12 +183,14 @@ void InstructorPanel::onFaultSelected() {
     const QSignalBlocker b(size_);
     size_->setEnabled(f.hasSize);
     if (f.hasSize) {
+        size_->setSpecialValueText(QString());
         size_->setDecimals(decimalsFor(f.defaultSize));
         size_->setRange(f.minSize, f.maxSize);
         size_->setSingleStep(std::abs(f.defaultSize) > 0 ? std::abs(f.defaultSize) / 10 : 0.1);
         size_->setValue(f.defaultSize);
         size_->setToolTip(tr("%1 (default %2)").arg(qstr(f.sizeLabel), qstr(formatValue(f.defaultSize))));
     } else {
+        size_->setSpecialValueText(tr("no size"));
         size_->setRange(0, 0);
         size_->setToolTip(tr("this fault has no size"));
     }

@@ -9,6 +9,7 @@
 #include <QDockWidget>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QStatusBar>
 
 #include <algorithm>
@@ -27,9 +28,16 @@ namespace heavelab::ui {
 
 void MainWindow::buildInstructor() {
     instructor_ = new InstructorPanel;
+    // scrolls rather than forcing its height on the window (1024x700 must fit)
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName(QStringLiteral("instructorScroll"));
+    scroll->setWidget(instructor_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* id = new QDockWidget(tr("Instructor"), this);
     id->setObjectName(QStringLiteral("instructorDock"));
-    id->setWidget(instructor_);
+    id->setWidget(scroll);
     addDockWidget(Qt::RightDockWidgetArea, id);
     WheelGuard::protect(instructor_, nullptr);
 
@@ -165,7 +173,7 @@ void MainWindow::backtrack(int snapshotId) {
 void MainWindow::freeze(bool frozen) {
     if (frozen) {
         controller_->pause();
-        showInfo(tr("Frozen at t = %1 s").arg(controller_->status().simTime, 0, 'f', 2));
+        showInfo(tr("Frozen: the simulation clock stops; the trainee's controls stay live"));
     } else {
         controller_->start();
     }
