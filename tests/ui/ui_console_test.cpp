@@ -57,12 +57,12 @@ void writeFile(const QString& path, const std::string& bytes) {
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// The exercise used below: EX1's rig and scoring (very hard rock, A3's compensator), 60 s.
+// The exercise used below: EX1 (very hard rock, A3's compensator; the actuator fails at 120 s)
+// cut to 150 s.
 Scenario exercise() {
     Scenario s = exerciseById("EX1");
     s.id = "console-test";
-    s.events.clear();  // the trainee's actions are the only events (the worker adds them)
-    s.params.set(P::t_end, 60.0);
+    s.params.set(P::t_end, 150.0);
     return s;
 }
 
@@ -226,31 +226,38 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     QVERIFY(w->openScenario(exPath));
     QVERIFY(waitUntil([&] { return w->controller().status().runId > before && w->controller().params() == ex.params; }));
 
-    // the trainee: compensation off at ~20 s, slack off 5 kN at ~30 s, compensation on at ~40 s
+    // the trainee: slack off 5 kN at ~30 s, pick up 5 kN at ~60 s; the actuator fails at 120 s
+    // (the exercise's event); compensation back on at ~125 s
     ConsolePanel* c = w->consolePanel();
-    QVERIFY(runTo(*w, 20.0));
-    QVERIFY(waitConsoleAt(*w, 20.0));
-    QVERIFY(c->activeButton()->isEnabled());
-    QVERIFY(c->activeButton()->isChecked());
-    c->activeButton()->click();
-    QVERIFY(waitUntil([&] { return !w->controller().params().flag(P::active_on); }));
     QVERIFY(runTo(*w, 30.0));
     QVERIFY(waitConsoleAt(*w, 30.0));
+    QVERIFY(c->slackOffButton()->isEnabled());
     const double sp0 = w->controller().lastConsole().setup.wobSetpoint;
     c->slackOffButton()->click();  // step 5 kN (the default)
     QVERIFY(waitUntil([&] { return std::abs(w->controller().lastConsole().setup.wobSetpoint - (sp0 + 5e3)) < 1e-6; }));
-    QVERIFY(runTo(*w, 40.0));
-    QVERIFY(waitConsoleAt(*w, 40.0));
+    QVERIFY(runTo(*w, 60.0));
+    QVERIFY(waitConsoleAt(*w, 60.0));
+    c->pickUpButton()->click();
+    QVERIFY(waitUntil([&] { return std::abs(w->controller().lastConsole().setup.wobSetpoint - sp0) < 1e-6; }));
+    QVERIFY(runTo(*w, 125.0));
+    QVERIFY(waitConsoleAt(*w, 125.0));
+    QVERIFY(!w->controller().params().flag(P::active_on));  // the failure happened
+    QVERIFY(!c->activeButton()->isChecked());
     c->activeButton()->click();
     QVERIFY(waitUntil([&] { return w->controller().params().flag(P::active_on); }));
-    QVERIFY(runTo(*w, 60.0));  // the scenario's t_end
-    QVERIFY(waitConsoleAt(*w, 60.0));
+    QVERIFY(runTo(*w, 150.0));  // the scenario's t_end
+    QVERIFY(waitConsoleAt(*w, 150.0));
     const ConsoleReport end = w->controller().lastConsole();
     QVERIFY(end.score.valid);
     QVERIFY(end.score.final);
     QVERIFY(end.score.score > 0 && end.score.score <= 100);
     QCOMPARE(c->scorePanel()->scoreText(), QString::number(end.score.score, 'f', 1));
     QVERIFY(c->scorePanel()->table()->rowCount() == static_cast<int>(end.score.rules.size()));
+    // the reaction rule counted the trainee's answer (EX1: within 30 s of the failure)
+    bool reacted = false;
+    for (const ScoreLine& l : end.score.rules)
+        if (l.name.startsWith(QStringLiteral("reaction")) && l.points > 0 && l.value > 5.0 && l.value < 5.1) reacted = true;
+    QVERIFY(reacted);
 
     // save the session
     const QString sessionPath = dir.filePath(QStringLiteral("run.hlsession"));
@@ -259,15 +266,17 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     QVERIFY(saved.wait(30000));
     QVERIFY2(saved.front().at(0).toBool(), qPrintable(saved.front().at(1).toString()));
     const SessionData s = loadSessionFile(fsPath(sessionPath));
-    QCOMPARE(s.rows, 12001L);
+    QCOMPARE(s.rows, 30001L);
     QVERIFY(s.exactRerun());
-    QCOMPARE(static_cast<int>(s.scenario.events.size()), 3);
+    QCOMPARE(static_cast<int>(s.scenario.events.size()), 4);  // 3 trainee actions + the failure
     QCOMPARE(static_cast<int>(s.actions.size()), 3);
-    for (const ScenarioEvent& e : s.scenario.events) QVERIFY(e.by == EventSource::kTrainee);
-    QCOMPARE(s.actions[0].key, std::string("active_on"));
-    QCOMPARE(s.actions[1].key, std::string("y_ref_offset"));
-    QVERIFY(s.actions[0].t > 20.0 && s.actions[0].t <= 20.0 + 0.05 + 0.005 + 1e-9);  // the next quiet time
-    QCOMPARE(s.scenario.params[P::t_end], 60.0);
+    QCOMPARE(s.eventSources, (std::vector<std::string>{"trainee", "trainee", "scenario", "trainee"}));
+    QCOMPARE(s.scenario.events[2].label, std::string("actuator failure"));
+    QCOMPARE(s.scenario.events[2].t, 120.0);
+    QCOMPARE(s.actions[0].key, std::string("y_ref_offset"));
+    QCOMPARE(s.actions[2].key, std::string("active_on"));
+    QVERIFY(s.actions[0].t > 30.0 && s.actions[0].t <= 30.0 + 0.05 + 0.005 + 1e-9);  // the next quiet time
+    QCOMPARE(s.scenario.params[P::t_end], 150.0);
 
     // the live score equals heavelab-cli run --score of the session's scenario, as text
     const QString scPath = dir.filePath(QStringLiteral("session-scenario.json"));
@@ -307,35 +316,35 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     const RunStore& liveStore = w->controller().runStore();
     std::vector<float> liveRows;
     for (long k = 0; k < liveStore.rows(); ++k) liveRows.insert(liveRows.end(), liveStore.row(k), liveStore.row(k) + kRowFloats);
-    QCOMPARE(static_cast<long>(liveRows.size() / kRowFloats), 12001L);
+    QCOMPARE(static_cast<long>(liveRows.size() / kRowFloats), 30001L);
     QVERIFY(w->openSession(sessionPath));
     SessionReplay* r = w->replay();
     QVERIFY(r != nullptr);
-    QCOMPARE(r->duration(), 60.0);
-    QCOMPARE(r->store().rows(), 12001L);
+    QCOMPARE(r->duration(), 150.0);
+    QCOMPARE(r->store().rows(), 30001L);
     bool same = true;
-    for (long k = 0; k < 12001 && same; ++k) same = std::memcmp(r->store().row(k), &liveRows[static_cast<std::size_t>(k) * kRowFloats], kRowBytes) == 0;
+    for (long k = 0; k < 30001 && same; ++k) same = std::memcmp(r->store().row(k), &liveRows[static_cast<std::size_t>(k) * kRowFloats], kRowBytes) == 0;
     QVERIFY(same);
     QVERIFY(c->isReplay());
     QVERIFY(!c->activeButton()->isEnabled());
     // the replay console at the end equals the live console at the end
-    const ConsoleReport& rep = r->consoleAt(60.0);
+    const ConsoleReport& rep = r->consoleAt(150.0);
     QCOMPARE(rep.now.hookLoad, end.now.hookLoad);
     QCOMPARE(rep.now.wobIndicator, end.now.wobIndicator);
     QCOMPARE(rep.now.bitLoad, end.now.bitLoad);
     QCOMPARE(rep.score.score, end.score.score);
     QVERIFY(rep.score.final);
     // scrub: half way, the charts end there and the console shows that time
-    r->seek(30.0);
-    QCOMPARE(r->store().rows(), 6001L);
-    QCOMPARE(r->consoleAt(30.0).now.t, 30.0);
-    QCOMPARE(c->report().now.t, 30.0);
+    r->seek(75.0);
+    QCOMPARE(r->store().rows(), 15001L);
+    QCOMPARE(r->consoleAt(75.0).now.t, 75.0);
+    QCOMPARE(c->report().now.t, 75.0);
     // play at 50x: it moves on by about 50 s per second
     r->setSpeed(50.0);
     r->play();
     QTest::qWait(300);
     r->pause();
-    QVERIFY2(r->cursor() > 34.0 && r->cursor() <= 60.0, qPrintable(QString::number(r->cursor())));
+    QVERIFY2(r->cursor() > 79.0 && r->cursor() <= 150.0, qPrintable(QString::number(r->cursor())));
     w->leaveReplay();
     QVERIFY(w->replay() == nullptr);
     QVERIFY(!c->isReplay());

@@ -47,6 +47,21 @@ ConsoleFeed::ConsoleFeed(const Scenario& scenario) : d_(std::make_unique<Impl>()
 
 ConsoleFeed::~ConsoleFeed() = default;
 
+std::unique_ptr<ConsoleFeed> ConsoleFeed::clone() const {
+    std::unique_ptr<ConsoleFeed> c(new ConsoleFeed);
+    c->d_ = std::make_unique<Impl>();
+    c->d_->params = d_->params;
+    c->d_->c = d_->c;
+    c->d_->inst = std::make_unique<RigInstruments>(*d_->inst);
+    c->d_->scorer = std::make_unique<Scorer>(*d_->scorer);
+    c->d_->wobBand = d_->wobBand;
+    c->d_->last = d_->last;
+    c->d_->any = d_->any;
+    c->d_->raised = d_->raised;
+    c->samples_ = samples_;
+    return c;
+}
+
 void ConsoleFeed::onSample(const Sample& s) {
     d_->last = d_->inst->update(s);
     d_->any = true;

@@ -43,10 +43,13 @@ public:
     ScoreReport scoreReport() const;
     InstrumentReading instruments() const;  // the model's last reading, unconverted
 
+    std::unique_ptr<ConsoleFeed> clone() const;  // for snapshots / backtrack
+
     // A full report (takes the raised bits).
     ConsoleReport report(std::uint64_t runId, bool final);
 
 private:
+    ConsoleFeed() = default;
     struct Impl;
     std::unique_ptr<Impl> d_;
     long samples_ = 0;

@@ -71,6 +71,8 @@ bool replayInto(const RunRecipe& recipe, long rows, SampleSink& out, const std::
             while (sim.sampleIndex() < e.k && !stopped())
                 sim.advanceTo(static_cast<double>(std::min(e.k, sim.sampleIndex() + 20000)) * dt, out);
             sim.setParams(e.params);
+            if (e.reschedule) sim.setEventSchedule(EventSchedule(e.events));
+            if (e.snapshot) (void)sim.snapshot();
         }
         const double dtNow = sim.params()[P::dt_out];
         while (count() < rows && !stopped())

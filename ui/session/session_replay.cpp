@@ -1,6 +1,7 @@
 #include "ui/session/session_replay.h"
 
 #include <QDir>
+#include <QStringList>
 #include <QTimer>
 
 #include <algorithm>
@@ -46,7 +47,11 @@ SessionReplay::SessionReplay(SessionData data, const QString& recordDir, QObject
         for (std::size_t i = 0; i < kSignalCount; ++i) static_[i] = static_cast<float>(data_.row(0)[i]);
     for (std::size_t i = 0; i < data_.scenario.events.size(); ++i) {
         const ScenarioEvent& e = data_.scenario.events[i];
-        markers_.push_back({e.t, 0.0, MarkerKind::kEdit, QString::fromStdString(e.label)});
+        QStringList kv;
+        for (const auto& [id, v] : e.set)
+            kv << QStringLiteral("%1=%2").arg(QString::fromUtf8(paramSpec(id).key.data(), static_cast<qsizetype>(paramSpec(id).key.size())),
+                                              QString::fromStdString(formatValue(v)));
+        markers_.push_back({e.t, 0.0, MarkerKind::kEvent, QString::fromStdString(e.label), kv.join(QStringLiteral(", "))});
     }
     timeline_ = ui::consoleTimeline(data_, kConsoleInterval);
     timer_ = new QTimer(this);
