@@ -19,6 +19,7 @@ add_executable(heavelab_model_tests
   test_events.cpp
   test_sensor.cpp
   test_quiet_events.cpp
+  test_study.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)

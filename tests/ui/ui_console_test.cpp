@@ -345,6 +345,23 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     QTest::qWait(300);
     r->pause();
     QVERIFY2(r->cursor() > 79.0 && r->cursor() <= 150.0, qPrintable(QString::number(r->cursor())));
+
+    // the debrief PDF: the score and every event label are in its text
+    const QString pdf = dir.filePath(QStringLiteral("debrief.pdf"));
+    QVERIFY2(w->writeDebrief(pdf), qPrintable(w->lastError()));
+    QVERIFY(!w->writeDebrief(sessionPath));  // never over the session it was made from
+    QProcess text;
+    text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    if (!text.waitForStarted(5000)) QSKIP("pdftotext (poppler-utils) is not installed");
+    QVERIFY(text.waitForFinished(30000));
+    const QString words = QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    const QString scoreText = QStringLiteral("Score: %1 / 100").arg(end.score.score, 0, 'f', 1);
+    QVERIFY2(words.contains(scoreText), qPrintable(scoreText));
+    for (const ScenarioEvent& e : s.scenario.events)
+        QVERIFY2(words.contains(QString::fromStdString(e.label)), e.label.c_str());
+    for (const ScoreLine& l : end.score.rules) QVERIFY2(words.contains(l.name), qPrintable(l.name));
+    QVERIFY(words.contains(QStringLiteral("Event timeline")));
+
     w->leaveReplay();
     QVERIFY(w->replay() == nullptr);
     QVERIFY(!c->isReplay());

@@ -77,6 +77,13 @@ public:
     void removeLane(int lane);
     int laneCount() const { return lanes_; }
     bool saveLaneScenario(int lane, const QString& path);
+    // What lane `lane` runs: lane A the document's scenario (its events included) with the
+    // applied parameters; lanes B, C their source scenario on lane A's sea, without events.
+    Scenario laneScenario(int lane) const;
+    // A new lane running this scenario's parameters on lane A's sea (a sweep case, a study cell).
+    bool addLaneScenario(const Scenario& s);
+    // New parameters for one lane (lane A's sea becomes every lane's); every lane restarts.
+    void loadLaneParams(int lane, const Params& p);
     const ScenarioDocument& document() const { return document_; }
 
     // The instructor station (issue 10; main_window_instructor.cpp). Each returns false (and
@@ -98,6 +105,8 @@ public:
     bool exportChartsSvg(const QString& path);
     bool exportChartsPdf(const QString& path);
     void exportCsv(const QString& path);
+    // The one-click PDF report (ui/views/report/run_report.h), written atomically.
+    bool exportReport(const QString& path);
 
     void setSpeed(double speed);   // 0.1, 1, 10 or kAsFastAsPossible
     double speed() const { return speed_; }

@@ -1,6 +1,5 @@
 #include "ui/views/console/debrief.h"
 
-#if __has_include("ui/views/report/report_document.h")  // until the report writer is merged
 
 #include <nlohmann/json.hpp>
 
@@ -112,11 +111,3 @@ QString debriefPlainText(const SessionReplay& replay) { return buildDebrief(repl
 
 }  // namespace heavelab::ui
 
-#else
-namespace heavelab::ui {
-QString writeDebriefPdf(const SessionReplay&, const QString&, const QStringList&) {
-    return QStringLiteral("the report writer is not built in");
-}
-QString debriefPlainText(const SessionReplay&) { return {}; }
-}  // namespace heavelab::ui
-#endif
