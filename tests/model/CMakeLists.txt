@@ -18,6 +18,7 @@ add_executable(heavelab_model_tests
   test_hostile_input.cpp
   test_events.cpp
   test_sensor.cpp
+  test_quiet_events.cpp
   test_study.cpp
   test_snapshot.cpp
   test_faults.cpp

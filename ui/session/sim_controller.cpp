@@ -23,6 +23,7 @@ SimController::SimController(const Params& initial, QObject* parent, const QStri
     qRegisterMetaType<KpiResult>();
     qRegisterMetaType<ParamsReport>();
     qRegisterMetaType<Params>();
+    qRegisterMetaType<ConsoleReport>();
 
     worker_ = new SimWorker(mailbox_, dir_.path(), this);
     worker_->moveToThread(&thread_);
@@ -92,6 +93,18 @@ void SimController::setKpiPeriods(double periods) {
     post([w = worker_, periods] { w->setKpiPeriods(periods); });
 }
 
+void SimController::postConsoleAction(const ConsoleAction& action) {
+    post([w = worker_, action] { w->applyConsoleAction(action); });
+}
+
+void SimController::setConsoleScenario(const Scenario& scenario) {
+    post([w = worker_, scenario] { w->setConsoleScenario(scenario); });
+}
+
+void SimController::saveSession(const QString& path, const Scenario& meta) {
+    post([w = worker_, path, meta] { w->saveSession(path, meta); });
+}
+
 void SimController::postEdit(int lane, P id, double value) {
     mailbox_->post(lane, id, value);
     // nudge: applies the edit promptly also while paused (the tick drains it otherwise)
@@ -104,6 +117,26 @@ void SimController::loadParams(int lane, const Params& params) {
 
 void SimController::addLane(const Params& params) {
     post([w = worker_, params] { w->addLane(params); });
+}
+
+void SimController::loadScenario(const Params& params, const std::vector<ScenarioEvent>& events) {
+    post([w = worker_, params, events] { w->loadScenario(0, params, events); });
+}
+
+void SimController::setEvents(const std::vector<ScenarioEvent>& events) {
+    post([w = worker_, events] { w->setEvents(events); });
+}
+
+void SimController::triggerNow(const ScenarioEvent& event) {
+    post([w = worker_, event] { w->triggerNow(event); });
+}
+
+void SimController::takeSnapshot(const QString& name) {
+    post([w = worker_, name] { w->takeSnapshot(name); });
+}
+
+void SimController::backtrack(int snapshotId) {
+    post([w = worker_, snapshotId] { w->backtrack(snapshotId); });
 }
 
 void SimController::removeLane(int lane) {

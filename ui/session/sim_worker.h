@@ -26,6 +26,18 @@
 //    The samples themselves go to the run record files (run_record.h), not through signals.
 //  * CSV export: a copy of the run recipe is replayed on a QThreadPool thread (its own
 //    Simulation); progress and the result come back as queued signals; cancel is an atomic.
+//  * EXERCISE (issue 10): the worker owns the event schedule (events_, lane A's scenario's
+//    events; every lane gets the same schedule: faults are part of the exercise) and the
+//    snapshots. Each lane keeps two parameter sets: params (what the model runs with now, events
+//    included) and base (start parameters + live edits, no events): Reset and re-balancing
+//    edits restart from base, and the schedule applies again from t = 0. Scheduled events and
+//    faults triggered now are markers of kind kEvent; live edits of kind kEdit (at the sample
+//    time where the worker applied them).
+//  * Snapshots: the full model state of every lane plus the worker's per-lane bookkeeping (run
+//    recipe, detectors, KPI windows, markers) at a sample time. Backtrack restores them all and
+//    starts a new run id whose record is the old record's rows up to the snapshot (copied), so
+//    the charts and the CSV export continue from there; later snapshots are discarded with the
+//    future they belonged to. Any restart at t = 0 discards every snapshot.
 #pragma once
 
 #include <QElapsedTimer>
@@ -35,10 +47,15 @@
 
 #include <atomic>
 #include <memory>
+#include <vector>
 
+#include "model/events.h"
+
+#include "ui/session/console_types.h"
 #include "ui/session/event_detectors.h"
 #include "ui/session/kpi_window.h"
 #include "ui/session/run_recipe.h"
+#include "ui/session/session_file.h"
 #include "ui/session/session_types.h"
 
 class QTimer;
@@ -49,6 +66,7 @@ class SimController;
 
 namespace heavelab::ui {
 
+class ConsoleFeed;
 class EditMailbox;
 class RecordWriter;
 
@@ -75,6 +93,17 @@ public:
     // Replace a lane's parameters (preset / scenario file) and restart every lane at t = 0 (run
     // state kept). Lane A's sea applies to all lanes.
     void loadParams(int lane, const heavelab::Params& params);
+    // The same, with the exercise's events (lane 0 only; they apply to every lane).
+    void loadScenario(int lane, const heavelab::Params& params, std::vector<ScenarioEvent> events);
+    // A new timeline while the run goes on: events after the current time follow it, events
+    // already applied stay in the run (Reset replays the whole new timeline). Refused (with a
+    // ParamsReport naming the event) if the schedule does not validate for a lane.
+    void setEvents(std::vector<ScenarioEvent> events);
+    // Applies e's keys now (at the last sample time) to every lane, as an event: marker kEvent,
+    // not part of base (Reset undoes it). Refused like an edit if a key would re-balance.
+    void triggerNow(const ScenarioEvent& e);
+    void takeSnapshot(const QString& name);
+    void backtrack(int snapshotId);
     // A new lane (at most kMaxLanes) with these parameters on A's sea; restarts every lane.
     void addLane(const heavelab::Params& params);
     void removeLane(int lane);  // B or C; restarts every lane
@@ -92,6 +121,19 @@ public:
     // One lane: exactly heavelab-cli's CSV; several: a leading "lane" column (A, B, C).
     void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
 
+    // ---- the driller's console (issue 10), lane A
+    // A trainee action becomes an event of the run at the next quiet output time
+    // (Simulation::addEvent), so the run, its record and its score are exactly those of the same
+    // scenario with the action written as an event (heavelab-cli run --score).
+    void applyConsoleAction(const ConsoleAction& action);
+    // Sets the scenario the console's scorer judges (its t_end and scoring section; the params
+    // come from the run). Restarts the console feed.
+    void setConsoleScenario(const Scenario& scenario);
+    // Saves the current run of lane A as a session file (session_file.h): the header is taken
+    // here, the record is recomputed from the recipe on a pool thread (float64, bit for bit the
+    // live run). meta: id, title, description of the scenario.
+    void saveSession(const QString& path, const Scenario& meta);
+
 private:
     // Worker -> UI: a queued call of the controller's deliver...() on the UI thread. The report
     // signals are declared once, on the SimController; the worker has none of its own.
@@ -104,8 +146,15 @@ private:
 
     class Sink;
     struct Lane;
+    struct LaneSnapshot;
+    struct Snapshot;
+    void onScheduledEvent(Lane& lane, const ScenarioEvent& e, double t);
+    void emitSnapshots();
     void tick();
     void onSample(Lane& lane, const Sample& s);
+    void onEventApplied(Lane& lane, const ScenarioEvent& e, double t);
+    void emitConsole(bool final);
+    void restartConsole();
     Lane& a();
     Simulation& simA();
     bool ready() const { return !lanes_.empty(); }
@@ -152,6 +201,27 @@ private:
 
     KpiMode kpiMode_ = KpiMode::kLastPeriods;
     double kpiPeriods_ = 5;
+
+    // console (lane A): the feed, the trainee's events not yet applied and the session log
+    std::unique_ptr<ConsoleFeed> console_;
+    Scenario consoleScenario_;
+    std::vector<ScenarioEvent> traineeEvents_;  // added by applyConsoleAction (this run)
+    std::vector<SessionAction> actions_;        // applied trainee actions (this run)
+    std::vector<SessionEdit> edits_;            // continued live edits of lane A (this run)
+    qint64 lastConsoleNs_ = 0;
+    struct ConsoleSnapshot {
+        int id = 0;
+        std::unique_ptr<ConsoleFeed> feed;
+        std::vector<ScenarioEvent> traineeEvents;
+        std::vector<SessionAction> actions;
+        std::vector<SessionEdit> edits;
+    };
+    std::vector<ConsoleSnapshot> consoleSnapshots_;  // with snapshots_, same ids
+    Sample firstSampleA_;                       // lane A's t = 0 sample (a late console restart)
+    bool paramsChanged_ = false;                // an event changed lane parameters: report them
+    std::vector<ScenarioEvent> events_;  // the exercise (validated, sorted)
+    std::vector<Snapshot> snapshots_;
+    int nextSnapshotId_ = 1;
 };
 
 }  // namespace heavelab::ui

@@ -17,7 +17,16 @@ add_library(heavelab_views STATIC
   kpi_panel.h kpi_panel.cpp
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
+  main_window_instructor.cpp
+  event_log_panel.h event_log_panel.cpp
+  instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp
+  console/bar_gauge.h console/bar_gauge.cpp
+  console/alarm_lamp.h console/alarm_lamp.cpp
+  console/score_panel.h console/score_panel.cpp
+  console/console_panel.h console/console_panel.cpp
+  console/debrief.h console/debrief.cpp
+  main_window_training.cpp
   report/report_document.h report/report_document.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp

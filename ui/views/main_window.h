@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 
+#include "model/faults.h"
 #include "model/scenario.h"
 #include "ui/session/scenario_document.h"
 #include "ui/session/session_types.h"
@@ -26,13 +27,19 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QToolButton;
+class QSlider;
 class QSpinBox;
 class QTabWidget;
+class QToolBar;
 
 namespace heavelab::ui {
 
 class BodePanel;
+class ConsolePanel;
+class EventLogPanel;
+class InstructorPanel;
 class KpiPanel;
+class SessionReplay;
 class ParameterPanel;
 class PlotPanel;
 class SimController;
@@ -79,6 +86,19 @@ public:
     void loadLaneParams(int lane, const Params& p);
     const ScenarioDocument& document() const { return document_; }
 
+    // The instructor station (issue 10; main_window_instructor.cpp). Each returns false (and
+    // reports lastError()) if refused.
+    InstructorPanel* instructorPanel() const { return instructor_; }
+    EventLogPanel* eventLog() const { return eventLog_; }
+    bool loadExercise(const QString& id);  // resources/exercises: menu Exercises
+    bool triggerFault(FaultId fault, double size);
+    bool addFaultToExercise(FaultId fault, double size, double t);
+    // A new timeline for the document (marks it modified) and the run (future events follow).
+    bool setTimeline(const std::vector<ScenarioEvent>& events);
+    void takeSnapshot(const QString& name);
+    void backtrack(int snapshotId);
+    void freeze(bool frozen);  // pause / resume the simulation clock
+
     // Exports; the CSV export is asynchronous (the run is recomputed on a pool thread, with
     // progress and Cancel in the status bar): csvExportFinished().
     bool exportChartsPng(const QString& path);
@@ -92,6 +112,17 @@ public:
     double speed() const { return speed_; }
     void setStopTime(double t);    // kNoStopTime = never
 
+    // ---- training (issue 10; main_window_training.cpp): the driller's console window, session
+    // record/replay, debrief. saveSession is asynchronous: sessionSaveFinished().
+    ConsolePanel* consolePanel() const { return console_; }
+    QWidget* consoleWindow() const { return consoleWindow_; }
+    void showConsole();
+    void saveSession(const QString& path);
+    bool openSession(const QString& path);   // enters replay mode
+    void leaveReplay();                      // back to the live run
+    SessionReplay* replay() const { return replay_.get(); }
+    bool writeDebrief(const QString& path);  // of the replayed session; false + lastError()
+
     QString lastError() const { return lastError_; }
     QStringList recentFiles() const { return recent_; }
 
@@ -103,6 +134,7 @@ public slots:
 
 signals:
     void csvExportFinished(bool ok, const QString& message);
+    void sessionSaveFinished(bool ok, const QString& message);
     void errorReported(const QString& message);
 
 protected:
@@ -114,6 +146,8 @@ private:
     void buildToolBar();
     void buildDocks();
     void buildStatusBar();
+    void buildInstructor();       // docks "Instructor" and "Event log", menu "Exercises"
+    void showTimeInCharts(double t);
     void connectController();
     void restoreSettings();
     void saveSettings();
@@ -137,6 +171,11 @@ private:
     void openScenarioDialog();
     void saveScenarioDialog();
     void exportDialog(const QString& kind);
+    void buildTraining();
+    void saveSessionDialog();
+    void openSessionDialog();
+    void debriefDialog();
+    void updateReplayBar(double t);
 
     Options options_;
     std::unique_ptr<SimController> controller_;
@@ -145,6 +184,8 @@ private:
     KpiPanel* kpi_ = nullptr;
     BodePanel* bode_ = nullptr;
     QTabWidget* tabs_ = nullptr;
+    InstructorPanel* instructor_ = nullptr;
+    EventLogPanel* eventLog_ = nullptr;
     ScenarioDocument document_;
     std::uint64_t runId_ = 0;   // newest run seen (batches, KPIs)
     int lanes_ = 1;
@@ -177,6 +218,18 @@ private:
     QLabel* recordLabel_ = nullptr;
     QProgressBar* csvProgress_ = nullptr;
     QToolButton* csvCancel_ = nullptr;
+
+    // training
+    ConsolePanel* console_ = nullptr;
+    QWidget* consoleWindow_ = nullptr;
+    std::unique_ptr<SessionReplay> replay_;
+    QString replayPath_;
+    int replayCount_ = 0;
+    QToolBar* replayBar_ = nullptr;
+    QSlider* replaySlider_ = nullptr;
+    QLabel* replayTime_ = nullptr;
+    QComboBox* replaySpeed_ = nullptr;
+    QAction* actReplayPlay_ = nullptr;
 };
 
 }  // namespace heavelab::ui
