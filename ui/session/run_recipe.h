@@ -19,6 +19,7 @@
 
 #include "model/events.h"
 #include "model/params.h"
+#include "model/signals.h"
 
 namespace heavelab::ui {
 
@@ -35,7 +36,7 @@ struct RecipeEdit {
 struct RunRecipe {
     Params initial;   // as the worker runs it (open-ended t_end)
     std::vector<RecipeEdit> edits;
-    std::vector<ScenarioEvent> events{};  // the schedule the run started with
+    std::vector<ScenarioEvent> events{};  // the schedule the run started with (and trainee events added live)
 };
 
 struct LaneRecipe {
@@ -55,5 +56,9 @@ QString writeLanesCsv(const std::vector<LaneRecipe>& lanes, long rows, const QSt
 QString writeRecipeCsv(const RunRecipe& recipe, long rows, const QString& path,
                        const std::function<void(long, long)>& progress,
                        const std::atomic<bool>& cancel);
+
+// Recomputes samples 0 .. rows-1 of the recipe into sink (with the events applied on the way);
+// cancel aborts. Returns an empty string on success, else a one-line message.
+QString replayRecipe(const RunRecipe& recipe, long rows, SampleSink& sink, const std::atomic<bool>& cancel);
 
 }  // namespace heavelab::ui

@@ -46,6 +46,8 @@ public:
     // copied into new files, the old run's files are removed (readers keep their maps).
     void restart(std::uint64_t runId, long keepRows);
     void append(const Sample& s);
+    // One row of signal-table values (kRowFloats, SI), stored as float32: a session replay.
+    void appendRow(const double* values);
     // Writes the buffered rows; false (and error()) on an I/O failure, after which appends are
     // dropped (the charts stop; the CSV export still recomputes the whole run).
     bool flush();

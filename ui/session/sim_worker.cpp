@@ -1,16 +1,23 @@
 #include "ui/session/sim_worker.h"
 
 #include <QDir>
+#include <QFile>
 #include <QThreadPool>
 #include <QTimer>
 
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 
+#include "model/feedforward.h"
 #include "model/lanes.h"
+#include "model/model_setup.h"
+#include "model/signal_table.h"
+#include "model/wob_setpoint.h"
 #include "model/plausibility.h"
 #include "model/events.h"
+#include "ui/session/console_feed.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_record.h"
@@ -22,6 +29,7 @@ namespace {
 constexpr qint64 kBatchPeriodNs = 25'000'000;   // extents to the UI at ~40 Hz
 constexpr qint64 kStatusPeriodNs = 100'000'000;
 constexpr qint64 kKpiPeriodNs = 500'000'000;
+constexpr qint64 kConsolePeriodNs = 100'000'000;  // the driller's console at ~10 Hz
 constexpr qint64 kRtfPeriodNs = 500'000'000;
 constexpr qint64 kFirstRtfPeriodNs = 100'000'000;  // right after a (re)start: a first figure soon
 constexpr double kMaxChunk = 0.5;               // s of simulated time per advanceTo call
@@ -55,6 +63,12 @@ QString eventLabel(const ScenarioEvent& e) {
 }
 
 const QStringList kAll{QStringLiteral("*")};
+
+// A WOB-setpoint change of the console: the drill line (y_ref_offset) trimmed so that the static
+// bit load becomes `setpoint` (N), the model's rule (wob_setpoint.h; W_bit itself re-balances).
+std::vector<std::pair<P, double>> wobSetpointEdit(const Params& p, double setpoint) {
+    return {{P::y_ref_offset, trimForWob(p, buildModelConstants(p), setpoint)}};
+}
 
 }  // namespace
 
@@ -104,6 +118,10 @@ struct SimWorker::Snapshot {
     SnapshotInfo info;
     std::vector<ScenarioEvent> events;  // the timeline in force when it was taken
     std::vector<LaneSnapshot> lanes;
+    // the console's log of the run so far (its feed is rebuilt from the recipe at backtrack)
+    std::vector<ScenarioEvent> traineeEvents;
+    std::vector<SessionAction> actions;
+    std::vector<SessionEdit> edits;
 };
 
 SimWorker::Lane& SimWorker::a() { return *lanes_.front(); }
@@ -268,6 +286,7 @@ void SimWorker::pause() {
     flushBatch();
     emitStatus();
     emitKpi();
+    emitConsole(false);
 }
 
 void SimWorker::step() {
@@ -280,6 +299,7 @@ void SimWorker::step() {
     flushBatch();
     emitStatus();
     emitKpi();
+    emitConsole(false);
 }
 
 void SimWorker::reset() {
@@ -350,6 +370,17 @@ void SimWorker::configureKpi() {
 
 void SimWorker::newRun() {
     ++runId_;
+    if (ready() && !traineeEvents_.empty()) {
+        // the trainee's actions belonged to the old run (the sim is at t = 0, before its first
+        // sample: setting the schedule re-initialises nothing)
+        std::vector<ScenarioEvent> keep;
+        for (const ScenarioEvent& e : simA().eventSchedule().events())
+            if (std::find(traineeEvents_.begin(), traineeEvents_.end(), e) == traineeEvents_.end()) keep.push_back(e);
+        simA().setEventSchedule(EventSchedule(std::move(keep)));
+    }
+    traineeEvents_.clear();
+    actions_.clear();
+    edits_.clear();
     for (const auto& lp : lanes_) {
         Lane& l = *lp;
         l.samples = 0;
@@ -362,11 +393,12 @@ void SimWorker::newRun() {
         l.kpi.clear();
         l.scenarioKpi.configure(l.params);
         l.record->begin(runId_);
-        l.recipe = RunRecipe{runParams(l.params), {}, events_};
+        l.recipe = RunRecipe{runParams(l.params), {}, l.sim->eventSchedule().events()};
         l.history.clear();
     }
     snapshots_.clear();  // a snapshot belongs to the run it was taken in
     emitSnapshots();
+    restartConsole();
     configureKpi();
     targetTime_ = 0;
     rtfWallNs_ = wall_.nsecsElapsed();
@@ -466,6 +498,11 @@ void SimWorker::drainEdits() {
             if (keys[i].isEmpty()) continue;
             Lane& l = *lanes_[i];
             l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
+            if (l.index == 0) {
+                SessionEdit se{t, {}};
+                for (const QString& k : keys[i]) se.keys.push_back(k.toStdString());
+                edits_.push_back(std::move(se));
+            }
             const QString what = (lanes_.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString()) +
                                  keys[i].join(QStringLiteral(", "));
             const Marker m{t, 0.0, MarkerKind::kEdit, what, keyValues(sets[i])};
@@ -529,6 +566,7 @@ void SimWorker::tick() {
         flushBatch();
         emitStatus();
         emitKpi();
+        emitConsole(true);
         toUi(&SimController::deliverStopTimeReached, simA().time());
         return;
     }
@@ -536,6 +574,7 @@ void SimWorker::tick() {
     flushSoon_ = false;
     if (after - lastStatusNs_ >= kStatusPeriodNs) emitStatus();
     if (kpiDirty_ && after - lastKpiNs_ >= kKpiPeriodNs) emitKpi();
+    if (after - lastConsoleNs_ >= kConsolePeriodNs) emitConsole(false);
 }
 
 bool SimWorker::advanceTo(double t) {
@@ -593,6 +632,8 @@ void SimWorker::onSample(Lane& l, const Sample& s) {
     l.scenarioKpi.push(k, ms);
     warnings_ |= checkPlausibility(l.sim->constants(), s.s);
     kpiDirty_ = true;
+    if (l.index == 0 && k == 0) firstSampleA_ = s;
+    if (l.index == 0 && console_) console_->onSample(s);
 }
 
 void SimWorker::fail(const QString& what, double t) {
@@ -667,6 +708,7 @@ void SimWorker::onScheduledEvent(Lane& l, const ScenarioEvent& e, double t) {
     for (const auto& kv : e.set) keys << qstr(paramSpec(kv.first).key);
     toUi(&SimController::deliverParamsApplied, report(l.index, EditEffect::kContinued, keys, l.params, {}, t, &l.base));
     if (l.index == 0) configureKpi();  // a sea-state event changes the KPI period
+    onEventApplied(l, e, t);
 }
 
 void SimWorker::setEvents(std::vector<ScenarioEvent> events) {
@@ -683,13 +725,17 @@ void SimWorker::setEvents(std::vector<ScenarioEvent> events) {
     events_ = std::move(events);
     for (const auto& l : lanes_) {
         const bool started = l->sim->sampleIndex() >= 0;
-        l->sim->setEventSchedule(EventSchedule(events_));  // past events stay past
+        // lane A keeps the trainee's actions (console events) in its schedule
+        std::vector<ScenarioEvent> sched = events_;
+        if (l->index == 0) sched.insert(sched.end(), traineeEvents_.begin(), traineeEvents_.end());
+        sched = EventSchedule(std::move(sched)).events();
+        l->sim->setEventSchedule(EventSchedule(sched));  // past events stay past
         if (!started) {
-            l->recipe.events = events_;
+            l->recipe.events = sched;
         } else {
             RecipeEdit re{l->sim->sampleIndex(), runParams(l->params)};
             re.reschedule = true;
-            re.events = events_;
+            re.events = sched;
             l->recipe.edits.push_back(std::move(re));
         }
     }
@@ -741,6 +787,9 @@ void SimWorker::takeSnapshot(const QString& name) {
     snap.info.id = nextSnapshotId_++;
     snap.info.t = std::max(0.0, simA().time());
     snap.events = events_;
+    snap.traineeEvents = traineeEvents_;
+    snap.actions = actions_;
+    snap.edits = edits_;
     snap.info.name = name.isEmpty() ? QStringLiteral("t = %1 s").arg(snap.info.t, 0, 'f', 2) : name;
     for (const auto& lp : lanes_) {
         Lane& l = *lp;
@@ -800,6 +849,10 @@ void SimWorker::backtrack(int snapshotId) {
             l.recipe.edits.push_back(std::move(re));
         }
     }
+    traineeEvents_ = it->traineeEvents;
+    actions_ = it->actions;
+    edits_ = it->edits;
+    rebuildConsole();
     const double t = it->info.t;
     snapshots_.erase(std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.t > t; }),
                      snapshots_.end());
@@ -815,10 +868,193 @@ void SimWorker::backtrack(int snapshotId) {
     emitKpi();
 }
 
+// The console's feed (score, instruments) of lane A up to its last sample, recomputed from the
+// recipe (ConsoleFeed cannot be copied into a snapshot). About the cost of the run so far.
+void SimWorker::rebuildConsole() {
+    if (!ready()) return;
+    Lane& l = a();
+    const Params now = l.params;
+    l.params = l.recipe.initial;  // the feed starts from the run's start parameters
+    l.params.setRaw(P::t_end, now[P::t_end]);
+    restartConsole();
+    l.params = now;
+    if (!console_) return;
+    struct Feed : SampleSink {
+        ConsoleFeed& feed;
+        Params p;
+        Feed(ConsoleFeed& f, Params start) : feed(f), p(std::move(start)) {}
+        void onSample(const Sample& s) override { feed.onSample(s); }
+        void onScheduledEvent(const ScenarioEvent& e, double t) override {
+            try {
+                p = applyEvent(p, e);
+            } catch (const std::exception&) {
+                // the run applied it: keep the previous set otherwise
+            }
+            feed.onEvent(e, t, p);
+        }
+    } feed(*console_, l.recipe.initial);
+    const std::atomic<bool> never{false};
+    (void)replayRecipe(l.recipe, l.samples, feed, never);
+}
+
 void SimWorker::emitSnapshots() {
     std::vector<SnapshotInfo> list;
     for (const Snapshot& s : snapshots_) list.push_back(s.info);
     toUi(&SimController::deliverSnapshots, list);
+}
+
+// ---- the driller's console
+
+void SimWorker::restartConsole() {
+    if (!ready()) return;
+    Scenario sc = consoleScenario_;
+    sc.params = a().params;  // what lane A runs with; the scenario's t_end (the scorer's window)
+    // the run's events (a "fault" given as an index refers to them); the feed hears of each
+    // event when the run applies it
+    sc.events = simA().eventSchedule().events();
+    try {
+        console_ = std::make_unique<ConsoleFeed>(sc);
+    } catch (const std::exception&) {
+        console_.reset();  // a bad scoring section: no console figures for this run
+    }
+    lastConsoleNs_ = 0;
+}
+
+void SimWorker::setConsoleScenario(const Scenario& scenario) {
+    consoleScenario_ = scenario;
+    // otherwise from the next run (a scenario load restarts the run right after this)
+    if (ready() && simA().sampleIndex() <= 0) {
+        restartConsole();
+        if (simA().sampleIndex() == 0) console_->onSample(firstSampleA_);
+    }
+}
+
+void SimWorker::emitConsole(bool final) {
+    lastConsoleNs_ = wall_.nsecsElapsed();
+    if (!console_ || !ready()) return;
+    toUi(&SimController::deliverConsoleReady, console_->report(runId_, final));
+}
+
+// The console's part of an applied event (lane A); the marker, the parameter mirror and the report
+// are onScheduledEvent's, which calls this.
+void SimWorker::onEventApplied(Lane& l, const ScenarioEvent& e, double t) {
+    if (l.index != 0) return;
+    if (console_) console_->onEvent(e, t, l.params);
+    const auto it = std::find(traineeEvents_.begin(), traineeEvents_.end(), e);
+    if (it != traineeEvents_.end())
+        for (const auto& [id, v] : e.set) actions_.push_back({t, std::string(paramSpec(id).key), v, e.label});
+}
+
+void SimWorker::applyConsoleAction(const ConsoleAction& action) {
+    drainEdits();  // edits posted before the action apply first
+    if (!ready() || state_ == RunState::kFailed) return;
+    Lane& l = a();
+    // the parameters once the trainee's pending actions have applied
+    Params now = l.params;
+    for (const ScenarioEvent& e : traineeEvents_)
+        if (e.t > simA().time()) now = applyEvent(now, e);
+    ScenarioEvent e;
+    e.t = simA().nextQuietEventTime();
+    e.by = EventSource::kTrainee;  // the scorer's reactions count trainee events
+    try {
+        switch (action.kind) {
+            case ConsoleActionKind::kSetWobSetpoint:
+                e.set = wobSetpointEdit(now, action.value);
+                e.label = "trainee: WOB setpoint " + formatValue(std::round(action.value * 10e-3) / 10.0) + " kN";
+                break;
+            case ConsoleActionKind::kSetActive:
+                e.set = {{P::active_on, action.value != 0.0 ? 1.0 : 0.0}};
+                e.label = action.value != 0.0 ? "trainee: active compensation on" : "trainee: active compensation off";
+                break;
+            case ConsoleActionKind::kRetune: {
+                // the parameter panel's Retune: the model's design rule for the present delay and sea
+                const FeedForwardGains g = designFeedForward(now);
+                e.set = {{P::ks2, g.ks2}, {P::ks3, g.ks3}};
+                e.label = "trainee: retune feed-forward";
+                break;
+            }
+        }
+        Params next = applyEvent(now, e);
+        next.validate();
+        if (editRestartsRun(runParams(now), buildModelConstants(runParams(now)), runParams(next),
+                            buildModelConstants(runParams(next))))
+            throw std::invalid_argument("it would move the static balance");
+        simA().addEvent(e);
+    } catch (const std::exception& ex) {
+        toUi(&SimController::deliverParamsRejected,
+             report(0, EditEffect::kNone, {}, l.params,
+                    QStringLiteral("%1 refused: %2").arg(QString::fromStdString(e.label), shortMessage(ex.what())),
+                    simA().time()));
+        return;
+    }
+    traineeEvents_.push_back(e);
+    // known to the replay from the start and from every re-schedule (timeline edits) on: the
+    // live run added it quietly, so this is the same trajectory
+    auto addSorted = [&e](std::vector<ScenarioEvent>& v) {
+        v.insert(std::upper_bound(v.begin(), v.end(), e.t, [](double t, const ScenarioEvent& x) { return t < x.t; }), e);
+    };
+    addSorted(l.recipe.events);
+    for (RecipeEdit& re : l.recipe.edits)
+        if (re.reschedule) addSorted(re.events);
+    if (state_ != RunState::kRunning) {
+        // paused: show the action at once (one sample step takes it to its time)
+        advanceUntil(e.t, wall_.nsecsElapsed() + 200'000'000);
+        flushBatch();
+        emitStatus();
+        emitConsole(false);
+    }
+}
+
+void SimWorker::saveSession(const QString& path, const Scenario& meta) {
+    if (!ready() || a().samples < 2) {
+        toUi(&SimController::deliverSessionSaved, path, false, QStringLiteral("nothing recorded yet: run the exercise first"));
+        return;
+    }
+    const Lane& l = a();
+    const double dt = l.params[P::dt_out];
+    const long rows = l.samples;
+    const double tLast = static_cast<double>(rows - 1) * dt;
+    auto data = std::make_shared<SessionData>();
+    data->scenario = meta;
+    data->scenario.scoring = consoleScenario_.scoring;
+    data->scenario.params = l.recipe.initial;
+    data->scenario.params.setRaw(P::t_end, tLast);
+    data->scenario.events.clear();
+    for (const ScenarioEvent& e : l.recipe.events) {
+        if (e.t > tLast) continue;  // not reached: not part of this session
+        data->scenario.events.push_back(e);
+        const bool mine = std::find(traineeEvents_.begin(), traineeEvents_.end(), e) != traineeEvents_.end();
+        data->eventSources.push_back(mine || e.by == EventSource::kTrainee ? "trainee" : "scenario");
+    }
+    data->actions = actions_;
+    data->edits = edits_;
+    data->scoreJson = console_ ? console_->scoreJson() : std::string();
+    data->dt = dt;
+    data->rows = rows;
+    const RunRecipe recipe = l.recipe;
+    QThreadPool::globalInstance()->start([this, data, recipe, rows, path] {
+        // a pool thread: emits only (queued to the controller), touches no member
+        struct Rows : SampleSink {
+            std::vector<double>& out;
+            explicit Rows(std::vector<double>& o) : out(o) {}
+            void onSample(const Sample& s) override {
+                for (const SignalSpec& sp : signalTable()) out.push_back(sp.read(s));
+            }
+        } sink(data->samples);
+        data->samples.reserve(static_cast<std::size_t>(rows) * kSignalCount);
+        const std::atomic<bool> never{false};
+        QString err = replayRecipe(recipe, rows, sink, never);
+        if (err.isEmpty() && data->samples.size() != static_cast<std::size_t>(rows) * kSignalCount)
+            err = QStringLiteral("the run could not be recomputed to its last sample");
+        if (err.isEmpty()) {
+            try {
+                saveSessionFile(*data, std::filesystem::path(QFile::encodeName(path).toStdString()));
+            } catch (const std::exception& e) {
+                err = shortMessage(e.what());
+            }
+        }
+        toUi(&SimController::deliverSessionSaved, path, err.isEmpty(), err);
+    });
 }
 
 }  // namespace heavelab::ui

@@ -20,6 +20,12 @@ add_library(heavelab_views STATIC
   event_log_panel.h event_log_panel.cpp
   instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp
+  console/bar_gauge.h console/bar_gauge.cpp
+  console/alarm_lamp.h console/alarm_lamp.cpp
+  console/score_panel.h console/score_panel.cpp
+  console/console_panel.h console/console_panel.cpp
+  console/debrief.h console/debrief.cpp
+  main_window_training.cpp
 )
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)
 target_link_libraries(heavelab_views

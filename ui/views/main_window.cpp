@@ -41,6 +41,7 @@
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
 #include "ui/session/sim_controller.h"
+#include "ui/session/session_replay.h"
 #include "ui/session/sim_worker.h"
 #include "ui/views/wheel_guard.h"
 
@@ -101,6 +102,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     buildStatusBar();
     buildInstructor();
     connectController();
+    buildTraining();
     resize(1600, 1000);
     if (options_.useSettings) restoreSettings();
     updateTitle();
@@ -677,6 +679,7 @@ bool MainWindow::loadPreset(const QString& id) {
         showError(tr("Unknown preset"), QString::fromUtf8(e.what()));
         return false;
     }
+    controller_->setConsoleScenario(document_.base());
     controller_->loadScenario(document_.params(), document_.events());
     instructor_->setEvents(document_.events());
     kpi_->clear();
@@ -696,6 +699,7 @@ bool MainWindow::openScenario(const QString& path) {
         return false;
     }
     document_.setFile(s, path);
+    controller_->setConsoleScenario(document_.base());
     controller_->loadScenario(document_.params(), document_.events());
     instructor_->setEvents(document_.events());
     kpi_->clear();

@@ -102,6 +102,7 @@ bool MainWindow::loadExercise(const QString& id) {
         showError(tr("Unknown exercise"), shortMessage(e.what()));
         return false;
     }
+    controller_->setConsoleScenario(document_.base());
     controller_->loadScenario(document_.params(), document_.events());
     instructor_->setEvents(document_.events());
     kpi_->clear();
