@@ -199,16 +199,27 @@ TEST(StudyRunner, CancelStopsBetweenCasesAndSaysHowManyFinished) {
 
 TEST(StudyRunner, AnExceptionFromACaseStopsTheRunAndPropagates) {
     RunControl c;
-    c.jobs = 2;
+    // one job: exactly cases 0..7 ran
+    c.jobs = 1;
     std::atomic<std::size_t> ran{0};
-    EXPECT_THROW(runCases(
-                     10000, c,
-                     [&](std::size_t i) {
-                         ++ran;
-                         if (i == 7) throw std::runtime_error("case 7");
-                     }),
+    auto throwAt7 = [&](std::size_t i) {
+        ++ran;
+        if (i == 7) throw std::runtime_error("case 7");
+    };
+    EXPECT_THROW(runCases(10000, c, throwAt7), std::runtime_error);
+    EXPECT_EQ(ran.load(), 8u);
+    // two jobs: no new case starts once the failure is recorded. The other job may still finish
+    // the cases it takes while the throwing one unwinds, so the cases take 1 ms each: running
+    // all 2000 would need the throwing job descheduled for about 2 s.
+    c.jobs = 2;
+    ran = 0;
+    EXPECT_THROW(runCases(2000, c,
+                          [&](std::size_t i) {
+                              throwAt7(i);
+                              std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                          }),
                  std::runtime_error);
-    EXPECT_LT(ran.load(), 10000u);
+    EXPECT_LT(ran.load(), 2000u);
     // and from deliver (a full disk while writing rows)
     EXPECT_THROW(runCases(
                      1000, c, [](std::size_t) {},
