@@ -17,6 +17,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QSettings>
 #include <QSlider>
@@ -108,6 +109,7 @@ private slots:
     void retuneFeedForwardSetsDesignGains();
     void cursorReadsExactValuesAndZoomLeavesFollow();
     void settingsRememberRecentFilesAndLayout();
+    void firstStartFitsTheScreen();
     void closingWhileRunningFullSpeedIsQuick();
 };
 
@@ -543,6 +545,25 @@ void UiWindowTest::settingsRememberRecentFilesAndLayout() {
     QVERIFY(!again.findChild<QDockWidget*>(QStringLiteral("kpiDock"))->isVisible());
     QCOMPARE(again.kpiPanel()->periods(), 7);
     again.close();
+    QSettings().clear();
+}
+
+// A new user's first start (nothing remembered) on a screen smaller than the default 1600 x 1000
+// (the offscreen platform's screen is 800 x 600): the window, docks included, is on the screen.
+void UiWindowTest::firstStartFitsTheScreen() {
+    QSettings().clear();
+    MainWindow w{MainWindow::Options{}};
+    w.show();
+    const QRect avail = w.screen()->availableGeometry();
+    QVERIFY2(avail.width() < 1600 && avail.height() < 1000, "the test needs a screen below 1600 x 1000");
+    QVERIFY(w.width() <= avail.width() && w.height() <= avail.height());
+    QVERIFY(avail.contains(w.geometry()));
+    for (const char* dock : {"parametersDock", "kpiDock"}) {
+        auto* d = w.findChild<QDockWidget*>(QString::fromLatin1(dock));
+        QVERIFY2(d != nullptr, dock);
+        if (d->isVisible()) QVERIFY2(w.rect().contains(d->geometry()), dock);
+    }
+    w.close();
     QSettings().clear();
 }
 

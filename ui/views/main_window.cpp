@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSignalBlocker>
@@ -881,7 +882,7 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::restoreSettings() {
     QSettings s;
-    restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    if (!restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray())) fitDefaultSizeToScreen();
     restoreState(s.value(QStringLiteral("mainWindow/state")).toByteArray());
     recent_ = s.value(QStringLiteral("recentFiles")).toStringList();
     lastDir_ = s.value(QStringLiteral("lastDir")).toString();
@@ -889,6 +890,19 @@ void MainWindow::restoreSettings() {
     kpi_->setPeriods(s.value(QStringLiteral("kpi/periods"), KpiPanel::kDefaultPeriods).toInt());
     plot_->restoreLayout(s);
     updateRecentMenu();
+}
+
+// First start (nothing remembered): the default 1600 x 1000 would put the docks off a 1280 x 800
+// laptop screen. Keep it inside the screen's available area, less the window manager's frame.
+void MainWindow::fitDefaultSizeToScreen() {
+    const QScreen* sc = screen();
+    if (sc == nullptr) return;
+    const QRect avail = sc->availableGeometry();
+    constexpr int kFrameWidth = 8, kFrameHeight = 32;  // borders and title bar, typical
+    const QSize room(avail.width() - kFrameWidth, avail.height() - kFrameHeight);
+    if (width() <= room.width() && height() <= room.height()) return;
+    resize(size().boundedTo(room));
+    move(avail.topLeft());
 }
 
 void MainWindow::saveSettings() {

@@ -149,6 +149,7 @@ private:
     void buildInstructor();       // docks "Instructor" and "Event log", menu "Exercises"
     void showTimeInCharts(double t);
     void connectController();
+    void fitDefaultSizeToScreen();
     void restoreSettings();
     void saveSettings();
     void addRecent(const QString& path);
