@@ -89,7 +89,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
     progress_->setValue(0);
-    progress_->setFormat(QStringLiteral("%v/%m"));
+    progress_->setFormat(tr("not run yet"));  // "%v/%m" once a run starts
     row->addWidget(progress_, 1);
     status_ = new QLabel(tr("One table per lane; every lane runs on its own configuration."), this);
     row->addWidget(status_, 2);
@@ -150,7 +150,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
         }
         if (!error.isEmpty()) setStatus(tr("Study failed: %1").arg(shortMessage(error)));
         else if (cancelled) setStatus(tr("Cancelled: %1 of %2 cases ran (shown).").arg(n).arg(total));
-        else setStatus(tr("%1 cases in %2 s on %3 jobs.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_));
+        else setStatus(tr("%1 cases in %2 s on %3 %4.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_).arg(jobs_ == 1 ? tr("job") : tr("jobs")));
         emit studyFinished(cancelled);
     });
 }
@@ -209,10 +209,11 @@ bool OperabilityView::start() {
         studies.push_back(l.study);
     }
     progress_->setRange(0, static_cast<int>(total));
+    progress_->setFormat(QStringLiteral("%v/%m"));
     progress_->setValue(0);
     runButton_->setEnabled(false);
     cancelButton_->setEnabled(true);
-    setStatus(tr("0/%1 cases on %2 jobs").arg(total).arg(jobs_));
+    setStatus(tr("0/%1 cases on %2 %3").arg(total).arg(jobs_).arg(jobs_ == 1 ? tr("job") : tr("jobs")));
     StudyJob* job = job_;
     job_->start(
         total,

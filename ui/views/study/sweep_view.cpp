@@ -104,7 +104,7 @@ SweepView::SweepView(Source source, QWidget* parent)
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
     progress_->setValue(0);
-    progress_->setFormat(QStringLiteral("%v/%m"));
+    progress_->setFormat(tr("not run yet"));  // "%v/%m" once a run starts
     row->addWidget(progress_, 1);
     col->addLayout(row);
     status_ = new QLabel(tr("Sweeps run on top of lane A's scenario, on %1 of the cores.").arg(jobs_), this);
@@ -249,11 +249,12 @@ bool SweepView::start() {
     const std::size_t total = sweep_.caseCount();
     results_.assign(total, std::nullopt);
     progress_->setRange(0, static_cast<int>(total));
+    progress_->setFormat(QStringLiteral("%v/%m"));
     progress_->setValue(0);
     rebuildPlot();
     runButton_->setEnabled(false);
     cancelButton_->setEnabled(true);
-    setStatus(tr("0/%1 cases on %2 jobs").arg(total).arg(jobs_));
+    setStatus(tr("0/%1 cases on %2 %3").arg(total).arg(jobs_).arg(jobs_ == 1 ? tr("job") : tr("jobs")));
     const study::Sweep sweep = sweep_;
     StudyJob* job = job_;
     job_->start(
@@ -282,7 +283,7 @@ void SweepView::onFinished(bool cancelled, const QString& error) {
     const std::size_t n = finishedCount();
     if (!error.isEmpty()) setStatus(tr("Sweep failed: %1").arg(shortMessage(error)));
     else if (cancelled) setStatus(tr("Cancelled: %1 of %2 cases ran (shown).").arg(n).arg(results_.size()));
-    else setStatus(tr("%1 cases in %2 s on %3 jobs.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_));
+    else setStatus(tr("%1 cases in %2 s on %3 %4.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_).arg(jobs_ == 1 ? tr("job") : tr("jobs")));
     updatePlot();
     emit sweepFinished(cancelled);
 }
