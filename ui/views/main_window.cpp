@@ -805,7 +805,13 @@ void MainWindow::loadLaneParams(int lane, const Params& p) {
 
 bool MainWindow::exportReport(const QString& path) {
     plot_->refreshNow();
-    return finishExport(tr("report"), path, writeRunReport(*this, path));
+    // the lanes' KPI runs take about a second on this thread: say so, and show it
+    statusBar()->showMessage(tr("Writing the report (re-running each lane to t_end for its KPIs)\u2026"));
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);  // paint the message first
+    const QString err = writeRunReport(*this, path);
+    QApplication::restoreOverrideCursor();
+    return finishExport(tr("report"), path, err);
 }
 
 QString MainWindow::exportBaseName() const {
