@@ -19,18 +19,19 @@ namespace {
 
 // Every export is rendered into memory first, then written by the model's one atomic writer
 // (symlinks followed, devices in place): a failed export never leaves half a file.
-QString commit(const QBuffer& data, const QString& path) {
+QString commit(const QBuffer& data, const QString& path) { return writeExportBytes(data.data(), path); }
+
+}  // namespace
+
+QString writeExportBytes(const QByteArray& bytes, const QString& path) {
     try {
-        const QByteArray& b = data.data();
         writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
-                            std::string_view(b.constData(), static_cast<std::size_t>(b.size())));
+                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }
     return {};
 }
-
-}  // namespace
 
 QString exportChartsPng(PlotPanel& panel, const QString& path) {
     const QSize size = panel.chartsSize();

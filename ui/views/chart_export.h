@@ -6,11 +6,16 @@
 // Thread: UI thread (renders widgets).
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 
 namespace heavelab::ui {
 
 class PlotPanel;
+
+// Hands rendered bytes to the model's atomic writer; "" on success, else the message. The one
+// path by which the views' exports (charts, sweep and operability tables and pictures) reach disk.
+QString writeExportBytes(const QByteArray& bytes, const QString& path);
 
 QString exportChartsPng(PlotPanel& panel, const QString& path);
 QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& title);

@@ -28,20 +28,13 @@
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
+#include "ui/views/chart_export.h"
 #include "ui/views/study/study_job.h"
 
 namespace heavelab::ui {
 namespace {
 
-QString writeBytes(const QByteArray& bytes, const QString& path) {
-    try {
-        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
-                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
-}
+QString writeBytes(const QByteArray& bytes, const QString& path) { return writeExportBytes(bytes, path); }
 
 QColor mix(const QColor& a, const QColor& b, double f) {
     f = std::clamp(f, 0.0, 1.0);

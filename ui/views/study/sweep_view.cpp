@@ -33,20 +33,13 @@
 #include "ui/views/axis_scaler.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"
+#include "ui/views/chart_export.h"
 #include "ui/views/study/study_job.h"
 
 namespace heavelab::ui {
 namespace {
 
-QString writeBytes(const QByteArray& bytes, const QString& path) {
-    try {
-        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
-                            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
-    } catch (const std::exception& e) {
-        return QString::fromUtf8(e.what());
-    }
-    return {};
-}
+QString writeBytes(const QByteArray& bytes, const QString& path) { return writeExportBytes(bytes, path); }
 
 double parseNumber(const QLineEdit* e, bool* ok) { return e->text().trimmed().toDouble(ok); }
 
