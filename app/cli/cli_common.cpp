@@ -107,19 +107,6 @@ Scenario resolveScenario(const ScenarioOptions& opts) {
 
 std::string formatNumber(double v) { return formatValue(v); }
 
-std::string csvField(const std::string& text) {
-    return text.find_first_of(",\"\n\r") == std::string::npos ? text : csvQuote(text);
-}
-
-std::string csvQuote(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"') out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
-
 void checkDistinctPaths(const std::vector<NamedPath>& paths) {
     for (std::size_t i = 0; i < paths.size(); ++i) {
         if (paths[i].path.empty()) continue;

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "model/scenario.h"
+#include "model/study/study_file.h"
 
 namespace heavelab::cli {
 
@@ -67,10 +68,10 @@ std::pair<std::string, std::string> splitKeyValue(const std::string& text, const
 
 // Shortest round-trip representation (std::to_chars), "nan"/"inf" as such.
 std::string formatNumber(double v);
-// CSV field double-quoted with inner quotes doubled (RFC 4180).
-std::string csvQuote(const std::string& text);
-// CSV field: as is when safe, else csvQuote(text).
-std::string csvField(const std::string& text);
+// CSV fields (RFC 4180), the model's one implementation: csvQuote double-quotes with inner
+// quotes doubled; csvField leaves safe text as is, else quotes it.
+using study::csvField;
+using study::csvQuote;
 
 // True when stderr is an interactive terminal (progress then redraws one line).
 bool stderrIsTerminal();
