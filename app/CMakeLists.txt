@@ -20,10 +20,22 @@ add_executable(heavelab-cli cli_main.cpp)
 target_compile_definitions(heavelab-cli PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavelab-cli PRIVATE heavelab_cli_core heavelab_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 heavelab_warnings(heavelab-cli)
-# start-up (issue 9): libstdc++/libgcc linked into the CLI save ~1.5 ms of dynamic symbol
-# binding per process (scripts call `run` many times); not with the sanitizer runtimes
+# start-up (issue 9): scripts and cluster jobs start `run` many times. A fully static CLI has
+# no dynamic loader work (symbol binding, mapping libc/libm: ~2 ms and ~60 page faults per
+# process here); it uses no NSS, dlopen or named locales, which static glibc lacks. Where the
+# static libraries are missing, libstdc++/libgcc alone are linked in. Not with the sanitizer
+# runtimes.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
-  target_link_options(heavelab-cli PRIVATE -static-libstdc++ -static-libgcc)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  check_cxx_source_compiles("#include <cmath>\n#include <string>\nint main(int c, char**) { return static_cast<int>(std::pow(std::to_string(c).size(), 0.5)); }"
+                            HEAVELAB_CAN_LINK_STATIC)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(HEAVELAB_CAN_LINK_STATIC)
+    target_link_options(heavelab-cli PRIVATE -static)
+  else()
+    target_link_options(heavelab-cli PRIVATE -static-libstdc++ -static-libgcc)
+  endif()
 endif()
 
 if(HEAVELAB_BUILD_GUI)

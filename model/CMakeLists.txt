@@ -6,6 +6,8 @@ add_library(heavelab_model STATIC
   heave.cpp
   dynamics.cpp
   cvode_integrator.cpp
+  serial_vector_ops.cpp
+  newton_solver.cpp
   simulation.cpp
   events.cpp
   faults.cpp
@@ -37,12 +39,14 @@ add_library(heavelab_model STATIC
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # CVODE linked statically where the static libraries exist (speed, issue 9): its calls into the
 # vector and matrix operations become direct calls instead of PLT ones, and start-up loads one
-# shared library less. Falls back to the shared libraries.
-set(HEAVELAB_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+# shared library less. Falls back to the shared libraries. SUNDIALS' dense linear solver is
+# not used (cvode_integrator has its own), and Debian's static sunlinsoldense would pull in the
+# shared dense matrix library, which a fully static CLI cannot link.
+set(HEAVELAB_SUNDIALS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)
 if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static AND
-   TARGET SUNDIALS::sunmatrixdense_static AND TARGET SUNDIALS::sunlinsoldense_static)
+   TARGET SUNDIALS::sunmatrixdense_static)
   set(HEAVELAB_SUNDIALS SUNDIALS::cvode_static SUNDIALS::nvecserial_static
-      SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static)
+      SUNDIALS::sunmatrixdense_static)
 endif()
 target_link_libraries(heavelab_model
   PUBLIC Eigen3::Eigen

@@ -3,18 +3,24 @@
 // the CLI has it. Counters: real-time factor (simulated s per wall s), CVODE steps, RHS calls.
 // Issue 9 (speed): "A3 300 s case as in a sweep" (Simulation + MetricsRecorder + metrics(), CPU
 // time of the process, target <= 60 ms) and the whole `heavelab-cli run --preset A3` process
-// (fork/exec, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the in-process
-// case). The CLI path comes from HEAVELAB_CLI (default: the build tree's app/heavelab-cli).
+// (posix_spawn, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the
+// in-process case). Each iteration of the latter also runs the in-process case right before
+// the process, so the counter in_process_ms and the ratio process_over_in_process compare the
+// two under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
+// tree's app/heavelab-cli).
 // Issue 8: the small-signal model and its frequency response for one lane (model built from the
 // parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "model/frequency_response.h"
@@ -48,18 +54,26 @@ void BM_Run300s_A1(benchmark::State& s) { runPreset(s, "A1"); }
 void BM_Run300s_A3(benchmark::State& s) { runPreset(s, "A3"); }
 void BM_Run300s_I1(benchmark::State& s) { runPreset(s, "I1"); }
 
-// One case of a sweep: a fresh Simulation and recorder, run to t_end, metrics computed.
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// One sweep case: a fresh Simulation and MetricsRecorder, run to t_end, metrics computed.
+SolverStats sweepCase(const Params& p) {
+    MetricsRecorder rec(p);
+    Simulation sim(p);
+    sim.advanceTo(p[P::t_end], rec);
+    const MetricList m = rec.metrics();
+    benchmark::DoNotOptimize(m.data());
+    return sim.stats();
+}
+
 void BM_SweepCase300s_A3(benchmark::State& state) {
     const Params p = presetById("A3").params;
     SolverStats st;
-    for (auto _ : state) {
-        MetricsRecorder rec(p);
-        Simulation sim(p);
-        sim.advanceTo(p[P::t_end], rec);
-        const MetricList m = rec.metrics();
-        benchmark::DoNotOptimize(m.data());
-        st = sim.stats();
-    }
+    for (auto _ : state) st = sweepCase(p);
     state.counters["steps"] = static_cast<double>(st.steps);
     state.counters["rhs_evals"] = static_cast<double>(st.rhsEvals);
     state.counters["jac_evals"] = static_cast<double>(st.jacEvals);
@@ -72,31 +86,43 @@ double cpuSeconds(const rusage& r) {
 }
 
 // The whole `heavelab-cli run --preset A3 -q` process: its user + system CPU time (rusage of
-// the child) is reported as the iteration time (manual timing), page faults as a counter.
+// the child) is the iteration time (manual timing), page faults a counter. posix_spawn (vfork
+// semantics) so that the child is not charged for copying this process's page tables, which a
+// fork would do; a shell or a job scheduler starting the CLI has a small image to copy.
 void BM_CliRunProcess_A3(benchmark::State& state) {
     const char* env = std::getenv("HEAVELAB_CLI");
     const std::string cli = env != nullptr ? env : HEAVELAB_CLI_PATH;
-    double faults = 0;
+    const Params p = presetById("A3").params;
+    posix_spawn_file_actions_t io;
+    posix_spawn_file_actions_init(&io);
+    posix_spawn_file_actions_addopen(&io, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
+    std::string a0 = cli, a1 = "run", a2 = "--preset", a3 = "A3", a4 = "-q";
+    char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
+    double faults = 0, processTotal = 0, inProcessTotal = 0;
     for (auto _ : state) {
-        const pid_t pid = fork();
-        if (pid == 0) {
-            const int null = open("/dev/null", O_WRONLY);
-            dup2(null, 1);
-            dup2(null, 2);
-            execl(cli.c_str(), cli.c_str(), "run", "--preset", "A3", "-q", static_cast<char*>(nullptr));
-            _exit(127);
-        }
+        state.PauseTiming();
+        const double t0 = threadCpuSeconds();
+        sweepCase(p);
+        inProcessTotal += threadCpuSeconds() - t0;
+        state.ResumeTiming();
+        pid_t pid = 0;
         int status = 0;
         rusage ru{};
-        if (pid < 0 || wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) ||
-            WEXITSTATUS(status) != 0) {
+        if (posix_spawn(&pid, cli.c_str(), &io, nullptr, argv, environ) != 0 ||
+            wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
             state.SkipWithError(("cannot run " + cli).c_str());
             break;
         }
         state.SetIterationTime(cpuSeconds(ru));
+        processTotal += cpuSeconds(ru);
         faults = static_cast<double>(ru.ru_minflt + ru.ru_majflt);
     }
+    posix_spawn_file_actions_destroy(&io);
+    const double n = static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
     state.counters["page_faults"] = faults;
+    state.counters["in_process_ms"] = 1e3 * inProcessTotal / n;
+    state.counters["process_over_in_process"] = inProcessTotal > 0 ? processTotal / inProcessTotal : 0;
 }
 
 // One output-interval chunk as the GUI worker advances it (cost per 5 ms of simulated time).

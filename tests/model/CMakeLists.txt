@@ -25,6 +25,7 @@ add_executable(heavelab_model_tests
   test_rig_instruments.cpp
   test_scoring.cpp
   test_exercises.cpp
+  test_solver_kernels.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)

@@ -1,0 +1,28 @@
+// Fast serial N_Vector operations for CVODE (speed only, issue 9). Debian's generic serial
+// vector spent ~45 % of a run in special-case dispatch and out-of-line helpers for our
+// 18-entry state; these are the same element-wise formulas as plain loops with the state's
+// length as a constant, in an AVX2 build chosen at run time where the CPU has it. Results are
+// bit for bit those of the stock serial N_Vector (same operations and special cases, same
+// order, no FMA); tests/model/test_solver_kernels.cpp checks that for every operation.
+#pragma once
+
+#include <sundials/sundials_nvector.h>
+
+namespace heavelab {
+
+enum class VectorKernels { kBaseline, kAvx2 };  // x86-64 baseline (SSE2) or AVX2 code
+
+bool vectorKernelsAvailable(VectorKernels k);  // compiled in and supported by this CPU
+VectorKernels bestVectorKernels();             // AVX2 where available
+const char* vectorKernelsName(VectorKernels k);
+
+// Replaces the hot operations of a serial N_Vector; clones made by CVODE inherit them.
+// Unavailable kernels fall back to the baseline ones.
+void installFastVectorOps(N_Vector v, VectorKernels k = bestVectorKernels());
+
+// w_i = 1 / (rtol |y_i| + atol), as CVODE's scalar tolerances compute it; false (w undefined)
+// when some rtol |y_i| + atol is not positive.
+bool scalarErrorWeights(N_Vector y, N_Vector w, double rtol, double atol,
+                        VectorKernels k = bestVectorKernels());
+
+}  // namespace heavelab
