@@ -26,8 +26,9 @@ std::vector<double> spacedValues(double a, double b, long n, bool log) {
     std::vector<double> v;
     for (long i = 0; i < n; ++i) {
         const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-        v.push_back(log ? std::exp(std::log(a) + f * (std::log(b) - std::log(a)))
-                        : a + f * (b - a));
+        // a (b/a)^f: one rounding in b/a, pow correctly rounded, so the decades of a decade
+        // sweep come out exact (1e3:1e5:3 gives 1e4, not 9999.999999999995)
+        v.push_back(log ? a * std::pow(b / a, f) : a + f * (b - a));
     }
     // end points exactly as typed, not as rounded by exp/log
     if (!v.empty()) v.front() = a;

@@ -19,7 +19,7 @@ TEST(SweepGrid, LinearLogAndListSpecs) {
     a = parseSweepAxis("k_bs=1e3:1e5:3:log");
     ASSERT_EQ(a.values.size(), 3u);
     EXPECT_EQ(a.values.front(), "1000");
-    EXPECT_NEAR(std::stod(a.values[1]), 1e4, 1e-8);
+    EXPECT_EQ(a.values[1], "10000");  // a decade sweep hits the decades exactly
     EXPECT_EQ(a.values.back(), "1e+05");
     a = parseSweepAxis("heave_type=regular, jonswap");
     EXPECT_EQ(a.values, (std::vector<std::string>{"regular", "jonswap"}));

@@ -153,6 +153,14 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
         const study::CaseResult lone = study::runCase(v->sweep().paramsFor(i));
         QCOMPARE(v->kpiOf(i), metricValue(lone.metrics, "bit_pp_kN"));
     }
+    // a log-spaced sweep is drawn on a log axis: the geometric mean of two neighbouring
+    // values sits halfway between them
+    ChartWidget* chart = v->lineChart();
+    QVERIFY(chart->timeAxisLog());
+    const double v0 = std::stod(v->sweep().axes[0].values[0]), v1 = std::stod(v->sweep().axes[0].values[1]);
+    const double x0 = chart->xOfTime(v0), x1 = chart->xOfTime(v1), xm = chart->xOfTime(std::sqrt(v0 * v1));
+    QVERIFY2(x1 - x0 > 5.0, qPrintable(QStringLiteral("%1 %2").arg(x0).arg(x1)));
+    QVERIFY2(std::abs(xm - 0.5 * (x0 + x1)) < 0.5, qPrintable(QStringLiteral("%1 %2 %3").arg(x0).arg(xm).arg(x1)));
     // the partial CSV holds the finished cases only
     QCOMPARE(v->csvText().count(QLatin1Char('\n')), static_cast<qsizetype>(n + 1));
     // a 1-D sweep of k6 (not a sea key) loads a case as a new lane

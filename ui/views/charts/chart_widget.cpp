@@ -68,6 +68,43 @@ void setNiceAxis(QCategoryAxis* axis, const NiceRange& r) {
     axis->setRange(r.lo, r.hi);
 }
 
+// A logarithmic horizontal axis drawn as a category axis over log10(t): labels at 1-2-5 (or
+// 1..9 within a decade) times powers of ten, or at the linear nice ticks when the range is too
+// narrow for three of those. Qt's QLogValueAxis labels powers of ten only, i.e. often nothing.
+void setLogAxis(QCategoryAxis* axis, double t0, double t1) {
+    for (const QString& label : axis->categoriesLabels()) axis->remove(label);
+    const double decades = std::log10(t1 / t0);
+    std::vector<double> ticks;
+    const std::vector<double> mantissas = decades >= 3   ? std::vector<double>{1}
+                                          : decades >= 1 ? std::vector<double>{1, 2, 5}
+                                                         : std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9};
+    for (int e = static_cast<int>(std::floor(std::log10(t0))); e <= static_cast<int>(std::ceil(std::log10(t1))); ++e)
+        for (double m : mantissas) {
+            const double v = m * std::pow(10.0, e);
+            if (v >= t0 * (1 - 1e-12) && v <= t1 * (1 + 1e-12)) ticks.push_back(v);
+        }
+    if (ticks.size() < 3) {
+        ticks.clear();
+        const NiceRange r = niceRange(t0, t1, 6, 0.0);
+        for (double v = r.lo; v <= r.hi + 1e-9 * r.step; v += r.step)
+            if (v >= t0 * (1 - 1e-12) && v <= t1 * (1 + 1e-12)) ticks.push_back(v);
+    }
+    axis->setStartValue(std::log10(t0) - 1.0);
+    // one notation for all labels: plain numbers within 1e-3 .. 1e5, else "2e6", "5e-5"
+    const bool plain = ticks.front() >= 1e-3 && ticks.back() < 1e5;
+    for (double v : ticks) {
+        QString label;
+        if (plain) {
+            label = QString::number(v, 'g', 6);
+        } else {
+            const int e = static_cast<int>(std::floor(std::log10(v) + 1e-9));
+            label = QStringLiteral("%1e%2").arg(QString::number(v / std::pow(10.0, e), 'g', 6)).arg(e);
+        }
+        axis->append(label, std::log10(v));
+    }
+    axis->setRange(std::log10(t0), std::log10(t1));
+}
+
 class View final : public QChartView {
 public:
     View(QChart* chart, ChartWidget* owner) : QChartView(chart), owner_(owner) {
@@ -138,7 +175,21 @@ private:
 struct ChartWidget::Impl {
     QChart* chart = nullptr;
     View* view = nullptr;
-    QValueAxis* x = nullptr;
+    QValueAxis* x = nullptr;       // the horizontal axis: linear (time, most sweeps) ...
+    QCategoryAxis* xLog = nullptr;  // ... or over log10(t) (log sweeps), whichever is attached
+    bool logX = false;
+    QAbstractAxis* xAxis() const { return logX ? static_cast<QAbstractAxis*>(xLog) : x; }
+    // caller's t <-> the attached axis's value
+    double toAxis(double t) const { return logX ? std::log10(t) : t; }
+    double fromAxis(double v) const { return logX ? std::pow(10.0, v) : v; }
+    QList<QPointF> toAxis(const QList<QPointF>& points) const {
+        if (!logX) return points;
+        QList<QPointF> out;
+        out.reserve(points.size());
+        for (const QPointF& p : points)
+            if (p.x() > 0.0) out.append(QPointF(std::log10(p.x()), p.y()));
+        return out;
+    }
     std::array<QCategoryAxis*, 2> y{};
     std::array<NiceRange, 2> yRange{};
     QLineSeries* anchor = nullptr;  // invisible, always attached: value <-> position mapping
@@ -164,7 +215,7 @@ struct ChartWidget::Impl {
     }
     void placeOverlays() {
         const QRectF area = chart->plotArea();
-        auto xOf = [&](double t) { return chart->mapToPosition(QPointF(t, 0), anchor).x(); };
+        auto xOf = [&](double t) { return chart->mapToPosition(QPointF(toAxis(t), 0), anchor).x(); };
         if (std::isfinite(cursorT) && cursorT >= t0 && cursorT <= t1) {
             const double cx = xOf(cursorT);
             cursor->setLine(cx, area.top(), cx, area.bottom());
@@ -218,6 +269,8 @@ ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique
     legend->setBackgroundVisible(false);
 
     d_->x = makeAxis<QValueAxis>(true);
+    d_->xLog = makeAxis<QCategoryAxis>(true);
+    d_->xLog->setParent(this);  // owned here while it is not the chart's
     c->addAxis(d_->x, Qt::AlignBottom);
     for (int a = 0; a < 2; ++a) {
         d_->y[static_cast<std::size_t>(a)] = makeAxis<QCategoryAxis>(a == 0);
@@ -281,7 +334,7 @@ void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<Sc
         pen.setStyle(l.style);
         s->setPen(pen);
         d_->chart->addSeries(s);
-        s->attachAxis(d_->x);
+        s->attachAxis(d_->xAxis());
         s->attachAxis(d_->y[l.axis == 1 ? 1 : 0]);
         d_->lines.push_back(s);
     }
@@ -294,7 +347,7 @@ void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<Sc
         s->setColor(st.color);
         s->setBorderColor(st.color.darker(140));
         d_->chart->addSeries(s);
-        s->attachAxis(d_->x);
+        s->attachAxis(d_->xAxis());
         s->attachAxis(d_->y[st.axis == 1 ? 1 : 0]);
         d_->scatters.push_back(s);
     }
@@ -302,17 +355,20 @@ void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<Sc
 
 void ChartWidget::setLinePoints(int line, const QList<QPointF>& points) {
     if (line >= 0 && line < static_cast<int>(d_->lines.size()))
-        d_->lines[static_cast<std::size_t>(line)]->replace(points);  // one replace per refresh
+        d_->lines[static_cast<std::size_t>(line)]->replace(d_->toAxis(points));  // one replace per refresh
 }
 
 QList<QPointF> ChartWidget::linePoints(int line) const {
     if (line < 0 || line >= static_cast<int>(d_->lines.size())) return {};
-    return d_->lines[static_cast<std::size_t>(line)]->points();
+    QList<QPointF> pts = d_->lines[static_cast<std::size_t>(line)]->points();
+    if (d_->logX)
+        for (QPointF& p : pts) p.setX(d_->fromAxis(p.x()));
+    return pts;
 }
 
 void ChartWidget::setScatterPoints(int scatter, const QList<QPointF>& points) {
     if (scatter >= 0 && scatter < static_cast<int>(d_->scatters.size()))
-        d_->scatters[static_cast<std::size_t>(scatter)]->replace(points);
+        d_->scatters[static_cast<std::size_t>(scatter)]->replace(d_->toAxis(points));
 }
 
 int ChartWidget::lineCount() const { return static_cast<int>(d_->lines.size()); }
@@ -322,6 +378,11 @@ void ChartWidget::setTimeRange(double t0, double t1) {
     d_->t1 = t1;
     // Qt Charts re-maps every attached series on each axis change: callers empty the line
     // series first (setLinePoints after), so the change is cheap
+    if (d_->logX) {
+        if (t0 > 0.0 && t1 > t0) setLogAxis(d_->xLog, t0, t1);  // a log axis has no range <= 0
+        d_->placeOverlays();
+        return;
+    }
     const NiceRange nr = niceRange(t0, t1, 10, 0.0);
     d_->x->setRange(t0, t1);
     if (nr.step != d_->lastStep) {
@@ -335,10 +396,41 @@ void ChartWidget::setTimeRange(double t0, double t1) {
 void ChartWidget::setTimeAxisLabels(bool visible, const QString& title) {
     const bool changed = visible != d_->timeLabels;
     d_->timeLabels = visible;
-    d_->x->setLabelsVisible(visible);
-    d_->x->setTitleText(title);
-    d_->x->setTitleVisible(visible && !title.isEmpty());
+    for (QAbstractAxis* a : {static_cast<QAbstractAxis*>(d_->x), static_cast<QAbstractAxis*>(d_->xLog)}) {
+        a->setLabelsVisible(visible);
+        a->setTitleText(title);
+        a->setTitleVisible(visible && !title.isEmpty());
+    }
     if (changed) d_->relayout();
+}
+
+bool ChartWidget::timeAxisLog() const { return d_->logX; }
+
+void ChartWidget::setTimeAxisLog(bool log) {
+    if (log == d_->logX) return;
+    // the series hold axis values: take them back to t before the switch
+    std::vector<QList<QPointF>> linePts, scatterPts;
+    auto realPoints = [this](const QXYSeries* series) {
+        QList<QPointF> pts = series->points();
+        for (QPointF& p : pts) p.setX(d_->fromAxis(p.x()));
+        return pts;
+    };
+    for (const QLineSeries* l : d_->lines) linePts.push_back(realPoints(l));
+    for (const QScatterSeries* sc : d_->scatters) scatterPts.push_back(realPoints(sc));
+    QAbstractAxis* from = d_->xAxis();
+    d_->logX = log;
+    QAbstractAxis* to = d_->xAxis();
+    QList<QAbstractSeries*> attached = d_->chart->series();
+    for (QAbstractSeries* s : attached) s->detachAxis(from);
+    d_->chart->removeAxis(from);  // ownership back to us
+    from->setParent(this);
+    d_->chart->addAxis(to, Qt::AlignBottom);
+    for (QAbstractSeries* s : attached) s->attachAxis(to);
+    for (std::size_t i = 0; i < d_->lines.size(); ++i) d_->lines[i]->replace(d_->toAxis(linePts[i]));
+    for (std::size_t i = 0; i < d_->scatters.size(); ++i) d_->scatters[i]->replace(d_->toAxis(scatterPts[i]));
+    d_->lastStep = -1;
+    setTimeRange(d_->t0, d_->t1);
+    d_->relayout();
 }
 
 void ChartWidget::setYAxis(int axis, const NiceRange& range, const QString& title) {
@@ -359,7 +451,7 @@ void ChartWidget::setYAxis(int axis, const NiceRange& range, const QString& titl
 NiceRange ChartWidget::yRange(int axis) const { return d_->yRange[axis == 1 ? 1 : 0]; }
 
 QString ChartWidget::axisTitle(int axis) const {
-    if (axis == 2) return d_->x->titleText();
+    if (axis == 2) return d_->xAxis()->titleText();
     const QCategoryAxis* a = d_->y[axis == 1 ? 1 : 0];
     return a->isVisible() ? a->titleText() : QString();
 }
@@ -370,11 +462,11 @@ QRectF ChartWidget::plotArea() const {
 
 double ChartWidget::timeAtX(double x) const {
     const QPointF scene = d_->view->mapToScene(QPoint(static_cast<int>(x - d_->view->pos().x()), 0));
-    return d_->chart->mapToValue(d_->chart->mapFromScene(scene), d_->anchor).x();
+    return d_->fromAxis(d_->chart->mapToValue(d_->chart->mapFromScene(scene), d_->anchor).x());
 }
 
 double ChartWidget::xOfTime(double t) const {
-    return d_->chart->mapToPosition(QPointF(t, 0), d_->anchor).x() + d_->view->pos().x();
+    return d_->chart->mapToPosition(QPointF(d_->toAxis(t), 0), d_->anchor).x() + d_->view->pos().x();
 }
 
 void ChartWidget::setExerciseLines(const std::vector<std::pair<double, QString>>& lines) {

@@ -62,6 +62,11 @@ public:
 
     void setTimeRange(double t0, double t1);
     void setTimeAxisLabels(bool visible, const QString& title);
+    // A logarithmic horizontal axis (labels at 1-2-5 x 10^k; the range and the points' x must
+    // then be positive, points at x <= 0 are not drawn), e.g. for a log-spaced sweep; false =
+    // the linear one. Points, time range, cursor and hover stay in the caller's units.
+    void setTimeAxisLog(bool log);
+    bool timeAxisLog() const;
     // axis 0 left, 1 right; an axis without title is hidden.
     void setYAxis(int axis, const NiceRange& range, const QString& title);
     NiceRange yRange(int axis) const;

@@ -234,6 +234,7 @@ bool SweepView::start() {
         s.axes = std::move(axes);
         study::checkSweep(s, "sweep");
         sweep_ = std::move(s);
+        logX_ = axis_[0].log->isChecked();  // the line plot's x axis, as this run was spaced
     } catch (const std::exception& e) {
         error_ = shortMessage(e.what());
         setStatus(error_);
@@ -306,7 +307,8 @@ void SweepView::rebuildPlot() {
         const auto& vals = sweep_.axes[0].values;
         const double a = std::stod(vals.front()), b = std::stod(vals.back());
         const double lo = std::min(a, b), hi = std::max(a, b);
-        line_->setTimeRange(lo, hi > lo ? hi : lo + 1);
+        line_->setTimeAxisLog(logX_ && lo > 0.0);
+        line_->setTimeRange(lo, hi > lo ? hi : (logX_ && lo > 0.0 ? 10.0 * lo : lo + 1));
         line_->setTimeAxisLabels(true, QStringLiteral("%1 [%2]").arg(qstr(sweep_.axes[0].spec->key), qstr(sweep_.axes[0].spec->unit)));
         stack_->setCurrentWidget(line_);
     }
@@ -349,8 +351,10 @@ std::optional<std::size_t> SweepView::caseOfHover(double x) const {
     if (sweep_.axes.size() != 1 || results_.empty()) return std::nullopt;
     std::size_t best = 0;
     double d = 1e300;
+    const bool logDistance = logX_ && x > 0.0;  // nearest as the axis shows it
     for (std::size_t i = 0; i < sweep_.axes[0].values.size(); ++i) {
-        const double di = std::abs(std::stod(sweep_.axes[0].values[i]) - x);
+        const double v = std::stod(sweep_.axes[0].values[i]);
+        const double di = logDistance && v > 0.0 ? std::abs(std::log(v / x)) : std::abs(v - x);
         if (di < d) d = di, best = i;
     }
     return best;

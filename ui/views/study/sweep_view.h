@@ -110,6 +110,7 @@ private:
     Source source_;
     Scenario base_;
     study::Sweep sweep_;
+    bool logX_ = false;  // parameter 1 log-spaced: the line plot has a log x axis
     std::vector<std::optional<study::SweepCaseResult>> results_;
     QString kpi_ = QStringLiteral("bit_pp_kN");
     unsigned jobs_;
