@@ -18,8 +18,6 @@ using K = ParamKind;
 using G = ParamGroup;
 using S = SliderScale;
 
-constexpr double kInf = 1e300;
-
 // clang-format off
 constexpr std::array<ParamSpec, kParamCount> kTable{{
     // ---- 7.1 environment, well and drill string

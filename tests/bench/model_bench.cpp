@@ -5,8 +5,8 @@
 // time of the process, target <= 60 ms) and the whole `heavelab-cli run --preset A3` process
 // (posix_spawn, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the
 // in-process case). Each iteration of the latter also runs the in-process case right before
-// the process, so the counter in_process_ms and the ratio process_over_in_process compare the
-// two under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
+// the process, so the counter in_process_ms and the ratio process_over_in_process (median of
+// the pairs) compare the two under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
 // tree's app/heavelab-cli).
 // Issue 8: the small-signal model and its frequency response for one lane (model built from the
 // parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "model/frequency_response.h"
 #include "model/linear_model.h"
@@ -99,12 +100,14 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
     posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
     std::string a0 = cli, a1 = "run", a2 = "--preset", a3 = "A3", a4 = "-q";
     char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
-    double faults = 0, processTotal = 0, inProcessTotal = 0;
+    double faults = 0, inProcessTotal = 0;
+    std::vector<double> ratios;  // process / in-process, one per adjacent pair
     for (auto _ : state) {
         state.PauseTiming();
         const double t0 = threadCpuSeconds();
         sweepCase(p);
-        inProcessTotal += threadCpuSeconds() - t0;
+        const double inProcess = threadCpuSeconds() - t0;
+        inProcessTotal += inProcess;
         state.ResumeTiming();
         pid_t pid = 0;
         int status = 0;
@@ -115,14 +118,17 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
             break;
         }
         state.SetIterationTime(cpuSeconds(ru));
-        processTotal += cpuSeconds(ru);
+        ratios.push_back(cpuSeconds(ru) / inProcess);
         faults = static_cast<double>(ru.ru_minflt + ru.ru_majflt);
     }
     posix_spawn_file_actions_destroy(&io);
     const double n = static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
     state.counters["page_faults"] = faults;
     state.counters["in_process_ms"] = 1e3 * inProcessTotal / n;
-    state.counters["process_over_in_process"] = inProcessTotal > 0 ? processTotal / inProcessTotal : 0;
+    // the median of the pairs: a pair is measured within ~0.15 s, so a change of the machine's
+    // load (other VMs on the host) moves few pairs, whereas it would move a ratio of totals
+    std::sort(ratios.begin(), ratios.end());
+    state.counters["process_over_in_process"] = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
 }
 
 // One output-interval chunk as the GUI worker advances it (cost per 5 ms of simulated time).
