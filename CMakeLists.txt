@@ -32,7 +32,23 @@ if(HEAVELAB_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Debian's SUNDIALS is compiled without optimisation (tools/build-sundials.sh says why); the
+# optimised CVODE that script builds into .deps/ is preferred when it is there (same version,
+# same results, ~30 % faster runs).
+option(HEAVELAB_OPTIMISED_SUNDIALS "Use the CVODE built by tools/build-sundials.sh if present" ON)
+file(GLOB _heavelab_sundials_dirs LIST_DIRECTORIES true
+     "${CMAKE_CURRENT_SOURCE_DIR}/.deps/sundials-*/lib/cmake/sundials")
+if(HEAVELAB_OPTIMISED_SUNDIALS AND _heavelab_sundials_dirs)
+  list(GET _heavelab_sundials_dirs 0 _heavelab_sundials_dir)
+  set(SUNDIALS_DIR "${_heavelab_sundials_dir}" CACHE PATH "SUNDIALS CMake package directory" FORCE)
+endif()
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense)
+if(SUNDIALS_DIR MATCHES "/\\.deps/")
+  message(STATUS "SUNDIALS: optimised build in ${SUNDIALS_DIR}")
+else()
+  message(WARNING "SUNDIALS: ${SUNDIALS_DIR} (Debian's, built without optimisation: runs ~30 % "
+                  "slower, same results); tools/build-sundials.sh builds an optimised CVODE")
+endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 

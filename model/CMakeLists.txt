@@ -48,8 +48,9 @@ if(TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static AND
   set(HEAVELAB_SUNDIALS SUNDIALS::cvode_static SUNDIALS::nvecserial_static
       SUNDIALS::sunmatrixdense_static)
 endif()
+# PUBLIC: code that calls SUNDIALS itself (tests/model/test_solver_kernels.cpp) gets the headers
+# of the library that is linked, not whichever /usr/include has
 target_link_libraries(heavelab_model
-  PUBLIC Eigen3::Eigen
-  PRIVATE ${HEAVELAB_SUNDIALS}
-          nlohmann_json::nlohmann_json heavelab_preset_data)
+  PUBLIC Eigen3::Eigen ${HEAVELAB_SUNDIALS}
+  PRIVATE nlohmann_json::nlohmann_json heavelab_preset_data)
 heavelab_warnings(heavelab_model)

@@ -29,3 +29,4 @@ if ((${#missing[@]} + ${#missingLean[@]})); then
       "${missingLean[@]}" >/dev/null
   fi
 fi
+bash "$(dirname "$0")/build-sundials.sh"
