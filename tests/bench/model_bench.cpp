@@ -5,14 +5,16 @@
 // time of the process, target <= 60 ms) and the whole `heavelab-cli run --preset A3` process
 // (posix_spawn, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the
 // in-process case). Each iteration of the latter also runs the in-process case right before
-// the process, so the counter in_process_ms and the ratio process_over_in_process (median of
-// the pairs) compare the two under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
+// the process, so the counter in_process_ms and the ratios process_over_in_process (median of
+// the pairs) and min_process_over_min_in_process (of the fastest of each) compare the two
+// under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
 // tree's app/heavelab-cli).
 // Issue 8: the small-signal model and its frequency response for one lane (model built from the
 // parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -100,7 +102,15 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
     posix_spawn_file_actions_addopen(&io, 2, "/dev/null", O_WRONLY, 0);
     std::string a0 = cli, a1 = "run", a2 = "--preset", a3 = "A3", a4 = "-q";
     char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), a4.data(), nullptr};
+    // both on one CPU (the child inherits the mask): the two vCPUs of a VM can run at
+    // different speeds, depending on what else their host cores run
+    cpu_set_t saved, one;
+    sched_getaffinity(0, sizeof saved, &saved);
+    CPU_ZERO(&one);
+    CPU_SET(std::max(0, sched_getcpu()), &one);
+    sched_setaffinity(0, sizeof one, &one);
     double faults = 0, inProcessTotal = 0;
+    double inProcessMin = 1e300, processMin = 1e300;
     std::vector<double> ratios;  // process / in-process, one per adjacent pair
     for (auto _ : state) {
         state.PauseTiming();
@@ -108,6 +118,7 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
         sweepCase(p);
         const double inProcess = threadCpuSeconds() - t0;
         inProcessTotal += inProcess;
+        inProcessMin = std::min(inProcessMin, inProcess);
         state.ResumeTiming();
         pid_t pid = 0;
         int status = 0;
@@ -119,9 +130,11 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
         }
         state.SetIterationTime(cpuSeconds(ru));
         ratios.push_back(cpuSeconds(ru) / inProcess);
+        processMin = std::min(processMin, cpuSeconds(ru));
         faults = static_cast<double>(ru.ru_minflt + ru.ru_majflt);
     }
     posix_spawn_file_actions_destroy(&io);
+    sched_setaffinity(0, sizeof saved, &saved);
     const double n = static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
     state.counters["page_faults"] = faults;
     state.counters["in_process_ms"] = 1e3 * inProcessTotal / n;
@@ -129,6 +142,8 @@ void BM_CliRunProcess_A3(benchmark::State& state) {
     // load (other VMs on the host) moves few pairs, whereas it would move a ratio of totals
     std::sort(ratios.begin(), ratios.end());
     state.counters["process_over_in_process"] = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
+    // and of the fastest of each: the other VMs on a host only ever add time
+    state.counters["min_process_over_min_in_process"] = ratios.empty() ? 0.0 : processMin / inProcessMin;
 }
 
 // One output-interval chunk as the GUI worker advances it (cost per 5 ms of simulated time).
@@ -177,7 +192,7 @@ BENCHMARK(BM_Run300s_A1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportA
 BENCHMARK(BM_Run300s_A3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_Run300s_I1)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_SweepCase300s_A3)->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true)->MeasureProcessCPUTime();
-BENCHMARK(BM_CliRunProcess_A3)->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(9)->ReportAggregatesOnly(true)->UseManualTime();
+BENCHMARK(BM_CliRunProcess_A3)->Unit(benchmark::kMillisecond)->Iterations(9)->Repetitions(5)->ReportAggregatesOnly(true)->UseManualTime();
 BENCHMARK(BM_AdvanceChunk_A3)->Unit(benchmark::kMicrosecond)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 
 BENCHMARK_MAIN();
