@@ -36,6 +36,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # optimised CVODE that script builds into .deps/ is preferred when it is there (same version,
 # same results, ~30 % faster runs).
 option(HEAVELAB_OPTIMISED_SUNDIALS "Use the CVODE built by tools/build-sundials.sh if present" ON)
+if(SUNDIALS_DIR MATCHES "/\\.deps/" AND NOT EXISTS "${SUNDIALS_DIR}/SUNDIALSConfig.cmake")
+  unset(SUNDIALS_DIR CACHE)  # .deps/ was removed since: back to searching
+endif()
 file(GLOB _heavelab_sundials_dirs LIST_DIRECTORIES true
      "${CMAKE_CURRENT_SOURCE_DIR}/.deps/sundials-*/lib/cmake/sundials")
 if(HEAVELAB_OPTIMISED_SUNDIALS AND _heavelab_sundials_dirs)
