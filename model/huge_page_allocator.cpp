@@ -1,6 +1,7 @@
 // Large blocks for HugePageAllocator; see huge_page_allocator.h (no equations).
 #include "huge_page_allocator.h"
 
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <vector>
@@ -8,6 +9,22 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+
+namespace heavelab {
+namespace {
+std::atomic<LargeBlockSource> source{LargeBlockSource::kMappings};
+std::atomic<bool> largeBlockMade{false};
+}  // namespace
+
+bool setLargeBlockSource(LargeBlockSource s) {
+    if (largeBlockMade.load()) return s == source.load();
+    source.store(s);
+    return true;
+}
+
+LargeBlockSource largeBlockSource() { return source.load(); }
+
+}  // namespace heavelab
 
 namespace heavelab::detail {
 namespace {
@@ -62,6 +79,9 @@ void* mapAligned(std::size_t bytes) {
 }  // namespace
 
 void* allocateLarge(std::size_t bytes) {
+    largeBlockMade.store(true);
+    if (source.load(std::memory_order_relaxed) == LargeBlockSource::kHeap)
+        return ::operator new(bytes, std::nothrow);
     const std::size_t size = roundUp(bytes);
     auto& blocks = cache.blocks;
     for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -75,6 +95,10 @@ void* allocateLarge(std::size_t bytes) {
 }
 
 void deallocateLarge(void* p, std::size_t bytes) {
+    if (source.load(std::memory_order_relaxed) == LargeBlockSource::kHeap) {
+        ::operator delete(p);
+        return;
+    }
     const std::size_t size = roundUp(bytes);
     auto& blocks = cache.blocks;
     if (blocks.size() < kMaxCached) {

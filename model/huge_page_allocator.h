@@ -5,6 +5,9 @@
 // mappings advised as transparent huge pages (one fault per 2 MB where the kernel offers them;
 // plain pages elsewhere), and freed blocks are kept per thread for the next run, so a sweep
 // reuses memory that is already mapped. Smaller blocks go to operator new.
+// A process whose malloc heap is itself on huge pages (heavelab-cli, app/cli/huge_page_heap.h)
+// takes its large blocks from the heap instead: each mapping of their own would cost it one more
+// 2 MB page to fault and clear, where the heap's pages hold several blocks.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +20,15 @@ void* allocateLarge(std::size_t bytes);           // nullptr on failure
 void deallocateLarge(void* p, std::size_t bytes);
 inline constexpr std::size_t kLargeBlockBytes = std::size_t{256} << 10;
 }  // namespace detail
+
+enum class LargeBlockSource {
+    kMappings,  // default: 2 MB-aligned mappings advised as huge pages, kept per thread
+    kHeap,      // operator new (for a process that has put its heap on huge pages)
+};
+// Process-wide, set once at start-up: false (nothing changed) once a large block exists, since
+// a block must go back where it came from.
+bool setLargeBlockSource(LargeBlockSource source);
+LargeBlockSource largeBlockSource();
 
 template <class T>
 struct HugePageAllocator {

@@ -86,6 +86,9 @@ private:
     std::vector<std::complex<double>, HugePageAllocator<std::complex<double>>> spec_;
 };
 
+// Most samples a recorder reserves up front (address space only; see the constructor).
+constexpr std::size_t kReservedSamples = std::size_t{1} << 20;
+
 // Samples -> index k with t_k = k dt; robust to t/dt landing a hair below an integer.
 long ceilIndex(double t, double dt) { return static_cast<long>(std::ceil(t / dt - 1e-9)); }
 
@@ -208,7 +211,7 @@ MetricsRecorder::MetricsRecorder(const Params& p)
             " the metrics can keep; raise t_win0 or dt_out, or shorten t_end");
     // reserved up front (address space only: pages are touched as samples arrive), capped so
     // a long window that stops early never holds the whole
-    const auto reserve = static_cast<std::size_t>(std::min(n, 1L << 20));
+    const auto reserve = std::min(static_cast<std::size_t>(n), kReservedSamples);
     cols_.bit.reserve(reserve);
     cols_.rope.reserve(reserve);
 }
@@ -226,6 +229,14 @@ void MetricsRecorder::onSample(const Sample& sample) {
     // samples arrive on the grid in order; index them rather than compare float times
     const long k = std::lround(sample.t / dtOut_);
     if (k >= win_.k0 && k < win_.k1) cols_.add(toMetricSample(sample.s));
+}
+
+std::size_t MetricsRecorder::peakBytes() const {
+    const auto n = static_cast<std::size_t>(std::max(0L, win_.k1 - win_.k0));
+    std::size_t capacity = std::min<std::size_t>(n, kReservedSamples);
+    while (capacity < n) capacity *= 2;  // libstdc++'s vector growth beyond the reserve
+    const std::size_t hfRms = n % 4 == 0 ? 28 * n : 48 * n;  // bytes per sample, see the header
+    return 2 * sizeof(double) * capacity + hfRms;
 }
 
 MetricList MetricsRecorder::metrics() const {

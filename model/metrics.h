@@ -71,6 +71,11 @@ public:
     // Every value NaN (JSON null) when the window is empty: no made-up numbers.
     MetricList metrics() const;
     std::size_t count() const { return cols_.bit.size(); }
+    // Bytes of the large blocks this recorder and its metrics() hold at their peak: the two
+    // columns' capacity, and for the HF RMS the centred copy, the half spectrum and Eigen's FFT
+    // tables (kissfft: n/2 + n/4 complex twiddles for n a multiple of 4; n twiddles and an n-long
+    // buffer otherwise). For prefaulting memory in bulk (heavelab-cli run; speed only).
+    std::size_t peakBytes() const;
     // The window [k0, k1) has no sample (e.g. dt_out as long as the run); metrics() are NaN.
     bool windowEmpty() const { return win_.k1 <= win_.k0; }
     // One sentence for a warning when windowEmpty(), naming t_win0, t_end and dt_out.

@@ -50,3 +50,9 @@ target_link_libraries(heavelab_long_run_tests PRIVATE heavelab_model GTest::gtes
 heavelab_warnings(heavelab_long_run_tests)
 add_test(NAME long_run_drift COMMAND heavelab_long_run_tests)
 set_tests_properties(long_run_drift PROPERTIES LABELS "slow" TIMEOUT 600)
+
+# the memory estimate behind heavelab-cli's prefaulting, against every operator new counted
+add_executable(heavelab_metrics_memory_tests test_metrics_memory.cpp)
+target_link_libraries(heavelab_metrics_memory_tests PRIVATE heavelab_model GTest::gtest_main)
+heavelab_warnings(heavelab_metrics_memory_tests)
+gtest_discover_tests(heavelab_metrics_memory_tests PROPERTIES LABELS unit TIMEOUT 120)
