@@ -7,22 +7,10 @@
 
 #include "model/huge_page_allocator.h"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
-#define HEAVELAB_SANITIZED_MALLOC 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define HEAVELAB_SANITIZED_MALLOC 1
-#endif
-
-#if defined(__linux__) && defined(__GLIBC__) && !defined(HEAVELAB_SANITIZED_MALLOC)
-#if __GLIBC_PREREQ(2, 33)
-#define HEAVELAB_HUGE_PAGE_HEAP 1
+#if defined(HEAVELAB_HUGE_PAGE_HEAP)
 #include <malloc.h>
 #include <sys/mman.h>
 #include <unistd.h>
-#endif
 #endif
 
 namespace heavelab::cli {

@@ -3,10 +3,11 @@
 // A fresh process pays a page fault for each 4 kB it touches first; on the virtual machines
 // measured, ~12 us each. A `run --preset A3` touched ~150 pages of fresh heap and fresh
 // mappings for the HF RMS's FFT tables (Eigen allocates them itself, 480 kB) and the solver's
-// memory: ~2 ms of a ~46 ms process, against none in a sweep, where the memory is reused. Put on
+// memory: ~2-3 ms of a ~46 ms process, against none in a sweep, where the memory is reused. Put on
 // huge pages, these are one or two faults of a 2 MB page each (~60-150 us with the clearing).
 //
-// putHeapOnHugePages(), called first thing in main():
+// putHeapOnHugePages(), called first thing in main(), on the main thread before any other thread
+// exists (it records the range once; prefaultHeap only reads it):
 //   - raises malloc's mmap threshold to 32 MB, so that blocks up to that size (the FFT tables,
 //     the metric window) come from the heap rather than from fresh mappings;
 //   - raises the trim threshold, so that the heap keeps what it grew;
@@ -22,8 +23,30 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>  // defines __GLIBC__ (features.h)
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#define HEAVELAB_SANITIZED_MALLOC 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define HEAVELAB_SANITIZED_MALLOC 1
+#endif
+#if defined(__linux__) && defined(__GLIBC__) && !defined(HEAVELAB_SANITIZED_MALLOC)
+#if __GLIBC_PREREQ(2, 33)
+#define HEAVELAB_HUGE_PAGE_HEAP 1
+#endif
+#endif
 
 namespace heavelab::cli {
+
+// Whether this build does it at all (glibc >= 2.33 on Linux, no sanitizer allocator).
+#if defined(HEAVELAB_HUGE_PAGE_HEAP)
+inline constexpr bool kHugePageHeapBuilt = true;
+#else
+inline constexpr bool kHugePageHeapBuilt = false;
+#endif
 
 struct HugePageHeap {
     void* begin = nullptr;  // 2 MB-aligned start of the advised range (nullptr: not done)

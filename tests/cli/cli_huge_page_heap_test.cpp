@@ -27,11 +27,15 @@ constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
 void* (*volatile allocate)(std::size_t) = std::malloc;
 void (*volatile release)(void*) = std::free;
 
-HugePageHeap heapOrSkip() {
+// Where the build does it, it must succeed (a failure would silently cost the speed); where
+// it does not (the sanitizers' allocator, no glibc), it must do nothing.
+HugePageHeap heapChecked() {
     const HugePageHeap h = putHeapOnHugePages();
-#if defined(__SANITIZE_ADDRESS__) || !defined(__GLIBC__) || !defined(__linux__)
-    EXPECT_EQ(h.begin, nullptr);  // the sanitizers' allocator, or no glibc: nothing is done
-#endif
+    if (heavelab::cli::kHugePageHeapBuilt) {
+        EXPECT_NE(h.begin, nullptr);
+    } else {
+        EXPECT_EQ(h.begin, nullptr);
+    }
     return h;
 }
 
@@ -77,8 +81,9 @@ long minorFaults() {
 }
 
 TEST(HugePageHeap, TheNextLargeBlockStartsTheAdvisedRangeOnA2MbBoundary) {
-    const HugePageHeap h = heapOrSkip();
-    if (h.begin == nullptr) GTEST_SKIP() << "not done on this platform or build";
+    const HugePageHeap h = heapChecked();
+    if (!heavelab::cli::kHugePageHeapBuilt) GTEST_SKIP() << "not built for this platform";
+    if (h.begin == nullptr) return;  // failed above
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(h.begin) % kHuge, 0u);
     EXPECT_EQ(h.bytes, heavelab::cli::kAdvisedBytes);
     // 300 kB is above glibc's default mmap threshold (128 kB): it comes from the heap only
@@ -99,8 +104,9 @@ TEST(HugePageHeap, TheNextLargeBlockStartsTheAdvisedRangeOnA2MbBoundary) {
 }
 
 TEST(HugePageHeap, LargeBlocksOfTheModelComeFromTheHeapAndStayThere) {
-    const HugePageHeap h = heapOrSkip();
-    if (h.begin == nullptr) GTEST_SKIP() << "not done on this platform or build";
+    const HugePageHeap h = heapChecked();
+    if (!heavelab::cli::kHugePageHeapBuilt) GTEST_SKIP() << "not built for this platform";
+    if (h.begin == nullptr) return;  // failed above
     EXPECT_EQ(heavelab::largeBlockSource(), LargeBlockSource::kHeap);
     {
         // a 300 s run's metric column: 40 000 samples, 320 kB
@@ -118,8 +124,9 @@ TEST(HugePageHeap, LargeBlocksOfTheModelComeFromTheHeapAndStayThere) {
 // The point of it all: where the kernel grants the huge page, touching 2 MB of the range costs
 // a fault or two instead of 512. Skipped where it fell back to 4 kB pages (a fragmented host).
 TEST(HugePageHeap, Touching2MbOfTheRangeCostsAFewFaultsWhereAHugePageIsGranted) {
-    const HugePageHeap h = heapOrSkip();
-    if (h.begin == nullptr) GTEST_SKIP() << "not done on this platform or build";
+    const HugePageHeap h = heapChecked();
+    if (!heavelab::cli::kHugePageHeapBuilt) GTEST_SKIP() << "not built for this platform";
+    if (h.begin == nullptr) return;  // failed above
     auto* p = static_cast<volatile char*>(allocate(kHuge));  // [begin, begin + 2 MB)
     ASSERT_EQ(const_cast<char*>(p), h.begin);
     const long faultsBefore = minorFaults();
