@@ -89,6 +89,9 @@ private:
 // Most samples a recorder reserves up front (address space only; see the constructor).
 constexpr std::size_t kReservedSamples = std::size_t{1} << 20;
 
+// Samples in a window [k0, k1) (none when k1 <= k0).
+long samplesIn(const MetricWindow& w) { return std::max(0L, w.k1 - w.k0); }
+
 // Samples -> index k with t_k = k dt; robust to t/dt landing a hair below an integer.
 long ceilIndex(double t, double dt) { return static_cast<long>(std::ceil(t / dt - 1e-9)); }
 
@@ -202,7 +205,7 @@ MetricsRecorder::MetricsRecorder(const Params& p)
       dtOut_(p[P::dt_out]),
       fHf_(p[P::f_hf]),
       withSub_(p.flag(P::sub_on)) {
-    const long n = std::max(0L, win_.k1 - win_.k0);
+    const long n = samplesIn(win_);
     if (n > kMaxMetricSamples)
         throw std::invalid_argument(
             "the metric window [t_win0, t_end) = [" + formatValue(tWin0_) + ", " +
@@ -232,7 +235,7 @@ void MetricsRecorder::onSample(const Sample& sample) {
 }
 
 std::size_t MetricsRecorder::peakBytes() const {
-    const auto n = static_cast<std::size_t>(std::max(0L, win_.k1 - win_.k0));
+    const auto n = static_cast<std::size_t>(samplesIn(win_));
     std::size_t capacity = std::min<std::size_t>(n, kReservedSamples);
     while (capacity < n) capacity *= 2;  // libstdc++'s vector growth beyond the reserve
     const std::size_t hfRms = n % 4 == 0 ? 28 * n : 48 * n;  // bytes per sample, see the header

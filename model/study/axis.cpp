@@ -30,7 +30,7 @@ std::vector<double> spacedValues(double a, double b, long n, bool log) {
         // sweep come out exact (1e3:1e5:3 gives 1e4, not 9999.999999999995)
         v.push_back(log ? a * std::pow(b / a, f) : a + f * (b - a));
     }
-    // end points exactly as typed, not as rounded by exp/log
+    // end points exactly as typed, not as rounded by pow
     if (!v.empty()) v.front() = a;
     if (n > 1) v.back() = b;
     return v;

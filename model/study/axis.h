@@ -1,8 +1,8 @@
 // Swept axes of a study: the values one parameter takes.
 //   linear  "key=a:b:n":      v_i = a + (b - a) i / (n - 1),             i = 0..n-1
-//   log     "key=a:b:n:log":  v_i = exp(ln a + (ln b - ln a) i / (n - 1))  (a, b > 0)
+//   log     "key=a:b:n:log":  v_i = a (b / a)^(i / (n - 1))                (a, b > 0)
 //   list    "key=v1,v2,...":  as typed (numbers, true/false, choice names)
-// In both spacings the end points are exactly a and b (not as rounded by exp/log), and n = 1
+// In both spacings the end points are exactly a and b (not as the formulas round them), and n = 1
 // gives a. Values are in the parameter's SI unit (`heavelab-cli params`).
 #pragma once
 
