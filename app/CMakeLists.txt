@@ -8,7 +8,6 @@ add_library(heavelab_cli_core STATIC
   cli/info_commands.cpp
   cli/merge_command.cpp
   cli/operability_command.cpp
-  cli/huge_page_heap.cpp
   cli/progress.cpp
   cli/run_command.cpp
   cli/sweep_command.cpp

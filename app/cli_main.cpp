@@ -14,14 +14,13 @@
 #include "cli/cli_common.h"
 #include "cli/compare_command.h"
 #include "cli/freq_command.h"
-#include "cli/huge_page_heap.h"
 #include "cli/info_commands.h"
 #include "cli/merge_command.h"
 #include "cli/operability_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
-#include "model/simulation.h"
-#include "model/text_limits.h"
+#include "model/run/simulation.h"
+#include "model/util/text_limits.h"
 
 #ifndef HEAVELAB_VERSION
 #define HEAVELAB_VERSION "unknown"
@@ -45,7 +44,6 @@ int fail(ExitCode code, const std::string& what) {
 
 int main(int argc, char** argv) {
     namespace hc = heavelab::cli;
-    hc::putHeapOnHugePages();  // before anything large is allocated: speed only
     // SIGINT/SIGTERM: remove temporary output files, exit 130/143 (the targets stay untouched)
     hc::installInterruptCleanup();
     CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps, "

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 #include "text_table.h"
 
 namespace heavelab::cli {

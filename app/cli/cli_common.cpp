@@ -10,9 +10,9 @@
 #include <unistd.h>
 #endif
 
-#include "model/output_file.h"
-#include "model/params.h"
-#include "model/text_limits.h"
+#include "model/util/output_file.h"
+#include "model/physics/params.h"
+#include "model/util/text_limits.h"
 
 namespace heavelab::cli {
 

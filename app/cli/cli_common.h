@@ -5,7 +5,7 @@
 #include <memory>
 #include <string_view>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 
 #include <functional>
 #include <optional>
@@ -15,7 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "model/study/study_file.h"
 
 namespace heavelab::cli {

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/lanes.h"
-#include "model/metrics.h"
-#include "model/simulation.h"
+#include "model/run/lanes.h"
+#include "model/analysis/metrics.h"
+#include "model/run/simulation.h"
 #include "text_table.h"
 
 namespace heavelab::cli {

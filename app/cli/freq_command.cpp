@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/frequency_response.h"
-#include "model/linear_model.h"
+#include "model/analysis/frequency_response.h"
+#include "model/analysis/linear_model.h"
 #include "model/study/axis.h"
 #include "text_table.h"
 

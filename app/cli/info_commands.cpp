@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/modal.h"
-#include "model/params.h"
+#include "model/analysis/modal.h"
+#include "model/physics/params.h"
 #include "text_table.h"
 
 namespace heavelab::cli {

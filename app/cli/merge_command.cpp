@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "cell_table.h"
-#include "model/metrics.h"
+#include "model/analysis/metrics.h"
 #include "model/study/study_file.h"
 
 namespace heavelab::cli {

@@ -9,13 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/csv_writer.h"
-#include "model/metrics.h"
-#include "model/output_file.h"
-#include "model/scoring.h"
-#include "model/simulation.h"
-#include "model/text_limits.h"
-#include "huge_page_heap.h"
+#include "model/io/csv_writer.h"
+#include "model/analysis/metrics.h"
+#include "model/util/output_file.h"
+#include "model/training/scoring.h"
+#include "model/run/simulation.h"
+#include "model/util/text_limits.h"
 #include "progress.h"
 
 namespace heavelab::cli {
@@ -25,10 +24,6 @@ namespace {
 // per-call overhead is negligible. Fixed (not tied to the terminal) so output never depends
 // on how the run was watched.
 constexpr double kChunkSeconds = 2.0;
-
-// What a run allocates besides the metric window (solver, events, output buffers): measured
-// ~140 kB of fresh heap for A3.
-constexpr std::size_t kRunHeapBytes = std::size_t{256} << 10;
 
 struct RunOptions {
     ScenarioOptions source;
@@ -122,8 +117,6 @@ void execute(const RunOptions& o) {
     } catch (const std::invalid_argument& e) {  // includes BalanceError
         throw CliError(ExitCode::kBadInput, e.what());
     }
-    // the memory the window will need, faulted in at once rather than page by page (speed)
-    prefaultHeap(recorder->peakBytes() + kRunHeapBytes);
     if (recorder->windowEmpty())
         std::fprintf(stderr, "heavelab-cli: warning: %s\n", recorder->emptyWindowWarning().c_str());
     // outputs opened before the run, so an unwritable path fails in milliseconds, not after it

@@ -5,10 +5,10 @@
 #include <memory>
 #include <optional>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 #include "model/study/study_file.h"
 #include "model/study/sweep.h"
-#include "model/text_limits.h"
+#include "model/util/text_limits.h"
 
 namespace heavelab::cli {
 namespace {

@@ -1,11 +1,11 @@
 // Swept and numeric study axes; spacing and formats in axis.h.
-#include "axis.h"
+#include "model/study/axis.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "model/text_limits.h"
-#include "text_parse.h"
+#include "model/util/text_limits.h"
+#include "model/study/text_parse.h"
 
 namespace heavelab::study {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 
 namespace heavelab::study {
 

@@ -1,11 +1,11 @@
 // One study case: Simulation + MetricsRecorder to t_end, as `heavelab-cli run` does it (spec
 // 12.2 window, 12.3 metrics); failures become the case's error text.
-#include "case_run.h"
+#include "model/study/case_run.h"
 
 #include <chrono>
 #include <exception>
 
-#include "model/simulation.h"
+#include "model/run/simulation.h"
 
 namespace heavelab::study {
 

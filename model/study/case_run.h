@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "model/events.h"
-#include "model/metrics.h"
-#include "model/params.h"
+#include "model/run/events.h"
+#include "model/analysis/metrics.h"
+#include "model/physics/params.h"
 
 namespace heavelab::study {
 

@@ -1,18 +1,18 @@
 // Operability study: case list, seeds, criterion, checks, run and cell summary; conventions and
 // the summary's formulas in operability.h.
-#include "operability.h"
+#include "model/study/operability.h"
 
 #include <algorithm>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "axis.h"
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
-#include "study_file.h"
-#include "text_parse.h"
+#include "model/study/axis.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
+#include "model/study/study_file.h"
+#include "model/study/text_parse.h"
 
 namespace heavelab::study {
 

@@ -1,7 +1,7 @@
 // The case runner; the contract is in runner.h. Workers take case indices from one atomic
 // counter; the lock guards only the "finished" bookkeeping, so jobs never wait on each other
 // while a case runs.
-#include "runner.h"
+#include "model/study/runner.h"
 
 #include <algorithm>
 #include <condition_variable>

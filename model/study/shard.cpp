@@ -1,10 +1,10 @@
 // Shard blocks of a case list; the arithmetic is in shard.h.
-#include "shard.h"
+#include "model/study/shard.h"
 
 #include <stdexcept>
 
-#include "model/text_limits.h"
-#include "text_parse.h"
+#include "model/util/text_limits.h"
+#include "model/study/text_parse.h"
 
 namespace heavelab::study {
 

@@ -1,10 +1,10 @@
 // Study CSV identity lines and rows; the format is in study_file.h.
-#include "study_file.h"
+#include "model/study/study_file.h"
 
 #include <cstdint>
 #include <cstdio>
 
-#include "model/text_limits.h"
+#include "model/util/text_limits.h"
 
 namespace heavelab::study {
 

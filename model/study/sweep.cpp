@@ -1,5 +1,5 @@
 // Sweep grid, case parameters, identity and run; conventions in sweep.h.
-#include "sweep.h"
+#include "model/study/sweep.h"
 
 #include <optional>
 #include <set>
@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/scenario.h"
-#include "study_file.h"
+#include "model/io/scenario.h"
+#include "model/study/study_file.h"
 
 namespace heavelab::study {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "model/events.h"
-#include "model/params.h"
+#include "model/run/events.h"
+#include "model/physics/params.h"
 #include "model/study/axis.h"
 #include "model/study/case_run.h"
 #include "model/study/runner.h"

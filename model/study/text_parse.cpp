@@ -1,5 +1,5 @@
 // Whole-text parsing helpers of model/study (no equations).
-#include "text_parse.h"
+#include "model/study/text_parse.h"
 
 #include <charconv>
 #include <cmath>

@@ -26,11 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "model/frequency_response.h"
-#include "model/linear_model.h"
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/analysis/frequency_response.h"
+#include "model/analysis/linear_model.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 
 namespace {
 

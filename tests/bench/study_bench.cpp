@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "model/study/runner.h"
 #include "model/study/sweep.h"
 

@@ -12,9 +12,9 @@
 #include "cli/cli_common.h"
 #include "cli/freq_command.h"
 #include "cli_test_util.h"
-#include "model/frequency_response.h"
-#include "model/linear_model.h"
-#include "model/scenario.h"
+#include "model/analysis/frequency_response.h"
+#include "model/analysis/linear_model.h"
+#include "model/io/scenario.h"
 
 namespace heavelab::cli::test {
 namespace {

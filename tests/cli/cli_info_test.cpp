@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
-#include "model/params.h"
-#include "model/scenario.h"
+#include "model/physics/params.h"
+#include "model/io/scenario.h"
 
 namespace heavelab::cli::test {
 namespace {

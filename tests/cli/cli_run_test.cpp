@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
-#include "model/csv_writer.h"
-#include "model/params.h"
+#include "model/io/csv_writer.h"
+#include "model/physics/params.h"
 
 namespace heavelab::cli::test {
 namespace {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_util.h"
-#include "model/scenario.h"
-#include "model/scoring.h"
+#include "model/io/scenario.h"
+#include "model/training/scoring.h"
 
 namespace heavelab::cli::test {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 
 namespace {
 [[noreturn]] void mismatch(const char* what) {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 
 namespace heavelab::test {
 

@@ -12,9 +12,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include "ui/session/sim_controller.h"
 
 using namespace heavelab;

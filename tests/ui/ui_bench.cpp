@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include <QTemporaryDir>
 
 #include "ui/session/event_detectors.h"

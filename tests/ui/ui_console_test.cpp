@@ -29,11 +29,11 @@
 #include <fstream>
 #include <string>
 
-#include "model/rig_instruments.h"
-#include "model/scenario.h"
-#include "model/scoring.h"
-#include "model/signal_table.h"
-#include "model/simulation.h"
+#include "model/training/rig_instruments.h"
+#include "model/io/scenario.h"
+#include "model/training/scoring.h"
+#include "model/physics/signal_table.h"
+#include "model/run/simulation.h"
 #include "ui/session/alarm_latch.h"
 #include "ui/session/console_feed.h"
 #include "ui/session/session_file.h"

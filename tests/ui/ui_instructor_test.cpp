@@ -20,10 +20,10 @@
 #include <sstream>
 #include <vector>
 
-#include "model/csv_writer.h"
-#include "model/faults.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/io/csv_writer.h"
+#include "model/training/faults.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"

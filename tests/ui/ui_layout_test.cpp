@@ -32,10 +32,10 @@
 #include <cmath>
 #include <memory>
 
-#include "model/frequency_response.h"
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/analysis/frequency_response.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"

@@ -12,10 +12,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "model/csv_writer.h"
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/io/csv_writer.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/event_detectors.h"
 #include "ui/session/kpi_window.h"

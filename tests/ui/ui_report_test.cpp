@@ -15,8 +15,8 @@
 #include <csignal>
 #include <memory>
 
-#include "model/lanes.h"
-#include "model/metrics.h"
+#include "model/run/lanes.h"
+#include "model/analysis/metrics.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 #include "ui/views/report/run_report.h"

@@ -20,8 +20,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "model/lanes.h"
-#include "model/metrics.h"
+#include "model/run/lanes.h"
+#include "model/analysis/metrics.h"
 #include "model/study/case_run.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"

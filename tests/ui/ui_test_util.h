@@ -12,7 +12,7 @@
 #include <functional>
 #include <memory>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/main_window.h"

@@ -30,11 +30,11 @@
 #include <memory>
 #include <sstream>
 
-#include "model/csv_writer.h"
-#include "model/feedforward.h"
-#include "model/metrics.h"
-#include "model/scenario.h"
-#include "model/simulation.h"
+#include "model/io/csv_writer.h"
+#include "model/physics/feedforward.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
+#include "model/run/simulation.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/display_units.h"

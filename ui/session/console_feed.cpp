@@ -5,12 +5,12 @@
 
 #include <algorithm>
 
-#include "model/model_setup.h"
-#include "model/rig_instruments.h"
-#include "model/scoring.h"
-#include "model/signal_table.h"
-#include "model/state.h"
-#include "model/wob_setpoint.h"
+#include "model/physics/model_setup.h"
+#include "model/training/rig_instruments.h"
+#include "model/training/scoring.h"
+#include "model/physics/signal_table.h"
+#include "model/physics/state.h"
+#include "model/training/wob_setpoint.h"
 
 namespace heavelab::ui {
 

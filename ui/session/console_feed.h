@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "model/events.h"
-#include "model/params.h"
-#include "model/rig_instruments.h"
-#include "model/scenario.h"
-#include "model/signals.h"
+#include "model/run/events.h"
+#include "model/physics/params.h"
+#include "model/training/rig_instruments.h"
+#include "model/io/scenario.h"
+#include "model/physics/signals.h"
 #include "ui/session/console_types.h"
 
 namespace heavelab::ui {

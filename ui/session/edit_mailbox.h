@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 
 namespace heavelab::ui {
 

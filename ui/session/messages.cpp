@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "model/text_limits.h"
+#include "model/util/text_limits.h"
 
 namespace heavelab::ui {
 namespace {

@@ -8,9 +8,9 @@
 #include <exception>
 #include <sstream>
 
-#include "model/csv_writer.h"
-#include "model/output_file.h"
-#include "model/simulation.h"
+#include "model/io/csv_writer.h"
+#include "model/util/output_file.h"
+#include "model/run/simulation.h"
 
 namespace heavelab::ui {
 namespace {

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "model/events.h"
-#include "model/params.h"
-#include "model/signals.h"
+#include "model/run/events.h"
+#include "model/physics/params.h"
+#include "model/physics/signals.h"
 
 namespace heavelab::ui {
 

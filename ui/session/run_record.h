@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "model/signal_table.h"
+#include "model/physics/signal_table.h"
 
 namespace heavelab::ui {
 

@@ -7,7 +7,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 
 #include "ui/session/messages.h"
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "model/output_file.h"
-#include "model/signal_table.h"
+#include "model/util/output_file.h"
+#include "model/physics/signal_table.h"
 
 namespace heavelab::ui {
 namespace {

@@ -35,7 +35,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 
 namespace heavelab::ui {
 

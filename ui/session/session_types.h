@@ -16,10 +16,10 @@
 #include <limits>
 #include <vector>
 
-#include "model/metrics.h"
-#include "model/params.h"
-#include "model/signal_table.h"
-#include "model/simulation.h"
+#include "model/analysis/metrics.h"
+#include "model/physics/params.h"
+#include "model/physics/signal_table.h"
+#include "model/run/simulation.h"
 
 namespace heavelab::ui {
 

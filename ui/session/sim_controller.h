@@ -21,9 +21,9 @@
 #include <memory>
 #include <vector>
 
-#include "model/events.h"
+#include "model/run/events.h"
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "ui/session/console_types.h"
 #include "ui/session/record_directory.h"
 #include "ui/session/run_store.h"

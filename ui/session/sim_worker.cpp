@@ -10,14 +10,14 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/feedforward.h"
-#include "model/lanes.h"
-#include "model/model_setup.h"
-#include "model/signal_table.h"
-#include "model/wob_setpoint.h"
-#include "model/plausibility.h"
+#include "model/physics/feedforward.h"
+#include "model/run/lanes.h"
+#include "model/physics/model_setup.h"
+#include "model/physics/signal_table.h"
+#include "model/training/wob_setpoint.h"
+#include "model/analysis/plausibility.h"
 #include "ui/session/console_feed.h"
-#include "model/events.h"
+#include "model/run/events.h"
 #include "ui/session/edit_mailbox.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_record.h"

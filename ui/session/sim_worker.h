@@ -49,7 +49,7 @@
 #include <memory>
 #include <vector>
 
-#include "model/events.h"
+#include "model/run/events.h"
 
 #include "ui/session/console_types.h"
 #include "ui/session/event_detectors.h"

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <exception>
 
-#include "model/frequency_response.h"
-#include "model/heave.h"
-#include "model/modal.h"
+#include "model/analysis/frequency_response.h"
+#include "model/physics/heave.h"
+#include "model/analysis/modal.h"
 #include "ui/session/messages.h"
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/trace_catalog.h"

@@ -12,7 +12,7 @@
 
 #include <array>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 
 class QComboBox;
 class QLabel;

@@ -11,7 +11,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 #include "ui/views/plot_panel.h"
 
 namespace heavelab::ui {

@@ -5,7 +5,7 @@
 
 #include <QString>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 #include "ui/session/messages.h"
 
 namespace heavelab::ui {

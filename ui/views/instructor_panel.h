@@ -11,8 +11,8 @@
 
 #include <vector>
 
-#include "model/events.h"
-#include "model/faults.h"
+#include "model/run/events.h"
+#include "model/training/faults.h"
 #include "ui/session/session_types.h"
 
 class QDoubleSpinBox;

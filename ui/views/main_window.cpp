@@ -32,7 +32,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/plausibility.h"
+#include "model/analysis/plausibility.h"
 #include "ui/views/bode_panel.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/display_units.h"

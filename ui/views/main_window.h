@@ -15,8 +15,8 @@
 #include <array>
 #include <memory>
 
-#include "model/faults.h"
-#include "model/scenario.h"
+#include "model/training/faults.h"
+#include "model/io/scenario.h"
 #include "ui/session/scenario_document.h"
 #include "ui/session/session_types.h"
 

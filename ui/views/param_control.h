@@ -9,7 +9,7 @@
 
 #include <QWidget>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 #include "ui/views/display_units.h"
 
 class QCheckBox;

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <exception>
 
-#include "model/feedforward.h"
+#include "model/physics/feedforward.h"
 #include "ui/views/param_control.h"
 
 namespace heavelab::ui {

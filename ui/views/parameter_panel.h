@@ -14,7 +14,7 @@
 #include <array>
 #include <map>
 
-#include "model/params.h"
+#include "model/physics/params.h"
 #include <functional>
 
 class QCheckBox;

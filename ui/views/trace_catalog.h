@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "model/signal_table.h"
+#include "model/physics/signal_table.h"
 
 namespace heavelab::ui {
 

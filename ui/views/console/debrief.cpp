@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/signal_table.h"
+#include "model/physics/signal_table.h"
 #include "ui/session/session_replay.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"

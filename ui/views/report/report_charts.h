@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "model/signal_table.h"
+#include "model/physics/signal_table.h"
 #include "ui/views/charts/chart_render.h"
 
 namespace heavelab::ui {

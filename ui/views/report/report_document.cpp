@@ -12,7 +12,7 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 
 namespace heavelab::ui {
 namespace {

@@ -14,10 +14,10 @@
 #include <future>
 
 #include "heavelab_build_info.h"
-#include "model/events.h"
-#include "model/metric_text.h"
-#include "model/modal.h"
-#include "model/simulation.h"
+#include "model/run/events.h"
+#include "model/analysis/metric_text.h"
+#include "model/analysis/modal.h"
+#include "model/run/simulation.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"

@@ -18,8 +18,8 @@
 
 #include <vector>
 
-#include "model/metrics.h"
-#include "model/scenario.h"
+#include "model/analysis/metrics.h"
+#include "model/io/scenario.h"
 #include "ui/views/report/report_document.h"
 
 namespace heavelab::ui {

@@ -23,8 +23,8 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/metrics.h"
-#include "model/output_file.h"
+#include "model/analysis/metrics.h"
+#include "model/util/output_file.h"
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"

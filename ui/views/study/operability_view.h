@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "model/study/operability.h"
 
 class QLabel;

@@ -25,9 +25,9 @@
 #include <exception>
 #include <filesystem>
 
-#include "model/lanes.h"
-#include "model/metrics.h"
-#include "model/output_file.h"
+#include "model/run/lanes.h"
+#include "model/analysis/metrics.h"
+#include "model/util/output_file.h"
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/views/axis_scaler.h"

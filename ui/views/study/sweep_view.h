@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "model/scenario.h"
+#include "model/io/scenario.h"
 #include "model/study/sweep.h"
 
 class QCheckBox;
