@@ -51,3 +51,10 @@ heavelab_warnings(heavelab_long_run_tests)
 add_test(NAME long_run_drift COMMAND heavelab_long_run_tests)
 set_tests_properties(long_run_drift PROPERTIES LABELS "slow" TIMEOUT 600)
 
+
+# the floor plan: model layers include only the layers below them, no file directly in model/,
+# no source file over 500 lines
+add_test(NAME model_layers_and_file_lengths
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties(model_layers_and_file_lengths PROPERTIES LABELS unit)

@@ -1,0 +1,70 @@
+# The model's floor plan, checked: every #include "model/<layer>/..." in model/<layer>/ must point
+# at the same layer or one it may use, no source file stands directly in model/, and no source
+# file outside tests/ is longer than the limit. Run as: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
+# The allowed uses form a chain with no circle (docs/architecture.md, "Layers and folders"):
+#   util <- physics <- {run, analysis};  solver <- run;  run <- training <- io <- study
+cmake_minimum_required(VERSION 3.21)
+set(uses_util "")
+set(uses_physics util)
+set(uses_solver util)
+set(uses_run util physics solver)
+set(uses_analysis util physics)
+set(uses_training util physics solver run analysis)
+set(uses_io util physics solver run analysis training)
+set(uses_study util physics solver run analysis training io)
+set(layers util physics solver run analysis training io study)
+set(max_lines 500)
+
+set(problems "")
+file(GLOB top_level LIST_DIRECTORIES false "${SOURCE_DIR}/model/*.h" "${SOURCE_DIR}/model/*.cpp"
+     "${SOURCE_DIR}/model/*.inc")
+foreach(f IN LISTS top_level)
+  file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+  list(APPEND problems "${rel}: a source file directly in model/ (put it in its layer's folder)")
+endforeach()
+
+file(GLOB model_dirs LIST_DIRECTORIES true "${SOURCE_DIR}/model/*")
+foreach(d IN LISTS model_dirs)
+  if(IS_DIRECTORY "${d}")
+    get_filename_component(name "${d}" NAME)
+    if(NOT name IN_LIST layers)
+      list(APPEND problems "model/${name}/: not a layer (${layers})")
+    endif()
+  endif()
+endforeach()
+
+foreach(layer IN LISTS layers)
+  file(GLOB_RECURSE sources "${SOURCE_DIR}/model/${layer}/*.h" "${SOURCE_DIR}/model/${layer}/*.cpp"
+       "${SOURCE_DIR}/model/${layer}/*.inc")
+  foreach(f IN LISTS sources)
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+    file(STRINGS "${f}" includes REGEX "^#include \"model/[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^#include \"model/([a-z_]+)/.*" "\\1" used "${line}")
+      if(NOT used STREQUAL layer AND NOT used IN_LIST uses_${layer})
+        list(APPEND problems "${rel}: ${layer} may not include model/${used}/ (${line})")
+      endif()
+    endforeach()
+    file(STRINGS "${f}" qt REGEX "^#include <Q")
+    if(qt)
+      list(APPEND problems "${rel}: Qt in the model (${qt})")
+    endif()
+  endforeach()
+endforeach()
+
+file(GLOB_RECURSE all_sources "${SOURCE_DIR}/model/*.h" "${SOURCE_DIR}/model/*.cpp"
+     "${SOURCE_DIR}/ui/*.h" "${SOURCE_DIR}/ui/*.cpp" "${SOURCE_DIR}/app/*.h" "${SOURCE_DIR}/app/*.cpp")
+foreach(f IN LISTS all_sources)
+  file(STRINGS "${f}" lines)
+  list(LENGTH lines n)
+  if(n GREATER max_lines)
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+    list(APPEND problems "${rel}: ${n} lines, more than ${max_lines} (more than one job: split it)")
+  endif()
+endforeach()
+
+if(problems)
+  list(JOIN problems "\n  " text)
+  message(FATAL_ERROR "the floor plan is broken:\n  ${text}")
+endif()
+message(STATUS "model layers, includes and file lengths: as the floor plan says")
