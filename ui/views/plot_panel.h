@@ -6,10 +6,15 @@
 // Data path (UI thread only): the SimController's RunStore (the whole run, float32, from the
 // record files) -> refresh QTimer (25 Hz ticks; draws only when something changed, and data-only
 // changes once they scroll the picture by a pixel) -> one min/max pass per 2-px column over the
-// visible rows -> sub-pixel Douglas-Peucker -> one replace() per series (ChartWidget, the only
-// Qt Charts user).
+// visible rows -> sub-pixel Douglas-Peucker -> one replace() per series (ChartWidget, the Qt
+// Charts adapter of charts/).
 // Interaction: follow live (rolling window), or wheel = zoom time, drag = pan anywhere in the
 // run, double-click = follow live again; hovering shows a cursor line and the sample values.
+//
+// This class wires the pieces of plot/ together (the run store is the data, ChartWidget the
+// widget, TimeView the zoomer): time_view (visible range, follow, zoom, pan), refresh_pacer
+// (when to draw), chart_refresh (decimation hand-off), plot_chart and y_axes (series and y
+// modes), plot_markers, cursor_readout, traces_menu, layout_settings (QSettings).
 #pragma once
 
 #include <QWidget>
@@ -18,6 +23,7 @@
 #include <vector>
 
 #include "ui/session/session_types.h"
+#include "ui/views/plot/time_view.h"
 #include "ui/views/trace_catalog.h"
 
 class QPainter;
@@ -33,8 +39,8 @@ class PlotPanel : public QWidget {
     Q_OBJECT
 public:
     static constexpr int kRefreshIntervalMs = 40;
-    static constexpr double kMaxViewSpan = 3600.0;  // s: the widest view (one simulated hour)
-    static constexpr double kMinViewSpan = 0.05;    // s: 10 samples
+    static constexpr double kMaxViewSpan = TimeView::kMaxSpan;  // s: the widest view
+    static constexpr double kMinViewSpan = TimeView::kMinSpan;  // s: the narrowest
 
     explicit PlotPanel(QWidget* parent = nullptr);
     ~PlotPanel() override;
