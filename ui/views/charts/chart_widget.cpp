@@ -1,9 +1,7 @@
 #include "ui/views/charts/chart_widget.h"
-#include "ui/views/charts/chart_overlays.h"
 
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
-#include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
@@ -12,169 +10,28 @@
 
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
-#include <QGraphicsSimpleTextItem>
-#include <QMouseEvent>
 #include <QPainter>
 #include <QResizeEvent>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QWheelEvent>
 
 #include <array>
 #include <cmath>
-#include <functional>
-#include <type_traits>
+
+#include "ui/views/charts/chart_axes.h"
+#include "ui/views/charts/chart_overlays.h"
+#include "ui/views/charts/chart_view.h"
 
 namespace heavelab::ui {
 namespace {
 
 constexpr double kPenWidth = 1.2;
 
-template <typename Axis>
-Axis* makeAxis(bool grid) {
-    auto* a = new Axis;
-    QFont tf = a->titleFont();
-    tf.setPointSizeF(8);
-    tf.setBold(false);
-    a->setTitleFont(tf);
-    QFont lf = a->labelsFont();
-    lf.setPointSizeF(7.5);
-    a->setLabelsFont(lf);
-    a->setGridLineVisible(grid);
-    // the fixed plot-area margins leave room for every label; never elide them to "..."
-    a->setTruncateLabels(false);
-    a->setMinorGridLineVisible(false);
-    if constexpr (std::is_same_v<Axis, QCategoryAxis>) {
-        a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
-    } else {
-        a->setTickType(QValueAxis::TicksDynamic);
-        a->setTickAnchor(0.0);
-    }
-    return a;
-}
-
-// Ticks at lo + i*step, labelled exactly (Qt's own tick labels accumulate rounding and print
-// "-0.0" for zero).
-void setNiceAxis(QCategoryAxis* axis, const NiceRange& r) {
-    for (const QString& label : axis->categoriesLabels()) axis->remove(label);
-    const int n = static_cast<int>(std::lround((r.hi - r.lo) / r.step));
-    const int decimals = decimalsForStep(r.step);
-    axis->setStartValue(r.lo - r.step);
-    for (int i = 0; i <= n; ++i) {
-        double v = r.lo + i * r.step;
-        if (std::abs(v) < 1e-9 * r.step) v = 0.0;
-        axis->append(QString::number(v, 'f', decimals), v);
-    }
-    axis->setRange(r.lo, r.hi);
-}
-
-// A logarithmic horizontal axis drawn as a category axis over log10(t): labels at 1-2-5 (or
-// 1..9 within a decade) times powers of ten, or at the linear nice ticks when the range is too
-// narrow for three of those. Qt's QLogValueAxis labels powers of ten only, i.e. often nothing.
-void setLogAxis(QCategoryAxis* axis, double t0, double t1) {
-    for (const QString& label : axis->categoriesLabels()) axis->remove(label);
-    const double decades = std::log10(t1 / t0);
-    std::vector<double> ticks;
-    const std::vector<double> mantissas = decades >= 3   ? std::vector<double>{1}
-                                          : decades >= 1 ? std::vector<double>{1, 2, 5}
-                                                         : std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9};
-    for (int e = static_cast<int>(std::floor(std::log10(t0))); e <= static_cast<int>(std::ceil(std::log10(t1))); ++e)
-        for (double m : mantissas) {
-            const double v = m * std::pow(10.0, e);
-            if (v >= t0 * (1 - 1e-12) && v <= t1 * (1 + 1e-12)) ticks.push_back(v);
-        }
-    if (ticks.size() < 3) {
-        ticks.clear();
-        const NiceRange r = niceRange(t0, t1, 6, 0.0);
-        for (double v = r.lo; v <= r.hi + 1e-9 * r.step; v += r.step)
-            if (v >= t0 * (1 - 1e-12) && v <= t1 * (1 + 1e-12)) ticks.push_back(v);
-    }
-    axis->setStartValue(std::log10(t0) - 1.0);
-    // one notation for all labels: plain numbers within 1e-3 .. 1e5, else "2e6", "5e-5"
-    const bool plain = ticks.front() >= 1e-3 && ticks.back() < 1e5;
-    for (double v : ticks) {
-        QString label;
-        if (plain) {
-            label = QString::number(v, 'g', 6);
-        } else {
-            const int e = static_cast<int>(std::floor(std::log10(v) + 1e-9));
-            label = QStringLiteral("%1e%2").arg(QString::number(v / std::pow(10.0, e), 'g', 6)).arg(e);
-        }
-        axis->append(label, std::log10(v));
-    }
-    axis->setRange(std::log10(t0), std::log10(t1));
-}
-
-class View final : public QChartView {
-public:
-    View(QChart* chart, ChartWidget* owner) : QChartView(chart), owner_(owner) {
-        setRenderHint(QPainter::Antialiasing, true);
-        setMouseTracking(true);
-        setRubberBand(QChartView::NoRubberBand);
-        setDragMode(QGraphicsView::NoDrag);
-        setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
-        // every frame redraws the chart: skip the painter save/restore and AA margins per item
-        setOptimizationFlags(QGraphicsView::DontSavePainterState | QGraphicsView::DontAdjustForAntialiasing);
-        setFrameShape(QFrame::NoFrame);
-        setCursor(Qt::CrossCursor);
-        setMinimumSize(200, 80);
-        setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-        setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    }
-    std::function<void()> onResized;
-    bool dragging = false;
-
-protected:
-    void resizeEvent(QResizeEvent* e) override {
-        QChartView::resizeEvent(e);
-        if (onResized) onResized();
-    }
-    void mouseMoveEvent(QMouseEvent* e) override {
-        const QPointF p = e->position();
-        if (dragging) emit owner_->dragged(p.x());
-        if (owner_->plotArea().contains(p)) emit owner_->hovered(owner_->timeAtX(p.x()));
-        else emit owner_->left();
-    }
-    void mousePressEvent(QMouseEvent* e) override {
-        if (e->button() == Qt::LeftButton && owner_->plotArea().contains(e->position())) {
-            dragging = true;
-            emit owner_->pressed(e->position().x());
-        } else {
-            QChartView::mousePressEvent(e);
-        }
-    }
-    void mouseReleaseEvent(QMouseEvent* e) override {
-        if (dragging) emit owner_->released();
-        dragging = false;
-        QChartView::mouseReleaseEvent(e);
-    }
-    void mouseDoubleClickEvent(QMouseEvent* e) override {
-        if (owner_->plotArea().contains(e->position())) emit owner_->doubleClicked();
-        else QChartView::mouseDoubleClickEvent(e);
-    }
-    void wheelEvent(QWheelEvent* e) override {
-        // zooms time only over the plot area; elsewhere the wheel is the parent's (scrolling)
-        if (!owner_->plotArea().contains(e->position())) {
-            e->ignore();
-            return;
-        }
-        emit owner_->wheeled(owner_->timeAtX(e->position().x()), e->angleDelta().y() / 120.0);
-        e->accept();
-    }
-    void leaveEvent(QEvent* e) override {
-        emit owner_->left();
-        QChartView::leaveEvent(e);
-    }
-
-private:
-    ChartWidget* owner_;
-};
-
 }  // namespace
 
 struct ChartWidget::Impl {
     QChart* chart = nullptr;
-    View* view = nullptr;
+    charts::ChartView* view = nullptr;
     QValueAxis* x = nullptr;       // the horizontal axis: linear (time, most sweeps) ...
     QCategoryAxis* xLog = nullptr;  // ... or over log10(t) (log sweeps), whichever is attached
     bool logX = false;
@@ -268,12 +125,12 @@ ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique
     legend->detachFromChart();
     legend->setBackgroundVisible(false);
 
-    d_->x = makeAxis<QValueAxis>(true);
-    d_->xLog = makeAxis<QCategoryAxis>(true);
+    d_->x = charts::makeValueAxis(true);
+    d_->xLog = charts::makeCategoryAxis(true);
     d_->xLog->setParent(this);  // owned here while it is not the chart's
     c->addAxis(d_->x, Qt::AlignBottom);
     for (int a = 0; a < 2; ++a) {
-        d_->y[static_cast<std::size_t>(a)] = makeAxis<QCategoryAxis>(a == 0);
+        d_->y[static_cast<std::size_t>(a)] = charts::makeCategoryAxis(a == 0);
         c->addAxis(d_->y[static_cast<std::size_t>(a)], a == 0 ? Qt::AlignLeft : Qt::AlignRight);
     }
     d_->anchor = new QLineSeries;
@@ -289,7 +146,7 @@ ChartWidget::ChartWidget(QWidget* parent) : QWidget(parent), d_(std::make_unique
     d_->cursor->setZValue(100);
     d_->cursor->hide();
 
-    d_->view = new View(c, this);
+    d_->view = new charts::ChartView(c, this);
     d_->view->setBackgroundBrush(QBrush(Qt::white));
     d_->view->onResized = [this] {
         d_->relayout();
@@ -379,7 +236,7 @@ void ChartWidget::setTimeRange(double t0, double t1) {
     // Qt Charts re-maps every attached series on each axis change: callers empty the line
     // series first (setLinePoints after), so the change is cheap
     if (d_->logX) {
-        if (t0 > 0.0 && t1 > t0) setLogAxis(d_->xLog, t0, t1);  // a log axis has no range <= 0
+        if (t0 > 0.0 && t1 > t0) charts::setLogAxis(d_->xLog, t0, t1);  // a log axis has no range <= 0
         d_->placeOverlays();
         return;
     }
@@ -442,7 +299,7 @@ void ChartWidget::setYAxis(int axis, const NiceRange& range, const QString& titl
     NiceRange& cur = d_->yRange[axis == 1 ? 1 : 0];
     if (visible && (cur.lo != range.lo || cur.hi != range.hi || cur.step != range.step ||
                     a->categoriesLabels().isEmpty())) {
-        setNiceAxis(a, range);
+        charts::setNiceAxis(a, range);
         cur = range;
     }
     d_->placeOverlays();

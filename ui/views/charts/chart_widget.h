@@ -1,6 +1,7 @@
-// ChartWidget: one time-series chart — the only place in HeaveLab that uses Qt Charts (deprecated
-// upstream; swapping it means rewriting this file pair only). It knows nothing of signals or
-// runs: it shows line series on a left and an optional right y axis over a time axis, scatter
+// ChartWidget: one time-series chart, on Qt Charts (deprecated upstream). Qt Charts is included
+// only in ui/views/charts/ (this adapter, BodeChart and their internal pieces: chart_axes,
+// chart_view, chart_overlays), so swapping it means rewriting that folder only. It knows nothing
+// of signals or runs: it shows line series on a left and an optional right y axis over a time axis, scatter
 // markers, labelled vertical event lines and a cursor line, and reports mouse input in time.
 //
 // Geometry: the plot area has fixed margins (identical on every chart, so stacked charts share
