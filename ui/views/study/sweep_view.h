@@ -1,12 +1,13 @@
-// SweepView (the "Sweep" tab, issue 9): one or two parameters of the parameter table swept over
-// ranges (from / to / n, linear or log) on top of lane A's current scenario, the cases run in the
-// background by the model's sweep engine (model/study/sweep.h; StudyJob: max(1, cores - 1) jobs)
-// with progress (done/total, time left) and Cancel. Result: a KPI against the parameter (line
-// plot, ChartWidget) or over both (heat map with colour bar). Hovering reads the case's values;
-// clicking a case loads that configuration as a new lane (lane A's scenario with the case's
-// values) — or into lane A when a swept key is one lane A gives every lane (the sea, t_end, the
-// metric window: model/lanes.h), since a new lane would run on A's value instead. Exports: CSV (the columns and rows of `heavelab-cli sweep`, via the model's writer
-// and the atomic OutputFile), PNG and SVG of the plot.
+// SweepView (the "Sweep" tab): one or two parameters of the parameter table swept over ranges
+// (from / to / n, linear or log: SweepAxesForm) on top of lane A's current scenario, the cases
+// run in the background by the model's sweep engine (model/study/sweep.h; StudyJob: max(1,
+// cores - 1) jobs) with progress (done/total, time left) and Cancel. Result (SweepPlot): a KPI
+// against the parameter (line plot) or over both (heat map with colour bar). Hovering reads the
+// case's values; clicking a case loads that configuration as a new lane (lane A's scenario with
+// the case's values) — or into lane A when a swept key is one lane A gives every lane (the sea,
+// t_end, the metric window: model/run/lanes.h), since a new lane would run on A's value instead.
+// Exports: CSV (the columns and rows of `heavelab-cli sweep`, via the model's writer and the
+// atomic OutputFile), PNG and SVG of the plot.
 // Thread: UI thread only.
 #pragma once
 
@@ -14,27 +15,25 @@
 #include <QWidget>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "model/io/scenario.h"
 #include "model/study/sweep.h"
+#include "ui/views/study/sweep_form.h"
 
-class QCheckBox;
 class QComboBox;
-class QGridLayout;
 class QLabel;
-class QLineEdit;
 class QProgressBar;
 class QPushButton;
-class QSpinBox;
-class QStackedWidget;
 
 namespace heavelab::ui {
 
 class ChartWidget;
 class HeatMap;
 class StudyJob;
+class SweepPlot;
 
 class SweepView : public QWidget {
     Q_OBJECT
@@ -44,12 +43,7 @@ public:
         std::function<bool(const Scenario&)> loadIntoLane;   // a case as a new lane
         std::function<void(const Params&)> loadIntoLaneA;    // a case whose swept key is the sea's
     };
-    struct AxisInput {
-        QString key;
-        double from = 0, to = 1;
-        int n = 5;
-        bool log = false;
-    };
+    using AxisInput = SweepAxisInput;
 
     explicit SweepView(Source source, QWidget* parent = nullptr);
     ~SweepView() override;
@@ -81,8 +75,8 @@ public:
 
     QString lastError() const { return error_; }
     QString statusText() const;
-    HeatMap* heatMap() const { return heat_; }
-    ChartWidget* lineChart() const { return line_; }
+    HeatMap* heatMap() const;
+    ChartWidget* lineChart() const;
     QProgressBar* progressBar() const { return progress_; }
     QPushButton* cancelButton() const { return cancelButton_; }
 
@@ -90,22 +84,11 @@ signals:
     void sweepFinished(bool cancelled);
 
 private:
-    struct AxisRow {
-        QComboBox* key = nullptr;
-        QLineEdit* from = nullptr;
-        QLineEdit* to = nullptr;
-        QSpinBox* n = nullptr;
-        QCheckBox* log = nullptr;
-    };
-    AxisRow makeAxisRow(QGridLayout* grid, int row, const QString& label);
-    void fillDefaults(AxisRow& r);
     void onCase(study::SweepCaseResult r);
     void onFinished(bool cancelled, const QString& error);
-    void rebuildPlot();
     void updatePlot();
     void setStatus(const QString& text);
     std::optional<std::size_t> caseOfHover(double x) const;
-    QString plotRender(const QString& path, bool svg);
 
     Source source_;
     Scenario base_;
@@ -117,20 +100,14 @@ private:
     double wallSeconds_ = 0;
     QString error_;
 
-    AxisRow axis_[2];
-    QCheckBox* second_ = nullptr;
+    SweepAxesForm* form_ = nullptr;
     QComboBox* kpiBox_ = nullptr;
     QPushButton* runButton_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* status_ = nullptr;
-    QStackedWidget* stack_ = nullptr;
-    ChartWidget* line_ = nullptr;
-    HeatMap* heat_ = nullptr;
+    std::unique_ptr<SweepPlot> plot_;
     StudyJob* job_ = nullptr;
 };
-
-// The report/GUI unit text of a spec 12.3 metric name: "bit_pp_kN" -> "kN", "liftoffs" -> "".
-QString metricUnit(const QString& metric);
 
 }  // namespace heavelab::ui

@@ -1,0 +1,136 @@
+#include "ui/views/study/sweep_plot.h"
+
+#include <QBuffer>
+#include <QImage>
+#include <QObject>
+#include <QPainter>
+#include <QStackedWidget>
+#include <QSvgGenerator>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ui/session/messages.h"
+#include "ui/views/axis_scaler.h"
+#include "ui/views/chart_export.h"
+#include "ui/views/charts/chart_widget.h"
+#include "ui/views/study/heat_map.h"
+
+namespace heavelab::ui {
+namespace {
+
+QString axisTitle(const study::SweepAxis& a) { return QStringLiteral("%1 [%2]").arg(qstr(a.spec->key), qstr(a.spec->unit)); }
+
+}  // namespace
+
+QString metricUnit(const QString& metric) {
+    const QString last = metric.section(QLatin1Char('_'), -1);
+    if (last == QLatin1String("kN") || last == QLatin1String("m") || last == QLatin1String("mm")) return last;
+    if (last == QLatin1String("frac")) return QStringLiteral("-");
+    return {};
+}
+
+SweepPlot::SweepPlot(QWidget* owner)
+    : stack_(new QStackedWidget(owner)), line_(new ChartWidget(owner)), heat_(new HeatMap(owner)) {
+    stack_->addWidget(line_);
+    stack_->addWidget(heat_);
+}
+
+void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi) {
+    if (sweep.axes.size() == 2) {
+        QStringList x, y;
+        for (const auto& v : sweep.axes[1].values) x << qstr(v);
+        for (const auto& v : sweep.axes[0].values) y << qstr(v);
+        heat_->setAxes(axisTitle(sweep.axes[1]), x, axisTitle(sweep.axes[0]), y);
+        stack_->setCurrentWidget(heat_);
+    } else if (!sweep.axes.empty()) {
+        line_->setSeries({{kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
+                         {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
+        const auto& vals = sweep.axes[0].values;
+        const double a = std::stod(vals.front()), b = std::stod(vals.back());
+        const double lo = std::min(a, b), hi = std::max(a, b);
+        line_->setTimeAxisLog(logX && lo > 0.0);
+        line_->setTimeRange(lo, hi > lo ? hi : (logX && lo > 0.0 ? 10.0 * lo : lo + 1));
+        line_->setTimeAxisLabels(true, axisTitle(sweep.axes[0]));
+        stack_->setCurrentWidget(line_);
+    }
+}
+
+void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis, const QString& kpi) {
+    const QString unit = metricUnit(kpi);
+    const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(kpi, unit);
+    if (sweep.axes.size() == 2) {
+        heat_->setValueTitle(title);
+        heat_->setValues(kpis);
+        return;
+    }
+    if (sweep.axes.empty()) return;
+    QList<QPointF> pts;
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < kpis.size(); ++i) {
+        const double k = kpis[i];
+        if (!std::isfinite(k)) continue;
+        pts.append(QPointF(std::stod(sweep.axes[0].values[i]), k));
+        lo = std::min(lo, k);
+        hi = std::max(hi, k);
+    }
+    std::sort(pts.begin(), pts.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+    line_->setLinePoints(0, pts);
+    line_->setScatterPoints(0, pts);
+    if (lo > hi) lo = 0, hi = 1;
+    if (hi - lo < 1e-9 * std::max(1.0, std::abs(hi))) {  // one case, or a flat KPI: a span to draw in
+        const double pad = std::max(0.05 * std::abs(hi), 1e-3);
+        lo -= pad;
+        hi += pad;
+    }
+    line_->setYAxis(0, niceRange(lo, hi), title);
+}
+
+std::optional<std::size_t> SweepPlot::caseNear(const study::Sweep& sweep, bool logX, double x) const {
+    if (sweep.axes.size() != 1) return std::nullopt;
+    std::size_t best = 0;
+    double d = 1e300;
+    const bool logDistance = logX && x > 0.0;  // nearest as the axis shows it
+    for (std::size_t i = 0; i < sweep.axes[0].values.size(); ++i) {
+        const double v = std::stod(sweep.axes[0].values[i]);
+        const double di = logDistance && v > 0.0 ? std::abs(std::log(v / x)) : std::abs(v - x);
+        if (di < d) d = di, best = i;
+    }
+    return best;
+}
+
+QString SweepPlot::exportPicture(const QString& path, bool svg) {
+    QWidget* w = stack_->currentWidget();
+    const QSize size = w->size().isEmpty() ? QSize(900, 600) : w->size();
+    auto paint = [&](QPainter& p) {
+        const QRectF r(QPointF(0, 0), QSizeF(size));
+        p.fillRect(r, Qt::white);
+        if (w == heat_) heat_->render(p, r);
+        else line_->renderTo(p, r);
+    };
+    QBuffer buf;
+    buf.open(QIODevice::WriteOnly);
+    if (svg) {
+        QSvgGenerator gen;
+        gen.setOutputDevice(&buf);
+        gen.setSize(size);
+        gen.setViewBox(QRect(QPoint(0, 0), size));
+        gen.setTitle(QObject::tr("HeaveLab sweep"));
+        QPainter p;
+        if (!p.begin(&gen)) return QObject::tr("cannot start the SVG painter for %1").arg(path);
+        paint(p);
+    } else {
+        QImage image(size * 2, QImage::Format_ARGB32_Premultiplied);
+        image.setDevicePixelRatio(2);
+        {
+            QPainter p(&image);
+            p.setRenderHint(QPainter::Antialiasing);
+            paint(p);
+        }
+        if (!image.save(&buf, "PNG")) return QObject::tr("cannot encode %1 as PNG").arg(path);
+    }
+    return writeExportBytes(buf.data(), path);
+}
+
+}  // namespace heavelab::ui
