@@ -1,13 +1,24 @@
 # heavelab_views: the Qt Widgets half of the desktop app (windows, panels, exports). Qt Charts
-# is used only inside charts/ (ChartWidget), since it is deprecated upstream.
+# is used only inside charts/ (the chart adapters), since it is deprecated upstream.
 add_library(heavelab_views STATIC
   trace_catalog.h trace_catalog.cpp
   axis_scaler.h axis_scaler.cpp
   decimator.h decimator.cpp
   charts/chart_overlays.h charts/chart_overlays.cpp
+  charts/chart_axes.h charts/chart_axes.cpp
+  charts/chart_view.h charts/chart_view.cpp
   charts/chart_widget.h charts/chart_widget.cpp
   charts/bode_chart.h charts/bode_chart.cpp
   charts/chart_render.h charts/chart_render.cpp
+  plot/time_view.h plot/time_view.cpp
+  plot/refresh_pacer.h plot/refresh_pacer.cpp
+  plot/plot_chart.h plot/plot_chart.cpp
+  plot/y_axes.h plot/y_axes.cpp
+  plot/chart_refresh.h plot/chart_refresh.cpp
+  plot/plot_markers.h plot/plot_markers.cpp
+  plot/cursor_readout.h plot/cursor_readout.cpp
+  plot/traces_menu.h plot/traces_menu.cpp
+  plot/layout_settings.h plot/layout_settings.cpp
   plot_panel.h plot_panel.cpp
   bode_panel.h bode_panel.cpp
   display_units.h display_units.cpp
@@ -32,10 +43,23 @@ add_library(heavelab_views STATIC
   report/run_report.h report/run_report.cpp
   study/study_job.h study/study_job.cpp
   study/heat_map.h study/heat_map.cpp
+  study/sweep_form.h study/sweep_form.cpp
+  study/sweep_plot.h study/sweep_plot.cpp
   study/sweep_view.h study/sweep_view.cpp
   study/operability_view.h study/operability_view.cpp
   study/study_tabs.h study/study_tabs.cpp
 )
+# Qt Charts stays behind the adapter folder: configuring fails when another source includes it.
+get_target_property(_views_sources heavelab_views SOURCES)
+foreach(_src IN LISTS _views_sources)
+  if(NOT _src MATCHES "^charts/")
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${_src} _charts_includes
+         REGEX "#include[ \t]*<(QtCharts/|Q[A-Za-z]*(Chart|Series|Axis)[A-Za-z]*>)")
+    if(_charts_includes)
+      message(FATAL_ERROR "ui/views/${_src} includes Qt Charts, which only ui/views/charts/ may: ${_charts_includes}")
+    endif()
+  endif()
+endforeach()
 set_target_properties(heavelab_views PROPERTIES AUTOMOC ON)
 target_link_libraries(heavelab_views
   PUBLIC heavelab_session Qt6::Gui Qt6::Widgets
