@@ -37,6 +37,7 @@
 #include "model/io/scenario.h"
 #include "model/run/simulation.h"
 #include "ui/session/messages.h"
+#include "ui/session/run_record.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
@@ -223,8 +224,16 @@ void UiLayoutTest::recordLivesInTheCacheAndGoesAway() {
         QVERIFY(loadAndWait(*w, "A3"));
         QVERIFY(runTo(*w, 600.0));
         QVERIFY(waitUntil([&] { return w->controller().status().recordBytes > 0; }));
+        // the files under the cache base hold the record: whole segment files (created at full
+        // size, sparse), all but the last one full, none left of an earlier run
         qint64 bytes = 0;
-        for (const QFileInfo& fi : QDir(dir).entryInfoList(QDir::Files)) bytes += fi.size() > 0 ? fi.size() : 0;
+        for (QDirIterator it(dir, {QStringLiteral("*.f32")}, QDir::Files, QDirIterator::Subdirectories); it.hasNext();)
+            bytes += it.nextFileInfo().size();
+        const qint64 recordBytes = w->controller().status().recordBytes;
+        const qint64 segment = kSegmentRows * kRowBytes;
+        QCOMPARE(bytes % segment, qint64{0});
+        QVERIFY2(bytes >= recordBytes && bytes < recordBytes + segment,
+                 qPrintable(QStringLiteral("%1 bytes in files, record %2").arg(bytes).arg(recordBytes)));
         const double perHour = static_cast<double>(w->controller().status().recordBytes) * 3600.0 / 600.0;
         qInfo("run record: %.1f MB per simulated hour", perHour / 1e6);
         QVERIFY(perHour <= 60e6);
