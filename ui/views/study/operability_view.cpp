@@ -70,7 +70,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     field(tr("Hs [m]"), hs_, tr("Significant wave heights: a:b:n (n values, linear) or v1,v2,..."));
     field(tr("Tp [s]"), tp_, tr("Peak periods: a:b:n or v1,v2,..."));
     field(tr("Seeds"), seeds_, tr("Random seas per cell: seed j = the scenario's seed + j (j = 0 is its own sea)"));
-    field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, a spec 12.3 metric"));
+    field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, KPI one of the run metrics (the KPI list, e.g. bit_pp_kN)"));
     field(tr("t_end [s]"), tEnd_, tr("Run length of every case (empty: the scenario's t_end)"));
     runButton_ = new QPushButton(tr("Run study"), this);
     cancelButton_ = new QPushButton(tr("Cancel"), this);

@@ -1,4 +1,4 @@
-// OperabilityView (the "Operability" tab, issue 9): "up to which sea state can we drill within
+// OperabilityView (the "Operability" tab): "up to which sea state can we drill within
 // the criterion, with and without the sub?" — an operability study (model/study/operability.h:
 // JONSWAP runs for every Hs x Tp x seed, seed j = the scenario's seed + j) of every lane, run in
 // the background (StudyJob, max(1, cores - 1) jobs) with progress and Cancel. One classic table

@@ -1,4 +1,4 @@
-// The study tabs of the main window (issue 9): "Sweep" and "Operability", wired to the window's
+// The study tabs of the main window: "Sweep" and "Operability", wired to the window's
 // lanes — studies start from the lanes' scenarios (MainWindow::laneScenario), a clicked case or
 // cell becomes a new lane (MainWindow::addLaneScenario). Kept out of main_window.cpp.
 // Thread: UI thread.
