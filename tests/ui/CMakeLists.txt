@@ -21,7 +21,7 @@ endfunction()
 
 # pure logic of the UI layer: decimation, axis scaling, buffers, detectors, KPI window, spool
 heavelab_ui_test(ui_logic_test 60)
-# the charts' time view: follow, pan, zoom and drag against hand-computed ranges
+# the charts' time view (follow, pan, zoom, drag against hand-computed ranges) and refresh pacing
 heavelab_ui_test(ui_time_view_test 30)
 # the window end to end: edits, run control, exports, CSV = heavelab-cli, KPIs, errors, shutdown
 heavelab_ui_test(ui_window_test 120)

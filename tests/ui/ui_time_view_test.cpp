@@ -1,10 +1,12 @@
 // Unit tests of the charts' time view (ui/views/plot/time_view.h), no window: the visible range
 // while following live, after leaving follow mode, and after pan, zoom, drag and "run start",
-// each against the range worked out by hand from the rules in the header.
+// each against the range worked out by hand from the rules in the header; and of the refresh
+// pacing (ui/views/plot/refresh_pacer.h): which ticks draw.
 #include <QTest>
 
 #include <cmath>
 
+#include "ui/views/plot/refresh_pacer.h"
 #include "ui/views/plot/time_view.h"
 
 using namespace heavelab::ui;
@@ -40,6 +42,8 @@ private slots:
     void dragPansByPixelsFromWhereItStarted();
     void stillViewsAreClampedToTheRun();
     void runStartIsTheOldestSampleTheRecordHolds();
+    void pacerDrawsScrollingOncePastAPixelAndThrottlesFastRuns();
+    void pacerDrawsEveryTickAfterAnEditOrAViewChange();
 };
 
 void UiTimeViewTest::followShowsTheLastWindowNeverBeforeZero() {
@@ -151,6 +155,41 @@ void UiTimeViewTest::runStartIsTheOldestSampleTheRecordHolds() {
     TimeView empty;
     empty.showStart(RunExtent{});
     CHECK_RANGE(empty.range(RunExtent{}), 0, 60);
+}
+
+void UiTimeViewTest::pacerDrawsScrollingOncePastAPixelAndThrottlesFastRuns() {
+    RefreshPacer p;
+    QVERIFY(p.dirty());
+    p.drawing(100);
+    QVERIFY(!p.dirty());
+    QVERIFY(p.takeData(5.0));  // the frame drew the run up to t = 5 s
+    QVERIFY(!p.takeData(5.0));
+    QCOMPARE(p.drawnUpTo(), 5.0);
+    p.markData();
+    QVERIFY(p.dirty());
+    QVERIFY(p.onlyScrolling(120));
+    QVERIFY(!p.scrollDue(120, 1.4));  // below 1.5 px: the picture would not move visibly
+    QVERIFY(p.scrollDue(120, 1.5));
+    QVERIFY(p.scrollDue(150, 60.0));   // 60 px a frame is not yet fast
+    QVERIFY(!p.scrollDue(150, 61.0));  // fast, and only 50 ms since the frame at 100 ms
+    QVERIFY(!p.scrollDue(179, 61.0));
+    QVERIFY(p.scrollDue(180, 61.0));   // 80 ms since
+}
+
+void UiTimeViewTest::pacerDrawsEveryTickAfterAnEditOrAViewChange() {
+    RefreshPacer p;
+    p.drawing(0);
+    p.drawPromptly(200);  // an edit: draw every tick for 150 ms
+    QVERIFY(p.dirty());
+    QVERIFY(p.prompt(349));
+    QVERIFY(!p.prompt(350));
+    QVERIFY(!p.onlyScrolling(349));
+    p.drawing(300);
+    p.markData();
+    QVERIFY(!p.onlyScrolling(340));  // still in the prompt period: data draws at once
+    QVERIFY(p.onlyScrolling(360));
+    p.markDirty();  // a view change
+    QVERIFY(!p.onlyScrolling(360));
 }
 
 QTEST_GUILESS_MAIN(UiTimeViewTest)
