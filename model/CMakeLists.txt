@@ -21,6 +21,12 @@ add_library(heavelab_model STATIC
   analysis/linear_model.cpp
   analysis/frequency_response.cpp
   io/scenario.cpp
+  io/scenario_json.cpp
+  io/scenario_values.cpp
+  io/scenario_events.cpp
+  io/scenario_scoring.cpp
+  io/scenario_file.cpp
+  io/scenario_library.cpp
   io/csv_writer.cpp
   physics/signal_table.cpp
   run/lanes.cpp
