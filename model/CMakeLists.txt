@@ -9,6 +9,7 @@ add_library(heavelab_model STATIC
   solver/serial_vector_ops.cpp
   solver/newton_solver.cpp
   run/simulation.cpp
+  run/continued_edit.cpp
   run/events.cpp
   training/faults.cpp
   training/wob_setpoint.cpp

@@ -1,6 +1,6 @@
-// Simulation: one run of the model of model-spec sections 3-13, integrated by SUNDIALS CVODE
-// (BDF, Newton, dense linear solver, analytic Jacobian), with CVODE root functions locating bit
-// lift-off and touch-down (spec 13.2).
+// Simulation: one run of the drill-string and heave-compensator model, integrated by SUNDIALS
+// CVODE (BDF, Newton, dense linear solver, analytic Jacobian), with CVODE root functions
+// locating bit lift-off and touch-down.
 //
 // Threading: a Simulation is not thread-safe and owns its SUNDIALS context. Create, use and
 // destroy it on one thread (the GUI's worker thread, or the CLI's). Params, Scenario, Sample and
@@ -11,11 +11,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/run/events.h"
-#include "model/physics/heave.h"
 #include "model/physics/model_setup.h"
 #include "model/physics/params.h"
 #include "model/physics/signals.h"
+#include "model/run/events.h"
+#include "model/run/run_state.h"
 
 namespace heavelab {
 
@@ -47,31 +47,13 @@ enum class EditEffect {
     kRestarted    // static balance changed (depths, bit weight, masses, sub...): restarted at t = 0
 };
 
-// Everything the future of a run depends on (issue 10: snapshots and backtrack), by value: the
-// parameters and their resolved constants, the sea with its cross-fade layers, the full state
-// at the last emitted sample, its time and index, the contact flag, the event schedule with its
-// cursor and the contact-guard counters. CVODE's step history is deliberately not in it (it
-// cannot be copied): Simulation::snapshot() re-initialises CVODE at the snapshot time in the
-// original run too, so the original and every restored copy continue from the same fresh
-// solver start with bit-identical state, hence bit-identical samples (model/README.md).
-// Copyable across threads (a value type like Params); restore it into any Simulation.
-struct SimulationSnapshot {
-    Params params;
-    ModelConstants constants;
-    HeaveInput heave;
-    StateArray x{};            // state at t (x1, x2 the analytic heave)
-    double t = 0;              // s, time of the last emitted sample
-    long k = -1;               // index of the last emitted sample (-1: nothing emitted yet)
-    bool contact = true;
-    EventSchedule schedule;    // with its cursor: events not yet applied are still pending
-    long roots = 0, liftOffs = 0, touchDowns = 0, reinits = 0;  // SolverStats counters
-    long rootsThisSecond = 0;  // chattering guard (spec 13.2 / architecture notes)
-    double rootWindowStart = 0;
-};
+// A snapshot is the run state (run_state.h), copied: Simulation::snapshot() returns a copy of
+// its RunState and restore() assigns one back, into this or any other Simulation.
+using SimulationSnapshot = RunState;
 
 class Simulation {
 public:
-    // Validates the parameters and balances the string (spec 9); throws std::invalid_argument /
+    // Validates the parameters and balances the string statically; throws std::invalid_argument /
     // BalanceError with a message naming the key and the allowed range or the failed condition.
     explicit Simulation(const Params& params);
     ~Simulation();
@@ -88,7 +70,7 @@ public:
     // at the last good sample and must be reset before advancing again.
     void advanceTo(double tEnd, SampleSink& sink);
 
-    // Apply a parameter edit between advances (spec 9: depth, bit-weight and other edits that
+    // Apply a parameter edit between advances (depth, bit-weight and other edits that
     // move the static balance restart from the new equilibrium at t = 0; others re-initialise
     // CVODE at the current time and continue). Throws std::invalid_argument on bad values,
     // leaving the run unchanged.
@@ -105,7 +87,7 @@ public:
     void setEventSchedule(EventSchedule schedule);
     const EventSchedule& eventSchedule() const;
 
-    // Live actions as exact events (issue 10: a trainee's console action must score as the same
+    // Live actions as exact events (a trainee's console action must score as the same
     // action written as an event in the file). CVODE may already have stepped beyond the last
     // sample; an event added at or before its internal time would change a step taken without
     // it. nextQuietEventTime() is the first output time k * dt_out beyond both the last sample
@@ -115,7 +97,7 @@ public:
     double nextQuietEventTime() const;
     void addEvent(ScenarioEvent e);
 
-    // Snapshot at time() (issue 10). Not const: CVODE is re-initialised at time() with the
+    // Snapshot at time(). Not const: CVODE is re-initialised at time() with the
     // snapshot's state (as a continued live edit does), so this run and any restore of the
     // snapshot continue identically. Before the first sample (sampleIndex() == -1) nothing is
     // re-initialised (the solver is fresh anyway). Throws SimulationError on a failed run.

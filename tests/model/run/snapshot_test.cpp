@@ -165,3 +165,56 @@ TEST(Snapshot, FailedRunCannotBeSnapshotted) {
     EXPECT_THROW(sim.advanceTo(2.0, d), SimulationError);
     EXPECT_THROW((void)sim.snapshot(), SimulationError);
 }
+
+TEST(Snapshot, RestoreUndoesEveryModeChangeARestartAndAFailure) {
+    // The snapshot is the whole run state: after the run it was taken from has changed every
+    // mode (active system, delay line, sea type, feed-forward design, tolerances), restarted
+    // from a balance-moving edit and failed, a restore continues bit for bit as the original
+    // did, with the same contact flag, event cursor and event and contact counters.
+    Params p = presetById("P0").params;
+    p.set(P::k6, 3.6e6);
+    const std::vector<ScenarioEvent> events{{35.0, {{P::heave_amp, 2.0}}, "sea state rising"},
+                                            {55.0, {{P::F1, 30000.0}}, "seal wear"}};
+    Simulation sim(p);
+    sim.setEventSchedule(EventSchedule(events));
+    Discard d;
+    sim.advanceTo(40.0, d);
+    const Params atSnapshot = sim.params();  // p with the sea of the event at 35 s
+    const SimulationSnapshot snap = sim.snapshot();
+    Collect original;
+    sim.advanceTo(70.0, original);
+    const SolverStats statsOriginal = sim.stats();
+    const bool contactOriginal = sim.inContact();
+    ASSERT_GT(original.contacts.size(), 0u);
+    ASSERT_EQ(original.applied.size(), 1u);  // the event at 55 s
+
+    Params q = sim.params();
+    q.set(P::active_on, 1.0);
+    q.set(P::tau_d, 0.1);
+    q.setFromString("heave_type", "jonswap");
+    q.setFromString("ff_design", "spectrum");
+    q.set(P::rtol, 1e-6);
+    ASSERT_EQ(sim.setParams(q), EditEffect::kContinued);
+    sim.advanceTo(80.0, d);
+    q.set(P::sub_on, 1.0);
+    ASSERT_EQ(sim.setParams(q), EditEffect::kRestarted);
+    sim.advanceTo(5.0, d);
+    sim.setEventSchedule(EventSchedule({{6.0, {{P::D_sea, 300.0}}, ""}}));  // moves the balance
+    EXPECT_THROW(sim.advanceTo(7.0, d), SimulationError);
+    ASSERT_TRUE(sim.failed());
+
+    sim.restore(snap);
+    EXPECT_FALSE(sim.failed());
+    EXPECT_EQ(sim.time(), 40.0);
+    EXPECT_EQ(sim.params(), atSnapshot);
+    EXPECT_EQ(sim.eventSchedule().appliedCount(), 1u);  // the event at 35 s
+    Collect again;
+    sim.advanceTo(70.0, again);
+    expectIdentical(original, again);
+    const SolverStats s = sim.stats();
+    EXPECT_EQ(s.roots, statsOriginal.roots);
+    EXPECT_EQ(s.liftOffs, statsOriginal.liftOffs);
+    EXPECT_EQ(s.touchDowns, statsOriginal.touchDowns);
+    EXPECT_EQ(s.reinits, statsOriginal.reinits);
+    EXPECT_EQ(sim.inContact(), contactOriginal);
+}
