@@ -11,7 +11,7 @@ namespace heavelab::scenario_io {
 std::string allowedText(const ParamSpec& s) {
     switch (s.kind) {
         case ParamKind::kBool: return "true/false";
-        case ParamKind::kChoice: return "\"regular\" or \"jonswap\"";
+        case ParamKind::kChoice: return choicesText(s.id);  // each choice key its own
         case ParamKind::kInt: return "a whole number";
         case ParamKind::kReal: return s.derivable ? "a number or null (derived)" : "a number";
     }

@@ -9,7 +9,7 @@
 
 namespace heavelab::scenario_io {
 
-// What a value of key s may be, for messages: "true/false", the key's own choices, ...
+// What a value of key s may be, for messages: "true/false", the key's own choices ("single" or "spectrum"), ...
 std::string allowedText(const ParamSpec& s);
 // Sets p's key s from v; `where` names the key in messages ("model.k6", "events[0].set.F1").
 // Throws std::invalid_argument "<source>: \"<where>\" ..." on a wrong type or range.
