@@ -17,6 +17,21 @@
 #include <vector>
 
 namespace heavelab {
+namespace {
+
+// Marks a stop time as armed when it goes out of scope, however the scope is left.
+class StopTimeArmed {
+public:
+    explicit StopTimeArmed(bool& flag) : flag_(flag) {}
+    StopTimeArmed(const StopTimeArmed&) = delete;
+    StopTimeArmed& operator=(const StopTimeArmed&) = delete;
+    ~StopTimeArmed() { flag_ = true; }
+
+private:
+    bool& flag_;
+};
+
+}  // namespace
 
 struct CvodeIntegrator::Impl {
     std::size_t n;
@@ -231,10 +246,11 @@ StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x) {
 StepResult CvodeIntegrator::advance(double tout, double& tReached, double* x, double tstop) {
     auto& m = *impl_;
     m.check(CVodeSetStopTime(m.mem, tstop), "CVodeSetStopTime");
-    m.stopTimeSet = false;  // not cleared by the call below
-    const StepResult r = advance(tout, tReached, x);
-    m.stopTimeSet = true;
-    return r;
+    m.stopTimeSet = false;  // so the call below does not clear it
+    // from here CVODE has tstop armed, also when the call below throws: the next advance
+    // without a stop time must clear it
+    const StopTimeArmed armed(m.stopTimeSet);
+    return advance(tout, tReached, x);
 }
 
 void CvodeIntegrator::rootInfo(int* directions) const {

@@ -2,8 +2,8 @@
 // own SUNLinearSolver: position rows eliminated, LU with partial pivoting on the rest) with a
 // user Jacobian, and root finding. CVODE steps in CV_ONE_STEP mode and outputs are interpolated
 // here (what CV_NORMAL returns); the hot serial N_Vector and dense-matrix operations are plain
-// loops (speed only). Spec 13.1: rtol 1e-8, atol 1e-9, max step 0.05 s, mxstep >= 1e5 per
-// output interval. Owns the SUNContext, so one instance per thread.
+// loops (speed only). The model's settings: rtol 1e-8, atol 1e-9, max step 0.05 s, mxstep
+// >= 1e5 per output interval. Owns the SUNContext, so one instance per thread.
 #pragma once
 
 #include <cstddef>
@@ -52,7 +52,8 @@ public:
     StepResult advance(double tout, double& tReached, double* x);
     // The same, but CVODE may not step past tstop (CVodeSetStopTime; timed events): the state
     // up to tstop is exactly that of a run without it except in the one step that would cross
-    // tstop, which is shortened to end on it. tstop must not be behind the current time.
+    // tstop, which is shortened to end on it. tstop must not be behind the current time. The
+    // next advance without a stop time clears it, also after this one threw.
     StepResult advance(double tout, double& tReached, double* x, double tstop);
     // Root directions of the last kRoot return (+1 rising, -1 falling, 0 none), numRoots entries.
     void rootInfo(int* directions) const;

@@ -26,6 +26,7 @@ add_executable(heavelab_model_tests
   training/scoring_test.cpp
   training/exercises_test.cpp
   solver/solver_kernels_test.cpp
+  solver/cvode_integrator_test.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)
