@@ -1,8 +1,8 @@
-// Scenario files (JSON, nlohmann-json): metadata + the parameter set of model-spec section 7.
+// Scenario files (JSON, nlohmann-json): metadata + the parameter set of params.h.
 //
 //   { "schema_version": 1, "id": "A3", "title": "...", "description": "...",
-//     "model":   { "D_sea": 1200, "k6": 3.6e6, "k3": null, ... },   // 7.1-7.4, SI units
-//     "heave":   { "heave_type": "regular", "heave_amp": 0.6, ... }, // 7.5
+//     "model":   { "D_sea": 1200, "k6": 3.6e6, "k3": null, ... },   // SI units
+//     "heave":   { "heave_type": "regular", "heave_amp": 0.6, ... }, // the sea
 //     "solver":  { "rtol": 1e-8, "atol": 1e-9, "max_step": 0.05, "dt_out": 0.005, "v_eps": 1e-3 },
 //     "metrics": { "t_win0": 100, "f_hf": 1.0 },
 //     "t_end": 300 }
@@ -56,11 +56,11 @@ std::string scenarioToJson(const Scenario& scenario);
 // OutputError (a std::runtime_error) on I/O failure.
 void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path);
 
-// Presets of spec section 11, shipped as resources/scenarios/*.json and compiled in.
+// The presets, shipped as resources/scenarios/*.json and compiled in, in menu order.
 std::span<const Scenario> presets();
 const Scenario& presetById(std::string_view id);  // throws std::invalid_argument listing ids
 
-// Training exercises (issue 10), shipped as resources/exercises/*.json and compiled in: events
+// Training exercises, shipped as resources/exercises/*.json and compiled in: events
 // (faults) and a scoring section, no trainee actions. In id order; id, title and description
 // make the menu.
 std::span<const Scenario> exercises();

@@ -1,4 +1,4 @@
-// Timed events of an exercise (scenario schema version 2, issue 10): at time t (s) a set of
+// Timed events of an exercise (scenario schema version 2): at time t (s) a set of
 // parameter keys takes new values, with the rules of a live edit (Simulation::setParams):
 //
 //   x(t+) = x(t-)  (the state is continuous; CVODE is stopped exactly at t with CVodeSetStopTime
