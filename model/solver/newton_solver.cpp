@@ -2,6 +2,8 @@
 // (CVODE's BDF corrector), with the model's position rows eliminated first.
 #include "model/solver/newton_solver.h"
 
+#include "model/physics/state.h"
+
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -265,7 +267,7 @@ SUNLinearSolver makeNewtonLinearSolver(std::size_t n, SUNContext ctx, const long
         SUNLinSolFreeEmpty(ls);
         return 0;
     };
-    LuBase* lu = n == 18 ? static_cast<LuBase*>(new ReducedLu<18>())
+    LuBase* lu = n == kStateSize ? static_cast<LuBase*>(new ReducedLu<kStateSize>())
                          : static_cast<LuBase*>(new DynamicLu(static_cast<int>(n)));
     lu->jacobianGeneration = jacobianGeneration;
     s->content = lu;

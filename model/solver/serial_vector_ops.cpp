@@ -1,6 +1,8 @@
 // See serial_vector_ops.h. No model equations here: z = a x + b y, z = c x, sum (x w)^2, ...
 #include "model/solver/serial_vector_ops.h"
 
+#include "model/physics/state.h"
+
 #include <nvector/nvector_serial.h>
 
 #include <cmath>
@@ -11,7 +13,7 @@ namespace {
 
 inline double* at(N_Vector v) { return NV_DATA_S(v); }
 inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
-constexpr sunindextype kStateLength = 18;  // HeaveLab's state (state.h); other lengths work too
+constexpr auto kStateLength = static_cast<sunindextype>(kStateSize);  // other lengths work too
 constexpr std::integral_constant<sunindextype, kStateLength> kFixed{};
 
 namespace baseline {

@@ -2,11 +2,12 @@
 # at the same layer or one it may use, no source file stands directly in model/, and no source
 # file outside tests/ is longer than the limit. Run as: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
 # The allowed uses form a chain with no circle (docs/architecture.md, "Layers and folders"):
-#   util <- physics <- {run, analysis};  solver <- run;  run <- training <- io <- study
+#   util <- physics <- {solver, analysis};  solver <- run;  run <- training <- io <- study
+# (the solver knows the state's length for its fixed-size fast paths, nothing else of the physics)
 cmake_minimum_required(VERSION 3.21)
 set(uses_util "")
 set(uses_physics util)
-set(uses_solver util)
+set(uses_solver util physics)
 set(uses_run util physics solver)
 set(uses_analysis util physics)
 set(uses_training util physics solver run analysis)
