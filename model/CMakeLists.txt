@@ -14,6 +14,7 @@ add_library(heavelab_model STATIC
   training/wob_setpoint.cpp
   training/rig_instruments.cpp
   training/scoring.cpp
+  training/console_actions.cpp
   analysis/metrics.cpp
   analysis/metric_text.cpp
   analysis/plausibility.cpp

@@ -25,6 +25,7 @@ add_executable(heavelab_model_tests
   training/rig_instruments_test.cpp
   training/scoring_test.cpp
   training/exercises_test.cpp
+  training/console_actions_test.cpp
   solver/solver_kernels_test.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)

@@ -21,6 +21,8 @@ endfunction()
 
 # pure logic of the UI layer: decimation, axis scaling, buffers, detectors, KPI window, spool
 heavelab_ui_test(ui_logic_test 60)
+# the worker's pieces without a thread: run clock, edit plan, snapshot store, console state
+heavelab_ui_test(ui_session_pieces_test 60)
 # the window end to end: edits, run control, exports, CSV = heavelab-cli, KPIs, errors, shutdown
 heavelab_ui_test(ui_window_test 120)
 add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI

@@ -1,6 +1,7 @@
-# heavelab_session: the Qt Core half of the desktop app — worker thread, controller, edit
-# mailbox, run record and store, KPI windows, event detectors, run recipe (CSV export), scenario
-# document. No Widgets, no Charts: everything here is testable without a display.
+# heavelab_session: the Qt Core half of the desktop app — the worker thread and the pieces it
+# drives (lanes, run clock, edits, sample fan-out, console, snapshots, background jobs),
+# controller, edit mailbox, run record and store, KPI windows, event detectors, run recipe (CSV
+# export), scenario document. No Widgets, no Charts: everything here is testable without a display.
 add_library(heavelab_session STATIC
   session_types.h
   messages.h messages.cpp
@@ -12,7 +13,15 @@ add_library(heavelab_session STATIC
   run_store.h run_store.cpp
   run_recipe.h run_recipe.cpp
   scenario_document.h scenario_document.cpp
-  sim_worker.h sim_worker.cpp
+  run_clock.h run_clock.cpp
+  lane_set.h lane_set.cpp
+  edit_applier.h edit_applier.cpp
+  sample_fanout.h sample_fanout.cpp
+  console_session.h console_session.cpp
+  snapshot_store.h snapshot_store.cpp
+  exercise_timeline.h exercise_timeline.cpp
+  background_jobs.h background_jobs.cpp
+  sim_worker.h sim_worker.cpp sim_worker_exercise.cpp
   sim_controller.h sim_controller.cpp
   console_types.h
   alarm_latch.h alarm_latch.cpp

@@ -17,6 +17,8 @@
 #include <limits>
 #include <vector>
 
+#include "model/training/console_actions.h"
+
 namespace heavelab::ui {
 
 // Alarm lamps of the console, bit flags.
@@ -75,12 +77,10 @@ struct ConsoleReport {
     ScoreSnapshot score;
 };
 
-// A trainee action from the console, applied by the worker as an exactly timed event of the run.
-enum class ConsoleActionKind { kSetWobSetpoint, kSetActive, kRetune };
-struct ConsoleAction {
-    ConsoleActionKind kind = ConsoleActionKind::kSetActive;
-    double value = 0;          // N for the setpoint, 0/1 for active
-};
+// A trainee action from the console, applied by the worker as an exactly timed event of the run
+// (the model's rules: model/training/console_actions.h).
+using ConsoleActionKind = heavelab::ConsoleActionKind;
+using ConsoleAction = heavelab::ConsoleAction;
 
 }  // namespace heavelab::ui
 

@@ -1,11 +1,16 @@
-// SimWorker: drives the lanes of the session — one heavelab::Simulation each, A (the scenario)
-// and up to two comparison lanes — in lockstep on the worker thread.
+// SimWorker: drives the lanes of the session (lane_set.h: A, the scenario, and up to two
+// comparison lanes on A's sea, in lockstep) on the worker thread. It keeps the timer, the tick
+// and the entry points the controller calls; beside it:
+//   lane_set        the lanes and their per-lane bookkeeping, advanced in lockstep
+//   run_clock       pacing (speed, stop time) and the real-time factor
+//   edit_applier    drained edits -> a plan -> applied (continued, or every lane restarted)
+//   sample_fanout   each sample to record, detectors, KPI windows, console; batches to the UI
+//   console_session lane A's driller's console and the session log
+//   snapshot_store  snapshots (lanes + console + log in one struct) and backtrack
+//   background_jobs CSV export and session save on a pool thread
 //
-// LANES: every lane runs on lane A's sea (model/lanes.h: heave input and seed, t_end, metric
-// window, dt_out are A's), so the same sea reaches every configuration by construction. The
-// lanes advance to the same sample at every chunk. An edit that restarts one lane (re-balancing)
-// restarts all of them at t = 0, and so does adding, removing or loading a lane: the lanes stay
-// time-aligned on the same sea, and the charts compare like with like.
+// An edit that restarts one lane (re-balancing) restarts all of them at t = 0, and so does
+// adding, removing or loading a lane: the lanes stay time-aligned on the same sea.
 //
 // THREADING (the invariants of this layer; see also sim_controller.h):
 //  * A SimWorker is moved to a QThread by SimController. It EXCLUSIVELY owns the lanes: each
@@ -24,20 +29,16 @@
 //    deliver...() (toUi below): record extents and markers (about every 25 ms), status (about
 //    every 100 ms), KPIs (about every 0.5 s).
 //    The samples themselves go to the run record files (run_record.h), not through signals.
-//  * CSV export: a copy of the run recipe is replayed on a QThreadPool thread (its own
-//    Simulation); progress and the result come back as queued signals; cancel is an atomic.
-//  * EXERCISE (issue 10): the worker owns the event schedule (events_, lane A's scenario's
-//    events; every lane gets the same schedule: faults are part of the exercise) and the
-//    snapshots. Each lane keeps two parameter sets: params (what the model runs with now, events
-//    included) and base (start parameters + live edits, no events): Reset and re-balancing
-//    edits restart from base, and the schedule applies again from t = 0. Scheduled events and
-//    faults triggered now are markers of kind kEvent; live edits of kind kEdit (at the sample
-//    time where the worker applied them).
-//  * Snapshots: the full model state of every lane plus the worker's per-lane bookkeeping (run
-//    recipe, detectors, KPI windows, markers) at a sample time. Backtrack restores them all and
-//    starts a new run id whose record is the old record's rows up to the snapshot (copied), so
-//    the charts and the CSV export continue from there; later snapshots are discarded with the
-//    future they belonged to. Any restart at t = 0 discards every snapshot.
+//  * CSV export and session save: a copy of the run recipe is replayed on a QThreadPool thread
+//    (its own Simulation); progress and the result come back as queued calls; cancel is an atomic.
+//  * EXERCISE: the worker owns the event schedule (events_, lane A's scenario's events; every
+//    lane gets the same schedule: faults are part of the exercise) and the snapshots. Scheduled
+//    events and faults triggered now are markers of kind kEvent; live edits of kind kEdit (at the
+//    sample time where the worker applied them).
+//  * Snapshots: backtrack restores every lane and the console and starts a new run id whose
+//    record is the old record's rows up to the snapshot (copied), so the charts and the CSV
+//    export continue from there; later snapshots are discarded with the future they belonged
+//    to. Any restart at t = 0 discards every snapshot.
 #pragma once
 
 #include <QElapsedTimer>
@@ -45,18 +46,21 @@
 #include <QObject>
 #include <QString>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <vector>
 
 #include "model/run/events.h"
 
+#include "ui/session/console_session.h"
 #include "ui/session/console_types.h"
-#include "ui/session/event_detectors.h"
-#include "ui/session/kpi_window.h"
-#include "ui/session/run_recipe.h"
-#include "ui/session/session_file.h"
+#include "ui/session/edit_applier.h"
+#include "ui/session/lane_set.h"
+#include "ui/session/run_clock.h"
+#include "ui/session/sample_fanout.h"
 #include "ui/session/session_types.h"
+#include "ui/session/snapshot_store.h"
 
 class QTimer;
 
@@ -66,20 +70,18 @@ class SimController;
 
 namespace heavelab::ui {
 
-class ConsoleFeed;
 class EditMailbox;
-class RecordWriter;
 
-class SimWorker : public QObject {
+class SimWorker : public QObject, private LaneListener {
     Q_OBJECT
 public:
-    static constexpr qint64 kTickIntervalMs = 15;
-    static constexpr qint64 kTickBudgetNs = 12'000'000;   // paced speeds: CPU cap per tick
-    static constexpr qint64 kMaxTickBudgetNs = 15'000'000; // as fast as possible
-    static constexpr double kStepSeconds = 0.1;            // "Step" advances this much
+    static constexpr qint64 kTickIntervalMs = RunClock::kTickIntervalMs;
+    static constexpr qint64 kTickBudgetNs = RunClock::kTickBudgetNs;        // paced speeds: CPU cap per tick
+    static constexpr qint64 kMaxTickBudgetNs = RunClock::kMaxTickBudgetNs;  // as fast as possible
+    static constexpr double kStepSeconds = RunClock::kStepSeconds;          // "Step" advances this much
     // The live run is open-ended: the model runs with this t_end (the scenario's own t_end
     // is kept for saving and the scenario KPI window); stop times are handled here.
-    static constexpr double kOpenEndTime = 1e6;
+    static constexpr double kOpenEndTime = heavelab::ui::kOpenEndTime;
 
     // recordDir: the session's record directory; lane X records into recordDir/X.
     // ui: the controller that receives every report (on its own thread, queued).
@@ -121,7 +123,7 @@ public:
     // One lane: exactly heavelab-cli's CSV; several: a leading "lane" column (A, B, C).
     void exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>> cancel);
 
-    // ---- the driller's console (issue 10), lane A
+    // ---- the driller's console, lane A
     // A trainee action becomes an event of the run at the next quiet output time
     // (Simulation::addEvent), so the run, its record and its score are exactly those of the same
     // scenario with the action written as an event (heavelab-cli run --score).
@@ -138,90 +140,61 @@ private:
     // Worker -> UI: a queued call of the controller's deliver...() on the UI thread. The report
     // signals are declared once, on the SimController; the worker has none of its own.
     template <typename... Args, typename... Values>
-    void toUi(void (SimController::*deliver)(Args...), Values&&... values) const {
+    static void post(SimController* ui, void (SimController::*deliver)(Args...), Values&&... values) {
         QMetaObject::invokeMethod(
-            ui_, [c = ui_, deliver, ... v = std::forward<Values>(values)] { (c->*deliver)(v...); },
+            ui, [c = ui, deliver, ... v = std::forward<Values>(values)] { (c->*deliver)(v...); },
             Qt::QueuedConnection);
     }
+    template <typename... Args, typename... Values>
+    void toUi(void (SimController::*deliver)(Args...), Values&&... values) const {
+        post(ui_, deliver, std::forward<Values>(values)...);
+    }
 
-    class Sink;
-    struct Lane;
-    struct LaneSnapshot;
-    struct Snapshot;
-    void onScheduledEvent(Lane& lane, const ScenarioEvent& e, double t);
-    void emitSnapshots();
+    // LaneListener: called by the lanes while they advance
+    void onSample(Lane& lane, const Sample& s) override;
+    void onScheduledEvent(Lane& lane, const ScenarioEvent& e, double t) override;
+
     void tick();
-    void onSample(Lane& lane, const Sample& s);
-    void onEventApplied(Lane& lane, const ScenarioEvent& e, double t);
-    void emitConsole(bool final);
-    void restartConsole();
-    Lane& a();
-    Simulation& simA();
     bool ready() const { return !lanes_.empty(); }
-    std::unique_ptr<Lane> makeLane(int index, const Params& params);
+    double simTime() const { return std::max(0.0, lanes_.simA().time()); }
     void restartAll();
+    void lanesChanged();  // a lane added or removed: every lane restarts
     void reportAll();
+    void report(const EditReport& r);
     // Advances towards target (s) until the grid point at or below it, or the deadline.
     // Returns false if the solver failed.
     bool advanceUntil(double target, qint64 deadlineNs);
-    bool advanceTo(double t);
     void fail(const QString& what, double t);
-    void newRun();           // fresh runId, empty record/markers/KPI windows, t = 0 sample
+    void newRun();  // fresh runId, empty record/markers/KPI windows, t = 0 sample
     void updateTimer();
     void flushBatch();
+    void reportNow(bool final);  // batch, status, KPIs and console at once (a pause, a step, a stop)
     void emitStatus();
     void emitKpi();
-    void configureKpi();
-    void measureRtf(qint64 now);
-    Params runParams(const Params& p) const;
+    void emitConsole(bool final);
+    void emitSnapshots();
+    void restartConsole();
+    void configureKpi() { lanes_.configureKpi(kpiPeriods_); }
 
     std::shared_ptr<EditMailbox> mailbox_;
-    QString recordDir_;
     SimController* ui_;  // lives on the UI thread; outlives the worker
-    std::vector<std::unique_ptr<Lane>> lanes_;  // [0] = A
+    ConsoleSession console_;  // lane A's console and the session log
+    SampleFanout fanout_{console_};
+    LaneSet lanes_;
+    SnapshotStore snapshots_;
+    RunClock clock_;
     QTimer* timer_ = nullptr;  // child of this, lives on the worker thread
 
     RunState state_ = RunState::kPaused;
-    double speed_ = 1.0;
-    double stopTime_ = kNoStopTime;
-    double targetTime_ = 0;     // paced clock: where the run should be now, s
     std::uint64_t runId_ = 0;
-
     QElapsedTimer wall_;
-    qint64 lastTickNs_ = 0;
     qint64 lastBatchNs_ = 0;
     qint64 lastStatusNs_ = 0;
     qint64 lastKpiNs_ = 0;
-    qint64 rtfWallNs_ = 0;
-    double rtfSimTime_ = 0;
-    double rtf_ = 0;
-    bool kpiDirty_ = false;
-    bool flushSoon_ = false;   // an edit was applied: send its first samples without delay
-    unsigned warnings_ = 0;    // plausibility flags (spec 13.3) since the last status, all lanes
-
+    bool flushSoon_ = false;  // an edit was applied: send its first samples without delay
     KpiMode kpiMode_ = KpiMode::kLastPeriods;
     double kpiPeriods_ = 5;
-
-    // console (lane A): the feed, the trainee's events not yet applied and the session log
-    std::unique_ptr<ConsoleFeed> console_;
-    Scenario consoleScenario_;
-    std::vector<ScenarioEvent> traineeEvents_;  // added by applyConsoleAction (this run)
-    std::vector<SessionAction> actions_;        // applied trainee actions (this run)
-    std::vector<SessionEdit> edits_;            // continued live edits of lane A (this run)
-    qint64 lastConsoleNs_ = 0;
-    struct ConsoleSnapshot {
-        int id = 0;
-        std::unique_ptr<ConsoleFeed> feed;
-        std::vector<ScenarioEvent> traineeEvents;
-        std::vector<SessionAction> actions;
-        std::vector<SessionEdit> edits;
-    };
-    std::vector<ConsoleSnapshot> consoleSnapshots_;  // with snapshots_, same ids
-    Sample firstSampleA_;                       // lane A's t = 0 sample (a late console restart)
-    bool paramsChanged_ = false;                // an event changed lane parameters: report them
     std::vector<ScenarioEvent> events_;  // the exercise (validated, sorted)
-    std::vector<Snapshot> snapshots_;
-    int nextSnapshotId_ = 1;
 };
 
 }  // namespace heavelab::ui

@@ -1,0 +1,51 @@
+// Console actions as trainee events (the rules in console_actions.h).
+#include "model/training/console_actions.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "model/physics/feedforward.h"
+#include "model/physics/model_setup.h"
+#include "model/training/wob_setpoint.h"
+
+namespace heavelab {
+
+Params pendingParams(Params p, const std::vector<ScenarioEvent>& pending, double t) {
+    for (const ScenarioEvent& e : pending)
+        if (e.t > t) p = applyEvent(p, e);
+    return p;
+}
+
+ScenarioEvent consoleActionEvent(const Params& p, const ConsoleAction& action, double t) {
+    ScenarioEvent e;
+    e.t = t;
+    e.by = EventSource::kTrainee;
+    switch (action.kind) {
+        case ConsoleActionKind::kSetWobSetpoint:
+            e.set = {{P::y_ref_offset, trimForWob(p, buildModelConstants(p), action.value)}};
+            // kN with one decimal
+            e.label = "trainee: WOB setpoint " + formatValue(std::round(action.value * 10e-3) / 10.0) + " kN";
+            break;
+        case ConsoleActionKind::kSetActive:
+            e.set = {{P::active_on, action.value != 0.0 ? 1.0 : 0.0}};
+            e.label = action.value != 0.0 ? "trainee: active compensation on" : "trainee: active compensation off";
+            break;
+        case ConsoleActionKind::kRetune: {
+            const FeedForwardGains g = designFeedForward(p);
+            e.set = {{P::ks2, g.ks2}, {P::ks3, g.ks3}};
+            e.label = "trainee: retune feed-forward";
+            break;
+        }
+    }
+    return e;
+}
+
+void requireContinuesRun(const Params& p, const ScenarioEvent& e) {
+    Params next = applyEvent(p, e);
+    next.validate();
+    // t_end plays no part in the balance or the output grid: p as given is enough
+    if (editRestartsRun(p, buildModelConstants(p), next, buildModelConstants(next)))
+        throw std::invalid_argument("it would move the static balance");
+}
+
+}  // namespace heavelab

@@ -1,0 +1,227 @@
+// The worker's pieces without a thread or a window: the run clock (pacing, speed change, stop
+// time, real-time factor) against hand-computed times, the edit plan (which lane gets which key,
+// refusals), and the snapshot store (backtrack keeps no snapshot of the discarded future — lanes,
+// console and log are one snapshot, dropped together).
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "model/physics/params.h"
+#include "model/run/lanes.h"
+#include "ui/session/console_session.h"
+#include "ui/session/edit_applier.h"
+#include "ui/session/run_clock.h"
+#include "ui/session/snapshot_store.h"
+
+using namespace heavelab;
+using namespace heavelab::ui;
+
+namespace {
+
+constexpr double kDt = 0.005;
+constexpr std::int64_t kMs = 1'000'000;  // ns
+const double kInf = std::numeric_limits<double>::infinity();
+
+bool near(double a, double b, double tol = 1e-12) { return std::abs(a - b) <= tol; }
+
+Snapshot snapshotAt(SnapshotStore& store, double t, const std::string& tag) {
+    Snapshot s;
+    s.info.id = store.takeId();
+    s.info.t = t;
+    s.info.name = QString::fromStdString(tag);
+    s.console.log.traineeEvents.push_back({t, {{P::active_on, 0.0}}, tag, EventSource::kTrainee});
+    s.console.log.edits.push_back({t, {tag}});
+    return s;
+}
+
+std::vector<int> ids(const SnapshotStore& store) {
+    std::vector<int> out;
+    for (const SnapshotInfo& i : store.infos()) out.push_back(i.id);
+    return out;
+}
+
+}  // namespace
+
+class UiSessionPiecesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void clockPacesBySpeedTimesWallTimeAndKeepsTheRemainder();
+    void clockDropsADeficitAndCapsTheWallStep();
+    void clockSpeedChangeContinuesFromTheRunsTime();
+    void clockStopTimeCapsTargetsAndIsClearedOnceReached();
+    void clockRealTimeFactorOverItsPeriods();
+    void editPlanSendsSeaKeysToEveryLaneOthersToTheirOwn();
+    void editPlanCollectsRefusalsAndIgnoresMissingLanes();
+    void backtrackLeavesNoSnapshotOfTheDiscardedFuture();
+    void consoleStateRoundTrips();
+};
+
+void UiSessionPiecesTest::clockPacesBySpeedTimesWallTimeAndKeepsTheRemainder() {
+    RunClock c;
+    c.setSpeed(2.0, 0.0);
+    c.start(0.0, kDt, 0);
+    QCOMPARE(c.intervalMs(), 15);
+    const RunClock::Tick t1 = c.beginTick(15 * kMs);
+    QVERIFY(near(t1.target, 2.0 * 0.015));        // 0.03 s
+    QCOMPARE(t1.deadlineNs, 15 * kMs + 12 * kMs);  // paced: 12 ms of CPU per tick
+    // the run got to the grid point 0.025 (less than one dt short): the remainder is kept
+    c.endTick(t1, 0.025, kDt);
+    const RunClock::Tick t2 = c.beginTick(30 * kMs);
+    QVERIFY(near(t2.target, 0.03 + 0.03));
+}
+
+void UiSessionPiecesTest::clockDropsADeficitAndCapsTheWallStep() {
+    RunClock c;
+    c.start(0.0, kDt, 0);
+    const RunClock::Tick t1 = c.beginTick(15 * kMs);  // 1x: 0.015
+    // the CPU budget stopped the run at 0.005, 0.01 s (two intervals) short: dropped
+    c.endTick(t1, 0.005, kDt);
+    QVERIFY(near(c.beginTick(30 * kMs).target, 0.005 + 0.015));
+    // a 2 s stall counts as 0.1 s of wall time (no catching up)
+    c.endTick({0.02, 0}, 0.02, kDt);
+    QVERIFY(near(c.beginTick(2030 * kMs).target, 0.02 + 0.1));
+}
+
+void UiSessionPiecesTest::clockSpeedChangeContinuesFromTheRunsTime() {
+    RunClock c;
+    c.start(0.0, kDt, 0);
+    (void)c.beginTick(15 * kMs);
+    c.setSpeed(4.0, 0.5);  // the run is at 0.5 s
+    QVERIFY(near(c.beginTick(30 * kMs).target, 0.5 + 4.0 * 0.015));
+    c.setSpeed(0.0, 0.5);  // not a speed: 1x
+    QCOMPARE(c.speed(), 1.0);
+    c.setSpeed(kInf, 0.5);  // as fast as possible: no pause between ticks, up to the stop time
+    QVERIFY(c.fastest());
+    QCOMPARE(c.intervalMs(), 0);
+    c.setStopTime(10.0);
+    const RunClock::Tick t = c.beginTick(45 * kMs);
+    QCOMPARE(t.target, 10.0);
+    QCOMPARE(t.deadlineNs, 45 * kMs + 15 * kMs);
+    c.endTick(t, 3.0, kDt);  // as far as the budget went: the next tick goes on from there
+    QCOMPARE(c.beginTick(60 * kMs).target, 10.0);
+}
+
+void UiSessionPiecesTest::clockStopTimeCapsTargetsAndIsClearedOnceReached() {
+    RunClock c;
+    c.setStopTime(2.0);
+    c.setSpeed(100.0, 0.0);
+    c.start(1.9, kDt, 0);
+    QCOMPARE(c.beginTick(15 * kMs).target, 2.0);  // 1.9 + 1.5 capped
+    QVERIFY(c.atStop(2.0 - 0.5 * kDt, kDt));
+    QVERIFY(!c.atStop(2.0 - 0.6 * kDt, kDt));
+    // "Step": 0.1 s on (at least one dt), not beyond the stop time, on the grid
+    QVERIFY(near(c.stepTarget(1.5, kDt), 1.6, 1e-9));
+    QVERIFY(near(c.stepTarget(1.95, kDt), 2.0, 1e-9));
+    QVERIFY(near(c.stepTarget(0.0, 0.25), 0.25, 1e-12));
+    // starting again at the stop time runs on without one
+    c.start(2.0, kDt, 20 * kMs);
+    QCOMPARE(c.stopTime(), kInf);
+    c.setStopTime(-1.0);
+    QCOMPARE(c.stopTime(), kInf);
+}
+
+void UiSessionPiecesTest::clockRealTimeFactorOverItsPeriods() {
+    RunClock c;
+    c.start(0.0, kDt, 0);
+    c.measure(0.05, 50 * kMs);  // before the first 100 ms: no figure yet
+    QCOMPARE(c.realTimeFactor(), 0.0);
+    c.measure(0.2, 100 * kMs);  // 0.2 s in 0.1 s
+    QVERIFY(near(c.realTimeFactor(), 2.0));
+    c.measure(1.0, 400 * kMs);  // from now on over 500 ms: not yet
+    QVERIFY(near(c.realTimeFactor(), 2.0));
+    c.measure(1.7, 600 * kMs);  // 1.5 s in 0.5 s
+    QVERIFY(near(c.realTimeFactor(), 3.0));
+    c.rearm(0.0, 700 * kMs);  // a restart: the figure stays until the next period
+    c.measure(0.5, 1200 * kMs);
+    QVERIFY(near(c.realTimeFactor(), 1.0));
+}
+
+void UiSessionPiecesTest::editPlanSendsSeaKeysToEveryLaneOthersToTheirOwn() {
+    Params a, b;
+    b.set(P::W_bit, 70000.0);
+    b = onTheSeaOf(b, a);
+    Params aNow = a;  // lane A runs with an event applied (not in its base)
+    aNow.set(P::active_on, 0.0);
+    const std::vector<ParamEdit> edits{{1, P::heave_amp, 1.5},     // the sea: every lane
+                                       {1, P::ks2, -0.8},          // lane B only
+                                       {0, P::y_ref_offset, 0.01}};  // lane A only
+    const EditPlan plan = planEdits(edits, {aNow, b}, {a, b});
+    QVERIFY(plan.any());
+    QVERIFY(plan.refused.isEmpty());
+    QCOMPARE(plan.lanes.size(), std::size_t{2});
+    const LaneEdits& la = plan.lanes[0];
+    const LaneEdits& lb = plan.lanes[1];
+    QCOMPARE(la.keys, (QStringList{QStringLiteral("heave_amp"), QStringLiteral("y_ref_offset")}));
+    QCOMPARE(lb.keys, (QStringList{QStringLiteral("heave_amp"), QStringLiteral("ks2")}));
+    QCOMPARE(la.next[P::heave_amp], 1.5);
+    QCOMPARE(la.next[P::y_ref_offset], 0.01);
+    QCOMPARE(la.next[P::active_on], 0.0);      // params keep the event
+    QCOMPARE(la.nextBase[P::active_on], 1.0);  // base does not
+    QCOMPARE(la.nextBase[P::heave_amp], 1.5);
+    QCOMPARE(la.next[P::ks2], a[P::ks2]);
+    QCOMPARE(lb.next[P::ks2], -0.8);
+    QCOMPARE(lb.next[P::heave_amp], 1.5);
+    QCOMPARE(lb.next[P::y_ref_offset], b[P::y_ref_offset]);
+    QCOMPARE(lb.next[P::W_bit], 70000.0);
+    QCOMPARE(lb.set.size(), std::size_t{2});
+    QCOMPARE(lb.set[1].first, P::ks2);
+    QCOMPARE(lb.set[1].second, -0.8);
+}
+
+void UiSessionPiecesTest::editPlanCollectsRefusalsAndIgnoresMissingLanes() {
+    const Params p;
+    const std::vector<ParamEdit> edits{{0, P::W_bit, -5.0},   // below its range
+                                       {2, P::ks2, -0.8},     // no lane C
+                                       {0, P::kh, 1e20}};     // above its range
+    const EditPlan plan = planEdits(edits, {p, p}, {p, p});
+    QVERIFY(!plan.any());
+    QCOMPARE(plan.refused.count(QLatin1Char('\n')), 1);  // one line per refused edit
+    QVERIFY(plan.refused.contains(QStringLiteral("W_bit")));
+    QVERIFY(plan.refused.contains(QStringLiteral("kh")));
+    QCOMPARE(plan.lanes[0].next, p);
+    QCOMPARE(plan.lanes[1].next, p);
+}
+
+void UiSessionPiecesTest::backtrackLeavesNoSnapshotOfTheDiscardedFuture() {
+    SnapshotStore store;
+    for (const auto& [t, tag] : std::vector<std::pair<double, std::string>>{{1.0, "s1"}, {2.0, "s2"}, {3.0, "s3"}})
+        store.add(snapshotAt(store, t, tag));
+    QCOMPARE(ids(store), (std::vector<int>{1, 2, 3}));
+    store.backtrackTo(2);
+    // snapshot 3 belonged to the future given up: its lanes, console and log are gone together
+    QCOMPARE(ids(store), (std::vector<int>{1, 2}));
+    QCOMPARE(store.size(), std::size_t{2});
+    QVERIFY(store.find(3) == nullptr);
+    QCOMPARE(store.find(2)->console.log.traineeEvents.front().label, std::string("s2"));
+    // a new future from t = 2, then back to the first snapshot: nothing after t = 1 survives
+    store.add(snapshotAt(store, 2.5, "s4"));
+    QCOMPARE(ids(store), (std::vector<int>{1, 2, 4}));
+    store.backtrackTo(1);
+    QCOMPARE(ids(store), (std::vector<int>{1}));
+    QVERIFY(store.find(2) == nullptr && store.find(4) == nullptr);
+    QCOMPARE(store.find(1)->console.log.edits.front().keys.front(), std::string("s1"));
+    store.backtrackTo(99);  // unknown: nothing changes
+    QCOMPARE(store.size(), std::size_t{1});
+    QCOMPARE(store.takeId(), 5);  // ids are not reused
+    store.clear();
+    QCOMPARE(store.size(), std::size_t{0});
+}
+
+void UiSessionPiecesTest::consoleStateRoundTrips() {
+    ConsoleSession console;
+    console.addTraineeEvent({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee});
+    console.addEdit({2.0, {"ks2"}});
+    const ConsoleState saved = console.capture();
+    QVERIFY(saved.feed == nullptr);  // no scored scenario started: no feed
+    console.clearLog();
+    console.addEdit({5.0, {"kh"}});
+    console.restore(saved);
+    QCOMPARE(console.log(), saved.log);
+    QVERIFY(console.isTrainees({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee}));
+    QVERIFY(!console.isTrainees({4.0, {{P::active_on, 1.0}}, "on", EventSource::kTrainee}));
+}
+
+QTEST_GUILESS_MAIN(UiSessionPiecesTest)
+#include "ui_session_pieces_test.moc"

@@ -1,0 +1,50 @@
+// Scheduled events mirrored into the lanes, and "trigger now" (exercise_timeline.h).
+#include "ui/session/exercise_timeline.h"
+
+#include <exception>
+
+#include "ui/session/messages.h"
+
+namespace heavelab::ui {
+
+ParamsReport mirrorScheduledEvent(Lane& l, const ScenarioEvent& e, double t) {
+    Params p = l.sim->params();
+    p.setRaw(P::t_end, l.params[P::t_end]);
+    l.params = p;
+    l.mark(Marker{t, 0.0, MarkerKind::kEvent, eventLabel(e), keyValues(e.set)});
+    return paramsReport(l.index, EditEffect::kContinued, keyNames(e.set), l.params, {}, t, &l.base);
+}
+
+TriggerResult triggerOnLanes(LaneSet& lanes, ScenarioEvent e, double t) {
+    TriggerResult out;
+    e.t = t;
+    std::vector<Params> next;
+    try {
+        for (const auto& l : lanes) {
+            validateEvents(runParams(l->params), {e});  // keys that continue the run only
+            next.push_back(applyEvent(l->params, e));
+        }
+    } catch (const std::exception& ex) {
+        out.refused = paramsReport(0, EditEffect::kNone, {}, lanes.a().params,
+                                   QStringLiteral("%1 not triggered: %2").arg(eventLabel(e), shortMessage(ex.what())), t,
+                                   &lanes.a().base);
+        return out;
+    }
+    const QStringList keys = keyNames(e.set);
+    for (std::size_t i = 0; i < lanes.size(); ++i) {
+        Lane& l = lanes[i];
+        try {
+            l.sim->setParams(runParams(next[i]));  // continues (validated above)
+        } catch (const std::exception& ex) {
+            out.failure = LaneFailure{shortMessage(ex.what()), t};
+            return out;
+        }
+        l.params = next[i];
+        l.recipe.edits.push_back({l.sim->sampleIndex(), runParams(l.params)});
+        l.mark(Marker{t, 0.0, MarkerKind::kEvent, eventLabel(e), keyValues(e.set)});
+        out.applied.push_back(paramsReport(l.index, EditEffect::kContinued, keys, l.params, {}, t, &l.base));
+    }
+    return out;
+}
+
+}  // namespace heavelab::ui
