@@ -66,10 +66,11 @@ void UiSessionPiecesTest::clockPacesBySpeedTimesWallTimeAndKeepsTheRemainder() {
     const RunClock::Tick t1 = c.beginTick(15 * kMs);
     QVERIFY(near(t1.target, 2.0 * 0.015));        // 0.03 s
     QCOMPARE(t1.deadlineNs, 15 * kMs + 12 * kMs);  // paced: 12 ms of CPU per tick
-    // the run got to the grid point 0.025 (less than one dt short): the remainder is kept
-    c.endTick(t1, 0.025, kDt);
+    // the run stopped half an interval short of the target (its last grid point): the
+    // remainder is kept, the next target goes on from 0.03
+    c.endTick(t1, 0.03 - 0.5 * kDt, kDt);
     const RunClock::Tick t2 = c.beginTick(30 * kMs);
-    QVERIFY(near(t2.target, 0.03 + 0.03));
+    QVERIFY2(near(t2.target, 0.03 + 0.03), qPrintable(QString::number(t2.target, 'g', 17)));
 }
 
 void UiSessionPiecesTest::clockDropsADeficitAndCapsTheWallStep() {
@@ -211,16 +212,20 @@ void UiSessionPiecesTest::backtrackLeavesNoSnapshotOfTheDiscardedFuture() {
 
 void UiSessionPiecesTest::consoleStateRoundTrips() {
     ConsoleSession console;
-    console.addTraineeEvent({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee});
-    console.addEdit({2.0, {"ks2"}});
+    ConsoleState then;
+    then.log.traineeEvents.push_back({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee});
+    then.log.edits.push_back({2.0, {"ks2"}});
+    console.restore(then);
+    QCOMPARE(console.log(), then.log);
+    QVERIFY(console.isTrainees({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee}));
+    QVERIFY(!console.isTrainees({4.0, {{P::active_on, 1.0}}, "on", EventSource::kTrainee}));
     const ConsoleState saved = console.capture();
     QVERIFY(saved.feed == nullptr);  // no scored scenario started: no feed
     console.clearLog();
     console.addEdit({5.0, {"kh"}});
+    QCOMPARE(console.log().edits.size(), std::size_t{1});
     console.restore(saved);
-    QCOMPARE(console.log(), saved.log);
-    QVERIFY(console.isTrainees({4.0, {{P::active_on, 0.0}}, "off", EventSource::kTrainee}));
-    QVERIFY(!console.isTrainees({4.0, {{P::active_on, 1.0}}, "on", EventSource::kTrainee}));
+    QCOMPARE(console.log(), then.log);
 }
 
 QTEST_GUILESS_MAIN(UiSessionPiecesTest)
