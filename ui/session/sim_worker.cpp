@@ -245,10 +245,10 @@ void SimWorker::updateTimer() {
 void SimWorker::tick() {
     drainEdits();
     if (state_ != RunState::kRunning || !ready()) return;
-    const RunClock::Tick tick = clock_.beginTick(wall_.nsecsElapsed());
-    if (!advanceUntil(tick.target, tick.deadlineNs)) return;
+    const RunClock::Tick goal = clock_.beginTick(wall_.nsecsElapsed());
+    if (!advanceUntil(goal.target, goal.deadlineNs)) return;
     const double dt = lanes_.a().params[P::dt_out];
-    clock_.endTick(tick, lanes_.simA().time(), dt);
+    clock_.endTick(goal, lanes_.simA().time(), dt);
     const qint64 after = wall_.nsecsElapsed();
     clock_.measure(lanes_.simA().time(), after);
     if (clock_.atStop(lanes_.simA().time(), dt)) {
