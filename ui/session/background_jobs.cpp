@@ -54,7 +54,9 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
                 se.keys = log.edits[i].keys;
             }
         if (se.keys.empty())
-            se.keys = {re.reschedule ? "(timeline re-scheduled)" : re.snapshot ? "(snapshot)" : "(instructor: triggered now)"};
+            se.keys = {re.reschedule ? "(timeline re-scheduled)"
+                       : re.snapshot  ? "(snapshot)"
+                                      : "(instructor: triggered now)"};
         data.edits.push_back(std::move(se));
     }
     data.scoreJson = std::move(scoreJson);
@@ -66,8 +68,9 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
 void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const Scenario& meta, QString path,
                       JobDone done) {
     const Lane& a = lanes.a();
-    auto data = std::make_shared<SessionData>(assembleSession(meta, console.scenario().scoring, a.recipe, a.params[P::dt_out],
-                                                              a.samples, console.log(), console.scoreJson()));
+    auto data = std::make_shared<SessionData>(assembleSession(meta, console.scenario().scoring, a.recipe,
+                                                              a.params[P::dt_out], a.samples, console.log(),
+                                                              console.scoreJson()));
     RunRecipe recipe = a.recipe;
     QThreadPool::globalInstance()->start([data = std::move(data), recipe = std::move(recipe), path = std::move(path),
                                           done = std::move(done)] {

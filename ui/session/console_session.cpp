@@ -51,7 +51,8 @@ ActionResult ConsoleSession::applyAction(Lane& a, const ConsoleAction& action) {
         requireContinuesRun(now, e);
         sim.addEvent(e);
     } catch (const std::exception& ex) {
-        return {false, 0, QStringLiteral("%1 refused: %2").arg(QString::fromStdString(e.label), shortMessage(ex.what()))};
+        const QString label = QString::fromStdString(e.label);
+        return {false, 0, QStringLiteral("%1 refused: %2").arg(label, shortMessage(ex.what()))};
     }
     log_.traineeEvents.push_back(e);
     RecipeEdit* last = nullptr;  // the last re-schedule's, else the start schedule

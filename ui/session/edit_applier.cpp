@@ -59,12 +59,14 @@ void keepForReset(const EditPlan& plan, LaneSet& lanes, double t, EditResult& ou
         try {
             e.next.validate();
         } catch (const std::exception& ex) {
-            out.before.push_back({false, paramsReport(lane, EditEffect::kNone, e.keys, lanes[i].params, shortMessage(ex.what()), t)});
+            out.before.push_back(
+                {false, paramsReport(lane, EditEffect::kNone, e.keys, lanes[i].params, shortMessage(ex.what()), t)});
             continue;
         }
         lanes[i].params = e.next;
         lanes[i].base = e.nextBase;
-        out.before.push_back({true, paramsReport(lane, EditEffect::kNone, e.keys, e.next, plan.refused, t, &e.nextBase)});
+        out.before.push_back(
+            {true, paramsReport(lane, EditEffect::kNone, e.keys, e.next, plan.refused, t, &e.nextBase)});
     }
 }
 
@@ -79,10 +81,9 @@ std::vector<EditEffect> applyToModels(EditPlan& plan, LaneSet& lanes, double t, 
         try {
             effects[i] = l.sim->setParams(runParams(e.next));
         } catch (const std::exception& ex) {
-            out.before.push_back({false, paramsReport(static_cast<int>(i), EditEffect::kNone, e.keys, l.params,
-                                                      QStringLiteral("%1 not applied: %2")
-                                                          .arg(e.keys.join(QStringLiteral(", ")), shortMessage(ex.what())),
-                                                      t)});
+            const QString why = QStringLiteral("%1 not applied: %2")
+                                    .arg(e.keys.join(QStringLiteral(", ")), shortMessage(ex.what()));
+            out.before.push_back({false, paramsReport(static_cast<int>(i), EditEffect::kNone, e.keys, l.params, why, t)});
             e.keys.clear();
             continue;
         }
@@ -105,8 +106,8 @@ void recordContinued(const EditPlan& plan, LaneSet& lanes, ConsoleSession& conso
             for (const QString& k : e.keys) se.keys.push_back(k.toStdString());
             console.addEdit(std::move(se));
         }
-        const QString what =
-            (lanes.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString()) + e.keys.join(QStringLiteral(", "));
+        const QString lane = lanes.size() > 1 ? laneName(l.index) + QStringLiteral(": ") : QString();
+        const QString what = lane + e.keys.join(QStringLiteral(", "));
         l.mark(Marker{t, 0.0, MarkerKind::kEdit, what, keyValues(e.set)});
     }
 }
@@ -137,8 +138,9 @@ EditResult applyEdits(const std::vector<ParamEdit>& edits, LaneSet& lanes, Conso
     for (std::size_t i = 0; i < lanes.size(); ++i) {
         const LaneEdits& e = plan.lanes[i];
         if (!e.touched()) continue;
-        out.applied.push_back(paramsReport(static_cast<int>(i), out.restart ? EditEffect::kRestarted : effects[i], e.keys,
-                                           {}, plan.refused, out.restart ? 0.0 : t));
+        const EditEffect effect = out.restart ? EditEffect::kRestarted : effects[i];
+        out.applied.push_back(
+            paramsReport(static_cast<int>(i), effect, e.keys, {}, plan.refused, out.restart ? 0.0 : t));
     }
     return out;
 }

@@ -25,9 +25,8 @@ TriggerResult triggerOnLanes(LaneSet& lanes, ScenarioEvent e, double t) {
             next.push_back(applyEvent(l->params, e));
         }
     } catch (const std::exception& ex) {
-        out.refused = paramsReport(0, EditEffect::kNone, {}, lanes.a().params,
-                                   QStringLiteral("%1 not triggered: %2").arg(eventLabel(e), shortMessage(ex.what())), t,
-                                   &lanes.a().base);
+        const QString why = QStringLiteral("%1 not triggered: %2").arg(eventLabel(e), shortMessage(ex.what()));
+        out.refused = paramsReport(0, EditEffect::kNone, {}, lanes.a().params, why, t, &lanes.a().base);
         return out;
     }
     const QStringList keys = keyNames(e.set);

@@ -48,7 +48,9 @@ LaneSet::LaneSet(QString recordDir, LaneListener& listener) : recordDir_(std::mo
 
 LaneSet::~LaneSet() = default;
 
-QString LaneSet::recordDirOf(const QString& recordDir, int lane) { return recordDir + QLatin1Char('/') + laneName(lane); }
+QString LaneSet::recordDirOf(const QString& recordDir, int lane) {
+    return recordDir + QLatin1Char('/') + laneName(lane);
+}
 
 std::unique_ptr<Lane> LaneSet::makeLane(int index, const Params& params, const std::vector<ScenarioEvent>& events) {
     auto lane = std::make_unique<Lane>();
@@ -153,7 +155,8 @@ std::vector<KpiResult> LaneSet::kpis(KpiMode mode, std::uint64_t runId) const {
     for (const auto& l : lanes_) {
         const double fHf = l->params[P::f_hf];
         const bool sub = l->params.flag(P::sub_on);
-        KpiResult r = mode == KpiMode::kScenarioWindow ? l->scenarioKpi.compute(runId, fHf, sub) : l->kpi.compute(runId, fHf, sub);
+        KpiResult r = mode == KpiMode::kScenarioWindow ? l->scenarioKpi.compute(runId, fHf, sub)
+                                                       : l->kpi.compute(runId, fHf, sub);
         r.lane = l->index;
         out.push_back(std::move(r));
     }
@@ -203,7 +206,9 @@ QString keyValues(const std::vector<std::pair<P, double>>& set) {
     return parts.join(QStringLiteral(", "));
 }
 
-QString eventLabel(const ScenarioEvent& e) { return e.label.empty() ? keyValues(e.set) : QString::fromStdString(e.label); }
+QString eventLabel(const ScenarioEvent& e) {
+    return e.label.empty() ? keyValues(e.set) : QString::fromStdString(e.label);
+}
 
 QStringList keyNames(const std::vector<std::pair<P, double>>& set) {
     QStringList keys;

@@ -13,7 +13,8 @@ void SampleFanout::onSample(Lane& l, const Sample& s) {
     l.record->append(s);
     const long k = l.samples++;
     if (k == 0)
-        for (std::size_t i = 0; i < kSignalCount; ++i) l.pending.staticRow[i] = static_cast<float>(signalTable()[i].read(s));
+        for (std::size_t i = 0; i < kSignalCount; ++i)
+            l.pending.staticRow[i] = static_cast<float>(signalTable()[i].read(s));
     if (auto m = l.reversals.feed(s.t, s.s.stroke)) l.mark(*m);
     if (auto m = l.liftOffs.feed(s.t, s.s.bitLoad)) l.mark(*m);
     const MetricSample ms = toMetricSample(s.s);

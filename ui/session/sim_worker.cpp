@@ -115,7 +115,8 @@ void SimWorker::removeLane(int lane) {
 void SimWorker::lanesChanged() {
     lanes_.resetKeepingParams();
     restartAll();
-    toUi(&SimController::deliverParamsApplied, paramsReport(-1, EditEffect::kRestarted, kAllKeys, lanes_.a().params, {}, 0));
+    toUi(&SimController::deliverParamsApplied,
+         paramsReport(-1, EditEffect::kRestarted, kAllKeys, lanes_.a().params, {}, 0));
     reportAll();
     emitStatus();
 }
@@ -323,9 +324,11 @@ void SimWorker::exportCsv(const QString& path, std::shared_ptr<std::atomic<bool>
         toUi(&SimController::deliverCsvExported, path, false, QStringLiteral("no run data"));
         return;
     }
-    startCsvExport(
-        lanes_, path, std::move(cancel), [c = ui_](long done, long total) { post(c, &SimController::deliverCsvProgress, done, total); },
-        [c = ui_](const QString& p, bool ok, const QString& m) { post(c, &SimController::deliverCsvExported, p, ok, m); });
+    const auto progress = [c = ui_](long done, long total) { post(c, &SimController::deliverCsvProgress, done, total); };
+    const auto done = [c = ui_](const QString& p, bool ok, const QString& m) {
+        post(c, &SimController::deliverCsvExported, p, ok, m);
+    };
+    startCsvExport(lanes_, path, std::move(cancel), progress, done);
 }
 
 }  // namespace heavelab::ui

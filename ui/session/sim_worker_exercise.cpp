@@ -14,7 +14,8 @@ namespace heavelab::ui {
 
 void SimWorker::saveSession(const QString& path, const Scenario& meta) {
     if (!ready() || lanes_.a().samples < 2) {
-        toUi(&SimController::deliverSessionSaved, path, false, QStringLiteral("nothing recorded yet: run the exercise first"));
+        toUi(&SimController::deliverSessionSaved, path, false,
+             QStringLiteral("nothing recorded yet: run the exercise first"));
         return;
     }
     startSessionSave(lanes_, console_, meta, path, [c = ui_](const QString& p, bool ok, const QString& m) {

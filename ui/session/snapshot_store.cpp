@@ -69,7 +69,8 @@ void restoreLanes(LaneSet& lanes, const Snapshot& snap, std::uint64_t runId, con
 }
 
 const Snapshot* SnapshotStore::find(int id) const {
-    const auto it = std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.id == id; });
+    const auto it =
+        std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.id == id; });
     return it == snapshots_.end() ? nullptr : &*it;
 }
 
@@ -77,8 +78,8 @@ void SnapshotStore::backtrackTo(int id) {
     const Snapshot* target = find(id);
     if (target == nullptr) return;
     const double t = target->info.t;
-    snapshots_.erase(std::find_if(snapshots_.begin(), snapshots_.end(), [&](const Snapshot& s) { return s.info.t > t; }),
-                     snapshots_.end());
+    const auto later = [&](const Snapshot& s) { return s.info.t > t; };
+    snapshots_.erase(std::find_if(snapshots_.begin(), snapshots_.end(), later), snapshots_.end());
 }
 
 std::vector<SnapshotInfo> SnapshotStore::infos() const {
