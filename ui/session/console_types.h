@@ -1,4 +1,4 @@
-// What the driller's console shows (issue 10), as value types that cross the worker/UI boundary
+// What the driller's console shows, as value types that cross the worker/UI boundary
 // (queued, copied) and that a replay computes the same way from a session's record:
 //   ConsoleReading — the rig's instruments at one time (hook load, WOB indicator as a rig
 //                    computes it, the true bit load, the string load sensor with the sub, stroke,
@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "model/training/console_actions.h"
 
 namespace heavelab::ui {
 
@@ -75,12 +77,10 @@ struct ConsoleReport {
     ScoreSnapshot score;
 };
 
-// A trainee action from the console, applied by the worker as an exactly timed event of the run.
-enum class ConsoleActionKind { kSetWobSetpoint, kSetActive, kRetune };
-struct ConsoleAction {
-    ConsoleActionKind kind = ConsoleActionKind::kSetActive;
-    double value = 0;          // N for the setpoint, 0/1 for active
-};
+// A trainee action from the console, applied by the worker as an exactly timed event of the run
+// (the model's rules: model/training/console_actions.h).
+using ConsoleActionKind = heavelab::ConsoleActionKind;
+using ConsoleAction = heavelab::ConsoleAction;
 
 }  // namespace heavelab::ui
 
