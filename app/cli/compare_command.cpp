@@ -209,7 +209,7 @@ Command addCompareCommand(CLI::App& app) {
     auto opts = std::make_shared<CompareOptions>();
     auto* sub = app.add_subcommand(
         "compare",
-        "Run lanes side by side on lane A's sea; each lane's spec 12.3 metrics and "
+        "Run lanes side by side on lane A's sea; each lane's metrics and "
         "the differences against A");
     addScenarioOptions(*sub, opts->source, true);
     sub->add_option("--with", opts->with,

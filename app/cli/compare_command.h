@@ -1,8 +1,8 @@
-// `heavelab-cli compare`: lanes side by side (issue 8). Lane A is the --preset/--scenario (with
+// `heavelab-cli compare`: lanes side by side. Lane A is the --preset/--scenario (with
 // --set applied), lanes B, C, ... the --with presets or files. Every lane is an independent
 // Simulation on lane A's sea (the heave section of A) and A's run length and metric window, so
 // the lanes differ only in the model; a lane's metrics are exactly those of `heavelab-cli run`
-// of the same configuration on that sea. Prints each lane's spec 12.3 metrics and the
+// of the same configuration on that sea. Prints each lane's metrics and the
 // differences against A (text table, or JSON with --json).
 #pragma once
 

@@ -191,7 +191,7 @@ Command addFreqCommand(CLI::App& app) {
     auto opts = std::make_shared<FreqOptions>();
     auto* sub = app.add_subcommand(
         "freq",
-        "Frequency response of the small-signal model (issue 8): |H| and phase from "
+        "Frequency response of the small-signal model: |H| and phase from "
         "heave or seal force to bit load, rope load, stroke, ...");
     addScenarioOptions(*sub, opts->source, false);
     sub->add_option("--input", opts->input,

@@ -124,7 +124,7 @@ Command addOperabilityCommand(CLI::App& app) {
                     "Seeds per cell: s_j = the scenario's seed + j, j = 0..N-1 (default 1)")
         ->type_name("N");
     sub->add_option("--criterion", opts->criterion,
-                    "Pass criterion on a spec 12.3 metric, KPI<=VALUE or KPI>=VALUE, applied to "
+                    "Pass criterion on a metric, KPI<=VALUE or KPI>=VALUE, applied to "
                     "the worst seed (default bit_pp_kN<=10)")
         ->type_name("KPI<=VALUE");
     sub->add_option("-j,--jobs", opts->jobs, "Worker threads (default 0 = all cores)")

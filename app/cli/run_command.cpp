@@ -169,10 +169,10 @@ Command addRunCommand(CLI::App& app) {
                                           "(or --metrics), trajectory CSV with --csv");
     addScenarioOptions(*sub, opts->source, true);
     sub->add_option("--csv", opts->csvFile,
-                    "Write the spec 12.1 signals (header with units); - for stdout")
+                    "Write the output signals (header with units); - for stdout")
         ->type_name("FILE");
     sub->add_option("--metrics", opts->metricsFile,
-                    "Write the spec 12.3 metrics JSON here instead of stdout (- = stdout)")
+                    "Write the metrics JSON here instead of stdout (- = stdout)")
         ->type_name("FILE");
     sub->add_option("--save-scenario", opts->saveScenarioFile,
                     "Write the fully resolved scenario (every key) that reproduces this run")

@@ -1,4 +1,4 @@
-// `heavelab-cli run`: one simulation to t_end, CSV trajectory and spec 12.3 metrics as JSON.
+// `heavelab-cli run`: one simulation to t_end, CSV trajectory and metrics as JSON.
 #pragma once
 
 #include "cli_common.h"

@@ -49,7 +49,7 @@ void execute(const SweepOptions& o) {
     }
     std::ostream& out = file->stream();
     // a shard says which study and which block it holds, so `merge` can check and join them;
-    // without --shard the table is the plain CSV it always was
+    // without --shard the table is the plain CSV, no identity lines
     if (o.shard) out << study::sweepIdentityHeader(sweep, shard, range);
     out << study::sweepColumnLine(sweep);
 
@@ -124,7 +124,7 @@ Command addSweepCommand(CLI::App& app) {
         ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
     sub->footer(
-        "Columns: case (0-based global index), the swept keys, every spec 12.3 metric, status\n"
+        "Columns: case (0-based global index), the swept keys, every metric, status\n"
         "(\"ok\" or the quoted error). Rows are in case order. Failing cases do not stop the\n"
         "sweep, but the exit code is then 3. With --shard, '#' lines before the columns give\n"
         "the study id, its definition and the block: heavelab-cli merge part*.csv -o all.csv\n"

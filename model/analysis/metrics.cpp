@@ -1,4 +1,4 @@
-// Metrics of model-spec 12.3; definitions in metrics.h. The HF RMS uses Eigen's FFT (kissfft
+// Metrics over the metric window; definitions in metrics.h. The HF RMS uses Eigen's FFT (kissfft
 // backend, mixed radix: N = 40 000 = 2^6 5^4 is fast) and Parseval's identity.
 #include "model/analysis/metrics.h"
 
@@ -101,7 +101,7 @@ MetricWindow metricWindow(const Params& p) {
     const double dt = p[P::dt_out];
     const double tEnd = p[P::t_end];
     double t0 = p[P::t_win0];
-    if (tEnd - 1.0 < t0) t0 = tEnd / 2.0;  // spec 12.2: too short a run -> second half
+    if (tEnd - 1.0 < t0) t0 = tEnd / 2.0;  // too short a run -> its second half
     return {ceilIndex(t0, dt), ceilIndex(tEnd, dt)};
 }
 
@@ -220,7 +220,7 @@ MetricsRecorder::MetricsRecorder(const Params& p)
 }
 
 std::string MetricsRecorder::emptyWindowWarning() const {
-    // the window actually used (spec 12.2: a run too short for t_win0 uses its second half)
+    // the window actually used (a run too short for t_win0 uses its second half)
     const double t0 = tEnd_ - 1.0 < tWin0_ ? tEnd_ / 2.0 : tWin0_;
     return "the metric window [" + formatValue(t0) + ", " + formatValue(tEnd_) +
            ") s (t_win0 = " + formatValue(tWin0_) + ", t_end = " + formatValue(tEnd_) +

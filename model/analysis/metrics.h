@@ -1,4 +1,5 @@
-// Metrics of model-spec section 12.3 over a window of output samples (12.2).
+// Metrics over the metric window of output samples (docs/model.md, section "Output signals
+// and metrics").
 //   mean, peak-to-peak (max - min), population std (divide by N), min, max;
 //   off_bottom_frac = #(F_c <= 0)/N; liftoffs = #{k : F_c,k > 0 and F_c,k+1 <= 0};
 //   HF RMS: DFT of the mean-removed window, bins with f_m = m/(N dt) >= f_hf kept (and their
@@ -22,9 +23,9 @@ struct MetricSample {
     double bitLoad, ropeLoad, stroke, actForce, bitPos, comp, block, subZ;
 };
 
-using MetricList = std::vector<std::pair<std::string, double>>;  // spec 12.3 order
+using MetricList = std::vector<std::pair<std::string, double>>;  // output order of metricNames
 
-// Window of spec 12.2 as sample indices [k0, k1) for a run of params.
+// The metric window as sample indices [k0, k1) for a run of params.
 struct MetricWindow {
     long k0 = 0;
     long k1 = 0;
@@ -33,10 +34,10 @@ MetricWindow metricWindow(const Params& p);
 
 MetricList computeMetrics(const std::vector<MetricSample>& window, double dtOut, double fHf,
                           bool withSub);
-// High-frequency RMS of y (same units as y), spec 12.3.
+// High-frequency RMS of y (same units as y).
 double highFrequencyRms(const std::vector<double>& y, double dtOut, double fHf);
 double metricValue(const MetricList& m, const std::string& name);  // throws if absent
-// The spec 12.3 names in output order (sub_z_* only withSub).
+// The metric names in output order (sub_z_* only withSub).
 std::vector<std::string> metricNames(bool withSub);
 
 // Per-column running extremes and sum (in sample order, so the same sums as a pass over the
@@ -60,7 +61,7 @@ MetricList computeMetrics(const WindowColumns& w, double dtOut, double fHf, bool
 // rather than failing with std::bad_alloc after hours of running.
 inline constexpr long kMaxMetricSamples = 8'000'000;
 
-// A sink that keeps the spec 12.2 window of a run and computes its metrics.
+// A sink that keeps the metric window of a run and computes its metrics.
 class MetricsRecorder : public SampleSink {
 public:
     // Throws std::invalid_argument naming t_win0, t_end and dt_out when the window holds more

@@ -1,4 +1,4 @@
-// Linearised modal analysis of model-spec section 14; equations in modal.h. The matrix is the
+// Linearised modal analysis; equations in modal.h. The matrix is the
 // mechanical block of the small-signal model of linear_model.h (same Jacobian as the integrator).
 #include "model/analysis/modal.h"
 
@@ -18,7 +18,7 @@ double subLocalFrequency(const Params& p) {
 }
 
 ModalResult calcModes(const LinearModel& lm) {
-    // The mechanical block of A: x5 (and the heave) held at zero is spec 14's "heave and actuator
+    // The mechanical block of A: x5 (and the heave) held at zero is the modal analysis's "heave and actuator
     // rod fixed"; the feed-forward chain does not feed back, so these are also eigenvalues of A.
     const std::vector<int> rows = lm.mechanicalRows();
     const auto n2 = static_cast<Eigen::Index>(rows.size());
@@ -64,7 +64,7 @@ ModalResult calcModes(const LinearModel& lm) {
 }
 
 ModalResult calcModes(const Params& p) {
-    // spec 14: Coulomb friction and quadratic losses dropped, contact closed, k_air; c1 is the
+    // the modal analysis: Coulomb friction and quadratic losses dropped, contact closed, k_air; c1 is the
     // model's effective viscous seal damping (c1_eff with linear_seal)
     ModalResult r = calcModes(buildLinearModel(p, spec14Linearisation()));
     r.omegaBs = p.flag(P::sub_on) ? subLocalFrequency(p) : 0.0;

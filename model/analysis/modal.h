@@ -1,4 +1,4 @@
-// Linearised modal analysis of model-spec section 14 (Eigen).
+// Linearised modal analysis (Eigen; docs/model.md, section "Modal analysis").
 //   q = [x7, x9, x11, x13 (, x15)], M = diag(m1, m2, m3 + m5, m4 + m6 (, m_bs)),
 //   K: x7-ground k_h*active + k_air, x7-x9 k2, x9-x11 k3, x11-x13 k4, x13-ground k6
 //      (with sub: x13-x15 k_bs, x15-ground k6); C: same pattern with c1, c2, c3, c4, c6, F_bs.
@@ -29,7 +29,7 @@ struct ModalResult {
     double omegaBs = 0;                 // eq. (10), rad/s (0 without sub parameters)
 };
 
-// Spec 14 modes: buildLinearModel(p) with FrictionLinearisation::kDropped, mechanical block.
+// The modal-analysis modes: buildLinearModel(p) with FrictionLinearisation::kDropped, mechanical block.
 ModalResult calcModes(const Params& p);
 // Modes of the mechanical block of any linear model (e.g. with describing-function friction).
 // omegaBs is left 0.

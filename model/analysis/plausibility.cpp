@@ -1,4 +1,4 @@
-// Plausibility checks of model-spec 13.3; see plausibility.h.
+// Plausibility checks (GUI warnings); see plausibility.h.
 #include "model/analysis/plausibility.h"
 
 #include <cmath>

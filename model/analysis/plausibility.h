@@ -1,4 +1,4 @@
-// Plausibility checks of model-spec 13.3 (GUI warnings), evaluated on one output sample:
+// Plausibility checks (GUI warnings), evaluated on one output sample:
 //   |x7 - x1| > stroke_max/2 (compensator at its stroke limit, not modelled: no end stops),
 //   p0 A1 > capacity (static load above the compensator rating),
 //   F_c = 0 (bit off bottom), T3 <= 0 or T4 <= 0 (string in compression: outside validity).

@@ -1,5 +1,5 @@
-// Feed-forward design rules: spec 6.3 and the spectrum-weighted design of issue 9; equations in
-// feedforward.h.
+// Feed-forward design rules: the single-frequency rule and the spectrum-weighted design; equations
+// in feedforward.h.
 #include "model/physics/feedforward.h"
 
 #include <cmath>
@@ -39,7 +39,7 @@ FeedForwardGains designFeedForwardAt(const Params& p, double omega, double ceq) 
 
 FeedForwardGains designFeedForwardSingle(const Params& p) {
     const double wd = 2.0 * std::numbers::pi / p[P::heave_T];
-    // describing function of the quadratic loss at the design amplitude (spec 6.2)
+    // describing function of the quadratic loss at the design amplitude (the pump and actuator loss)
     const double ceq = 8.0 / (3.0 * std::numbers::pi) * p[P::frp] * p[P::heave_amp] * wd;
     return designFeedForwardAt(p, wd, ceq);
 }

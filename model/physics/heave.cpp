@@ -1,4 +1,4 @@
-// Heave input of model-spec section 10; equations in heave.h.
+// Vessel heave input (regular wave, JONSWAP sea, cross-fades); equations in heave.h.
 #include "model/physics/heave.h"
 
 #include <cmath>
@@ -87,7 +87,7 @@ HeaveSample HeaveInput::eval(double t) const {
         sum = {sum.z + b.z * dz, sum.zd + b.zd * dz + b.z * dzd,
                sum.zdd + b.zdd * dz + 2.0 * b.zd * dzd + b.z * dzdd};
     }
-    // ramp-in: z_h = r S, z_h' = r' S + r S', z_h'' = r'' S + 2 r' S' + r S'' (spec 10.1)
+    // ramp-in: z_h = r S, z_h' = r' S + r S', z_h'' = r'' S + 2 r' S' + r S''
     const HeaveSample r = smootherstep(t, ramp_);
     return {r.z * sum.z, r.zd * sum.z + r.z * sum.zd,
             r.zdd * sum.z + 2.0 * r.zd * sum.zd + r.z * sum.zdd};

@@ -1,8 +1,8 @@
-// Vessel heave input of model-spec section 10 (paper: the acceleration u_d''(t) drives eq. (11)).
+// Vessel heave input (docs/model.md, section "Heave input"; paper: the acceleration u_d''(t) drives eq. (11)).
 //   S(t) = sum_i a_i sin(omega_i t + phi_i), ramp r(t) = s^3 (10 - 15 s + 6 s^2), s = t/T_r
 //   z_h = r S,  z_h' = r' S + r S',  a_h = z_h'' = r'' S + 2 r' S' + r S''   (m, m/s, m/s^2)
 // Regular wave: one component a = heave_amp, omega = 2 pi/heave_T, phi = 0.
-// JONSWAP (10.2): n_comp bins on [w_min, w_max], a_i = sqrt(2 S(omega_i) d_omega),
+// JONSWAP: n_comp bins on [w_min, w_max], a_i = sqrt(2 S(omega_i) d_omega),
 //   phi_i = 2 pi U_i with U_i from SplitMix64(seed).
 // Live edits (GUI) cross-fade from the old to the new sea with the same C2 smootherstep over a
 // blend time, so the prescribed heave stays C2 and x1, x2 stay exactly equal to z_h, z_h'.
@@ -27,7 +27,7 @@ struct WaveComponent {
     double phase = 0;  // rad
 };
 
-// SplitMix64 generator exactly as spec 10.2 (same seed, same numbers on every machine).
+// SplitMix64 generator (same seed, same numbers on every machine).
 class SplitMix64 {
 public:
     explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
@@ -41,7 +41,7 @@ private:
 HeaveSample smootherstep(double t, double duration);
 
 std::vector<WaveComponent> buildWaveComponents(const Params& p);
-// JONSWAP heave spectrum S(omega) of spec 10.2, m^2 s/rad.
+// JONSWAP (DNV form) heave spectrum S(omega), read as the vessel-heave spectrum, m^2 s/rad.
 double jonswapSpectrum(double omega, double hs, double tp, double gamma);
 
 class HeaveInput {

@@ -1,5 +1,5 @@
-// Resolution of Params into ModelConstants (spec 8.2 depth formulas, spec 9 balancing, spec 6.3
-// autotune, spec 3.7 linear seal, spec 3.3 Pade coefficients). See model_setup.h for equations.
+// Resolution of Params into ModelConstants (depth formulas, static balance, feed-forward autotune,
+// linear seal, Pade coefficients). See model_setup.h for equations.
 #include "model/physics/model_setup.h"
 
 #include <cmath>
@@ -23,7 +23,7 @@ DepthQuantities calcDepthQuantities(const Params& p) {
     const double dDrill = p[P::D_drill];
     d.rhoMud = p.overrideOf(P::rho_mud).value_or((1.0 - p[P::B]) * p[P::rho_steel]);
 
-    // BHA lengths, truncated if the hole is shorter than the BHA (spec 8.2)
+    // BHA lengths, truncated if the hole is shorter than the BHA
     d.lenDc = std::min(p[P::L_dc], dDrill);
     d.lenHw = std::min(p[P::L_hw], dDrill - d.lenDc);
     d.lenDp = dDrill - d.lenDc - d.lenHw;
@@ -56,7 +56,7 @@ Balance calcBalance(const Params& p, const DepthQuantities& d) {
     const bool sub = p.flag(P::sub_on);
     const double mbsStar = sub ? p[P::m_bs] : 0.0;
 
-    // 1-4: tensions from the bottom up (spec 9)
+    // 1-4: tensions from the bottom up (the static balance)
     b.T4 = B * (d.m4 + mbsStar) * g - W;
     if (b.T4 <= 0.0)
         throw BalanceError("cannot balance: the buoyed BHA weight B*(m4" +
@@ -106,7 +106,7 @@ ModelConstants buildModelConstants(const Params& p) {
     c.F1 = p[P::F1];
     c.c1 = p[P::c1];
     if (p.flag(P::linear_seal)) {
-        // equal energy per cycle for a sinusoidal stroke of amplitude X at omega (spec 3.7)
+        // equal energy per cycle for a sinusoidal stroke of amplitude X at omega (the linear seal)
         const double omega = 2.0 * std::numbers::pi / p[P::heave_T];
         const double amp = p[P::heave_amp];
         if (amp <= 0.0)

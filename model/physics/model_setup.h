@@ -1,11 +1,12 @@
 // Resolution of a Params set into the constants the right-hand side uses:
-//   spec 8.2  depth-dependent quantities  k3 = EA/D_sea, k4 = EA/D_drill, m3..m6, F4, F5, c3, c4
-//   spec 9    static balancing            T4 = B(m4 + m_bs*)g - W, T3 = T4 + B m3 g,
-//                                         T2 = T3 + m2 g, p0 = (T2 + m1 g)/A1, positions, y_ref
-//   spec 6.3  feed-forward design rule    (ff_autotune = 1)
-//   spec 3.7  linear seal                 F1_eff = 0, c1_eff = c1 + 4 F1/(pi omega X)
-//   spec 3.3  Pade coefficients           a = tau/2, b = tau^2/12
-// Units SI. Overrides of derivable keys replace the formulas.
+//   depth-dependent quantities  k3 = EA/D_sea, k4 = EA/D_drill, m3..m6, F4, F5, c3, c4
+//   static balancing            T4 = B(m4 + m_bs*)g - W, T3 = T4 + B m3 g,
+//                               T2 = T3 + m2 g, p0 = (T2 + m1 g)/A1, positions, y_ref
+//   feed-forward design rule    (ff_autotune = 1)
+//   linear seal                 F1_eff = 0, c1_eff = c1 + 4 F1/(pi omega X)
+//   Pade coefficients           a = tau/2, b = tau^2/12
+// Units SI. Overrides of derivable keys replace the formulas (docs/model.md, sections
+// "Depth-dependent quantities", "Static balance and initial state").
 #pragma once
 
 #include <stdexcept>
@@ -15,7 +16,7 @@
 
 namespace heavelab {
 
-// Spec 8.2 quantities (after overrides).
+// Depth-dependent quantities (after overrides).
 struct DepthQuantities {
     double rhoMud = 0;                    // kg/m^3
     double lenDc = 0, lenHw = 0, lenDp = 0;  // truncated BHA lengths, m
@@ -25,7 +26,7 @@ struct DepthQuantities {
     double c3 = 0, c4 = 0;                // N s/m
 };
 
-// Spec 9 closed-form static balance.
+// Closed-form static balance.
 struct Balance {
     double T2 = 0, T3 = 0, T4 = 0;        // N
     double airForce0 = 0;                 // F_air0, N
@@ -54,7 +55,7 @@ struct ModelConstants {
     double A1 = 0, V0 = 0, kappa = 0, p0 = 0, m1 = 0, F1 = 0, c1 = 0;
     double k2 = 0, c2 = 0, m2 = 0, F3 = 0;
     double kh = 0, ms = 0, frs = 0, ks1 = 0, ks2 = 0, ks3 = 0, ks4 = 0;
-    // heave sensor of the feed-forward (issue 10): measured rate = sensorGain z_h' + sensorBias,
+    // heave sensor of the feed-forward: measured rate = sensorGain z_h' + sensorBias,
     // measured acceleration = sensorGain z_h''; a dropout (hold) is gain 0 and bias 0. Only
     // when sensorFault is set does the RHS use them, so a healthy sensor is the old arithmetic.
     bool sensorFault = false;
@@ -64,8 +65,8 @@ struct ModelConstants {
     double k6 = 0, c6 = 0, W = 0, yRef = 0;
     double kbs = 0, Fbs = 0, mbs = 0, Fpre = 0;
     double vEps = 1e-3;
-    double strokeMax = 7.6, capacity = 4.41e6;  // warnings only (spec 13.3)
-    // inverse masses (mass equations of spec 3.6)
+    double strokeMax = 7.6, capacity = 4.41e6;  // plausibility warnings only
+    // inverse masses (of the mass equations)
     double invM1 = 0, invM2 = 0, invMUpper = 0, invMLower = 0, invMbs = 0;
 };
 
@@ -74,7 +75,7 @@ DepthQuantities calcDepthQuantities(const Params& p);
 Balance calcBalance(const Params& p, const DepthQuantities& d);
 // Validates p (Params::validate), then resolves everything. Throws std::invalid_argument.
 ModelConstants buildModelConstants(const Params& p);
-// Initial state of spec 9 (with heave z_h(0), z_h'(0) supplied by the caller).
+// Initial state at the static balance (with heave z_h(0), z_h'(0) supplied by the caller).
 StateArray equilibriumState(const ModelConstants& c, double heave0, double heaveVel0);
 
 }  // namespace heavelab

@@ -1,6 +1,6 @@
-// The parameter table of model-spec section 7 (defaults and sources), with the allowed ranges
-// HeaveLab enforces. Ranges are physical plausibility bounds chosen so that the model stays
-// inside its validity (see model/README.md, "Parameter ranges"); spec-given ranges (D_sea
+// The parameter table (defaults and sources), with the allowed ranges HeaveLab enforces. Ranges
+// are physical plausibility bounds chosen so that the model stays inside its validity
+// (docs/model.md, section "Parameter ranges"); the given ranges (D_sea
 // 50-3000 m, D_drill 300-6000 m, tau_d 0 or 0.01-0.15 s) are used as stated.
 #include "model/physics/params.h"
 
@@ -66,24 +66,24 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::c2, "c2", "N*s/m", "Wire-rope damping", "Addition D2: internal damping of the wire rope.", 30000, 0, 1e7},
     {P::m2, "m2", "kg", "Travelling-block mass", "Travelling block, hook, top drive, guide dolly.", 40000, 100, 2e5},
     {P::F3, "F3", "N", "Block guide friction", "Guide-dolly rolling friction against the derrick.", 1000, 0, 1e5},
-    {P::p0, "p0", "Pa", "Air pressure at mid-stroke", "Derived by static balancing (spec 9) unless set.", 0, 1e4, 1e8, K::kReal, G::kModel, S::kLinear, true},
+    {P::p0, "p0", "Pa", "Air pressure at mid-stroke", "Derived by static balancing unless set.", 0, 1e4, 1e8, K::kReal, G::kModel, S::kLinear, true},
     // ---- 7.3 active subsystem
     {P::active_on, "active_on", "-", "Active compensation", "1 = active (actuator driven by feed-forward), 0 = passive (actuator bypassed).", 1, 0, 1, K::kBool},
-    {P::kh, "kh", "N/m", "Hydraulic linkage stiffness", "Actuator oil-column stiffness; Table A1 read as kN/m (spec T8).", 1.5e7, 1e3, 1e10, K::kReal, G::kModel, S::kLog, false, 10000, 1e+09, 0},
+    {P::kh, "kh", "N/m", "Hydraulic linkage stiffness", "Actuator oil-column stiffness; Table A1 read as kN/m (correction T8).", 1.5e7, 1e3, 1e10, K::kReal, G::kModel, S::kLog, false, 10000, 1e+09, 0},
     {P::ms, "ms", "-", "Swash-loop inertia", "Normalised swash-plate inertia.", 1, 1e-3, 1e3},
-    {P::frs, "frs", "1/s", "Swash-loop friction", "omega_f + omega_w (spec 6.1).", 50.016667, 1e-3, 1e4},
-    {P::ks1, "ks1", "1/s", "Swash-loop gain ks1", "= frs (spec 6.1).", 50.016667, 1e-3, 1e4},
+    {P::frs, "frs", "1/s", "Swash-loop friction", "omega_f + omega_w of the swash loop.", 50.016667, 1e-3, 1e4},
+    {P::ks1, "ks1", "1/s", "Swash-loop gain ks1", "= frs.", 50.016667, 1e-3, 1e4},
     {P::ks2, "ks2", "-", "Feed-forward gain ks2", "Proportional heave gain (negative: the actuator opposes heave); design rule 6.3.", -0.9987735797, -10, 10, K::kReal, G::kModel, S::kLinear, false, -1.5, -0.5, 4},
     {P::ks3, "ks3", "s", "Feed-forward lead ks3", "Derivative (phase-advance) time; design rule 6.3.", 0.0606288004, -5, 5, K::kReal, G::kModel, S::kLinear, false, -0.2, 0.2, 4},
-    {P::ks4, "ks4", "1/s", "Washout gain ks4", "omega_f*omega_w/ks1 (spec 6.1).", 0.016661113, 0, 10},
+    {P::ks4, "ks4", "1/s", "Washout gain ks4", "omega_f*omega_w/ks1.", 0.016661113, 0, 10},
     {P::mp, "mp", "-", "Pump inertia", "Normalised pump/actuator inertia.", 1, 1e-3, 1e3},
     {P::kp1, "kp1", "1/s^2", "Pump gain", "Unit static gain with kp2.", 625, 1e-3, 1e6},
     {P::kp2, "kp2", "1/s^2", "Pump stiffness", "omega_p^2, omega_p = 25 rad/s.", 625, 1e-3, 1e6},
-    {P::frp, "frp", "1/m", "Pump quadratic loss", "Turbulent line loss of the pump/actuator (spec 6.2, T10).", 25, 0, 1e4},
+    {P::frp, "frp", "1/m", "Pump quadratic loss", "Turbulent line loss of the pump/actuator (correction T10).", 25, 0, 1e4},
     {P::tau_d, "tau_d", "s", "Hydraulic transport delay", "Addition D5: swash-to-pump line delay, 2nd-order Pade; 0 (off) or 0.01-0.15 s.", 0.07, 0, 0.15, K::kReal, G::kModel, S::kLinear, false, 0.01, 0.15, 0},
-    {P::ff_autotune, "ff_autotune", "-", "Feed-forward autotune", "1 = replace ks2, ks3 by the design rule of spec 6.3 on every parameter change.", 0, 0, 1, K::kBool},
-    {P::ff_design, "ff_design", "-", "Feed-forward design", "Rule ff_autotune and Retune use: \"single\" = exact at 2 pi/heave_T (spec 6.3); \"spectrum\" = least spectrum-weighted rod-end motion over the JONSWAP sea (regular sea: as single).", 0, 0, 1, K::kChoice},
-    // ---- heave-sensor faults (issue 10): what the feed-forward measures, not what the vessel does
+    {P::ff_autotune, "ff_autotune", "-", "Feed-forward autotune", "1 = replace ks2, ks3 by the feed-forward design rule (ff_design) on every parameter change.", 0, 0, 1, K::kBool},
+    {P::ff_design, "ff_design", "-", "Feed-forward design", "Rule ff_autotune and Retune use: \"single\" = exact at 2 pi/heave_T; \"spectrum\" = least spectrum-weighted rod-end motion over the JONSWAP sea (regular sea: as single).", 0, 0, 1, K::kChoice},
+    // ---- heave-sensor faults: what the feed-forward measures, not what the vessel does
     {P::sensor_gain, "sensor_gain", "-", "Heave sensor gain", "Scale error of the heave sensor feeding the feed-forward: measured rate and acceleration = gain x true (1 = healthy, 0 = dead sensor). The vessel still heaves.", 1, 0, 2, K::kReal, G::kModel, S::kLinear, false, 0.0, 1.5, 2},
     {P::sensor_bias, "sensor_bias", "m/s", "Heave sensor rate bias", "Offset of the measured heave rate fed forward (m/s; a position offset would not reach the feed-forward, which uses rate and acceleration only).", 0, -0.5, 0.5, K::kReal, G::kModel, S::kLinear, false, -0.05, 0.05, 3},
     {P::sensor_hold, "sensor_hold", "-", "Heave sensor dropout", "1 = the measurement holds its last value: its rate and acceleration are zero, so the feed-forward sees no heave (the swash integrator keeps its value and the washout drains it).", 0, 0, 1, K::kBool},
@@ -97,7 +97,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::F_bs, "F_bs", "N*s/m", "Sub seal damping", "Viscous seal friction of the sub (paper: 4.5 kN s/m).", 4500, 0, 1e7, K::kReal, G::kModel, S::kLinear, false, 0.0, 50000, 2},
     {P::m_bs, "m_bs", "kg", "Sub and bit mass", "Moving part of the sub plus the drill bit (paper Sec. 7).", 1200, 10, 1e5, K::kReal, G::kModel, S::kLinear, false, 100.0, 5000.0, 0},
     {P::F_pre, "F_pre", "N", "Sub precharge", "Gas precharge force of the sub at mid-stroke (addition D6).", 15000, 0, 1e6, K::kReal, G::kModel, S::kLinear, false, 0.0, 60000, 1},
-    {P::linear_seal, "linear_seal", "-", "Linear seal friction", "1 = replace seal Coulomb friction by the energy-equivalent viscous one (spec 3.7).", 0, 0, 1, K::kBool},
+    {P::linear_seal, "linear_seal", "-", "Linear seal friction", "1 = replace seal Coulomb friction by the energy-equivalent viscous one.", 0, 0, 1, K::kBool},
     // ---- 7.5 heave input
     {P::heave_type, "heave_type", "-", "Heave type", "\"regular\" (single sinusoid) or \"jonswap\" (irregular sea).", 0, 0, 1, K::kChoice, G::kHeave},
     {P::heave_amp, "heave_amp", "m", "Heave amplitude", "Regular-wave heave amplitude (half the double amplitude).", 0.6, 0, 5, K::kReal, G::kHeave, S::kLinear, false, 0.0, 3.0, 3},
@@ -111,7 +111,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::w_max, "w_max", "rad/s", "Highest wave frequency", "Upper end of the JONSWAP band.", 2.0, 0.02, 20, K::kReal, G::kHeave},
     {P::seed, "seed", "-", "Phase seed", "SplitMix64 seed of the JONSWAP phases (same seed, same sea).", 1, 0, 9007199254740991.0, K::kInt, G::kHeave, S::kLinear, false, 0.0, 2e+09, 0},
     // ---- 7.6 numerics and metrics
-    {P::v_eps, "v_eps", "m/s", "Friction regularisation", "tanh(v/v_eps) Coulomb regularisation (spec 13.2; 1e-3 for check runs).", 1.0e-3, 1e-6, 0.1, K::kReal, G::kSolver, S::kLog},
+    {P::v_eps, "v_eps", "m/s", "Friction regularisation", "tanh(v/v_eps) Coulomb regularisation (addition D8; 1e-3 for check runs).", 1.0e-3, 1e-6, 0.1, K::kReal, G::kSolver, S::kLog},
     {P::rtol, "rtol", "-", "Relative tolerance", "CVODE relative tolerance.", 1e-8, 1e-12, 1e-3, K::kReal, G::kSolver, S::kLog},
     {P::atol, "atol", "-", "Absolute tolerance", "CVODE scalar absolute tolerance (SI units).", 1e-9, 1e-14, 1e-3, K::kReal, G::kSolver, S::kLog},
     {P::max_step, "max_step", "s", "Maximum step", "CVODE maximum step size.", 0.05, 1e-6, 1.0, K::kReal, G::kSolver, S::kLog},

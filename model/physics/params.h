@@ -1,11 +1,11 @@
-// HeaveLab model parameters: the single parameter table of model-spec section 7.
+// HeaveLab model parameters: the single parameter table (docs/parameters.md is generated from it).
 //
-// Every model input is one entry of kParamTable: JSON key (as in the spec), unit, description,
+// Every model input is one entry of kParamTable: JSON key, unit, description,
 // default, allowed range, kind and slider scale. The table drives validation, scenario files,
 // `heavelab-cli --set key=value`, `heavelab-cli params` and the GUI sliders, so a new parameter
 // is added in exactly one place. All values are SI (m, s, kg, N, Pa).
 //
-// Derived quantities (spec sections 8 and 9: k3, k4, m3..m6, F4, F5, c3, c4, rho_mud, p0) are
+// Derived quantities (depth formulas and static balance: k3, k4, m3..m6, F4, F5, c3, c4, rho_mud, p0) are
 // "derivable": unset (JSON null) means "compute from the formulas", a number overrides them.
 #pragma once
 
@@ -34,7 +34,7 @@ enum class P : int {
     A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
     // 7.3 active subsystem
     active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design,
-    // heave-sensor faults of the feed-forward (issue 10)
+    // heave-sensor faults of the feed-forward
     sensor_gain, sensor_bias, sensor_hold,
     // 7.4 formation, bit weight, impedance sub
     k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
@@ -48,7 +48,7 @@ inline constexpr std::size_t kParamCount = static_cast<std::size_t>(P::kCount);
 
 struct ParamSpec {
     P id;
-    std::string_view key;    // JSON / CLI key, spelled as in the spec
+    std::string_view key;    // JSON / CLI key
     std::string_view unit;   // SI unit, "-" for dimensionless
     std::string_view label;  // short human label (GUI)
     std::string_view doc;    // what it is physically, and its source

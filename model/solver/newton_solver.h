@@ -1,6 +1,6 @@
-// CVODE's linear solver for the Newton matrix M = I - gamma J of the BDF corrector (spec 13.1:
-// "a dense direct linear solver"), and the two dense-matrix operations CVLS applies to form M.
-// Speed only (issue 9): Debian's generic GETRF/GETRS took ~55 ms of a 250 ms A3 run.
+// CVODE's linear solver for the Newton matrix M = I - gamma J of the BDF corrector (a direct
+// linear solver), and the two dense-matrix operations CVLS applies to form M.
+// Speed only (docs/performance.md): Debian's generic GETRF/GETRS took ~55 ms of a 250 ms A3 run.
 //
 // The model's structure is used, not assumed: rows of M that are "position" rows x_p' = x_v
 // (row e_p - gamma e_v) or identity rows (frozen states, the prescribed heave) are eliminated

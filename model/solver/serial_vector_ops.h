@@ -1,9 +1,9 @@
-// Fast serial N_Vector operations for CVODE (speed only, issue 9). Debian's generic serial
+// Fast serial N_Vector operations for CVODE (speed only, docs/performance.md). Debian's generic serial
 // vector spent ~45 % of a run in special-case dispatch and out-of-line helpers for our
 // 18-entry state; these are the same element-wise formulas as plain loops with the state's
 // length as a constant, in an AVX2 build chosen at run time where the CPU has it. Results are
 // bit for bit those of the stock serial N_Vector (same operations and special cases, same
-// order, no FMA); tests/model/test_solver_kernels.cpp checks that for every operation.
+// order, no FMA); tests/model/solver/ checks that for every operation.
 #pragma once
 
 #include <sundials/sundials_nvector.h>

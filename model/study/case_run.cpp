@@ -1,5 +1,5 @@
-// One study case: Simulation + MetricsRecorder to t_end, as `heavelab-cli run` does it (spec
-// 12.2 window, 12.3 metrics); failures become the case's error text.
+// One study case: Simulation + MetricsRecorder to t_end, as `heavelab-cli run` does it (metric
+// window and metrics); failures become the case's error text.
 #include "model/study/case_run.h"
 
 #include <chrono>

@@ -1,5 +1,5 @@
 // One case of a sweep or operability study: a run of the parameter set (and the scenario's timed
-// events, if any) to t_end with the spec 12.2 window recorded, giving the spec 12.3 metrics or
+// events, if any) to t_end with the metric window recorded, giving the metrics or
 // the reason it failed. The same arithmetic as `heavelab-cli run`, so a case's metrics equal
 // that run's bit for bit.
 #pragma once
@@ -14,7 +14,7 @@
 namespace heavelab::study {
 
 struct CaseResult {
-    MetricList metrics;          // spec 12.3 order; empty when the case failed
+    MetricList metrics;          // metricNames order; empty when the case failed
     std::string error;           // empty = ok; else one line (not shortened)
     bool solverFailure = false;  // error came from the solver (CVODE, non-finite state)
     double wallSeconds = 0;      // wall time of the case (not part of any table)

@@ -1,5 +1,5 @@
-// An operability study (issue 9): JONSWAP runs of one scenario for every (Hs, Tp, seed) of a
-// grid, summarised per (Hs, Tp) cell against a pass criterion on a spec 12.3 metric.
+// An operability study: JONSWAP runs of one scenario for every (Hs, Tp, seed) of a
+// grid, summarised per (Hs, Tp) cell against a pass criterion on one metric.
 //
 // Cases are numbered row-major, Hs outer, Tp middle, seed inner:
 //   case k = (i_hs * n_tp + i_tp) * N + j,   seed s_j = base seed of the scenario + j, j = 0..N-1
@@ -27,7 +27,7 @@
 namespace heavelab::study {
 
 struct Criterion {
-    std::string kpi;     // spec 12.3 metric name
+    std::string kpi;     // metric name (metricNames)
     bool atMost = true;  // true: KPI <= value passes; false: KPI >= value passes
     double value = 0;
     std::string text() const;  // "bit_pp_kN<=10"

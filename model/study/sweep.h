@@ -2,7 +2,7 @@
 // (axis.h). The case grid is the cartesian product, row-major: the first axis is the outer loop,
 // the last varies fastest, so with n_k values on axis k
 //   case index = (c_0 n_1 + c_1) n_2 + c_2 ...,   c_k = the value index on axis k.
-// Case i runs base with axis k's value c_k(i) applied (Params::setFromString) and gives the spec
+// Case i runs base with axis k's value c_k(i) applied (Params::setFromString) and gives the
 // 12.3 metrics (case_run.h). The study identity (definitionLine / id) is what `heavelab-cli
 // merge` compares between sweep shards.
 #pragma once
@@ -45,7 +45,7 @@ struct Sweep {
     // value texts) and the case order. Equal definitions = the same cases and the same table.
     std::string definitionLine() const;
     std::string id() const;  // 16 hex digits of FNV-1a 64 of definitionLine()
-    // Every spec 12.3 name, sub-only ones included, so every case and shard has the same columns.
+    // Every metric name, sub-only ones included, so every case and shard has the same columns.
     std::vector<std::string> metricColumns() const;
 };
 

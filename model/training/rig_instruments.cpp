@@ -1,5 +1,5 @@
 // The driller's instruments: hook load with display lag, WOB indicator zeroed off bottom,
-// stroke bands and alarms (formulas in rig_instruments.h; spec 9 and 12.1).
+// stroke bands and alarms (formulas in rig_instruments.h).
 #include "model/training/rig_instruments.h"
 
 #include <cmath>
@@ -24,7 +24,7 @@ RigInstruments::RigInstruments(const Params& p, const ModelConstants& c, Instrum
 }
 
 void RigInstruments::setParams(const Params& p, const ModelConstants& c) {
-    // spec 9 with W = 0: the string hangs with its buoyant weight, T3 = T3_bal + W
+    // the static balance with W = 0: the string hangs with its buoyant weight, T3 = T3_bal + W
     const double zeroT3 = c.bal.T3 + c.W;
     zero_ = settings_.source == HookLoadSource::kHookLoadT3 ? zeroT3 : zeroT3 + c.m2 * c.g;
     setpoint_ = wobSetpoint(p, c);

@@ -1,12 +1,12 @@
-// The driller's instruments (issue 10): what a rig shows, computed from the model's signals
-// (spec 12.1), next to the truth.
+// The driller's instruments: what a rig shows, computed from the model's signals, next to the
+// truth (docs/model.md, section "Training: faults, instruments, scoring").
 //
-//   hook load            H = T3 (spec 12.1: the load below the travelling block), or the rope
+//   hook load            H = T3 (the load below the travelling block), or the rope
 //                        load T2 (a dead-line anchor sensor, which also weighs the block) if chosen
 //   displayed hook load  H_f: first-order lag  tau H_f' + H_f = H, exact for an input held over
 //                        each sample interval:  H_f,k = H_f,k-1 + (1 - exp(-dt/tau)) (H_k - H_f,k-1)
 //   zero (off bottom)    H_0 = the hook load with the bit off bottom in the same static state:
-//                        the string's buoyant weight as hung, from the balance of spec 9 with W = 0:
+//                        the string's buoyant weight as hung, from the static balance with W = 0:
 //                        T3 source: H_0 = B (m3 + m4 + m_bs*) g  = T3_bal + W
 //                        T2 source: H_0 = H_0(T3) + m2 g         = T2_bal + W
 //   WOB indicator        WOB_ind = H_0 - H_f  (equals W at the static equilibrium; it shows the
@@ -15,7 +15,7 @@
 //   string-load WOB      a downhole string load sensor: the load through the impedance sub plus
 //                        the bit's buoyant weight, F_sub + B m_bs g (sub fitted), or F_c (no sub)
 //   stroke               s = x7 - x1, bands at fractions of the half stroke stroke_max/2
-//                        (spec 13.3 warns beyond half the stroke)
+//                        (the plausibility check warns beyond half the stroke)
 //   alarms               stroke limit  |s| >= strokeLimitFraction * stroke_max/2
 //                        bit off bottom  F_c <= 0 (true bit load), held for offBottomHold s
 //                        rope overload   T2 >= ropeOverloadFactor * T2_bal

@@ -1,9 +1,9 @@
-// Scoring an exercise (issue 10): rules over a run, each with a weight (its maximum points) and a
+// Scoring an exercise: rules over a run, each with a weight (its maximum points) and a
 // limit, fed sample by sample so a GUI can show the score live.
 //
 //   wob_band     value v = fraction of scored time with |F_c - setpoint| <= limit (N);
 //                points = weight * v
-//   liftoffs     v = number of lift-offs (spec 12.3: F_c,k > 0, F_c,k+1 <= 0);
+//   liftoffs     v = number of lift-offs (as the metric: F_c,k > 0, F_c,k+1 <= 0);
 //                points = weight * max(0, 1 - v / limit)
 //   off_bottom   v = time with F_c <= 0 (s);                   points as liftoffs
 //   stroke_hits  v = entries into |s| >= fraction * stroke_max/2; points as liftoffs

@@ -1,4 +1,4 @@
-// Static bit-load setpoint from the drill-line trim (formulas in wob_setpoint.h; spec 9).
+// Static bit-load setpoint from the drill-line trim (formulas in wob_setpoint.h).
 #include "model/training/wob_setpoint.h"
 
 namespace heavelab {

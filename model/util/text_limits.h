@@ -1,6 +1,6 @@
 // Bounded, printable text for messages: a user-supplied key, value or file name may be
 // megabytes long or hold control characters, and an error line (terminal, GUI status bar,
-// message box) that echoes it verbatim freezes the GUI or garbles the terminal (issue 7).
+// message box) that echoes it verbatim freezes the GUI or garbles the terminal.
 // Every message the model, the CLI and the GUI build from user input goes through
 // shortenForMessage. Qt-free.
 #pragma once

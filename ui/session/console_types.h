@@ -1,4 +1,4 @@
-// What the driller's console shows (issue 10), as value types that cross the worker/UI boundary
+// What the driller's console shows, as value types that cross the worker/UI boundary
 // (queued, copied) and that a replay computes the same way from a session's record:
 //   ConsoleReading — the rig's instruments at one time (hook load, WOB indicator as a rig
 //                    computes it, the true bit load, the string load sensor with the sub, stroke,

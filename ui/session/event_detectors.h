@@ -3,7 +3,7 @@
 //     moved back by more than a small threshold. The hysteresis keeps the short stick phase at
 //     each reversal (where d(stroke)/dt chatters around zero) from producing several markers.
 //   LiftOffDetector: sample pairs with F_c,k > 0 and F_c,k+1 <= 0, exactly the "liftoffs"
-//     definition of spec 12.3, so markers and the KPI count agree.
+//     definition of the metric, so markers and the KPI count agree.
 // Thread: plain value objects; the worker owns its instances.
 #pragma once
 

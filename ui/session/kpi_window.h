@@ -37,7 +37,7 @@ private:
     double periods_ = 5, period_ = 10, dtOut_ = 0.005;
 };
 
-// The scenario's metric window of spec 12.2, [t_win0, t_end): the samples heavelab-cli run
+// The scenario's metric window, [t_win0, t_end): the samples heavelab-cli run
 // would use, kept as doubles while the live run passes through it, so that the KPIs equal the
 // CLI's numbers exactly (for an unedited run). Windows longer than kMaxSamples (about 30 min at
 // 200 Hz, 23 MB) are refused with a reason rather than held.

@@ -1,8 +1,8 @@
-// Session files (issue 10, record and replay): ONE file holding what a training run was and what
+// Session files (record and replay): ONE file holding what a training run was and what
 // it produced — the scenario it started from, every event of the run (the scenario's own, the
 // instructor's, the trainee's console actions), the trainee's actions as (time, key, value), the
 // final score and the record: every output sample, all signals of the model's signal table, as
-// float64. Qt-free (std + nlohmann-json); written atomically through model/output_file.h.
+// float64. Qt-free (std + nlohmann-json); written atomically through model/util/output_file.h.
 //
 // Layout (version 1; all integers little-endian):
 //   offset 0   16 bytes  "HEAVELAB-SESSION"                       magic

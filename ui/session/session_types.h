@@ -80,7 +80,7 @@ struct RunStatus {
     std::int64_t recordBytes = 0;  // size of the run record on disk
     bool recordTrimmed = false;  // the oldest history was dropped (record cap)
     QString recordError;         // the record could not be written (charts stop; CSV still works)
-    unsigned warnings = 0;       // spec 13.3 PlausibilityFlag bits seen since the last status
+    unsigned warnings = 0;       // PlausibilityFlag bits seen since the last status
     SolverStats stats;
 };
 
@@ -104,7 +104,7 @@ struct KpiResult {
     double windowEnd = 0;
     bool partial = false;    // the window is not full yet
     QString unavailable;     // why there are no metrics (empty window, too long a window)
-    MetricList metrics;      // spec 12.3 names and order; empty if unavailable
+    MetricList metrics;      // metric names and order; empty if unavailable
 };
 
 // Answer of the worker to a parameter edit or a scenario load.

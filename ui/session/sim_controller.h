@@ -59,7 +59,7 @@ public:
     void loadParams(int lane, const Params& params);  // restarts every lane
     void loadParams(const Params& params) { loadParams(0, params); }
     void addLane(const Params& params);  // on lane A's sea; restarts every lane
-    // The exercise (issue 10, sim_worker.h): a scenario with its events (restarts every lane);
+    // The exercise (sim_worker.h): a scenario with its events (restarts every lane);
     // a new timeline for the run going on (future events follow it); a fault applied now; and
     // snapshots of the whole session with backtrack to one of them.
     void loadScenario(const Params& params, const std::vector<ScenarioEvent>& events);

@@ -1,5 +1,5 @@
 // Display units of the parameter controls. The model is SI throughout; the controls show the
-// engineering units the spec uses (kN, kN/m, kN*s/m, ms for the delay, MPa for pressure).
+// engineering units of the rig (kN, kN/m, kN*s/m, ms for the delay, MPa for pressure).
 // display value = SI value * factor. Thread: pure functions, any thread.
 #pragma once
 

@@ -14,7 +14,7 @@ namespace heavelab::ui {
 namespace {
 
 struct Row {
-    const char* metric;  // spec 12.3 name
+    const char* metric;  // metric name
     const char* label;
     const char* unit;
     double factor;       // metric value -> shown value

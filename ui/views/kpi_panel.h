@@ -39,7 +39,7 @@ public:
     int periods() const;
     void setPeriods(int n);
     QSpinBox* periodsBox() const { return periods_; }
-    // The text shown for metric `name` (spec 12.3 name), empty if not shown.
+    // The text shown for metric `name` (a metric name), empty if not shown.
     QString shownText(const std::string& name, int column = 1) const;
     void setLanes(const QStringList& names);
     int lanes() const { return lanes_; }

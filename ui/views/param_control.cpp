@@ -47,7 +47,7 @@ ParamControl::ParamControl(P id, QWidget* parent)
                 QString text = qstr(c);
                 if (c == "regular") text = tr("Regular (one sinusoid)");
                 if (c == "jonswap") text = tr("Irregular sea (JONSWAP)");
-                if (c == "single") text = tr("Single frequency (spec 6.3)");
+                if (c == "single") text = tr("Single frequency");
                 if (c == "spectrum") text = tr("Over the sea spectrum");
                 combo_->addItem(text);
             }

@@ -106,7 +106,7 @@ ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* 
             onEdited(P::tau_d, v);
         });
         retune_ = new QPushButton(tr("Retune feed-forward"), this);
-        retune_->setToolTip(tr("Set ks2 and ks3 from the design rule of spec 6.3 for the current "
+        retune_->setToolTip(tr("Set ks2 and ks3 from the feed-forward design rule for the current "
                                "delay, heave period and amplitude (the chain x1 -> x5 becomes "
                                "exactly -1 at the wave frequency)."));
         gains_ = new QLabel(this);

@@ -54,7 +54,7 @@ public:
     QPushButton* retuneButton() const { return retune_; }
     QCheckBox* delayCheck() const { return delayOn_; }
 
-    // Sends ks2, ks3 from the spec 6.3 design rule for the current parameters.
+    // Sends ks2, ks3 from the feed-forward design rule for the current parameters.
     void retuneFeedForward();
 
 signals:

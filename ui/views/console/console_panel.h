@@ -1,4 +1,4 @@
-// ConsolePanel: the driller's console (issue 10) — what the driller sees, next to the truth:
+// ConsolePanel: the driller's console — what the driller sees, next to the truth:
 //   * HOOK LOAD (the hook-load cell, kN);
 //   * WOB INDICATOR as a rig computes it (hook load zeroed off bottom minus the hook load, with
 //     the instrument's filtering) beside the TRUE BIT LOAD — the paper's point: the rope and hook

@@ -1,4 +1,4 @@
-// The debrief PDF of a training session (issue 10): File -> Debrief... and
+// The debrief PDF of a training session: File -> Debrief... and
 // `heavelab --session FILE --debrief out.pdf`. Content: the exercise (scenario, length, whether
 // the record re-runs exactly), the score 0-100 with its breakdown (the model's scorer over the
 // whole record), the event timeline (every event of the run — scenario, instructor, trainee —
