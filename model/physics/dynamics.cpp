@@ -29,13 +29,13 @@ int calcRhs(const ModelConstants& c, const HeaveInput& heave, double t, const do
 int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, double* xd) {
     const double ah = heave.zdd;
 
-    // heave (3.1): acceleration is the single input
+    // heave: acceleration is the single input
     xd[kX1HeavePos] = x[kX2HeaveVel];
     xd[kX2HeaveVel] = ah;
 
     double fAct = 0.0;
     if (c.active) {
-        // swash-plate loop (3.2): integrator with washout, x3 ~ ks2 (x1 + ks3 x2)
+        // swash-plate loop: integrator with washout, x3 ~ ks2 (x1 + ks3 x2)
         xd[kX3Swash] = x[kX4SwashRate];
         // the feed-forward sees the *measured* heave (docs/model.md, section "Heave-sensor faults"): rate g z_h' + b, accel. g z_h''
         const double ffIn = c.sensorFault
@@ -43,7 +43,7 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
                                 : c.ks3 * ah + x[kX2HeaveVel];
         xd[kX4SwashRate] = (c.ks1 * (c.ks2 * ffIn - c.ks4 * x[kX3Swash]) -
                             c.frs * x[kX4SwashRate]) / c.ms;
-        // hydraulic-line delay (3.3), Pade(2,2); u_p = x3 - tau z2
+        // hydraulic-line delay, Pade(2,2); u_p = x3 - tau z2
         double up = x[kX3Swash];
         if (c.pade) {
             xd[kZ1Pade] = x[kZ2Pade];
@@ -52,14 +52,14 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
         } else {
             xd[kZ1Pade] = xd[kZ2Pade] = 0.0;
         }
-        // pump/actuator position follower (3.4), quadratic loss opposes flow (T2)
+        // pump/actuator position follower, quadratic loss opposes flow (T2)
         const double v6 = x[kX6ActVel];
         xd[kX5ActPos] = v6;
         xd[kX6ActVel] = (c.kp1 * up - c.kp2 * x[kX5ActPos] - c.frp * v6 * std::abs(v6)) / c.mp;
         // hydraulic linkage (T7, T8)
         fAct = c.kh * (x[kX1HeavePos] + x[kX5ActPos] - x[kX7CompPos]);
     } else {
-        // passive: actuator bypassed, its states frozen (3.7)
+        // passive: actuator bypassed, its states frozen
         for (int i : {kX3Swash, kX4SwashRate, kX5ActPos, kX6ActVel, kZ1Pade, kZ2Pade}) xd[i] = 0.0;
     }
 
@@ -98,7 +98,7 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
         xd[kX15SubPos] = xd[kX16SubVel] = 0.0;
     }
 
-    // mass equations (3.6); buoyancy on steel only, m1 and m2 in air
+    // mass equations; buoyancy on steel only, m1 and m2 in air
     xd[kX7CompPos] = x[kX8CompVel];
     xd[kX8CompVel] = (fAct + fAir + fSeal - t2 - c.m1 * c.g) * c.invM1;
     xd[kX9BlockPos] = x[kX10BlockVel];

@@ -20,7 +20,7 @@ using S = SliderScale;
 
 // clang-format off
 constexpr std::array<ParamSpec, kParamCount> kTable{{
-    // ---- 7.1 environment, well and drill string
+    // ---- environment, well and drill string
     {P::g, "g", "m/s^2", "Gravity", "Gravitational acceleration (standard).", 9.81, 9.7, 9.9},
     {P::D_sea, "D_sea", "m", "Sea depth", "Water depth = length of the upper drill-string section (rig floor to sea bed). Paper Sec. 5.", 1200, 50, 3000, K::kReal, G::kModel, S::kLog},
     {P::D_drill, "D_drill", "m", "Drilled depth", "Length drilled below the sea bed = lower section (pipe, HWDP, collars). Paper Sec. 5.", 1500, 300, 6000, K::kReal, G::kModel, S::kLog},
@@ -42,7 +42,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::C_in, "C_in", "-", "Internal mud share", "Share of the internal mud column that moves with the pipe.", 1.0, 0, 1},
     {P::Cf_drag, "Cf_drag", "-", "Skin-friction coefficient", "Effective axial skin-friction coefficient of the mud drag.", 0.01, 0, 0.1},
     {P::c_mud, "c_mud", "N*s/m^2", "Linear mud damping per metre", "Addition D3: linear mud/structural damping per metre of string (c3 = c_mud*D_sea, c4 = c_mud*D_drill).", 10.0, 0, 1000},
-    // ---- 8.2 depth-dependent quantities (derivable: unset = computed)
+    // ---- depth-dependent quantities (derivable: unset = computed)
     {P::k3, "k3", "N/m", "Upper-section stiffness", "EA / D_sea unless set.", 0, 1e4, 1e10, K::kReal, G::kModel, S::kLog, true},
     {P::k4, "k4", "N/m", "Lower-section stiffness", "EA / D_drill unless set.", 0, 1e4, 1e10, K::kReal, G::kModel, S::kLog, true},
     {P::m3, "m3", "kg", "Upper-section steel mass", "mu_dp * D_sea unless set.", 0, 1, 1e7, K::kReal, G::kModel, S::kLog, true},
@@ -53,7 +53,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::F5, "F5", "N*s^2/m^2", "Lower quadratic drag", "Quadratic skin-friction drag of the drilled section unless set.", 0, 0, 1e7, K::kReal, G::kModel, S::kLinear, true},
     {P::c3, "c3", "N*s/m", "Upper linear damping", "c_mud * D_sea unless set.", 0, 0, 1e8, K::kReal, G::kModel, S::kLinear, true},
     {P::c4, "c4", "N*s/m", "Lower linear damping", "c_mud * D_drill unless set.", 0, 0, 1e8, K::kReal, G::kModel, S::kLinear, true},
-    // ---- 7.2 compensator, rope, block
+    // ---- compensator, rope, block
     {P::A1, "A1", "m^2", "Compensator piston area", "Total effective area of both compensator cylinders (Table A1).", 0.31, 0.01, 2.0},
     {P::V0, "V0", "m^3", "Air volume at mid-stroke", "Gas volume of cylinders plus air bank at mid-stroke; sets the air-spring stiffness.", 12.5, 0.5, 100, K::kReal, G::kModel, S::kLog, false, 1.0, 100.0, 2},
     {P::kappa, "kappa", "-", "Polytropic exponent", "Polytropic exponent of the compensator gas (Table A1).", 1.33, 1.0, 1.67},
@@ -67,7 +67,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::m2, "m2", "kg", "Travelling-block mass", "Travelling block, hook, top drive, guide dolly.", 40000, 100, 2e5},
     {P::F3, "F3", "N", "Block guide friction", "Guide-dolly rolling friction against the derrick.", 1000, 0, 1e5},
     {P::p0, "p0", "Pa", "Air pressure at mid-stroke", "Derived by static balancing unless set.", 0, 1e4, 1e8, K::kReal, G::kModel, S::kLinear, true},
-    // ---- 7.3 active subsystem
+    // ---- active subsystem
     {P::active_on, "active_on", "-", "Active compensation", "1 = active (actuator driven by feed-forward), 0 = passive (actuator bypassed).", 1, 0, 1, K::kBool},
     {P::kh, "kh", "N/m", "Hydraulic linkage stiffness", "Actuator oil-column stiffness; Table A1 read as kN/m (correction T8).", 1.5e7, 1e3, 1e10, K::kReal, G::kModel, S::kLog, false, 10000, 1e+09, 0},
     {P::ms, "ms", "-", "Swash-loop inertia", "Normalised swash-plate inertia.", 1, 1e-3, 1e3},
@@ -87,7 +87,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::sensor_gain, "sensor_gain", "-", "Heave sensor gain", "Scale error of the heave sensor feeding the feed-forward: measured rate and acceleration = gain x true (1 = healthy, 0 = dead sensor). The vessel still heaves.", 1, 0, 2, K::kReal, G::kModel, S::kLinear, false, 0.0, 1.5, 2},
     {P::sensor_bias, "sensor_bias", "m/s", "Heave sensor rate bias", "Offset of the measured heave rate fed forward (m/s; a position offset would not reach the feed-forward, which uses rate and acceleration only).", 0, -0.5, 0.5, K::kReal, G::kModel, S::kLinear, false, -0.05, 0.05, 3},
     {P::sensor_hold, "sensor_hold", "-", "Heave sensor dropout", "1 = the measurement holds its last value: its rate and acceleration are zero, so the feed-forward sees no heave (the swash integrator keeps its value and the washout drains it).", 0, 0, 1, K::kBool},
-    // ---- 7.4 formation, bit weight, impedance sub
+    // ---- formation, bit weight, impedance sub
     {P::k6, "k6", "N/m", "Formation stiffness", "Bit-rock contact stiffness: soft 3.6e5, medium/hard 1.2e6, very hard 3.6e6 (paper Sec. 4).", 1.2e6, 1e4, 1e9, K::kReal, G::kModel, S::kLog, false, 100000, 1e+07, 0},
     {P::c6, "c6", "N*s/m", "Formation damping", "Addition D4: bit-rock damping, acts only in contact.", 1.0e5, 0, 1e7, K::kReal, G::kModel, S::kLinear, false, 0.0, 500000, 1},
     {P::W_bit, "W_bit", "N", "Weight on bit setpoint", "Static bit load the string is balanced for (paper Sec. 5).", 60000, 1000, 1e6, K::kReal, G::kModel, S::kLinear, false, 5000.0, 300000, 1},
@@ -98,7 +98,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::m_bs, "m_bs", "kg", "Sub and bit mass", "Moving part of the sub plus the drill bit (paper Sec. 7).", 1200, 10, 1e5, K::kReal, G::kModel, S::kLinear, false, 100.0, 5000.0, 0},
     {P::F_pre, "F_pre", "N", "Sub precharge", "Gas precharge force of the sub at mid-stroke (addition D6).", 15000, 0, 1e6, K::kReal, G::kModel, S::kLinear, false, 0.0, 60000, 1},
     {P::linear_seal, "linear_seal", "-", "Linear seal friction", "1 = replace seal Coulomb friction by the energy-equivalent viscous one.", 0, 0, 1, K::kBool},
-    // ---- 7.5 heave input
+    // ---- heave input
     {P::heave_type, "heave_type", "-", "Heave type", "\"regular\" (single sinusoid) or \"jonswap\" (irregular sea).", 0, 0, 1, K::kChoice, G::kHeave},
     {P::heave_amp, "heave_amp", "m", "Heave amplitude", "Regular-wave heave amplitude (half the double amplitude).", 0.6, 0, 5, K::kReal, G::kHeave, S::kLinear, false, 0.0, 3.0, 3},
     {P::heave_T, "heave_T", "s", "Heave period", "Regular-wave period.", 10, 3, 30, K::kReal, G::kHeave, S::kLinear, false, 3.0, 30.0, 2},
@@ -110,7 +110,7 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::w_min, "w_min", "rad/s", "Lowest wave frequency", "Lower end of the JONSWAP band.", 0.25, 0.01, 10, K::kReal, G::kHeave},
     {P::w_max, "w_max", "rad/s", "Highest wave frequency", "Upper end of the JONSWAP band.", 2.0, 0.02, 20, K::kReal, G::kHeave},
     {P::seed, "seed", "-", "Phase seed", "SplitMix64 seed of the JONSWAP phases (same seed, same sea).", 1, 0, 9007199254740991.0, K::kInt, G::kHeave, S::kLinear, false, 0.0, 2e+09, 0},
-    // ---- 7.6 numerics and metrics
+    // ---- numerics and metrics
     {P::v_eps, "v_eps", "m/s", "Friction regularisation", "tanh(v/v_eps) Coulomb regularisation (addition D8; 1e-3 for check runs).", 1.0e-3, 1e-6, 0.1, K::kReal, G::kSolver, S::kLog},
     {P::rtol, "rtol", "-", "Relative tolerance", "CVODE relative tolerance.", 1e-8, 1e-12, 1e-3, K::kReal, G::kSolver, S::kLog},
     {P::atol, "atol", "-", "Absolute tolerance", "CVODE scalar absolute tolerance (SI units).", 1e-9, 1e-14, 1e-3, K::kReal, G::kSolver, S::kLog},

@@ -25,22 +25,22 @@ enum class ParamGroup { kModel, kHeave, kSolver, kMetrics, kRun };
 
 // Index of every parameter in the table. Order matches kParamTable.
 enum class P : int {
-    // 7.1 environment, well and drill string
+    // environment, well and drill string
     g, D_sea, D_drill, B, rho_steel, rho_mud, EA_string, mu_dp, do_dp, di_dp,
     L_hw, mu_hw, do_hw, di_hw, L_dc, mu_dc, do_dc, di_dc, C_in, Cf_drag, c_mud,
-    // 8.2 depth-dependent (derivable)
+    // depth-dependent (derivable)
     k3, k4, m3, m4, m5, m6, F4, F5, c3, c4,
-    // 7.2 compensator, rope, block
+    // compensator, rope, block
     A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
-    // 7.3 active subsystem
+    // active subsystem
     active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design,
     // heave-sensor faults of the feed-forward
     sensor_gain, sensor_bias, sensor_hold,
-    // 7.4 formation, bit weight, impedance sub
+    // formation, bit weight, impedance sub
     k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
-    // 7.5 heave input
+    // heave input
     heave_type, heave_amp, heave_T, heave_ramp, Hs, Tp, gamma, n_comp, w_min, w_max, seed,
-    // 7.6 numerics and metrics
+    // numerics and metrics
     v_eps, rtol, atol, max_step, dt_out, t_win0, f_hf, t_end,
     kCount
 };
@@ -58,7 +58,7 @@ struct ParamSpec {
     ParamKind kind = ParamKind::kReal;
     ParamGroup group = ParamGroup::kModel;
     SliderScale scale = SliderScale::kLinear;
-    bool derivable = false;  // may be left unset (null) = computed by spec sections 8/9
+    bool derivable = false;  // may be left unset (null) = computed by the depth formulas or the static balance
     // GUI slider: the useful part of the allowed range (both 0 = [min, max]) and the decimals
     // shown in the GUI's display unit (-1 = automatic)
     double sliderMin = 0;

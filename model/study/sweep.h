@@ -3,7 +3,7 @@
 // the last varies fastest, so with n_k values on axis k
 //   case index = (c_0 n_1 + c_1) n_2 + c_2 ...,   c_k = the value index on axis k.
 // Case i runs base with axis k's value c_k(i) applied (Params::setFromString) and gives the
-// 12.3 metrics (case_run.h). The study identity (definitionLine / id) is what `heavelab-cli
+// metrics (case_run.h). The study identity (definitionLine / id) is what `heavelab-cli
 // merge` compares between sweep shards.
 #pragma once
 
