@@ -1,5 +1,5 @@
-// `heavelab-cli freq`: frequency response of the small-signal model
-// (model/analysis/linear_model.h, model/analysis/frequency_response.h) from one input (heave or seal_force) to every
+// `heavelab-cli freq`: frequency response of the small-signal model (model/analysis/linear_model.h,
+// frequency_response.h) from one input (heave or seal_force) to every
 // output, as a text table, JSON or CSV. --f takes a list f1,f2,... or a grid a:b:n[:log] in Hz.
 #pragma once
 

@@ -1,5 +1,6 @@
-// Frequency response of the small-signal model of linear_model.h (docs/model.md, section "Small-signal model and frequency response"). For a sinusoidal
-// input u = Re(U e^{j w t}) the derivative terms become j w and (j w)^2, so
+// Frequency response of the small-signal model of linear_model.h (docs/model.md, section
+// "Small-signal model and frequency response"). For u = Re(U e^{j w t}) the derivatives become
+// j w and (j w)^2, so
 //
 //   H(j w) = C (j w I - A)^-1 (B0 + j w B1 + (j w)^2 B2) + D0 + j w D1,      w = 2 pi f
 //

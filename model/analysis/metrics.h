@@ -5,7 +5,8 @@
 //   HF RMS: DFT of the mean-removed window, bins with f_m = m/(N dt) >= f_hf kept (and their
 //   mirrors), RMS of the inverse transform; by Parseval
 //   HF_rms = sqrt( (2/N^2) sum_{m in M} |Y_m|^2 + (1/N^2)|Y_{N/2}|^2 ), M = {f_hf <= f_m, 1 <= m < N/2}.
-// Names as docs/model.md, section "Output signals and metrics"; units kN for forces, m for the stroke, mm for displacements.
+// Names and definitions: docs/model.md, section "Output signals and metrics"; units kN for forces,
+// m for the stroke, mm for displacements.
 #pragma once
 
 #include <cstddef>

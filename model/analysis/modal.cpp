@@ -18,8 +18,8 @@ double subLocalFrequency(const Params& p) {
 }
 
 ModalResult calcModes(const LinearModel& lm) {
-    // The mechanical block of A: x5 (and the heave) held at zero is the modal analysis's "heave and actuator
-    // rod fixed"; the feed-forward chain does not feed back, so these are also eigenvalues of A.
+    // The mechanical block of A: x5 (and the heave) held at zero, i.e. "heave and actuator rod
+    // fixed"; the feed-forward chain does not feed back, so these are also eigenvalues of A.
     const std::vector<int> rows = lm.mechanicalRows();
     const auto n2 = static_cast<Eigen::Index>(rows.size());
     Eigen::MatrixXd mech(n2, n2);
@@ -64,7 +64,7 @@ ModalResult calcModes(const LinearModel& lm) {
 }
 
 ModalResult calcModes(const Params& p) {
-    // the modal analysis: Coulomb friction and quadratic losses dropped, contact closed, k_air; c1 is the
+    // Coulomb friction and quadratic losses dropped, contact closed, k_air; c1 is the
     // model's effective viscous seal damping (c1_eff with linear_seal)
     ModalResult r = calcModes(buildLinearModel(p, spec14Linearisation()));
     r.omegaBs = p.flag(P::sub_on) ? subLocalFrequency(p) : 0.0;

@@ -29,7 +29,7 @@ struct ModalResult {
     double omegaBs = 0;                 // eq. (10), rad/s (0 without sub parameters)
 };
 
-// The modal-analysis modes: buildLinearModel(p) with FrictionLinearisation::kDropped, mechanical block.
+// The modal-analysis modes: buildLinearModel(p), FrictionLinearisation::kDropped, mechanical block.
 ModalResult calcModes(const Params& p);
 // Modes of the mechanical block of any linear model (e.g. with describing-function friction).
 // omegaBs is left 0.

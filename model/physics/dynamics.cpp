@@ -37,7 +37,8 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
     if (c.active) {
         // swash-plate loop: integrator with washout, x3 ~ ks2 (x1 + ks3 x2)
         xd[kX3Swash] = x[kX4SwashRate];
-        // the feed-forward sees the *measured* heave (docs/model.md, section "Heave-sensor faults"): rate g z_h' + b, accel. g z_h''
+        // the feed-forward sees the *measured* heave (docs/model.md, section "Heave-sensor
+        // faults"): rate g z_h' + b, accel. g z_h''
         const double ffIn = c.sensorFault
                                 ? c.sensorGain * (c.ks3 * ah + x[kX2HeaveVel]) + c.sensorBias
                                 : c.ks3 * ah + x[kX2HeaveVel];

@@ -2,13 +2,13 @@
 // corrections T1-T8 and the additions D1-D8 of docs/model.md ("Corrections to the paper",
 // "Additions to the paper").
 //
-//   heave           x1' = x2, x2' = a_h(t)
-//   swash           x3' = x4, x4' = [ks1 (ks2 (ks3 a_h + x2) - ks4 x3) - frs x4]/ms
+//   heave            x1' = x2, x2' = a_h(t)
+//   swash            x3' = x4, x4' = [ks1 (ks2 (ks3 a_h + x2) - ks4 x3) - frs x4]/ms
 //                    with a faulty heave sensor: (ks3 a_h + x2) -> g (ks3 a_h + x2) + b
 //                    (g = sensor_gain, b = sensor_bias in m/s; hold: g = b = 0)
-//   Pade            z1' = z2, z2' = (x3 - z1 - a z2)/b, u_p = x3 - tau z2   (a = tau/2, b = tau^2/12)
-//   pump            x5' = x6, x6' = [kp1 u_p - kp2 x5 - frp x6|x6|]/mp                (T2)
-//   forces          F_act = active k_h (x1 + x5 - x7)                                  (T7, T8)
+//   Pade             z1' = z2, z2' = (x3 - z1 - a z2)/b, u_p = x3 - tau z2   (a = tau/2, b = tau^2/12)
+//   pump             x5' = x6, x6' = [kp1 u_p - kp2 x5 - frp x6|x6|]/mp                (T2)
+//   forces           F_act = active k_h (x1 + x5 - x7)                                  (T7, T8)
 //                    F_air = p0 A1 [1 - (A1/V0)(x1 - x7)]^-kappa
 //                    F_seal = F1 tanh((x2 - x8)/v_eps) + c1 (x2 - x8)                   (D1, D8)
 //                    T2 = k2 (x7 - x9) + c2 (x8 - x10)                                  (D2)
@@ -17,7 +17,7 @@
 //                    D3 = F4 x12|x12| + c3 x12, D4 = F5 x14|x14| + c4 x14               (T3, D3)
 //                    F_sub = F_pre + k_bs (x15 - x13) + F_bs (x16 - x14)                (T5, T6)
 //                    F_c = max(0, k6 d - c6 v_b) if d = y_ref - x_b > 0, else 0          (T4, D4)
-//   masses          m1 x8'  = F_act + F_air + F_seal - T2 - m1 g
+//   masses           m1 x8'  = F_act + F_air + F_seal - T2 - m1 g
 //                    m2 x10' = T2 - T3 + F_blk - m2 g
 //                    (m3 + m5) x12' = T3 - T4 - D3 - B m3 g
 //                    (m4 + m6) x14' = T4 + F_bottom - D4 - B m4 g   (F_bottom = F_c or F_sub)

@@ -39,7 +39,7 @@ FeedForwardGains designFeedForwardAt(const Params& p, double omega, double ceq) 
 
 FeedForwardGains designFeedForwardSingle(const Params& p) {
     const double wd = 2.0 * std::numbers::pi / p[P::heave_T];
-    // describing function of the quadratic loss at the design amplitude (the pump and actuator loss)
+    // describing function of the pump's quadratic loss at the design amplitude
     const double ceq = 8.0 / (3.0 * std::numbers::pi) * p[P::frp] * p[P::heave_amp] * wd;
     return designFeedForwardAt(p, wd, ceq);
 }

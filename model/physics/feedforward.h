@@ -1,6 +1,7 @@
 // Feed-forward design rules for ks2, ks3 (used by ff_autotune and the GUI's "Retune").
 //
-// Chain heave x1 -> actuator x5 (linearised; docs/model.md, section "Feed-forward chain and design rule"), s = j omega:
+// Chain heave x1 -> actuator x5, linearised (docs/model.md, section "Feed-forward chain and
+// design rule"), s = j omega:
 //   X5/X1 = H(s) = ks2 (1 + ks3 s) R(s),
 //   R = [ks1 s/(ms s^2 + frs s + ks1 ks4)] [kp1/(mp s^2 + c_eq s + kp2)] P(s),
 //   P(s) = (1 - a s + b s^2)/(1 + a s + b s^2), a = tau_d/2, b = tau_d^2/12 (P = 1 for tau_d = 0).
@@ -9,7 +10,8 @@
 // "single", omega_d = 2 pi/heave_T, c_eq = (8/(3 pi)) frp heave_amp omega_d:
 //   ks3 = tan(-arg R)/omega_d,  ks2 = -1/(|R| sqrt(1 + (omega_d ks3)^2)),  i.e. H(j omega_d) = -1.
 //
-// "spectrum" (JONSWAP sea only; docs/model.md, section "Feed-forward for irregular seas"): minimise the rod-end variance
+// "spectrum" (JONSWAP sea only; docs/model.md, section "Feed-forward for irregular seas"):
+// minimise the rod-end variance
 //   J = int_{w_min}^{w_max} S(omega) |1 + H(j omega)|^2 d omega                      (m^2)
 // with S the JONSWAP heave spectrum of heave.h (Hs, Tp, gamma). 1 + H = 1 + u R + v s R is
 // affine in (u, v) = (ks2, ks2 ks3), so J is a quadratic form in (u, v): a weighted real linear
@@ -38,7 +40,7 @@ struct FeedForwardGains {
 FeedForwardGains designFeedForward(const Params& p);
 // The single-frequency rule (design frequency 2 pi/heave_T, amplitude heave_amp).
 FeedForwardGains designFeedForwardSingle(const Params& p);
-// The single-frequency rule at a given frequency (rad/s) and pump damping c_eq (1/s): H(j omega) = -1.
+// The single-frequency rule at frequency omega (rad/s), pump damping c_eq (1/s): H(j omega) = -1.
 FeedForwardGains designFeedForwardAt(const Params& p, double omega, double ceq);
 // Spectrum design over the JONSWAP sea of p (Hs, Tp, gamma, w_min, w_max), whatever heave_type.
 FeedForwardGains designFeedForwardSpectrum(const Params& p);

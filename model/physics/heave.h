@@ -1,4 +1,5 @@
-// Vessel heave input (docs/model.md, section "Heave input"; paper: the acceleration u_d''(t) drives eq. (11)).
+// Vessel heave input (docs/model.md, section "Heave input"; paper: the acceleration u_d''(t)
+// drives eq. (11)).
 //   S(t) = sum_i a_i sin(omega_i t + phi_i), ramp r(t) = s^3 (10 - 15 s + 6 s^2), s = t/T_r
 //   z_h = r S,  z_h' = r' S + r S',  a_h = z_h'' = r'' S + 2 r' S' + r S''   (m, m/s, m/s^2)
 // Regular wave: one component a = heave_amp, omega = 2 pi/heave_T, phi = 0.

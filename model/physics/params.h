@@ -5,7 +5,7 @@
 // `heavelab-cli --set key=value`, `heavelab-cli params` and the GUI sliders, so a new parameter
 // is added in exactly one place. All values are SI (m, s, kg, N, Pa).
 //
-// Derived quantities (depth formulas and static balance: k3, k4, m3..m6, F4, F5, c3, c4, rho_mud, p0) are
+// Derived quantities (depth formulas, balance: k3, k4, m3..m6, F4, F5, c3, c4, rho_mud, p0) are
 // "derivable": unset (JSON null) means "compute from the formulas", a number overrides them.
 #pragma once
 
@@ -58,7 +58,7 @@ struct ParamSpec {
     ParamKind kind = ParamKind::kReal;
     ParamGroup group = ParamGroup::kModel;
     SliderScale scale = SliderScale::kLinear;
-    bool derivable = false;  // may be left unset (null) = computed by the depth formulas or the static balance
+    bool derivable = false;  // may be left unset (null) = computed (depth formulas, static balance)
     // GUI slider: the useful part of the allowed range (both 0 = [min, max]) and the decimals
     // shown in the GUI's display unit (-1 = automatic)
     double sliderMin = 0;

@@ -1,7 +1,8 @@
 // The 18-entry state vector (paper eq. (11) states 1-16 plus the Pade delay states z1, z2).
 // Index = state number - 1. Units: positions m, velocities m/s; x3/x4 are
 // the swash-plate signal in "metres of actuator command" and its rate; z1 m, z2 m/s.
-// Up is positive; absolute positions are measured from the datum configuration (docs/model.md, section "Conventions and state vector").
+// Up is positive; absolute positions are measured from the datum configuration (docs/model.md,
+// section "Conventions and state vector").
 #pragma once
 
 #include <array>

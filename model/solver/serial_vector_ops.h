@@ -1,4 +1,4 @@
-// Fast serial N_Vector operations for CVODE (speed only, docs/performance.md). Debian's generic serial
+// Fast serial N_Vector operations for CVODE (speed only: docs/performance.md). Debian's serial
 // vector spent ~45 % of a run in special-case dispatch and out-of-line helpers for our
 // 18-entry state; these are the same element-wise formulas as plain loops with the state's
 // length as a constant, in an AVX2 build chosen at run time where the CPU has it. Results are

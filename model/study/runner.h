@@ -1,7 +1,7 @@
 // The case runner of sweeps and operability studies: cases 0..count-1 run on `jobs` threads,
 // results are handed back in case order, so a table is the same for any job count.
 //
-// No equations: scheduling only. Each case owns its Simulation (docs/model.md, section "Threading"); the
+// No equations: scheduling only. Each case owns its Simulation (docs/model.md, "Threading"); the
 // runner shares nothing between running cases but an atomic "next case" counter, and takes its
 // one mutex only to record that a case finished (never while a case runs), so jobs do not
 // serialise. Cancel is polled before each case: a running case finishes, no new one starts.

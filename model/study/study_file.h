@@ -27,7 +27,7 @@ std::string shardLine(Shard shard, CaseRange range, std::size_t total);
 
 // The comment lines and the column header of a CSV holding the cases `range` of the study.
 std::string operabilityCsvHeader(const OperabilityStudy& s, Shard shard, CaseRange range);
-// The comment lines only: a sweep without --shard writes no identity (its table is the plain table).
+// The comment lines only: a sweep without --shard writes no identity (a plain table).
 std::string sweepIdentityHeader(const Sweep& s, Shard shard, CaseRange range);
 // "case,<swept keys>,<metric columns>,status"
 std::string sweepColumnLine(const Sweep& s);

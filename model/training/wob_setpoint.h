@@ -1,5 +1,5 @@
 // The WOB setpoint as a live quantity. The bit weight W_bit is what the string is
-// balanced for (the static balance); changing it restarts the run. What a driller changes live is the drill
+// balanced for; changing it restarts the run. What a driller changes live is the drill
 // line: slacking off or picking up moves the string relative to the formation, which in the model
 // is the formation trim y_ref_offset (y_ref = x_b + W/k6 + y_ref_offset). At the
 // static equilibrium (vessel still, no friction) the bit load is then
@@ -9,7 +9,7 @@
 //   k_comp = k_h + k_air (active: the actuator holds the rod, x5 = 0 with no heave)
 //   k_comp = k_air       (passive: the air spring alone), k_air = kappa p0 A1^2 / V0
 //
-// (the static balance's chain stiffness with the compensator in series). wobSetpoint() is W_static: the setpoint a
+// (the static balance's chain, compensator in series). wobSetpoint() is W_static: the setpoint a
 // slack-off / pick-up control sets, and the centre of the scoring band (scoring.h) unless the
 // exercise fixes one.
 #pragma once

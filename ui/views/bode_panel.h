@@ -1,9 +1,9 @@
 // BodePanel: the paper's impedance view — the small-signal frequency response of the current
-// configuration (model/analysis/linear_model.h: linearised about the balanced equilibrium, Coulomb seal
+// configuration (analysis/linear_model.h: linearised about the balanced equilibrium, Coulomb seal
 // and dolly friction as describing-function dampers, pump loss as c_eq), from
 // vessel heave or from a seal force on the compensator to the bit load, the wire-rope load and
 // the stroke. Magnitude in dB re 1 SI unit per SI unit, phase in degrees, 0.02-20 Hz (log);
-// natural frequencies (the modal analysis) marked, the wave band shaded (the regular wave's frequency, or
+// natural frequencies (modes) marked, the wave band shaded (the regular wave's frequency, or
 // where the JONSWAP spectrum exceeds 5 % of its peak). Follows every applied edit.
 // Thread: UI thread only (400 frequencies take ~3 ms).
 #pragma once

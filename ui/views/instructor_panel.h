@@ -1,5 +1,5 @@
 // InstructorPanel: the instructor station — freeze/resume; the named faults of
-// model/training/faults.h with their default sizes, "Trigger now" and "Add to exercise at t = ..."; the
+// training/faults.h with their default sizes, "Trigger now" and "Add to exercise at t = ..."; the
 // exercise timeline (the document's events: edit a time or label in place to move or rename an
 // event, delete); snapshots (take, list, backtrack). It holds no state of its own beyond what
 // it shows: MainWindow turns its requests into document and controller calls, and feeds it the
