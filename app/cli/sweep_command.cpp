@@ -118,7 +118,7 @@ Command addSweepCommand(CLI::App& app) {
                     "that `heavelab-cli merge` checks")
         ->type_name("I/N");
     sub->add_flag("--header", opts->header,
-                  "Kept for old scripts: every output now has the column header");
+                  "Accepted and ignored: every output has the column header");
     sub->add_option("--out,-o", opts->outFile,
                     "Write the table here instead of stdout (- = stdout)")
         ->type_name("FILE");
