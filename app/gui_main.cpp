@@ -29,6 +29,7 @@
 
 #include "ui/views/headless_run.h"
 #include "ui/views/main_window.h"
+#include "ui/views/window/build_version.h"
 #include "ui/session/session_types.h"
 
 namespace {
@@ -36,7 +37,7 @@ namespace {
 void setAppInfo() {
     QCoreApplication::setOrganizationName(QStringLiteral("HeaveLab"));
     QCoreApplication::setApplicationName(QStringLiteral("heavelab"));
-    QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    QCoreApplication::setApplicationVersion(heavelab::ui::buildVersion());  // CMake's, as heavelab-cli
 }
 
 struct Cli {

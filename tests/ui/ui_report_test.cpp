@@ -4,7 +4,10 @@
 // lists no image, the axis titles are text); it is written atomically (a failed write leaves
 // the old file; the scenario file is never overwritten); the headless --report run works.
 // Needs poppler-utils (pdftotext, pdfinfo, pdfimages; tools/install-deps.sh).
+#include <QElapsedTimer>
 #include <QFile>
+#include <QSignalSpy>
+#include <QTimer>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QStandardPaths>
@@ -12,13 +15,18 @@
 #include <QTest>
 
 #include <sys/resource.h>
+#include <algorithm>
 #include <csignal>
 #include <memory>
 
 #include "model/run/lanes.h"
+#include "model/analysis/metric_text.h"
 #include "model/analysis/metrics.h"
+#include "ui/session/messages.h"
+#include "ui/session/report_kpi_job.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
+#include "ui/views/report/report_export.h"
 #include "ui/views/report/run_report.h"
 #include "ui_test_util.h"
 
@@ -82,6 +90,9 @@ private slots:
     void laneChartKeepsThePeaksAndIsVector();
     void failedWriteKeepsTheOldFileAndInputsAreRefused();
     void headlessReportFlag();
+    void kpisAreComputedOffTheUiThread();
+    void cancelledReportWritesNothing();
+    void guiVersionIsCMakes();
 };
 
 void UiReportTest::initTestCase() {
@@ -287,6 +298,109 @@ void UiReportTest::headlessReportFlag() {
     for (const auto& [name, value] : cli)
         QVERIFY2(QRegularExpression(QStringLiteral("\\n\\s*%1\\s+%2\\s*\\n").arg(name, QRegularExpression::escape(value))).match(text).hasMatch(),
                  qPrintable(name));
+}
+
+void UiReportTest::kpisAreComputedOffTheUiThread() {
+    // A3 + I1 to t_end twice over (about a second of model time per lane here): the UI thread's
+    // event loop keeps turning meanwhile — a 5-ms timer ticks and the progress arrives in steps
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(twoLanes(*w));
+    QVERIFY(runTo(*w, 20.0));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("async.pdf"));
+    QSignalSpy done(w.get(), &MainWindow::reportFinished);
+    std::vector<double> progress;
+    int ticksDuringKpis = 0;
+    qint64 longestGapMs = 0;
+    QElapsedTimer sinceTick;
+    QTimer ticker;
+    ticker.setInterval(5);
+    QObject::connect(&ticker, &QTimer::timeout, [&] {
+        if (w->reportExport().running()) {
+            ++ticksDuringKpis;
+            longestGapMs = std::max(longestGapMs, sinceTick.elapsed());
+        }
+        sinceTick.restart();
+    });
+    QObject::connect(&w->reportExport(), &ReportExport::progress, [&](double f) { progress.push_back(f); });
+    ticker.start();
+    sinceTick.start();
+    QElapsedTimer call;
+    call.start();
+    QVERIFY(w->exportReport(pdf));
+    const qint64 callMs = call.elapsed();
+    QVERIFY(w->reportExport().running());  // returned before the KPI runs were done
+    QVERIFY(done.wait(120000));
+    ticker.stop();
+    QCOMPARE(done.front().at(0).toBool(), true);
+    qInfo("exportReport returned in %lld ms; %d timer ticks during the KPI runs (%.0f ms), longest gap %lld ms, "
+          "%zu progress reports",
+          callMs, ticksDuringKpis, w->reportExport().timings().metricsMs, longestGapMs, progress.size());
+    QVERIFY2(callMs < 250, qPrintable(QString::number(callMs)));
+    QVERIFY(ticksDuringKpis >= 5);
+    // progress: one report per 2-s chunk of each lane, rising to the whole
+    QVERIFY(progress.size() >= 10);
+    QVERIFY(std::is_sorted(progress.begin(), progress.end()));
+    QCOMPARE(progress.back(), 1.0);
+    // and the KPIs are still the CLI's (lane A)
+    const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    const auto cli = jsonNumbers(runTool(QStringLiteral(HEAVELAB_CLI_PATH),
+                                         {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("-q")}));
+    QVERIFY(!cli.empty());
+    const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"),
+                                  text.indexOf(QStringLiteral("KPIs (spec 12.3)")));
+    for (const auto& [name, value] : cli)
+        QVERIFY2(QRegularExpression(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)").arg(name, QRegularExpression::escape(value)))
+                     .match(laneA).hasMatch(),
+                 qPrintable(name));
+
+    // the job alone gives the numbers of the same run made here, digit for digit
+    ReportKpiJob job;
+    QSignalSpy finished(&job, &ReportKpiJob::finished);
+    Scenario a1 = presetById("A1");
+    a1.params.set(P::t_end, 10.0);
+    QVERIFY(job.start({a1}));
+    QVERIFY(!job.start({a1}));  // one job at a time
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.front().at(0).toBool(), true);
+    QCOMPARE(job.results().size(), std::size_t{1});
+    QCOMPARE(job.results()[0].error, QString());
+    const auto direct = runScenarioMetrics(a1);
+    QVERIFY(direct.has_value());
+    QCOMPARE(job.results()[0].metrics.size(), direct->size());
+    for (std::size_t i = 0; i < direct->size(); ++i) {
+        QCOMPARE(qstr(job.results()[0].metrics[i].first), qstr((*direct)[i].first));
+        QCOMPARE(qstr(metricText(job.results()[0].metrics[i].second)), qstr(metricText((*direct)[i].second)));
+    }
+}
+
+void UiReportTest::cancelledReportWritesNothing() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("cancelled.pdf"));
+    QSignalSpy done(w.get(), &MainWindow::reportFinished);
+    QVERIFY(w->exportReport(pdf));
+    QVERIFY(!w->exportReport(dir.filePath(QStringLiteral("second.pdf"))));  // one report at a time
+    w->cancelReport();
+    QVERIFY(done.wait(30000));
+    QCOMPARE(done.front().at(0).toBool(), false);
+    QCOMPARE(done.front().at(1).toString(), QStringLiteral("cancelled"));
+    QVERIFY(!QFile::exists(pdf));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).isEmpty());
+    QVERIFY(!w->reportExport().running());
+}
+
+void UiReportTest::guiVersionIsCMakes() {
+    // heavelab --version prints the same version as heavelab-cli --version (CMake's)
+    int rc = -1;
+    const QString cli = runTool(QStringLiteral(HEAVELAB_CLI_PATH), {QStringLiteral("--version")}, &rc).trimmed();
+    QCOMPARE(rc, 0);
+    const QString gui = runTool(QStringLiteral(HEAVELAB_GUI_PATH), {QStringLiteral("--version")}, &rc).trimmed();
+    QCOMPARE(rc, 0);
+    const auto version = QRegularExpression(QStringLiteral("^heavelab-cli (\\S+)$")).match(cli);
+    QVERIFY2(version.hasMatch(), qPrintable(cli));
+    QCOMPARE(gui, QStringLiteral("heavelab %1").arg(version.captured(1)));
 }
 
 QTEST_MAIN(UiReportTest)

@@ -111,6 +111,7 @@ private slots:
     void settingsRememberRecentFilesAndLayout();
     void firstStartFitsTheScreen();
     void closingWhileRunningFullSpeedIsQuick();
+    void fileMenuHoldsTheSessionEntriesAboveQuit();
 };
 
 void UiWindowTest::controlsAndChartsCarryUnits() {
@@ -586,6 +587,25 @@ void UiWindowTest::closingWhileRunningFullSpeedIsQuick() {
     const qint64 ms = clock.elapsed();
     qInfo("close + destroy while running as fast as possible: %lld ms", ms);
     QVERIFY(ms < 2000);
+}
+
+void UiWindowTest::fileMenuHoldsTheSessionEntriesAboveQuit() {
+    // the training station finds the File menu by its object name: the first menu of the bar
+    auto w = makeWindow();
+    auto* file = w->menuBar()->findChild<QMenu*>(QStringLiteral("fileMenu"));
+    QVERIFY(file != nullptr);
+    QCOMPARE(static_cast<QMenu*>(w->fileMenu()), file);
+    QCOMPARE(w->menuBar()->actions().value(0)->menu(), file);
+    QStringList texts;
+    for (QAction* a : file->actions()) texts << (a->isSeparator() ? QStringLiteral("|") : a->text());
+    const QStringList tail{QStringLiteral("&Report\u2026"), QStringLiteral("|"), QStringLiteral("Save sess&ion\u2026"),
+                           QStringLiteral("Open sessio&n\u2026"), QStringLiteral("&Debrief\u2026"), QStringLiteral("|"),
+                           QStringLiteral("&Quit")};
+    QCOMPARE(texts.mid(texts.size() - tail.size()), tail);
+    // each entry exactly once, with its shortcut
+    QCOMPARE(texts.count(QStringLiteral("Save sess&ion\u2026")), 1);
+    const QAction* save = file->actions()[static_cast<int>(texts.indexOf(QStringLiteral("Save sess&ion\u2026")))];
+    QCOMPARE(save->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
 }
 
 QTEST_MAIN(UiWindowTest)

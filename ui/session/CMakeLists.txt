@@ -19,6 +19,8 @@ add_library(heavelab_session STATIC
   session_file.h session_file.cpp
   console_feed.h console_feed.cpp
   session_replay.h session_replay.cpp
+  scenario_session.h scenario_session.cpp
+  report_kpi_job.h report_kpi_job.cpp
 )
 set_target_properties(heavelab_session PROPERTIES AUTOMOC ON)
 target_include_directories(heavelab_session PUBLIC ${CMAKE_SOURCE_DIR})

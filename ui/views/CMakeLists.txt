@@ -17,7 +17,14 @@ add_library(heavelab_views STATIC
   kpi_panel.h kpi_panel.cpp
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
-  main_window_instructor.cpp
+  main_window_actions.cpp
+  window/build_version.h window/build_version.cpp
+  window/run_tool_bar.h window/run_tool_bar.cpp
+  window/status_line.h window/status_line.cpp
+  window/file_menu.h window/file_menu.cpp
+  window/lanes_menu.h window/lanes_menu.cpp
+  window/instructor_station.h window/instructor_station.cpp
+  window/training_station.h window/training_station.cpp
   event_log_panel.h event_log_panel.cpp
   instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp
@@ -26,10 +33,10 @@ add_library(heavelab_views STATIC
   console/score_panel.h console/score_panel.cpp
   console/console_panel.h console/console_panel.cpp
   console/debrief.h console/debrief.cpp
-  main_window_training.cpp
   report/report_document.h report/report_document.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp
+  report/report_export.h report/report_export.cpp
   study/study_job.h study/study_job.cpp
   study/heat_map.h study/heat_map.cpp
   study/sweep_view.h study/sweep_view.cpp
@@ -41,7 +48,7 @@ target_link_libraries(heavelab_views
   PUBLIC heavelab_session Qt6::Gui Qt6::Widgets
   PRIVATE Qt6::Charts Qt6::Svg)
 heavelab_warnings(heavelab_views)
-# version and git revision for the report (cmake/build_info.cmake, refreshed at every build)
+# version and git revision (window/build_version.h; cmake/build_info.cmake, refreshed at every build)
 set(_build_info_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(heavelab_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${_build_info_dir}/heavelab_build_info.h

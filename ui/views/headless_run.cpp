@@ -7,7 +7,7 @@
 
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
-#include "ui/views/report/run_report.h"
+#include "ui/views/report/report_export.h"
 #include "ui/session/sim_controller.h"
 
 namespace heavelab::ui {
@@ -59,19 +59,31 @@ void HeadlessRun::capture(int exitCode) {
         }
     }
     if (!reportPath_.isEmpty()) {
-        RunReportTimings rt;
-        const QString err = writeRunReport(window_, reportPath_, &rt);
-        if (!err.isEmpty()) {
-            std::fprintf(stderr, "heavelab: %s\n", qPrintable(err));
-            exitCode = 2;
-        } else {
+        // the window's own report: its KPI runs on pool threads, this loop turning meanwhile
+        ReportExport& report = window_.reportExport();
+        connect(&report, &ReportExport::finished, this, [this, exitCode, &report](const QString&, bool ok, const QString& err) {
+            if (!ok) {
+                std::fprintf(stderr, "heavelab: %s\n", qPrintable(err));
+                finish(2);
+                return;
+            }
+            const RunReportTimings& rt = report.timings();
             std::fprintf(stdout,
                          "heavelab: report %s (%d pages, %lld bytes; content %.0f ms of which KPI runs %.0f ms, "
                          "PDF %.0f ms)\n",
                          qPrintable(reportPath_), rt.pages, static_cast<long long>(rt.bytes), rt.buildMs, rt.metricsMs,
                          rt.renderMs);
-        }
+            finish(exitCode);
+        });
+        const QString err = report.start(reportPath_);
+        if (err.isEmpty()) return;
+        std::fprintf(stderr, "heavelab: %s\n", qPrintable(err));
+        exitCode = 2;
     }
+    finish(exitCode);
+}
+
+void HeadlessRun::finish(int exitCode) {
     std::fflush(stdout);
     emit finished(exitCode);
 }

@@ -34,6 +34,7 @@ signals:
 
 private:
     void capture(int exitCode);
+    void finish(int exitCode);
 
     MainWindow& window_;
     double runFor_;

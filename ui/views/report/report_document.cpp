@@ -373,14 +373,18 @@ ReportDocument::Rendered ReportDocument::renderPdf() const {
     return out;
 }
 
-QString writeReportPdf(const ReportDocument& doc, const QString& path, const QStringList& inputs, int* pages) {
+QString reportTargetError(const QString& path, const QStringList& inputs) {
     if (path.isEmpty()) return QStringLiteral("report: no file name given");
     const std::filesystem::path target(QFile::encodeName(path).toStdString());
-    for (const QString& in : inputs) {
-        if (in.isEmpty()) continue;
-        if (sameFile(target, std::filesystem::path(QFile::encodeName(in).toStdString())))
+    for (const QString& in : inputs)
+        if (!in.isEmpty() && sameFile(target, std::filesystem::path(QFile::encodeName(in).toStdString())))
             return QStringLiteral("report %1: refusing to overwrite the input %2").arg(path, in);
-    }
+    return {};
+}
+
+QString writeReportPdf(const ReportDocument& doc, const QString& path, const QStringList& inputs, int* pages) {
+    if (QString refused = reportTargetError(path, inputs); !refused.isEmpty()) return refused;
+    const std::filesystem::path target(QFile::encodeName(path).toStdString());
     const ReportDocument::Rendered r = doc.renderPdf();
     if (!r.error.isEmpty()) return QStringLiteral("report %1: %2").arg(path, r.error);
     if (pages != nullptr) *pages = r.pages;

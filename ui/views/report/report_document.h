@@ -112,5 +112,8 @@ private:
 // success, else one line naming the file and the cause; *pages gets the page count.
 QString writeReportPdf(const ReportDocument& doc, const QString& path, const QStringList& inputs = {},
                        int* pages = nullptr);
+// Why path cannot take a report (no name, or one of the inputs), as writeReportPdf says it;
+// empty if it can. Checked before any work is started for a report.
+QString reportTargetError(const QString& path, const QStringList& inputs);
 
 }  // namespace heavelab::ui

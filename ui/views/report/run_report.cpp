@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QPainter>
 #include <QSysInfo>
@@ -11,13 +12,9 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <future>
 
-#include "heavelab_build_info.h"
-#include "model/run/events.h"
 #include "model/analysis/metric_text.h"
 #include "model/analysis/modal.h"
-#include "model/run/simulation.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
@@ -25,13 +22,10 @@
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/window/build_version.h"
 
 namespace heavelab::ui {
 namespace {
-
-// `heavelab-cli run` advances in chunks of this much simulated time (run_command.cpp); the
-// same chunks here keep the integrator's stop points, hence every digit, identical.
-constexpr double kRunChunkSeconds = 2.0;
 
 QString fixed(double v, const char* fmt) {
     char buf[64];
@@ -56,23 +50,6 @@ void settle() {
 }
 
 }  // namespace
-
-MetricList runScenarioMetrics(const Scenario& sc) {
-    const Params& p = sc.params;
-    validateEvents(p, sc.events);
-    Simulation sim(p);
-    sim.setEventSchedule(EventSchedule(sc.events));
-    MetricsRecorder recorder(p);
-    const double tEnd = p[P::t_end];
-    const double dtOut = p[P::dt_out];
-    const long perChunk = std::max(1L, std::lround(kRunChunkSeconds / dtOut));
-    for (long chunk = 1;; ++chunk) {
-        const double t = std::min(static_cast<double>(chunk * perChunk) * dtOut, tEnd);
-        sim.advanceTo(t, recorder);
-        if (t >= tEnd) break;
-    }
-    return recorder.metrics();
-}
 
 QString paramValueText(const Params& p, const ParamSpec& spec) {
     if (spec.derivable && !p.isSet(spec.id)) return QStringLiteral("derived");
@@ -100,21 +77,28 @@ std::vector<const ParamSpec*> changedFromDefaults(const Params& p) {
     return out;
 }
 
-ReportDocument buildRunReport(MainWindow& window, RunReportTimings* timings) {
+std::vector<Scenario> reportLanes(const MainWindow& window) {
+    std::vector<Scenario> sc;
+    for (int l = 0; l < std::max(1, window.laneCount()); ++l) sc.push_back(window.laneScenario(l));
+    return sc;
+}
+
+QStringList reportInputs(const MainWindow& window) { return {window.document().filePath()}; }
+
+ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& sc, const std::vector<LaneKpis>& kpis,
+                              RunReportTimings* timings) {
     QElapsedTimer clock;
     clock.start();
     SimController& ctl = window.controller();
-    const int lanes = std::max(1, window.laneCount());
-    std::vector<Scenario> sc;
-    for (int l = 0; l < lanes; ++l) sc.push_back(window.laneScenario(l));
+    const int lanes = static_cast<int>(sc.size());
     const Scenario& a = sc.front();
     const QString aName = qstr(a.title.empty() ? a.id : a.title);
 
     ReportDocument doc(QStringLiteral("HeaveLab run report \u2014 %1").arg(qstr(a.id)));
-    doc.setCreator(QStringLiteral("HeaveLab %1 (%2)").arg(QStringLiteral(HEAVELAB_BUILD_VERSION),
-                                                            QStringLiteral(HEAVELAB_GIT_REVISION)));
-    doc.setFooter(QStringLiteral("HeaveLab %1, revision %2").arg(QStringLiteral(HEAVELAB_BUILD_VERSION),
-                                                                   QStringLiteral(HEAVELAB_GIT_REVISION)));
+    doc.setCreator(QStringLiteral("HeaveLab %1 (%2)").arg(buildVersion(),
+                                                            gitRevision()));
+    doc.setFooter(QStringLiteral("HeaveLab %1, revision %2").arg(buildVersion(),
+                                                                   gitRevision()));
     doc.addHeading(doc.title(), 0);
     doc.addParagraph(aName);
     const RunStore& storeA = ctl.runStore(0);
@@ -123,8 +107,8 @@ ReportDocument buildRunReport(MainWindow& window, RunReportTimings* timings) {
     const double dt = a.params[P::dt_out];
     std::vector<std::pair<QString, QString>> about{
         {QStringLiteral("Date"), doc.date().toString(Qt::ISODate)},
-        {QStringLiteral("HeaveLab version"), QStringLiteral(HEAVELAB_BUILD_VERSION)},
-        {QStringLiteral("Git revision"), QStringLiteral(HEAVELAB_GIT_REVISION)},
+        {QStringLiteral("HeaveLab version"), buildVersion()},
+        {QStringLiteral("Git revision"), gitRevision()},
         {QStringLiteral("Scenario"), qstr(a.id)},
         {QStringLiteral("Scenario file"),
          window.document().filePath().isEmpty() ? QStringLiteral("(preset)") : window.document().filePath()},
@@ -190,26 +174,20 @@ ReportDocument buildRunReport(MainWindow& window, RunReportTimings* timings) {
                                                                               : QString()));
     }
 
-    // KPIs, spec 12.3, the CLI's numbers
+    // KPIs: the CLI's numbers, computed by the ReportKpiJob
     doc.addHeading(QStringLiteral("KPIs (spec 12.3)"), 1);
-    QElapsedTimer mclock;
-    mclock.start();
-    // the lanes' runs are independent models: one thread each (two lanes, two cores)
-    std::vector<std::future<MetricList>> runs;
-    for (const Scenario& s : sc) runs.push_back(std::async(std::launch::async, [&s] { return runScenarioMetrics(s); }));
     for (int l = 0; l < lanes; ++l) {
         const Scenario& s = sc[static_cast<std::size_t>(l)];
         const QString cap = QStringLiteral("Lane %1 (%2)").arg(laneName(l), qstr(s.id));
-        try {
-            const MetricList m = runs[static_cast<std::size_t>(l)].get();
-            std::vector<QStringList> rows;
-            for (const auto& [name, value] : m) rows.push_back({qstr(name), qstr(metricText(value))});
-            doc.addTable({QStringLiteral("metric"), QStringLiteral("value")}, std::move(rows), cap, {false, true});
-        } catch (const std::exception& e) {
-            doc.addParagraph(QStringLiteral("%1: no KPIs: %2").arg(cap, shortMessage(e.what())));
+        const LaneKpis& k = kpis[static_cast<std::size_t>(l)];
+        if (!k.error.isEmpty()) {
+            doc.addParagraph(QStringLiteral("%1: no KPIs: %2").arg(cap, k.error));
+            continue;
         }
+        std::vector<QStringList> rows;
+        for (const auto& [name, value] : k.metrics) rows.push_back({qstr(name), qstr(metricText(value))});
+        doc.addTable({QStringLiteral("metric"), QStringLiteral("value")}, std::move(rows), cap, {false, true});
     }
-    const double metricsMs = msSince(mclock);
 
     // frequency response and modes
     doc.addHeading(QStringLiteral("Frequency response and modes"), 1);
@@ -276,27 +254,42 @@ ReportDocument buildRunReport(MainWindow& window, RunReportTimings* timings) {
     right[right.size() - 2] = false;
     doc.addTable(header, std::move(rows), QString(), right);
 
-    if (timings != nullptr) {
-        timings->metricsMs = metricsMs;
-        timings->buildMs = msSince(clock);
-    }
+    if (timings != nullptr) timings->buildMs = timings->metricsMs + msSince(clock);
     return doc;
 }
 
-QString writeRunReport(MainWindow& window, const QString& path, RunReportTimings* timings) {
+QString writeRunReport(MainWindow& window, const QString& path, const std::vector<Scenario>& lanes,
+                       const std::vector<LaneKpis>& kpis, RunReportTimings* timings) {
     RunReportTimings local;
     RunReportTimings& t = timings != nullptr ? *timings : local;
-    const ReportDocument doc = buildRunReport(window, &t);
+    const QString refused = reportTargetError(path, reportInputs(window));
+    if (!refused.isEmpty()) return refused;
+    window.plotPanel()->refreshNow();
+    const ReportDocument doc = buildRunReport(window, lanes, kpis, &t);
     QElapsedTimer clock;
     clock.start();
-    QStringList inputs{window.document().filePath()};
-    const QString err = writeReportPdf(doc, path, inputs, &t.pages);
+    const QString err = writeReportPdf(doc, path, reportInputs(window), &t.pages);
     t.renderMs = msSince(clock);
     if (err.isEmpty()) {
         const QFileInfo info(path);
         t.bytes = info.size();
     }
     return err;
+}
+
+QString writeRunReport(MainWindow& window, const QString& path, RunReportTimings* timings) {
+    const QString refused = reportTargetError(path, reportInputs(window));
+    if (!refused.isEmpty()) return refused;
+    const std::vector<Scenario> lanes = reportLanes(window);
+    ReportKpiJob job;
+    QEventLoop loop;
+    QObject::connect(&job, &ReportKpiJob::finished, &loop, &QEventLoop::quit);
+    job.start(lanes);
+    loop.exec(QEventLoop::ExcludeUserInputEvents);
+    RunReportTimings local;
+    RunReportTimings& t = timings != nullptr ? *timings : local;
+    t.metricsMs = job.elapsedMs();
+    return writeRunReport(window, path, lanes, job.results(), &t);
 }
 
 }  // namespace heavelab::ui
