@@ -70,6 +70,7 @@ private slots:
     void csvExportCoversEveryLane();
     void restartsKeepTheLanesAligned();
     void removingALaneAndTheFrequencyResponse();
+    void lanesAskedForAtOnceKeepTheirScenarios();
 };
 
 void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
@@ -189,6 +190,32 @@ void UiLanesTest::removingALaneAndTheFrequencyResponse() {
     QCOMPARE(w->plotPanel()->laneCount(), 2);
     w->removeLane(1);
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 1 && w->plotPanel()->laneCount() == 1; }));
+}
+
+void UiLanesTest::lanesAskedForAtOnceKeepTheirScenarios() {
+    // heavelab --compare I1 --compare A1: both lanes are asked for before the worker's first
+    // status says lane B runs; each keeps its own scenario (titles, report, saved lane)
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(w->addLane(QStringLiteral("A1")));
+    QVERIFY(!w->addLane(QStringLiteral("A2")));  // A, B, C asked for: no fourth
+    QVERIFY2(w->lastError().contains(QStringLiteral("At most 3 lanes")), qPrintable(w->lastError()));
+    const Params a3 = presetById("A3").params;
+    QVERIFY(waitUntil([&] {
+        return w->controller().laneCount() == 3 && w->controller().params(1) == onTheSeaOf(presetById("I1").params, a3) &&
+               w->controller().params(2) == onTheSeaOf(presetById("A1").params, a3);
+    }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("I1"));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("A1"));
+    QCOMPARE(w->kpiPanel()->lanes(), 3);
+    // removing B moves C's scenario down with its run
+    w->removeLane(1);
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("A1"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
 }
 
 QTEST_MAIN(UiLanesTest)

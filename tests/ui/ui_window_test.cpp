@@ -43,6 +43,7 @@
 #include "ui/views/param_control.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/window/file_menu.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -590,7 +591,8 @@ void UiWindowTest::closingWhileRunningFullSpeedIsQuick() {
 }
 
 void UiWindowTest::fileMenuHoldsTheSessionEntriesAboveQuit() {
-    // the training station finds the File menu by its object name: the first menu of the bar
+    // the File menu is findable by its object name in the menu bar (the first menu there), and
+    // the training station's entries are in it, above Quit
     auto w = makeWindow();
     auto* file = w->menuBar()->findChild<QMenu*>(QStringLiteral("fileMenu"));
     QVERIFY(file != nullptr);

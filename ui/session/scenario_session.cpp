@@ -20,6 +20,11 @@ ScenarioSession::ScenarioSession(SimController& controller, const ScenarioDocume
     });
     connect(&controller_, &SimController::paramsRejected, this, [this](const ParamsReport& r) {
         if (r.lane == 0) lanes_[0].setParams(r.base);
+        // a new lane the worker did not add: the entries after it move down, as its lanes will
+        if (r.keys.contains(QStringLiteral("*")) && r.lane >= running() && r.lane < count_) {
+            for (int l = r.lane; l + 1 < count_; ++l) lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
+            --count_;
+        }
     });
 }
 
@@ -31,10 +36,10 @@ Scenario ScenarioSession::resolve(const QString& presetOrFile) {
     return s;
 }
 
-int ScenarioSession::laneCount() const { return controller_.laneCount(); }
+int ScenarioSession::running() const { return controller_.laneCount(); }
 
 QString ScenarioSession::whyNoNewLane() const {
-    if (laneCount() < kMaxLanes) return {};
+    if (count_ < kMaxLanes) return {};
     return QCoreApplication::translate("ScenarioSession", "At most %1 lanes (A, B, C)").arg(kMaxLanes);
 }
 
@@ -47,7 +52,7 @@ QString ScenarioSession::load(int lane, const Scenario& s, const QString& file) 
         controller_.loadScenario(doc.params(), doc.events());
     } else {
         if (const QString full = whyNoNewLane(); !full.isEmpty()) return full;
-        lane = laneCount();
+        lane = count_++;
         // the scenario as read: its id names the preset or the file (resolve())
         lanes_[static_cast<std::size_t>(lane)].setPreset(s);
         controller_.addLane(s.params);
@@ -57,13 +62,14 @@ QString ScenarioSession::load(int lane, const Scenario& s, const QString& file) 
 }
 
 void ScenarioSession::removeLane(int lane) {
-    if (lane <= 0 || lane >= laneCount()) return;
-    for (int l = lane; l + 1 < kMaxLanes; ++l) lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
+    if (lane <= 0 || lane >= running()) return;
+    for (int l = lane; l + 1 < count_; ++l) lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
+    --count_;
     controller_.removeLane(lane);
 }
 
 Scenario ScenarioSession::laneScenario(int lane) const {
-    if (lane <= 0 || lane >= laneCount()) {
+    if (lane <= 0 || lane >= running()) {
         Scenario s = document().base();
         s.params = controller_.params(0);
         return s;
@@ -82,7 +88,7 @@ QString ScenarioSession::saveLane(int lane, const QString& path) const {
 
 QStringList ScenarioSession::laneTitles() const {
     QStringList names;
-    for (int l = 0; l < laneCount(); ++l)
+    for (int l = 0; l < running(); ++l)
         names << QStringLiteral("%1: %2").arg(laneName(l), qstr(lanes_[static_cast<std::size_t>(l)].base().id));
     return names;
 }

@@ -3,7 +3,8 @@
 // (and file) they were loaded from, while the SimController says what they run now. load() is
 // the one way a scenario reaches the run — open, preset, exercise, a comparison lane, a sweep
 // case — so the document, the worker and the views learn of it in one order: the document
-// changes, the worker gets the scenario, then loaded() tells the views.
+// changes, the worker gets the scenario, then loaded() tells the views. A lane the worker
+// refuses to add (its parameters do not balance) loses its entry again.
 // Thread: UI thread only. Qt Core only.
 #pragma once
 
@@ -32,13 +33,14 @@ public:
     static Scenario resolve(const QString& presetOrFile);
 
     // Lane 0: s replaces lane A's document (file: where it came from, empty for a preset or an
-    // exercise) and the run, its events included. Any other lane: a new lane (the next letter)
+    // exercise) and the run, its events included. Any other lane: a new lane (nextLane())
     // running s's parameters on lane A's sea, without events. Every lane restarts at t = 0. Returns an
     // empty string, or why the scenario was not loaded.
     QString load(int lane, const Scenario& s, const QString& file = QString());
     void removeLane(int lane);
-    int laneCount() const;
-    // Why no lane can be added now (all lanes in use), or an empty string.
+    // The index a new lane gets, and why no lane can be added now (all lanes in use or asked
+    // for) or an empty string.
+    int nextLane() const { return count_; }
     QString whyNoNewLane() const;
 
     ScenarioDocument& document() { return lanes_[0]; }
@@ -56,8 +58,13 @@ signals:
     void loaded(int lane);
 
 private:
+    int running() const;  // the lanes the worker runs (its last status)
+
     SimController& controller_;
     std::array<ScenarioDocument, kMaxLanes> lanes_;
+    // Lanes with a scenario here: ahead of the worker's count while an added lane is on its way
+    // (two --compare lanes are asked for before the first status), so each gets its own entry.
+    int count_ = 1;
 };
 
 }  // namespace heavelab::ui

@@ -99,7 +99,7 @@ bool MainWindow::addLane(const QString& presetOrFile) {
 }
 
 bool MainWindow::addLaneScenario(const Scenario& s) {
-    const int lane = laneCount();
+    const int lane = session_->nextLane();
     const QString err = session_->load(lane, s);
     if (!err.isEmpty()) {
         showError(tr("Lanes"), err);
@@ -110,11 +110,11 @@ bool MainWindow::addLaneScenario(const Scenario& s) {
 }
 
 void MainWindow::duplicateLaneA() {
-    if (laneCount() >= kMaxLanes) return;
+    if (!session_->whyNoNewLane().isEmpty()) return;
     Scenario s = document().base();
     s.params = controller_->params(0);
     s.id += " copy";
-    const int lane = laneCount();
+    const int lane = session_->nextLane();
     session_->load(lane, s);
     showInfo(tr("Lane %1: a copy of lane A; edit it with the lane selector of the Parameters dock").arg(laneName(lane)));
 }

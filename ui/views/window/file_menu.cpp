@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMenuBar>
 #include <QSettings>
 
 #include "ui/session/messages.h"
@@ -10,7 +11,7 @@
 
 namespace heavelab::ui {
 
-FileMenu::FileMenu(MainWindow& window) : QMenu(tr("&File"), &window), window_(window) {
+FileMenu::FileMenu(MainWindow& window) : QMenu(tr("&File"), window.menuBar()), window_(window) {
     setObjectName(QStringLiteral("fileMenu"));
     QAction* open = addAction(tr("&Open scenario\u2026"), this, &FileMenu::openScenarioDialog);
     open->setShortcut(QKeySequence::Open);

@@ -1,6 +1,7 @@
 #include "ui/views/window/lanes_menu.h"
 
 #include <QFileDialog>
+#include <QMenuBar>
 
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
@@ -10,7 +11,7 @@
 namespace heavelab::ui {
 
 LanesMenu::LanesMenu(MainWindow& window, const FileMenu& files)
-    : QMenu(tr("&Lanes"), &window), window_(window), files_(files) {
+    : QMenu(tr("&Lanes"), window.menuBar()), window_(window), files_(files) {
     setObjectName(QStringLiteral("lanesMenu"));
     setToolTipsVisible(true);
     connect(this, &QMenu::aboutToShow, this, &LanesMenu::rebuild);
