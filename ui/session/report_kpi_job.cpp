@@ -1,7 +1,5 @@
 #include "ui/session/report_kpi_job.h"
 
-#include <QThread>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include "model/run/events.h"
 #include "model/run/simulation.h"
 #include "ui/session/messages.h"
+#include "ui/session/session_types.h"
 
 namespace heavelab::ui {
 namespace {
@@ -56,8 +55,8 @@ struct ReportKpiJob::State {
 };
 
 ReportKpiJob::ReportKpiJob(QObject* parent) : QObject(parent) {
-    // two lanes, two cores: the lanes' runs are independent models
-    pool_.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
+    // the lanes' runs are independent models: one thread each
+    pool_.setMaxThreadCount(kMaxLanes);
 }
 
 ReportKpiJob::~ReportKpiJob() {

@@ -1,7 +1,7 @@
 // ReportKpiJob: the run report's KPI runs, off the UI thread. Each lane's scenario is run
 // again from t = 0 to t_end exactly as `heavelab-cli run` does (Simulation + its events +
 // MetricsRecorder, advanced in the CLI's 2-s chunks so the integrator stops at the same times
-// and every digit matches), one pool task per lane. progress() reports the share of simulated
+// and every digit matches), one pool task (and thread) per lane. progress() reports the share of simulated
 // time done over all lanes; cancel() stops every lane at its next chunk.
 // Thread: the object lives on the UI thread and its signals arrive there (queued); the runs go
 // to the job's own QThreadPool, which the destructor cancels and joins.
