@@ -71,6 +71,7 @@ private slots:
     void restartsKeepTheLanesAligned();
     void removingALaneAndTheFrequencyResponse();
     void lanesAskedForAtOnceKeepTheirScenarios();
+    void aRefusedLaneGivesItsPlaceBack();
 };
 
 void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
@@ -213,6 +214,24 @@ void UiLanesTest::lanesAskedForAtOnceKeepTheirScenarios() {
     w->removeLane(1);
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
     QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("A1"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
+}
+
+void UiLanesTest::aRefusedLaneGivesItsPlaceBack() {
+    // a lane whose string cannot be balanced is refused by the worker; the lane asked for right
+    // after it becomes lane B, with its own scenario
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    Scenario bad = presetById("I1");
+    bad.id = "unbalanced";
+    bad.params.set(P::W_bit, 900e3);  // more than the buoyed weight of the lower string
+    QVERIFY(w->addLaneScenario(bad));
+    QVERIFY(w->addLane(QStringLiteral("A1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2 && w->lastError().contains(QStringLiteral("not added")); }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("A1"));
+    QCOMPARE(w->controller().params(1), onTheSeaOf(presetById("A1").params, presetById("A3").params));
     QVERIFY(w->addLane(QStringLiteral("I1")));
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
     QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
