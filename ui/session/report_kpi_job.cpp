@@ -19,7 +19,8 @@ constexpr double kRunChunkSeconds = 2.0;
 
 }  // namespace
 
-std::optional<MetricList> runScenarioMetrics(const Scenario& sc, const std::function<bool(double t)>& atChunk) {
+std::optional<MetricList> runScenarioMetrics(const Scenario& sc,
+                                             const std::function<bool(double t)>& atChunk) {
     const Params& p = sc.params;
     validateEvents(p, sc.events);
     Simulation sim(p);
@@ -49,7 +50,8 @@ struct ReportKpiJob::State {
 
     double fraction() const {
         double done = 0;
-        for (std::size_t l = 0; l < lanes.size(); ++l) done += reached[l].load(std::memory_order_relaxed);
+        for (std::size_t l = 0; l < lanes.size(); ++l)
+            done += reached[l].load(std::memory_order_relaxed);
         return totalTime > 0 ? std::min(1.0, done / totalTime) : 1.0;
     }
 };
@@ -90,7 +92,8 @@ bool ReportKpiJob::start(std::vector<Scenario> lanes) {
                 const auto m = runScenarioMetrics(st->lanes[l], [this, &st, l](double t) {
                     st->reached[l].store(t, std::memory_order_relaxed);
                     // read when delivered: the UI thread sees a share that only grows
-                    QMetaObject::invokeMethod(this, [this, st] { emit progress(st->fraction()); }, Qt::QueuedConnection);
+                    QMetaObject::invokeMethod(
+                        this, [this, st] { emit progress(st->fraction()); }, Qt::QueuedConnection);
                     return !st->cancel.load(std::memory_order_relaxed);
                 });
                 if (m) out.metrics = *m;

@@ -1,10 +1,10 @@
 // ReportKpiJob: the run report's KPI runs, off the UI thread. Each lane's scenario is run
 // again from t = 0 to t_end exactly as `heavelab-cli run` does (Simulation + its events +
 // MetricsRecorder, advanced in the CLI's 2-s chunks so the integrator stops at the same times
-// and every digit matches), one pool task (and thread) per lane. progress() reports the share of simulated
-// time done over all lanes; cancel() stops every lane at its next chunk.
-// Thread: the object lives on the UI thread and its signals arrive there (queued); the runs go
-// to the job's own QThreadPool, which the destructor cancels and joins.
+// and every digit matches), one pool task (and thread) per lane. progress() reports the share of
+// simulated time done over all lanes; cancel() stops every lane at its next chunk. Thread: the
+// object lives on the UI thread and its signals arrive there (queued); the runs go to the job's own
+// QThreadPool, which the destructor cancels and joins.
 #pragma once
 
 #include <QElapsedTimer>
@@ -35,7 +35,7 @@ struct LaneKpis {
 
 class ReportKpiJob : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit ReportKpiJob(QObject* parent = nullptr);
     ~ReportKpiJob() override;
     ReportKpiJob(const ReportKpiJob&) = delete;
@@ -49,11 +49,11 @@ public:
     const std::vector<LaneKpis>& results() const { return results_; }
     double elapsedMs() const { return elapsedMs_; }
 
-signals:
+  signals:
     void progress(double fraction);  // 0..1 over all lanes' simulated time
     void finished(bool completed);   // false: cancelled, results() is empty
 
-private:
+  private:
     struct State;
     void onLaneDone();
 

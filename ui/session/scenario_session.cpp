@@ -11,7 +11,8 @@
 
 namespace heavelab::ui {
 
-ScenarioSession::ScenarioSession(SimController& controller, const ScenarioDocument& initial, QObject* parent)
+ScenarioSession::ScenarioSession(SimController& controller, const ScenarioDocument& initial,
+                                 QObject* parent)
     : QObject(parent), controller_(controller) {
     lanes_[0] = initial;
     // lane A's document follows what the model runs (the start parameters plus the live edits)
@@ -22,7 +23,8 @@ ScenarioSession::ScenarioSession(SimController& controller, const ScenarioDocume
         if (r.lane == 0) lanes_[0].setParams(r.base);
         // a new lane the worker did not add: the entries after it move down, as its lanes will
         if (r.keys.contains(QStringLiteral("*")) && r.lane >= running() && r.lane < count_) {
-            for (int l = r.lane; l + 1 < count_; ++l) lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
+            for (int l = r.lane; l + 1 < count_; ++l)
+                lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
             --count_;
         }
     });
@@ -31,23 +33,29 @@ ScenarioSession::ScenarioSession(SimController& controller, const ScenarioDocume
 Scenario ScenarioSession::resolve(const QString& presetOrFile) {
     const QFileInfo fi(presetOrFile);
     if (!fi.exists()) return presetById(presetOrFile.toStdString());
-    Scenario s = loadScenarioFile(std::filesystem::path(QFile::encodeName(presetOrFile).toStdString()));
+    Scenario s =
+        loadScenarioFile(std::filesystem::path(QFile::encodeName(presetOrFile).toStdString()));
     if (s.id.empty()) s.id = fi.completeBaseName().toStdString();
     return s;
 }
 
-int ScenarioSession::running() const { return controller_.laneCount(); }
+int ScenarioSession::running() const {
+    return controller_.laneCount();
+}
 
 QString ScenarioSession::whyNoNewLane() const {
     if (count_ < kMaxLanes) return {};
-    return QCoreApplication::translate("ScenarioSession", "At most %1 lanes (A, B, C)").arg(kMaxLanes);
+    return QCoreApplication::translate("ScenarioSession", "At most %1 lanes (A, B, C)")
+        .arg(kMaxLanes);
 }
 
 QString ScenarioSession::load(int lane, const Scenario& s, const QString& file) {
     if (lane == 0) {
         ScenarioDocument& doc = lanes_[0];
-        if (file.isEmpty()) doc.setPreset(s);
-        else doc.setFile(s, file);
+        if (file.isEmpty())
+            doc.setPreset(s);
+        else
+            doc.setFile(s, file);
         controller_.setConsoleScenario(doc.base());  // what the console's scorer judges
         controller_.loadScenario(doc.params(), doc.events());
     } else {
@@ -63,7 +71,8 @@ QString ScenarioSession::load(int lane, const Scenario& s, const QString& file) 
 
 void ScenarioSession::removeLane(int lane) {
     if (lane <= 0 || lane >= running()) return;
-    for (int l = lane; l + 1 < count_; ++l) lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
+    for (int l = lane; l + 1 < count_; ++l)
+        lanes_[static_cast<std::size_t>(l)] = lanes_[static_cast<std::size_t>(l + 1)];
     --count_;
     controller_.removeLane(lane);
 }
@@ -89,7 +98,8 @@ QString ScenarioSession::saveLane(int lane, const QString& path) const {
 QStringList ScenarioSession::laneTitles() const {
     QStringList names;
     for (int l = 0; l < running(); ++l)
-        names << QStringLiteral("%1: %2").arg(laneName(l), qstr(lanes_[static_cast<std::size_t>(l)].base().id));
+        names << QStringLiteral("%1: %2").arg(laneName(l),
+                                              qstr(lanes_[static_cast<std::size_t>(l)].base().id));
     return names;
 }
 

@@ -24,9 +24,10 @@ class SimController;
 
 class ScenarioSession : public QObject {
     Q_OBJECT
-public:
+  public:
     // initial: lane A's document as the controller was created with (nothing is loaded).
-    ScenarioSession(SimController& controller, const ScenarioDocument& initial, QObject* parent = nullptr);
+    ScenarioSession(SimController& controller, const ScenarioDocument& initial,
+                    QObject* parent = nullptr);
 
     // A preset id or a readable scenario file (the model's reader: the CLI's limits and
     // messages); a file's scenario without an id takes the file's name. Throws std::exception.
@@ -34,8 +35,8 @@ public:
 
     // Lane 0: s replaces lane A's document (file: where it came from, empty for a preset or an
     // exercise) and the run, its events included. Any other lane: a new lane (nextLane())
-    // running s's parameters on lane A's sea, without events. Every lane restarts at t = 0. Returns an
-    // empty string, or why the scenario was not loaded.
+    // running s's parameters on lane A's sea, without events. Every lane restarts at t = 0. Returns
+    // an empty string, or why the scenario was not loaded.
     QString load(int lane, const Scenario& s, const QString& file = QString());
     void removeLane(int lane);
     // The index a new lane gets, and why no lane can be added now (all lanes in use or asked
@@ -54,10 +55,10 @@ public:
     // "A: A3", "B: I1", ...: the lanes' letters and the ids they came from.
     QStringList laneTitles() const;
 
-signals:
+  signals:
     void loaded(int lane);
 
-private:
+  private:
     int running() const;  // the lanes the worker runs (its last status)
 
     SimController& controller_;

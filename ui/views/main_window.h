@@ -49,11 +49,11 @@ class TrainingStation;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     struct Options {
-        bool useSettings = true;   // restore/save layout and recent files (QSettings)
-        bool interactive = true;   // show message boxes (headless runs print to stderr instead)
-        QString recordBase;        // parent of the run-record directory; empty = cache location
+        bool useSettings = true;  // restore/save layout and recent files (QSettings)
+        bool interactive = true;  // show message boxes (headless runs print to stderr instead)
+        QString recordBase;       // parent of the run-record directory; empty = cache location
     };
 
     MainWindow();
@@ -116,9 +116,9 @@ public:
     void cancelReport();
     ReportExport& reportExport() { return *report_; }
 
-    void setSpeed(double speed);   // 0.1, 1, 10 or kAsFastAsPossible
+    void setSpeed(double speed);  // 0.1, 1, 10 or kAsFastAsPossible
     double speed() const;
-    void setStopTime(double t);    // kNoStopTime = never
+    void setStopTime(double t);  // kNoStopTime = never
 
     // The training station (window/training_station.h). saveSession is asynchronous:
     // sessionSaveFinished().
@@ -126,8 +126,8 @@ public:
     QWidget* consoleWindow() const;
     void showConsole();
     void saveSession(const QString& path);
-    bool openSession(const QString& path);   // enters replay mode
-    void leaveReplay();                      // back to the live run
+    bool openSession(const QString& path);  // enters replay mode
+    void leaveReplay();                     // back to the live run
     SessionReplay* replay() const;
     bool writeDebrief(const QString& path);  // of the replayed session; false + lastError()
 
@@ -141,22 +141,22 @@ public:
     // The views follow the controller's lanes (live stores on the charts, columns, selectors).
     void showLanes(int n);
 
-public slots:
+  public slots:
     void start();
     void pause();
     void step();
     void reset();
 
-signals:
+  signals:
     void csvExportFinished(bool ok, const QString& message);
     void reportFinished(bool ok, const QString& message);
     void sessionSaveFinished(bool ok, const QString& message);
     void errorReported(const QString& message);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* e) override;
 
-private:
+  private:
     void buildMenus();
     void buildDocks();
     void connectController();

@@ -41,7 +41,8 @@ bool MainWindow::openScenario(const QString& path) {
         // the model's reader: the same size cap, depth limit and messages as heavelab-cli
         s = loadScenarioFile(std::filesystem::path(QFile::encodeName(path).toStdString()));
     } catch (const std::exception& e) {
-        showError(tr("Open scenario"), tr("%1 is not a valid scenario file:\n%2").arg(path, shortMessage(e.what())));
+        showError(tr("Open scenario"),
+                  tr("%1 is not a valid scenario file:\n%2").arg(path, shortMessage(e.what())));
         return false;
     }
     session_->load(0, s, path);
@@ -67,20 +68,28 @@ bool MainWindow::saveScenario(const QString& path, const QString& title) {
 bool MainWindow::mayDiscardEdits(const QString& what) {
     const ScenarioDocument& doc = document();
     if (!options_.interactive || !doc.isModified()) return true;
-    const QStringList changed = doc.changedKeys() + (doc.eventsModified() ? QStringList{tr("timeline")} : QStringList{});
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved changes"),
-        tr("The scenario has unsaved changes (%1). Discard them and %2?").arg(changed.join(QStringLiteral(", ")), what),
-        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    const QStringList changed =
+        doc.changedKeys() + (doc.eventsModified() ? QStringList{tr("timeline")} : QStringList{});
+    const auto answer =
+        QMessageBox::question(this, tr("Unsaved changes"),
+                              tr("The scenario has unsaved changes (%1). Discard them and %2?")
+                                  .arg(changed.join(QStringLiteral(", ")), what),
+                              QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
     return answer == QMessageBox::Discard;
 }
 
-const ScenarioDocument& MainWindow::document() const { return session_->document(); }
+const ScenarioDocument& MainWindow::document() const {
+    return session_->document();
+}
 
 // ---- lanes
 
-int MainWindow::laneCount() const { return controller_->laneCount(); }
-Scenario MainWindow::laneScenario(int lane) const { return session_->laneScenario(lane); }
+int MainWindow::laneCount() const {
+    return controller_->laneCount();
+}
+Scenario MainWindow::laneScenario(int lane) const {
+    return session_->laneScenario(lane);
+}
 
 bool MainWindow::addLane(const QString& presetOrFile) {
     const QString full = session_->whyNoNewLane();
@@ -92,7 +101,8 @@ bool MainWindow::addLane(const QString& presetOrFile) {
     try {
         s = ScenarioSession::resolve(presetOrFile);
     } catch (const std::exception& e) {
-        showError(tr("Lanes"), tr("%1: neither a preset nor a readable scenario: %2").arg(presetOrFile, shortMessage(e.what())));
+        showError(tr("Lanes"), tr("%1: neither a preset nor a readable scenario: %2")
+                                   .arg(presetOrFile, shortMessage(e.what())));
         return false;
     }
     return addLaneScenario(s);
@@ -105,7 +115,8 @@ bool MainWindow::addLaneScenario(const Scenario& s) {
         showError(tr("Lanes"), err);
         return false;
     }
-    showInfo(tr("Lane %1: %2 on lane A's sea; every lane restarts at t = 0").arg(laneName(lane), qstr(s.title)));
+    showInfo(tr("Lane %1: %2 on lane A's sea; every lane restarts at t = 0")
+                 .arg(laneName(lane), qstr(s.title)));
     return true;
 }
 
@@ -116,10 +127,13 @@ void MainWindow::duplicateLaneA() {
     s.id += " copy";
     const int lane = session_->nextLane();
     session_->load(lane, s);
-    showInfo(tr("Lane %1: a copy of lane A; edit it with the lane selector of the Parameters dock").arg(laneName(lane)));
+    showInfo(tr("Lane %1: a copy of lane A; edit it with the lane selector of the Parameters dock")
+                 .arg(laneName(lane)));
 }
 
-void MainWindow::removeLane(int lane) { session_->removeLane(lane); }
+void MainWindow::removeLane(int lane) {
+    session_->removeLane(lane);
+}
 
 bool MainWindow::saveLaneScenario(int lane, const QString& path) {
     if (lane == 0) return saveScenario(path);
@@ -157,12 +171,14 @@ bool MainWindow::exportChartsPng(const QString& path) {
 
 bool MainWindow::exportChartsSvg(const QString& path) {
     plot_->refreshNow();
-    return finishExport(tr("charts"), path, ui::exportChartsSvg(*plot_, path, qstr(document().base().title)));
+    return finishExport(tr("charts"), path,
+                        ui::exportChartsSvg(*plot_, path, qstr(document().base().title)));
 }
 
 bool MainWindow::exportChartsPdf(const QString& path) {
     plot_->refreshNow();
-    return finishExport(tr("charts"), path, ui::exportChartsPdf(*plot_, path, qstr(document().base().title)));
+    return finishExport(tr("charts"), path,
+                        ui::exportChartsPdf(*plot_, path, qstr(document().base().title)));
 }
 
 void MainWindow::exportCsv(const QString& path) {
@@ -179,33 +195,69 @@ bool MainWindow::exportReport(const QString& path) {
     return true;
 }
 
-void MainWindow::cancelReport() { report_->cancel(); }
+void MainWindow::cancelReport() {
+    report_->cancel();
+}
 
-QStringList MainWindow::recentFiles() const { return fileMenu_->recentFiles(); }
+QStringList MainWindow::recentFiles() const {
+    return fileMenu_->recentFiles();
+}
 
 // ---- the instructor station
 
-InstructorPanel* MainWindow::instructorPanel() const { return instructor_->panel(); }
-EventLogPanel* MainWindow::eventLog() const { return instructor_->eventLog(); }
-bool MainWindow::loadExercise(const QString& id) { return instructor_->loadExercise(id); }
-bool MainWindow::triggerFault(FaultId fault, double size) { return instructor_->triggerFault(fault, size); }
+InstructorPanel* MainWindow::instructorPanel() const {
+    return instructor_->panel();
+}
+EventLogPanel* MainWindow::eventLog() const {
+    return instructor_->eventLog();
+}
+bool MainWindow::loadExercise(const QString& id) {
+    return instructor_->loadExercise(id);
+}
+bool MainWindow::triggerFault(FaultId fault, double size) {
+    return instructor_->triggerFault(fault, size);
+}
 bool MainWindow::addFaultToExercise(FaultId fault, double size, double t) {
     return instructor_->addFaultToExercise(fault, size, t);
 }
-bool MainWindow::setTimeline(const std::vector<ScenarioEvent>& events) { return instructor_->setTimeline(events); }
-void MainWindow::takeSnapshot(const QString& name) { instructor_->takeSnapshot(name); }
-void MainWindow::backtrack(int snapshotId) { instructor_->backtrack(snapshotId); }
-void MainWindow::freeze(bool frozen) { instructor_->freeze(frozen); }
+bool MainWindow::setTimeline(const std::vector<ScenarioEvent>& events) {
+    return instructor_->setTimeline(events);
+}
+void MainWindow::takeSnapshot(const QString& name) {
+    instructor_->takeSnapshot(name);
+}
+void MainWindow::backtrack(int snapshotId) {
+    instructor_->backtrack(snapshotId);
+}
+void MainWindow::freeze(bool frozen) {
+    instructor_->freeze(frozen);
+}
 
 // ---- the training station
 
-ConsolePanel* MainWindow::consolePanel() const { return training_->consolePanel(); }
-QWidget* MainWindow::consoleWindow() const { return training_->consoleWindow(); }
-SessionReplay* MainWindow::replay() const { return training_->replay(); }
-void MainWindow::showConsole() { training_->showConsole(); }
-void MainWindow::saveSession(const QString& path) { training_->saveSession(path); }
-bool MainWindow::openSession(const QString& path) { return training_->openSession(path); }
-void MainWindow::leaveReplay() { training_->leaveReplay(); }
-bool MainWindow::writeDebrief(const QString& path) { return training_->writeDebrief(path); }
+ConsolePanel* MainWindow::consolePanel() const {
+    return training_->consolePanel();
+}
+QWidget* MainWindow::consoleWindow() const {
+    return training_->consoleWindow();
+}
+SessionReplay* MainWindow::replay() const {
+    return training_->replay();
+}
+void MainWindow::showConsole() {
+    training_->showConsole();
+}
+void MainWindow::saveSession(const QString& path) {
+    training_->saveSession(path);
+}
+bool MainWindow::openSession(const QString& path) {
+    return training_->openSession(path);
+}
+void MainWindow::leaveReplay() {
+    training_->leaveReplay();
+}
+bool MainWindow::writeDebrief(const QString& path) {
+    return training_->writeDebrief(path);
+}
 
 }  // namespace heavelab::ui

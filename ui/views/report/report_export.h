@@ -20,7 +20,7 @@ class MainWindow;
 
 class ReportExport : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit ReportExport(MainWindow& window);
 
     // Starts a report to path: an empty string, or why not (no name, the scenario file, a
@@ -31,12 +31,12 @@ public:
     // Of the last report written.
     const RunReportTimings& timings() const { return timings_; }
 
-signals:
+  signals:
     void progress(double fraction);  // the KPI runs' share done, 0..1
     // message: the one-line error, "cancelled", or empty when written
     void finished(const QString& path, bool ok, const QString& message);
 
-private:
+  private:
     void onKpisDone(bool completed);
 
     MainWindow& window_;

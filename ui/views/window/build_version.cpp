@@ -4,7 +4,11 @@
 
 namespace heavelab::ui {
 
-QString buildVersion() { return QStringLiteral(HEAVELAB_BUILD_VERSION); }
-QString gitRevision() { return QStringLiteral(HEAVELAB_GIT_REVISION); }
+QString buildVersion() {
+    return QStringLiteral(HEAVELAB_BUILD_VERSION);
+}
+QString gitRevision() {
+    return QStringLiteral(HEAVELAB_GIT_REVISION);
+}
 
 }  // namespace heavelab::ui

@@ -19,13 +19,18 @@ FileMenu::FileMenu(MainWindow& window) : QMenu(tr("&File"), window.menuBar()), w
     QAction* save = addAction(tr("&Save scenario as\u2026"), this, &FileMenu::saveScenarioDialog);
     save->setShortcut(QKeySequence::Save);
     addSeparator();
-    addAction(tr("Export charts as &PNG\u2026"), this, [this] { exportDialog(QStringLiteral("png")); });
-    addAction(tr("Export charts as S&VG\u2026"), this, [this] { exportDialog(QStringLiteral("svg")); });
-    addAction(tr("Export charts as P&DF\u2026"), this, [this] { exportDialog(QStringLiteral("pdf")); });
-    QAction* csv = addAction(tr("Export run data as &CSV\u2026"), this, [this] { exportDialog(QStringLiteral("csv")); });
+    addAction(tr("Export charts as &PNG\u2026"), this,
+              [this] { exportDialog(QStringLiteral("png")); });
+    addAction(tr("Export charts as S&VG\u2026"), this,
+              [this] { exportDialog(QStringLiteral("svg")); });
+    addAction(tr("Export charts as P&DF\u2026"), this,
+              [this] { exportDialog(QStringLiteral("pdf")); });
+    QAction* csv = addAction(tr("Export run data as &CSV\u2026"), this,
+                             [this] { exportDialog(QStringLiteral("csv")); });
     csv->setStatusTip(tr("The whole run since t = 0, in the heavelab-cli CSV format"));
     QAction* report = addAction(tr("&Report\u2026"), this, &FileMenu::reportDialog);
-    report->setStatusTip(tr("A PDF: changed keys, charts, KPIs (as heavelab-cli run), Bode, modes, parameters"));
+    report->setStatusTip(
+        tr("A PDF: changed keys, charts, KPIs (as heavelab-cli run), Bode, modes, parameters"));
     quitSeparator_ = addSeparator();
     QAction* quit = addAction(tr("&Quit"), &window_, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -46,14 +51,19 @@ void FileMenu::addRecent(const QString& path) {
     if (window_.options().useSettings) QSettings().setValue(QStringLiteral("recentFiles"), recent_);
 }
 
-void FileMenu::rememberDirOf(const QString& path) { lastDir_ = QFileInfo(path).absolutePath(); }
+void FileMenu::rememberDirOf(const QString& path) {
+    lastDir_ = QFileInfo(path).absolutePath();
+}
 
-QString FileMenu::dialogDir() const { return lastDir_.isEmpty() ? QDir::homePath() : lastDir_; }
+QString FileMenu::dialogDir() const {
+    return lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
+}
 
 QString FileMenu::exportBaseName() const {
     const ScenarioDocument& doc = window_.document();
     return dialogDir() + QStringLiteral("/heavelab-") +
-           (doc.filePath().isEmpty() ? qstr(doc.base().id) : QFileInfo(doc.filePath()).completeBaseName());
+           (doc.filePath().isEmpty() ? qstr(doc.base().id)
+                                     : QFileInfo(doc.filePath()).completeBaseName());
 }
 
 void FileMenu::updateRecentMenu() {
@@ -63,7 +73,8 @@ void FileMenu::updateRecentMenu() {
         a->setStatusTip(path);
         a->setToolTip(path);
         connect(a, &QAction::triggered, this, [this, path] {
-            if (window_.mayDiscardEdits(tr("open %1").arg(QFileInfo(path).fileName()))) window_.openScenario(path);
+            if (window_.mayDiscardEdits(tr("open %1").arg(QFileInfo(path).fileName())))
+                window_.openScenario(path);
         });
     }
     recentMenu_->setEnabled(!recent_.isEmpty());
@@ -77,29 +88,44 @@ void FileMenu::openScenarioDialog() {
 }
 
 void FileMenu::saveScenarioDialog() {
-    const QString path = QFileDialog::getSaveFileName(&window_, tr("Save scenario"), exportBaseName() + QStringLiteral(".json"),
+    const QString path = QFileDialog::getSaveFileName(&window_, tr("Save scenario"),
+                                                      exportBaseName() + QStringLiteral(".json"),
                                                       tr("Scenario files (*.json)"));
     if (!path.isEmpty()) window_.saveScenario(path);
 }
 
 void FileMenu::exportDialog(const QString& kind) {
-    const QString filters[] = {tr("PNG image (*.png)"), tr("SVG drawing (*.svg)"), tr("PDF document (*.pdf)"),
-                               tr("CSV table (*.csv)")};
-    const int i = kind == QLatin1String("png") ? 0 : kind == QLatin1String("svg") ? 1 : kind == QLatin1String("pdf") ? 2 : 3;
-    const QString suggested = exportBaseName() + (i == 3 ? QStringLiteral("-run.") : QStringLiteral("-charts.")) + kind;
-    const QString path = QFileDialog::getSaveFileName(&window_, tr("Export"), suggested, filters[i]);
+    const QString filters[] = {tr("PNG image (*.png)"), tr("SVG drawing (*.svg)"),
+                               tr("PDF document (*.pdf)"), tr("CSV table (*.csv)")};
+    const int i = kind == QLatin1String("png")   ? 0
+                  : kind == QLatin1String("svg") ? 1
+                  : kind == QLatin1String("pdf") ? 2
+                                                 : 3;
+    const QString suggested =
+        exportBaseName() + (i == 3 ? QStringLiteral("-run.") : QStringLiteral("-charts.")) + kind;
+    const QString path =
+        QFileDialog::getSaveFileName(&window_, tr("Export"), suggested, filters[i]);
     if (path.isEmpty()) return;
     switch (i) {
-        case 0: window_.exportChartsPng(path); break;
-        case 1: window_.exportChartsSvg(path); break;
-        case 2: window_.exportChartsPdf(path); break;
-        default: window_.exportCsv(path); break;
+        case 0:
+            window_.exportChartsPng(path);
+            break;
+        case 1:
+            window_.exportChartsSvg(path);
+            break;
+        case 2:
+            window_.exportChartsPdf(path);
+            break;
+        default:
+            window_.exportCsv(path);
+            break;
     }
 }
 
 void FileMenu::reportDialog() {
-    const QString path = QFileDialog::getSaveFileName(&window_, tr("Report"), exportBaseName() + QStringLiteral("-report.pdf"),
-                                                      tr("PDF document (*.pdf)"));
+    const QString path = QFileDialog::getSaveFileName(
+        &window_, tr("Report"), exportBaseName() + QStringLiteral("-report.pdf"),
+        tr("PDF document (*.pdf)"));
     if (!path.isEmpty()) window_.exportReport(path);
 }
 

@@ -14,7 +14,7 @@ class MainWindow;
 
 class FileMenu : public QMenu {
     Q_OBJECT
-public:
+  public:
     static constexpr int kMaxRecentFiles = 8;
 
     explicit FileMenu(MainWindow& window);
@@ -24,7 +24,8 @@ public:
 
     QStringList recentFiles() const { return recent_; }
     void setRecentFiles(const QStringList& files);
-    void addRecent(const QString& path);  // most recent first; remembered when the window uses settings
+    void addRecent(
+        const QString& path);  // most recent first; remembered when the window uses settings
     QString lastDir() const { return lastDir_; }
     void setLastDir(const QString& dir) { lastDir_ = dir; }
     void rememberDirOf(const QString& path);
@@ -37,7 +38,7 @@ public:
     void exportDialog(const QString& kind);  // png, svg, pdf or csv
     void reportDialog();
 
-private:
+  private:
     void updateRecentMenu();
 
     MainWindow& window_;

@@ -65,11 +65,14 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
             if (window_.mayDiscardEdits(tr("load exercise %1").arg(sid))) loadExercise(sid);
         });
     }
-    if (before != nullptr) window_.menuBar()->insertMenu(before->menuAction(), ex);
-    else window_.menuBar()->addMenu(ex);
+    if (before != nullptr)
+        window_.menuBar()->insertMenu(before->menuAction(), ex);
+    else
+        window_.menuBar()->addMenu(ex);
 
     connect(panel_, &InstructorPanel::freezeRequested, this, &InstructorStation::freeze);
-    connect(panel_, &InstructorPanel::triggerRequested, this, [this](FaultId f, double size) { triggerFault(f, size); });
+    connect(panel_, &InstructorPanel::triggerRequested, this,
+            [this](FaultId f, double size) { triggerFault(f, size); });
     connect(panel_, &InstructorPanel::addRequested, this,
             [this](FaultId f, double size, double t) { addFaultToExercise(f, size, t); });
     connect(panel_, &InstructorPanel::timelineEdited, this,
@@ -77,7 +80,8 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
     connect(panel_, &InstructorPanel::snapshotRequested, this, &InstructorStation::takeSnapshot);
     connect(panel_, &InstructorPanel::backtrackRequested, this, &InstructorStation::backtrack);
     connect(eventLog_, &EventLogPanel::timeActivated, this, &InstructorStation::showTimeInCharts);
-    connect(&ctl, &SimController::snapshotsChanged, this, [this] { panel_->setSnapshots(window_.controller().snapshots()); });
+    connect(&ctl, &SimController::snapshotsChanged, this,
+            [this] { panel_->setSnapshots(window_.controller().snapshots()); });
     connect(&ctl, &SimController::statusChanged, this, [this](const RunStatus& st) {
         panel_->setFrozen(st.state != RunState::kRunning);
         panel_->setSimTime(st.simTime);
@@ -147,28 +151,35 @@ bool InstructorStation::setTimeline(const std::vector<ScenarioEvent>& events) {
     window_.controller().setEvents(doc.events());
     panel_->setEvents(doc.events());
     window_.updateTitle();
-    window_.showInfo(tr("Timeline: %1 events; future events of the run follow it, Reset replays it").arg(sorted.size()));
+    window_.showInfo(tr("Timeline: %1 events; future events of the run follow it, Reset replays it")
+                         .arg(sorted.size()));
     return true;
 }
 
 void InstructorStation::takeSnapshot(const QString& name) {
     window_.controller().takeSnapshot(name);
-    window_.showInfo(tr("Snapshot taken at t = %1 s").arg(window_.controller().status().simTime, 0, 'f', 2));
+    window_.showInfo(
+        tr("Snapshot taken at t = %1 s").arg(window_.controller().status().simTime, 0, 'f', 2));
 }
 
 void InstructorStation::backtrack(int snapshotId) {
     SimController& ctl = window_.controller();
     const auto& list = ctl.snapshots();
-    const auto it = std::find_if(list.begin(), list.end(), [&](const SnapshotInfo& s) { return s.id == snapshotId; });
+    const auto it = std::find_if(list.begin(), list.end(),
+                                 [&](const SnapshotInfo& s) { return s.id == snapshotId; });
     if (it == list.end()) return;
     ctl.backtrack(snapshotId);
-    window_.showInfo(tr("Back to snapshot \u201c%1\u201d at t = %2 s; the run after it is discarded").arg(it->name).arg(it->t, 0, 'f', 2));
+    window_.showInfo(
+        tr("Back to snapshot \u201c%1\u201d at t = %2 s; the run after it is discarded")
+            .arg(it->name)
+            .arg(it->t, 0, 'f', 2));
 }
 
 void InstructorStation::freeze(bool frozen) {
     if (frozen) {
         window_.controller().pause();
-        window_.showInfo(tr("Frozen: the simulation clock stops; the trainee's controls stay live"));
+        window_.showInfo(
+            tr("Frozen: the simulation clock stops; the trainee's controls stay live"));
     } else {
         window_.controller().start();
     }

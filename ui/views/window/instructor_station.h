@@ -27,7 +27,7 @@ class MainWindow;
 
 class InstructorStation : public QObject {
     Q_OBJECT
-public:
+  public:
     // Docks beside the parameters and KPI docks; the View menu gets their toggles; the
     // Exercises menu goes before `before` (the Help menu).
     InstructorStation(MainWindow& window, QMenu& view, QMenu* before);
@@ -46,7 +46,7 @@ public:
     void freeze(bool frozen);  // pause / resume the simulation clock
     void showTimeInCharts(double t);
 
-private:
+  private:
     MainWindow& window_;
     InstructorPanel* panel_ = nullptr;
     EventLogPanel* eventLog_ = nullptr;

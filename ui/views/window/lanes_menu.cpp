@@ -22,7 +22,8 @@ void LanesMenu::rebuild() {
     clear();
     const int lanes = window_.laneCount();
     const bool room = lanes < kMaxLanes;
-    QAction* dup = addAction(tr("&Duplicate A as lane %1").arg(laneName(lanes)), &window_, &MainWindow::duplicateLaneA);
+    QAction* dup = addAction(tr("&Duplicate A as lane %1").arg(laneName(lanes)), &window_,
+                             &MainWindow::duplicateLaneA);
     dup->setEnabled(room);
     QMenu* fromPreset = addMenu(tr("Lane %1 from &preset").arg(laneName(lanes)));
     fromPreset->setEnabled(room);
@@ -31,21 +32,25 @@ void LanesMenu::rebuild() {
         QAction* a = fromPreset->addAction(qstr(p.title));
         connect(a, &QAction::triggered, &window_, [this, id] { window_.addLane(id); });
     }
-    QAction* fromFile = addAction(tr("Lane %1 from &file\u2026").arg(laneName(lanes)), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(&window_, tr("Scenario for a new lane"), files_.dialogDir(),
-                                                          tr("Scenario files (*.json);;All files (*)"));
-        if (!path.isEmpty()) window_.addLane(path);
-    });
+    QAction* fromFile =
+        addAction(tr("Lane %1 from &file\u2026").arg(laneName(lanes)), this, [this] {
+            const QString path = QFileDialog::getOpenFileName(
+                &window_, tr("Scenario for a new lane"), files_.dialogDir(),
+                tr("Scenario files (*.json);;All files (*)"));
+            if (!path.isEmpty()) window_.addLane(path);
+        });
     fromFile->setEnabled(room);
     addSeparator();
     for (int l = 1; l < lanes; ++l) {
         addAction(tr("Save lane %1 scenario as\u2026").arg(laneName(l)), this, [this, l] {
-            const QString path = QFileDialog::getSaveFileName(&window_, tr("Save lane %1").arg(laneName(l)),
-                                                              files_.exportBaseName() + QStringLiteral("-lane%1.json").arg(laneName(l)),
-                                                              tr("Scenario files (*.json)"));
+            const QString path = QFileDialog::getSaveFileName(
+                &window_, tr("Save lane %1").arg(laneName(l)),
+                files_.exportBaseName() + QStringLiteral("-lane%1.json").arg(laneName(l)),
+                tr("Scenario files (*.json)"));
             if (!path.isEmpty()) window_.saveLaneScenario(l, path);
         });
-        addAction(tr("&Remove lane %1").arg(laneName(l)), &window_, [this, l] { window_.removeLane(l); });
+        addAction(tr("&Remove lane %1").arg(laneName(l)), &window_,
+                  [this, l] { window_.removeLane(l); });
     }
 }
 

@@ -12,11 +12,11 @@ class MainWindow;
 
 class LanesMenu : public QMenu {
     Q_OBJECT
-public:
+  public:
     LanesMenu(MainWindow& window, const FileMenu& files);
     void rebuild();
 
-private:
+  private:
     MainWindow& window_;
     const FileMenu& files_;
 };

@@ -33,7 +33,9 @@ const SpeedChoice kSpeeds[] = {
     {kAsFastAsPossible, QT_TRANSLATE_NOOP("MainWindow", "Max")},
 };
 
-QString speedLabel(const SpeedChoice& s) { return QCoreApplication::translate("MainWindow", s.label); }
+QString speedLabel(const SpeedChoice& s) {
+    return QCoreApplication::translate("MainWindow", s.label);
+}
 
 }  // namespace
 
@@ -59,8 +61,9 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     follow_->setCheckable(true);
     follow_->setChecked(true);
     follow_->setShortcut(Qt::Key_End);
-    follow_->setStatusTip(tr("Show the latest window of the run (End); wheel/drag on a chart "
-                             "to zoom or pan into the past"));
+    follow_->setStatusTip(
+        tr("Show the latest window of the run (End); wheel/drag on a chart "
+           "to zoom or pan into the past"));
     connect(follow_, &QAction::toggled, &plot_, &PlotPanel::setFollowLive);
     connect(&plot_, &PlotPanel::followLiveChanged, follow_, &QAction::setChecked);
 
@@ -68,7 +71,8 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     zoomIn_->setIconText(tr("In"));
     zoomIn_->setToolTip(tr("Zoom in on time (Ctrl++; or the wheel over a chart)"));
     zoomIn_->setShortcut(QKeySequence::ZoomIn);
-    connect(zoomIn_, &QAction::triggered, this, [this] { plot_.zoom(0.5, 0.5 * (plot_.viewStart() + plot_.viewEnd())); });
+    connect(zoomIn_, &QAction::triggered, this,
+            [this] { plot_.zoom(0.5, 0.5 * (plot_.viewStart() + plot_.viewEnd())); });
     runStart_ = new QAction(tr("Go to the &start of the run"), this);
     runStart_->setShortcut(Qt::Key_Home);
     runStart_->setStatusTip(tr("Show the first window of the run (Home); End follows live again"));
@@ -77,7 +81,8 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     zoomOut_->setIconText(tr("Out"));
     zoomOut_->setToolTip(tr("Zoom out in time (Ctrl+-)"));
     zoomOut_->setShortcut(QKeySequence::ZoomOut);
-    connect(zoomOut_, &QAction::triggered, this, [this] { plot_.zoom(2.0, 0.5 * (plot_.viewStart() + plot_.viewEnd())); });
+    connect(zoomOut_, &QAction::triggered, this,
+            [this] { plot_.zoom(2.0, 0.5 * (plot_.viewStart() + plot_.viewEnd())); });
 
     auto* group = new QActionGroup(this);
     for (const SpeedChoice& s : kSpeeds) {
@@ -98,7 +103,8 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     addAction(reset_);
     addSeparator();
     for (QAction* a : {step_, reset_})
-        if (auto* b = qobject_cast<QToolButton*>(widgetForAction(a))) b->setToolButtonStyle(Qt::ToolButtonIconOnly);
+        if (auto* b = qobject_cast<QToolButton*>(widgetForAction(a)))
+            b->setToolButtonStyle(Qt::ToolButtonIconOnly);
     addWidget(new QLabel(tr(" Speed "), this));
     speedBox_ = new QComboBox(this);
     for (const SpeedChoice& s : kSpeeds) speedBox_->addItem(speedLabel(s));
@@ -114,7 +120,8 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     windowBox_->setSuffix(tr(" s"));
     windowBox_->setSingleStep(10);
     windowBox_->setToolTip(tr("Length of the rolling time window shown while following live"));
-    connect(windowBox_, &QSpinBox::valueChanged, this, [this](int s) { plot_.setWindowSeconds(static_cast<double>(s)); });
+    connect(windowBox_, &QSpinBox::valueChanged, this,
+            [this](int s) { plot_.setWindowSeconds(static_cast<double>(s)); });
     addWidget(windowBox_);
 
     addWidget(new QLabel(tr(" Stop at "), this));
@@ -124,8 +131,9 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     stopBox_->setSuffix(tr(" s"));
     stopBox_->setSpecialValueText(tr("never"));
     stopBox_->setKeyboardTracking(false);
-    stopBox_->setToolTip(tr("Pause automatically when the simulated time reaches this value "
-                            "(e.g. the scenario's t_end)"));
+    stopBox_->setToolTip(
+        tr("Pause automatically when the simulated time reaches this value "
+           "(e.g. the scenario's t_end)"));
     connect(stopBox_, &QDoubleSpinBox::valueChanged, this,
             [this](double t) { controller_.setStopTime(t > 0 ? t : kNoStopTime); });
     addWidget(stopBox_);
@@ -154,8 +162,12 @@ void RunToolBar::setStopTime(double t) {
     controller_.setStopTime(t);
 }
 
-int RunToolBar::windowSeconds() const { return windowBox_->value(); }
-void RunToolBar::setWindowSeconds(int s) { windowBox_->setValue(s); }
+int RunToolBar::windowSeconds() const {
+    return windowBox_->value();
+}
+void RunToolBar::setWindowSeconds(int s) {
+    windowBox_->setValue(s);
+}
 
 void RunToolBar::showStatus(const RunStatus& st) {
     if (!stopBox_->hasFocus()) {

@@ -22,7 +22,7 @@ class SimController;
 
 class RunToolBar : public QToolBar {
     Q_OBJECT
-public:
+  public:
     RunToolBar(SimController& controller, PlotPanel& plot, QWidget* parent = nullptr);
 
     QAction* startAction() const { return start_; }
@@ -43,7 +43,7 @@ public:
     // A replayed session: nothing to start, step or reset.
     void setReplay(bool replay);
 
-private:
+  private:
     SimController& controller_;
     PlotPanel& plot_;
     QAction* start_ = nullptr;

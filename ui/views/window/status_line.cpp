@@ -88,40 +88,55 @@ void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
     // a warning shown while it persists (a running run reports every 0.1 s; keep it while paused)
     if (st.state == RunState::kRunning || st.warnings != 0) {
         QStringList w;
-        for (const std::string& d : describePlausibility(st.warnings)) w << QString::fromStdString(d);
+        for (const std::string& d : describePlausibility(st.warnings))
+            w << QString::fromStdString(d);
         warning_->setText(w.join(QStringLiteral("; ")));
         warning_->setVisible(!w.isEmpty());
     }
-    record_->setText(st.recordTrimmed ? tr("record %1 MB, charts from t = %2 s")
-                                            .arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 0)
-                                            .arg(recordA.firstTime(), 0, 'f', 0)
-                                      : tr("record %1 MB").arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 1));
+    record_->setText(
+        st.recordTrimmed
+            ? tr("record %1 MB, charts from t = %2 s")
+                  .arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 0)
+                  .arg(recordA.firstTime(), 0, 'f', 0)
+            : tr("record %1 MB").arg(static_cast<double>(st.recordBytes) / 1e6, 0, 'f', 1));
     if (st.recordTrimmed && !trimAnnounced_) {
         trimAnnounced_ = true;
-        emit notice(tr("The run record reached its size cap: the charts now start at a later time; "
-                       "the CSV export still covers the whole run"));
+        emit notice(
+            tr("The run record reached its size cap: the charts now start at a later time; "
+               "the CSV export still covers the whole run"));
     }
     if (!st.recordTrimmed) trimAnnounced_ = false;
     if (!st.recordError.isEmpty()) warning_->setText(shortMessage(st.recordError));
     if (st.state == RunState::kRunning && st.realTimeFactor > 0)  // the last measured figure
-        rtf_->setText(tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f', st.realTimeFactor < 10 ? 2 : 0));
+        rtf_->setText(
+            tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f', st.realTimeFactor < 10 ? 2 : 0));
     else
         rtf_->setText(tr("RTF \u2013"));
     switch (st.state) {
-        case RunState::kRunning: state_->setText(tr("Running")); break;
-        case RunState::kPaused: state_->setText(tr("Paused")); break;
-        case RunState::kFailed: state_->setText(tr("<b>Solver failed</b>")); break;
+        case RunState::kRunning:
+            state_->setText(tr("Running"));
+            break;
+        case RunState::kPaused:
+            state_->setText(tr("Paused"));
+            break;
+        case RunState::kFailed:
+            state_->setText(tr("<b>Solver failed</b>"));
+            break;
     }
 }
 
-void StatusLine::showCsvProgress(double fraction) { showProgress(csvProgress_, csvCancel_, fraction); }
+void StatusLine::showCsvProgress(double fraction) {
+    showProgress(csvProgress_, csvCancel_, fraction);
+}
 
 void StatusLine::hideCsvProgress() {
     csvProgress_->hide();
     csvCancel_->hide();
 }
 
-void StatusLine::showReportProgress(double fraction) { showProgress(reportProgress_, reportCancel_, fraction); }
+void StatusLine::showReportProgress(double fraction) {
+    showProgress(reportProgress_, reportCancel_, fraction);
+}
 
 void StatusLine::hideReportProgress() {
     reportProgress_->hide();

@@ -20,7 +20,7 @@ class RunStore;
 
 class StatusLine : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit StatusLine(QStatusBar& bar);
 
     // recordA: lane A's store (where the charts start once the record was trimmed).
@@ -31,12 +31,12 @@ public:
     void showReportProgress(double fraction);
     void hideReportProgress();
 
-signals:
+  signals:
     void csvCancelRequested();
     void reportCancelRequested();
     void notice(const QString& text);  // a message for the status bar's transient text
 
-private:
+  private:
     QStatusBar& bar_;
     QLabel* warning_ = nullptr;
     QLabel* state_ = nullptr;

@@ -37,7 +37,7 @@ struct ReplaySpeed {
     const char* label;
 };
 const ReplaySpeed kReplaySpeeds[] = {
-    {0.1, "0.1\u00d7"}, {0.5, "0.5\u00d7"}, {1.0, "1\u00d7"}, {2.0, "2\u00d7"},
+    {0.1, "0.1\u00d7"}, {0.5, "0.5\u00d7"}, {1.0, "1\u00d7"},   {2.0, "2\u00d7"},
     {5.0, "5\u00d7"},   {10.0, "10\u00d7"}, {50.0, "50\u00d7"}, {kAsFastAsPossible, "Max"},
 };
 constexpr int kSliderSteps = 10000;
@@ -62,35 +62,42 @@ TrainingStation::TrainingStation(MainWindow& window, FileMenu& file, QMenu& view
     connect(&ctl, &SimController::consoleReady, this, [this](const ConsoleReport& r) {
         if (!replay_) console_->setReport(r);
     });
-    connect(&ctl, &SimController::sessionSaved, this, [this](const QString& path, bool ok, const QString& msg) {
-        if (ok) {
-            file_.rememberDirOf(path);
-            window_.showInfo(tr("Session saved to %1").arg(path));
-        } else {
-            window_.showError(tr("Save session"), tr("Could not save the session: %1").arg(msg));
-        }
-        emit window_.sessionSaveFinished(ok, msg);
-    });
+    connect(&ctl, &SimController::sessionSaved, this,
+            [this](const QString& path, bool ok, const QString& msg) {
+                if (ok) {
+                    file_.rememberDirOf(path);
+                    window_.showInfo(tr("Session saved to %1").arg(path));
+                } else {
+                    window_.showError(tr("Save session"),
+                                      tr("Could not save the session: %1").arg(msg));
+                }
+                emit window_.sessionSaveFinished(ok, msg);
+            });
     ctl.setConsoleScenario(window_.document().base());
 
     // File: the session entries above Quit; View: the console
     auto* saveS = new QAction(tr("Save sess&ion\u2026"), &file_);
     saveS->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
-    saveS->setStatusTip(tr("Save this run as a session: scenario, events, the trainee's actions and the record"));
+    saveS->setStatusTip(
+        tr("Save this run as a session: scenario, events, the trainee's actions and the record"));
     connect(saveS, &QAction::triggered, this, &TrainingStation::saveSessionDialog);
     auto* openS = new QAction(tr("Open sessio&n\u2026"), &file_);
     openS->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-    openS->setStatusTip(tr("Replay a saved session: scrub and play back the charts and the console"));
+    openS->setStatusTip(
+        tr("Replay a saved session: scrub and play back the charts and the console"));
     connect(openS, &QAction::triggered, this, &TrainingStation::openSessionDialog);
     auto* debrief = new QAction(tr("&Debrief\u2026"), &file_);
-    debrief->setStatusTip(tr("Debrief PDF of the replayed session: score, event timeline, charts around each event"));
+    debrief->setStatusTip(
+        tr("Debrief PDF of the replayed session: score, event timeline, charts around each event"));
     connect(debrief, &QAction::triggered, this, &TrainingStation::debriefDialog);
     auto* sep = new QAction(&file_);
     sep->setSeparator(true);
     for (QAction* a : {sep, saveS, openS, debrief}) file_.insertAction(file_.sessionPlace(), a);
     QAction* show = view.addAction(tr("&Driller's console"), this, &TrainingStation::showConsole);
     show->setShortcut(Qt::Key_F9);
-    show->setStatusTip(tr("The driller's console: hook load, WOB indicator vs true bit load, stroke, alarms, controls, score (F9)"));
+    show->setStatusTip(
+        tr("The driller's console: hook load, WOB indicator vs true bit load, stroke, alarms, "
+           "controls, score (F9)"));
     buildReplayBar();
 }
 
@@ -106,8 +113,10 @@ void TrainingStation::buildReplayBar() {
     play_->setToolTip(tr("Play the session back / pause"));
     connect(play_, &QAction::triggered, this, [this] {
         if (!replay_) return;
-        if (replay_->playing()) replay_->pause();
-        else replay_->play();
+        if (replay_->playing())
+            replay_->pause();
+        else
+            replay_->play();
     });
     replaySlider_ = new QSlider(Qt::Horizontal, replayBar_);
     replaySlider_->setObjectName(QStringLiteral("replaySlider"));
@@ -115,11 +124,13 @@ void TrainingStation::buildReplayBar() {
     replaySlider_->setMinimumWidth(240);
     replaySlider_->setToolTip(tr("Scrub through the session"));
     connect(replaySlider_, &QSlider::valueChanged, this, [this](int v) {
-        if (replay_ && replaySlider_->isSliderDown()) replay_->seek(replay_->duration() * static_cast<double>(v) / kSliderSteps);
+        if (replay_ && replaySlider_->isSliderDown())
+            replay_->seek(replay_->duration() * static_cast<double>(v) / kSliderSteps);
     });
     connect(replaySlider_, &QSlider::actionTriggered, this, [this](int) {
         if (replay_ && !replaySlider_->isSliderDown())
-            replay_->seek(replay_->duration() * static_cast<double>(replaySlider_->sliderPosition()) / kSliderSteps);
+            replay_->seek(replay_->duration() *
+                          static_cast<double>(replaySlider_->sliderPosition()) / kSliderSteps);
     });
     replayBar_->addWidget(replaySlider_);
     replayTime_ = new QLabel(replayBar_);
@@ -150,9 +161,12 @@ void TrainingStation::saveSession(const QString& path) {
     if (replay_) {
         // re-save the replayed session as it is (e.g. under a new name)
         try {
-            saveSessionFile(replay_->data(), std::filesystem::path(QFile::encodeName(path).toStdString()));
+            saveSessionFile(replay_->data(),
+                            std::filesystem::path(QFile::encodeName(path).toStdString()));
         } catch (const std::exception& e) {
-            window_.showError(tr("Save session"), tr("Could not save the session: %1").arg(QString::fromUtf8(e.what())));
+            window_.showError(
+                tr("Save session"),
+                tr("Could not save the session: %1").arg(QString::fromUtf8(e.what())));
             emit window_.sessionSaveFinished(false, QString::fromUtf8(e.what()));
             return;
         }
@@ -173,7 +187,8 @@ bool TrainingStation::openSession(const QString& path) {
         return false;
     }
     if (session.rows < 1) {
-        window_.showError(tr("Open session"), tr("%1: the session has no samples").arg(QFileInfo(path).fileName()));
+        window_.showError(tr("Open session"),
+                          tr("%1: the session has no samples").arg(QFileInfo(path).fileName()));
         return false;
     }
     leaveReplay();
@@ -190,7 +205,8 @@ bool TrainingStation::openSession(const QString& path) {
     connect(r, &SessionReplay::consoleReady, console_, &ConsolePanel::setReport);
     connect(r, &SessionReplay::cursorChanged, this, &TrainingStation::updateReplayBar);
     connect(r, &SessionReplay::playingChanged, this, [this](bool playing) {
-        play_->setIcon(window_.style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+        play_->setIcon(
+            window_.style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
         play_->setText(playing ? tr("Pause") : tr("Play"));
     });
     r->setSpeed(kReplaySpeeds[std::max(0, replaySpeed_->currentIndex())].factor);
@@ -202,12 +218,16 @@ bool TrainingStation::openSession(const QString& path) {
     plot->refreshNow();
     if (!r->error().isEmpty()) window_.showError(tr("Open session"), r->error());
     file_.rememberDirOf(path);
-    const std::string& title = r->data().scenario.title.empty() ? r->data().scenario.id : r->data().scenario.title;
+    const std::string& title =
+        r->data().scenario.title.empty() ? r->data().scenario.id : r->data().scenario.title;
     window_.showInfo(tr("Replaying %1: %2, %3 s%4")
                          .arg(QFileInfo(path).fileName(), QString::fromStdString(title))
                          .arg(r->duration(), 0, 'f', 1)
-                         .arg(r->data().exactRerun() ? QString() : tr(" (with live edits: a re-run is close, not exact)")));
-    window_.setWindowTitle(tr("%1 \u2014 replay of %2").arg(window_.document().windowTitle(), QFileInfo(path).fileName()));
+                         .arg(r->data().exactRerun()
+                                  ? QString()
+                                  : tr(" (with live edits: a re-run is close, not exact)")));
+    window_.setWindowTitle(tr("%1 \u2014 replay of %2")
+                               .arg(window_.document().windowTitle(), QFileInfo(path).fileName()));
     return true;
 }
 
@@ -218,7 +238,8 @@ void TrainingStation::leaveReplay() {
     window_.showLanes(window_.controller().laneCount());
     window_.plotPanel()->setFollowLive(true);
     replay_.reset();
-    QDir(window_.controller().recordDirectory() + QStringLiteral("/replay-%1").arg(replayCount_)).removeRecursively();
+    QDir(window_.controller().recordDirectory() + QStringLiteral("/replay-%1").arg(replayCount_))
+        .removeRecursively();
     console_->setReplay(false);
     console_->clear();
     console_->setReport(window_.controller().lastConsole());
@@ -240,7 +261,8 @@ void TrainingStation::updateReplayBar(double t) {
 
 bool TrainingStation::writeDebrief(const QString& path) {
     if (!replay_) {
-        window_.showError(tr("Debrief"), tr("Open a session first (File \u2192 Open session\u2026); the debrief is of a saved session"));
+        window_.showError(tr("Debrief"), tr("Open a session first (File \u2192 Open "
+                                            "session\u2026); the debrief is of a saved session"));
         return false;
     }
     replay_->pause();
@@ -256,25 +278,29 @@ bool TrainingStation::writeDebrief(const QString& path) {
 }
 
 void TrainingStation::saveSessionDialog() {
-    const QString path = QFileDialog::getSaveFileName(&window_, tr("Save session"), file_.exportBaseName() + QStringLiteral(".hlsession"),
-                                                      tr("HeaveLab sessions (*.hlsession);;All files (*)"));
+    const QString path = QFileDialog::getSaveFileName(
+        &window_, tr("Save session"), file_.exportBaseName() + QStringLiteral(".hlsession"),
+        tr("HeaveLab sessions (*.hlsession);;All files (*)"));
     if (!path.isEmpty()) saveSession(path);
 }
 
 void TrainingStation::openSessionDialog() {
-    const QString path = QFileDialog::getOpenFileName(&window_, tr("Open session"), file_.dialogDir(),
-                                                      tr("HeaveLab sessions (*.hlsession);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(&window_, tr("Open session"), file_.dialogDir(),
+                                     tr("HeaveLab sessions (*.hlsession);;All files (*)"));
     if (!path.isEmpty()) openSession(path);
 }
 
 void TrainingStation::debriefDialog() {
     if (!replay_) {
-        window_.showError(tr("Debrief"), tr("Open a session first (File \u2192 Open session\u2026); the debrief is of a saved session"));
+        window_.showError(tr("Debrief"), tr("Open a session first (File \u2192 Open "
+                                            "session\u2026); the debrief is of a saved session"));
         return;
     }
-    const QString base = QFileInfo(replayPath_).absolutePath() + QLatin1Char('/') + QFileInfo(replayPath_).completeBaseName();
-    const QString path = QFileDialog::getSaveFileName(&window_, tr("Debrief"), base + QStringLiteral("-debrief.pdf"),
-                                                      tr("PDF document (*.pdf)"));
+    const QString base = QFileInfo(replayPath_).absolutePath() + QLatin1Char('/') +
+                         QFileInfo(replayPath_).completeBaseName();
+    const QString path = QFileDialog::getSaveFileName(
+        &window_, tr("Debrief"), base + QStringLiteral("-debrief.pdf"), tr("PDF document (*.pdf)"));
     if (!path.isEmpty()) writeDebrief(path);
 }
 

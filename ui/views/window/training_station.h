@@ -27,7 +27,7 @@ class SessionReplay;
 
 class TrainingStation : public QObject {
     Q_OBJECT
-public:
+  public:
     // The session entries go into `file` above Quit, the console's into `view`.
     TrainingStation(MainWindow& window, FileMenu& file, QMenu& view);
     ~TrainingStation() override;
@@ -39,11 +39,12 @@ public:
     void showConsole();
     // Asynchronous for the live run (the record is recomputed): the window's sessionSaveFinished().
     void saveSession(const QString& path);
-    bool openSession(const QString& path);   // enters replay mode
-    void leaveReplay();                      // back to the live run
-    bool writeDebrief(const QString& path);  // of the replayed session; false + the window's lastError()
+    bool openSession(const QString& path);  // enters replay mode
+    void leaveReplay();                     // back to the live run
+    bool writeDebrief(
+        const QString& path);  // of the replayed session; false + the window's lastError()
 
-private:
+  private:
     void buildReplayBar();
     void updateReplayBar(double t);
     void saveSessionDialog();
