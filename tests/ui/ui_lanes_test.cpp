@@ -70,6 +70,8 @@ private slots:
     void csvExportCoversEveryLane();
     void restartsKeepTheLanesAligned();
     void removingALaneAndTheFrequencyResponse();
+    void lanesAskedForAtOnceKeepTheirScenarios();
+    void aRefusedLaneGivesItsPlaceBack();
 };
 
 void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
@@ -189,6 +191,50 @@ void UiLanesTest::removingALaneAndTheFrequencyResponse() {
     QCOMPARE(w->plotPanel()->laneCount(), 2);
     w->removeLane(1);
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 1 && w->plotPanel()->laneCount() == 1; }));
+}
+
+void UiLanesTest::lanesAskedForAtOnceKeepTheirScenarios() {
+    // heavelab --compare I1 --compare A1: both lanes are asked for before the worker's first
+    // status says lane B runs; each keeps its own scenario (titles, report, saved lane)
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(w->addLane(QStringLiteral("A1")));
+    QVERIFY(!w->addLane(QStringLiteral("A2")));  // A, B, C asked for: no fourth
+    QVERIFY2(w->lastError().contains(QStringLiteral("At most 3 lanes")), qPrintable(w->lastError()));
+    const Params a3 = presetById("A3").params;
+    QVERIFY(waitUntil([&] {
+        return w->controller().laneCount() == 3 && w->controller().params(1) == onTheSeaOf(presetById("I1").params, a3) &&
+               w->controller().params(2) == onTheSeaOf(presetById("A1").params, a3);
+    }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("I1"));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("A1"));
+    QCOMPARE(w->kpiPanel()->lanes(), 3);
+    // removing B moves C's scenario down with its run
+    w->removeLane(1);
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("A1"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
+}
+
+void UiLanesTest::aRefusedLaneGivesItsPlaceBack() {
+    // a lane whose string cannot be balanced is refused by the worker; the lane asked for right
+    // after it becomes lane B, with its own scenario
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    Scenario bad = presetById("I1");
+    bad.id = "unbalanced";
+    bad.params.set(P::W_bit, 900e3);  // more than the buoyed weight of the lower string
+    QVERIFY(w->addLaneScenario(bad));
+    QVERIFY(w->addLane(QStringLiteral("A1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2 && w->lastError().contains(QStringLiteral("not added")); }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(1).id), QStringLiteral("A1"));
+    QCOMPARE(w->controller().params(1), onTheSeaOf(presetById("A1").params, presetById("A3").params));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
 }
 
 QTEST_MAIN(UiLanesTest)
