@@ -10,20 +10,18 @@
 #include <stdexcept>
 
 #include "model/physics/dynamics.h"
+#include "model/physics/signal_table.h"
 #include "model/physics/state.h"
 
 namespace heavelab {
 namespace {
 
 constexpr int kN = static_cast<int>(kStateSize);
-using FullRow = std::array<double, kStateSize>;
 
-// One output as a row over the full 18-state vector plus its direct heave terms.
+// One output: its channel and its linear form (row over the full state, heave terms for D0, D1).
 struct OutputDef {
     Channel channel;
-    FullRow row{};
-    double heave = 0;     // coefficient of x1 (D0)
-    double heaveVel = 0;  // coefficient of x2 (D1)
+    LinearForm form;
 };
 
 const char* stateName(int i) {
@@ -33,51 +31,30 @@ const char* stateName(int i) {
     return kNames[static_cast<std::size_t>(i)];
 }
 
+// The actuator rod end x1 + x5 (absolute) is an output of the linear model only: the trajectory
+// records the extension x5 relative to the vessel. It takes the output slot the signal table
+// leaves free for it.
+constexpr int kRodEndOutput = 6;
+
+// The signal table's rows that have a linear form live in this configuration, plus the rod end,
+// in the table's output order.
 std::vector<OutputDef> outputDefs(const ModelConstants& c) {
-    const auto& d = c.depth;
-    const int bp = c.sub ? kX15SubPos : kX13LowerPos;
-    const int bv = c.sub ? kX16SubVel : kX14LowerVel;
-    std::vector<OutputDef> out;
-    auto add = [&out](const char* name, const char* unit, const char* doc) -> OutputDef& {
-        out.push_back({{name, unit, doc}, {}, 0.0, 0.0});
-        return out.back();
-    };
-    // spec 3.5 / 12.1, differentiated at the equilibrium (contact closed)
-    auto& bit = add("bit_load", "N", "bit load (weight on bit) F_c");
-    bit.row[bp] = -c.k6;
-    bit.row[bv] = -c.c6;
-    auto& rope = add("rope_load", "N", "wire-rope load T2");
-    rope.row[kX7CompPos] = c.k2;
-    rope.row[kX9BlockPos] = -c.k2;
-    rope.row[kX8CompVel] = c.c2;
-    rope.row[kX10BlockVel] = -c.c2;
-    auto& stroke = add("stroke", "m", "compensator stroke x7 - x1");
-    stroke.row[kX7CompPos] = 1.0;
-    stroke.heave = -1.0;
-    auto& hook = add("hook_load", "N", "hook load T3 (upper-section tension)");
-    hook.row[kX9BlockPos] = d.k3;
-    hook.row[kX11UpperPos] = -d.k3;
-    auto& t4 = add("lower_tension", "N", "lower-section tension T4");
-    t4.row[kX11UpperPos] = d.k4;
-    t4.row[kX13LowerPos] = -d.k4;
-    auto& xb = add("bit_pos", "m", "bit position x_b");
-    xb.row[bp] = 1.0;
+    std::vector<std::pair<int, OutputDef>> slots;
+    for (const SignalSpec& s : signalTable()) {
+        if (s.linearise == nullptr) continue;
+        OutputDef def{{std::string(s.key), std::string(s.unit), std::string(s.label), s.id}, {}};
+        if (s.linearise(c, def.form)) slots.emplace_back(s.linearOutput, std::move(def));
+    }
     if (c.active) {
-        auto& rod = add("rod_end", "m", "actuator rod end x1 + x5 (absolute)");
-        rod.row[kX5ActPos] = 1.0;
-        rod.heave = 1.0;
-        auto& act = add("act_force", "N", "actuator force k_h (x1 + x5 - x7)");
-        act.row[kX5ActPos] = c.kh;
-        act.row[kX7CompPos] = -c.kh;
-        act.heave = c.kh;
+        OutputDef rod{{"rod_end", "m", "actuator rod end x1 + x5 (absolute)"}, {}};
+        rod.form.row[kX5ActPos] = 1.0;
+        rod.form.heave = 1.0;
+        slots.emplace_back(kRodEndOutput, std::move(rod));
     }
-    if (c.sub) {
-        auto& sub = add("sub_force", "N", "impedance-sub force F_sub");
-        sub.row[kX15SubPos] = c.kbs;
-        sub.row[kX13LowerPos] = -c.kbs;
-        sub.row[kX16SubVel] = c.Fbs;
-        sub.row[kX14LowerVel] = -c.Fbs;
-    }
+    std::sort(slots.begin(), slots.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<OutputDef> out;
+    for (auto& [slot, def] : slots) out.push_back(std::move(def));
     return out;
 }
 
@@ -92,6 +69,12 @@ int LinearModel::inputIndex(std::string_view name) const {
 int LinearModel::outputIndex(std::string_view name) const {
     for (std::size_t i = 0; i < outputs.size(); ++i)
         if (outputs[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+int LinearModel::outputIndex(Sig signal) const {
+    for (std::size_t i = 0; i < outputs.size(); ++i)
+        if (outputs[i].signal == signal) return static_cast<int>(i);
     return -1;
 }
 
@@ -196,9 +179,9 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
         const auto& def = defs[static_cast<std::size_t>(o)];
         m.outputs.push_back(def.channel);
         for (Eigen::Index k = 0; k < n; ++k)
-            m.C(o, k) = def.row[static_cast<std::size_t>(m.states[static_cast<std::size_t>(k)])];
-        m.D0(o, 0) = def.heave;
-        m.D1(o, 0) = def.heaveVel;
+            m.C(o, k) = def.form.row[static_cast<std::size_t>(m.states[static_cast<std::size_t>(k)])];
+        m.D0(o, 0) = def.form.heave;
+        m.D1(o, 0) = def.form.heaveVel;
     }
     return m;
 }

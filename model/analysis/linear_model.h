@@ -19,9 +19,11 @@
 // Inputs (u):  "heave"      vessel heave x1, m; enters through x2 = u' and a_h = u'' too
 //                           (air spring, kh, c1 and dolly paths; swash row 3.2: ks2 (ks3 a_h + x2))
 //              "seal_force" force on the compensator m1, N, positive up, heave held at zero
-// Outputs (y): bit_load F_c N, rope_load T2 N, stroke x7 - x1 m, hook_load T3 N,
-//              lower_tension T4 N, bit_pos x_b m, and when active rod_end x1 + x5 m and
-//              act_force k_h (x1 + x5 - x7) N, with the sub sub_force F_sub N (spec 12.1).
+// Outputs (y): the signals with a linear form in the signal table (signal_table.h), named by
+//              their keys, in its output order: bit_load F_c N, rope_load T2 N, stroke x7 - x1 m,
+//              hook_load T3 N, lower_tension T4 N, bit_pos x_b m, and when active rod_end
+//              x1 + x5 m (linear model only) and act_force k_h (x1 + x5 - x7) N, with the sub
+//              sub_force F_sub N.
 // All deviations from the equilibrium, SI units.
 #pragma once
 
@@ -34,6 +36,7 @@
 
 #include "model/physics/model_setup.h"
 #include "model/physics/params.h"
+#include "model/physics/signal_table.h"
 
 namespace heavelab {
 
@@ -61,6 +64,7 @@ struct Channel {
     std::string name;  // "heave", "bit_load", ...
     std::string unit;  // SI unit of the channel, "m" or "N"
     std::string description;
+    std::optional<Sig> signal{};  // the signal-table row of an output; none for inputs, rod_end
 };
 
 struct LinearModel {
@@ -83,6 +87,7 @@ struct LinearModel {
 
     int inputIndex(std::string_view name) const;   // -1 if unknown
     int outputIndex(std::string_view name) const;  // -1 if unknown
+    int outputIndex(Sig signal) const;             // -1 if not an output here
     int stateIndex(int specState) const;           // row of a spec state in x, -1 if not live
     // Rows of x that belong to the mechanical chain (x7..x16), in order: the block whose
     // eigenvalues are the modes of spec 14 (the feed-forward chain has no feedback from it).

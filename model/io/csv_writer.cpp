@@ -1,7 +1,11 @@
-// CSV trajectory writer; format in csv_writer.h. Forces in kN, pressure in MPa, positions in m.
+// CSV trajectory writer; format in csv_writer.h. The columns are the signal table's rows with a
+// CSV column, sorted by it; each value is the SI value times its quantity's CSV factor.
 #include "model/io/csv_writer.h"
 
+#include <algorithm>
 #include <charconv>
+
+#include "model/physics/signal_table.h"
 
 namespace heavelab {
 namespace {
@@ -12,15 +16,35 @@ void put(std::ostream& out, double v) {
     out.write(buf, r.ptr - buf);
 }
 
+struct CsvColumn {
+    const SignalSpec* spec;
+    double factor;
+};
+
+const std::vector<CsvColumn>& signalColumns() {
+    static const std::vector<CsvColumn> cols = [] {
+        std::vector<CsvColumn> v;
+        for (const SignalSpec& s : signalTable())
+            if (s.csvColumn >= 0) v.push_back({&s, csvUnit(s.quantity).factor});
+        std::sort(v.begin(), v.end(), [](const CsvColumn& a, const CsvColumn& b) {
+            return a.spec->csvColumn < b.spec->csvColumn;
+        });
+        return v;
+    }();
+    return cols;
+}
+
 }  // namespace
 
 const std::vector<std::string>& csvColumns() {
-    static const std::vector<std::string> cols{
-        "t [s]",          "heave_x1 [m]",      "comp_x7 [m]",      "block_x9 [m]",
-        "upper_x11 [m]",  "lower_x13 [m]",     "bit_pos [m]",      "stroke [m]",
-        "bit_load [kN]",  "rope_load [kN]",    "act_force [kN]",   "hook_load_T3 [kN]",
-        "lower_T4 [kN]",  "air_pressure [MPa]", "sub_z [m]",       "sub_force [kN]"};
-    return cols;
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v{"t [s]"};
+        for (const CsvColumn& c : signalColumns())
+            v.push_back(std::string(c.spec->csvName) + " [" +
+                        std::string(csvUnit(c.spec->quantity).unit) + "]");
+        return v;
+    }();
+    return names;
 }
 
 void writeCsvHeader(std::ostream& out) {
@@ -30,15 +54,10 @@ void writeCsvHeader(std::ostream& out) {
 }
 
 void writeCsvRow(std::ostream& out, const Sample& smp) {
-    const Signals& s = smp.s;
-    const double kN = 1e-3;
-    const double vals[] = {smp.t,           s.heave,           s.comp,           s.block,
-                           s.upper,         s.lower,           s.bitPos,         s.stroke,
-                           s.bitLoad * kN,  s.ropeLoad * kN,   s.actForce * kN,  s.hookLoad * kN,
-                           s.lowerTension * kN, s.airPressure * 1e-6, s.subZ,    s.subForce * kN};
-    for (std::size_t i = 0; i < std::size(vals); ++i) {
-        if (i) out.put(',');
-        put(out, vals[i]);
+    put(out, smp.t);
+    for (const CsvColumn& c : signalColumns()) {
+        out.put(',');
+        put(out, c.spec->read(smp) * c.factor);
     }
     out.put('\n');
 }

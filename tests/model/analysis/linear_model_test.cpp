@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -66,6 +67,35 @@ TEST(LinearModel, StatesInputsOutputsFollowTheConfiguration) {
     Params noDelay = presetById("A3").params;
     noDelay.set(P::tau_d, 0.0);
     EXPECT_EQ(buildLinearModel(noDelay).states.size(), 12u);
+}
+
+// The outputs come from the signal table, in the order `freq` prints them; each names its
+// signal-table row (rod_end is the linear model's own).
+TEST(LinearModel, OutputsAreTheSignalTableRowsInFreqOrder) {
+    auto names = [](const LinearModel& m) {
+        std::vector<std::string> v;
+        for (const Channel& c : m.outputs) v.push_back(c.name);
+        return v;
+    };
+    const LinearModel i1 = buildLinearModel(presetById("I1").params);
+    EXPECT_EQ(names(i1), (std::vector<std::string>{"bit_load", "rope_load", "stroke", "hook_load",
+                                                   "lower_tension", "bit_pos", "rod_end",
+                                                   "act_force", "sub_force"}));
+    EXPECT_EQ(names(buildLinearModel(presetById("P0").params)),
+              (std::vector<std::string>{"bit_load", "rope_load", "stroke", "hook_load",
+                                        "lower_tension", "bit_pos"}));
+    for (std::size_t o = 0; o < i1.outputs.size(); ++o) {
+        const Channel& c = i1.outputs[o];
+        if (c.name == "rod_end") {
+            EXPECT_FALSE(c.signal.has_value());
+            continue;
+        }
+        ASSERT_TRUE(c.signal.has_value()) << c.name;
+        EXPECT_EQ(signalSpec(*c.signal).key, c.name);
+        EXPECT_EQ(signalSpec(*c.signal).unit, c.unit);
+        EXPECT_EQ(i1.outputIndex(*c.signal), static_cast<int>(o));
+    }
+    EXPECT_EQ(i1.outputIndex(Sig::air_force), -1);
 }
 
 // At (almost) zero frequency the washout has switched the feed-forward off, so the vessel pulls
