@@ -1,6 +1,8 @@
-// The named-fault table and the events it produces (faults.h).
+// The named-fault table and the events it produces (faults.h). Each row carries its maker: the
+// parameter changes the fault makes, from the parameters in force and the size.
 #include "model/training/faults.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -12,42 +14,76 @@ namespace heavelab {
 namespace {
 
 using F = FaultId;
+using Set = std::vector<std::pair<P, double>>;
 
 // clang-format off
-constexpr std::array<FaultSpec, 10> kFaults{{
+constexpr auto kFaults = std::to_array<FaultSpec>({
     {F::kActuatorFailure, "actuator_failure", "actuator failure",
      "The active heave compensator trips: the actuator is bypassed and the compensator works "
-     "passively (air spring only).", "", "", 0, 0, 0, false, true},
+     "passively (air spring only).", "", "", 0, 0, 0, false, true,
+     "active_on = 0",
+     [](const Params&, double, Set& set) { set.emplace_back(P::active_on, 0.0); }},
     {F::kSealWear, "seal_wear", "seal wear",
      "The compensator seals wear: their Coulomb friction F1 is multiplied by the size.",
-     "factor on F1", "-", 2.0, 1.0, 10.0, true, true},
+     "factor on F1", "-", 2.0, 1.0, 10.0, true, true,
+     "F1 <- F1 * size",
+     [](const Params& now, double size, Set& set) { set.emplace_back(P::F1, now[P::F1] * size); }},
     {F::kAirBankIsolation, "air_bank_isolation", "air-bank isolation",
      "The air bank is valved off: only the cylinders' gas is left, V0 is multiplied by the size "
-     "and the air spring stiffens.", "factor on V0", "-", 0.2, 0.05, 1.0, true, true},
+     "and the air spring stiffens.", "factor on V0", "-", 0.2, 0.05, 1.0, true, true,
+     "V0 <- V0 * size (cylinder gas only: k_air = kappa p0 A1^2/V0 rises)",
+     [](const Params& now, double size, Set& set) { set.emplace_back(P::V0, now[P::V0] * size); }},
     {F::kSensorGainError, "sensor_gain_error", "heave-sensor gain error",
      "The motion sensor feeding the feed-forward reads the heave rate and acceleration times the "
-     "size (the vessel still heaves).", "sensor gain", "-", 0.8, 0.0, 2.0, true, true},
+     "size (the vessel still heaves).", "sensor gain", "-", 0.8, 0.0, 2.0, true, true,
+     "sensor_gain <- size",
+     [](const Params&, double size, Set& set) { set.emplace_back(P::sensor_gain, size); }},
     {F::kSensorBias, "sensor_bias", "heave-sensor bias",
      "The measured heave rate gets an offset (m/s); the swash integrator and the actuator drift "
-     "until the washout balances it.", "rate bias", "m/s", 0.005, -0.5, 0.5, true, true},
+     "until the washout balances it.", "rate bias", "m/s", 0.005, -0.5, 0.5, true, true,
+     "sensor_bias <- size (measured heave rate)",
+     [](const Params&, double size, Set& set) { set.emplace_back(P::sensor_bias, size); }},
     {F::kSensorDropout, "sensor_dropout", "heave-sensor dropout",
      "The motion sensor holds its last value: the feed-forward sees no heave.", "", "", 0, 0, 0,
-     false, true},
+     false, true,
+     "sensor_hold = 1 (the measurement holds)",
+     [](const Params&, double, Set& set) { set.emplace_back(P::sensor_hold, 1.0); }},
     {F::kTransportDelay, "transport_delay", "transport delay increase",
      "The hydraulic transport delay tau_d grows by the size; the feed-forward is not retuned.",
-     "added delay", "s", 0.05, 0.0, 0.15, true, true},
+     "added delay", "s", 0.05, 0.0, 0.15, true, true,
+     "tau_d <- tau_d + size (from tau_d = 0, the delay switched off: size, at least 0.01 s)",
+     [](const Params& now, double size, Set& set) {
+         const double tau = now[P::tau_d];
+         set.emplace_back(P::tau_d, tau > 0.0 ? tau + size : std::max(size, 0.01));
+     }},
     {F::kSeaStateRising, "sea_state_rising", "sea state rising",
      "The heave amplitude (regular sea) or Hs (JONSWAP) is multiplied by the size; the new sea "
-     "fades in over one wave period.", "factor on the sea", "-", 2.0, 0.0, 10.0, true, true},
+     "fades in over one wave period.", "factor on the sea", "-", 2.0, 0.0, 10.0, true, true,
+     "heave_amp <- heave_amp * size (regular) or Hs <- Hs * size (JONSWAP); cross-fade over one "
+     "period",
+     [](const Params& now, double size, Set& set) {
+         if (now.heaveType() == HeaveType::kRegular)
+             set.emplace_back(P::heave_amp, now[P::heave_amp] * size);
+         else
+             set.emplace_back(P::Hs, now[P::Hs] * size);
+     }},
     {F::kHardStringer, "hard_stringer", "hard stringer",
      "The bit meets harder rock: the formation stiffness k6 is multiplied by the size (same bit "
-     "weight).", "factor on k6", "-", 3.0, 0.01, 100.0, true, true},
+     "weight).", "factor on k6", "-", 3.0, 0.01, 100.0, true, true,
+     "k6 <- k6 * size (y_ref re-balanced for the same W)",
+     [](const Params& now, double size, Set& set) { set.emplace_back(P::k6, now[P::k6] * size); }},
     {F::kWobSetpoint, "wob_setpoint", "WOB setpoint change",
      "The static bit load is changed by the size (N): drill line slacked off (+) or picked up "
      "(-), i.e. the formation trim y_ref_offset.", "change of WOB", "N", 20000, -500000, 500000,
-     true, true},
-}};
+     true, true,
+     "y_ref_offset <- trimForWob(now, setpoint + size): the static bit load moves by size",
+     [](const Params& now, double size, Set& set) {
+         const ModelConstants c = buildModelConstants(now);
+         set.emplace_back(P::y_ref_offset, trimForWob(now, c, wobSetpoint(now, c) + size));
+     }},
+});
 // clang-format on
+
 
 constexpr bool tableInOrder() {
     for (std::size_t i = 0; i < kFaults.size(); ++i)
@@ -55,6 +91,13 @@ constexpr bool tableInOrder() {
     return true;
 }
 static_assert(tableInOrder(), "kFaults must list faults in FaultId order");
+
+constexpr bool everyFaultHasAMaker() {
+    for (const FaultSpec& f : kFaults)
+        if (f.make == nullptr || f.effect.empty()) return false;
+    return true;
+}
+static_assert(everyFaultHasAMaker(), "kFaults: every row needs its effect and maker");
 
 }  // namespace
 
@@ -82,28 +125,7 @@ ScenarioEvent makeFaultEvent(FaultId id, const Params& now, double t, double siz
     ScenarioEvent e;
     e.t = t;
     e.label = std::string(f.name);
-    auto put = [&](P k, double v) { e.set.emplace_back(k, v); };
-    switch (id) {
-        case F::kActuatorFailure: put(P::active_on, 0.0); break;
-        case F::kSealWear: put(P::F1, now[P::F1] * size); break;
-        case F::kAirBankIsolation: put(P::V0, now[P::V0] * size); break;
-        case F::kSensorGainError: put(P::sensor_gain, size); break;
-        case F::kSensorBias: put(P::sensor_bias, size); break;
-        case F::kSensorDropout: put(P::sensor_hold, 1.0); break;
-        case F::kTransportDelay:
-            put(P::tau_d, now[P::tau_d] > 0.0 ? now[P::tau_d] + size : std::max(size, 0.01));
-            break;
-        case F::kSeaStateRising:
-            if (now.heaveType() == HeaveType::kRegular) put(P::heave_amp, now[P::heave_amp] * size);
-            else put(P::Hs, now[P::Hs] * size);
-            break;
-        case F::kHardStringer: put(P::k6, now[P::k6] * size); break;
-        case F::kWobSetpoint: {
-            const ModelConstants c = buildModelConstants(now);
-            put(P::y_ref_offset, trimForWob(now, c, wobSetpoint(now, c) + size));
-            break;
-        }
-    }
+    f.make(now, size, e.set);
     try {
         (void)applyEvent(now, e);  // range check of the new values
     } catch (const std::invalid_argument& err) {

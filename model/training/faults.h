@@ -1,23 +1,8 @@
-// Named faults an instructor picks from (issue 10). Each is one timed event (events.h) computed
-// from the parameters in force when it is triggered, with a default size:
-//
-//   actuator_failure    active_on = 0                                  (size unused)
-//   seal_wear           F1 <- F1 * size                                (size: factor, default 2)
-//   air_bank_isolation  V0 <- V0 * size (cylinder gas only: k_air = kappa p0 A1^2/V0 rises)
-//                                                                       (size: factor, default 0.2)
-//   sensor_gain_error   sensor_gain <- size                            (default 0.8)
-//   sensor_bias         sensor_bias <- size (m/s, measured heave rate) (default 0.005 m/s)
-//   sensor_dropout      sensor_hold = 1 (the measurement holds)        (size unused)
-//   transport_delay     tau_d <- tau_d + size (tau_d = 0 is the delay switched off: it becomes
-//                       size, at least 0.01 s); the feed-forward gains are not retuned
-//                                                                       (s, default 0.05 s)
-//   sea_state_rising    heave_amp <- heave_amp * size (regular) or Hs <- Hs * size (JONSWAP);
-//                       the new sea cross-fades over one period (model/README, decision 4)
-//                                                                       (factor, default 2)
-//   hard_stringer       k6 <- k6 * size (y_ref re-balanced for the same W, decision 3)
-//                                                                       (factor, default 3)
-//   wob_setpoint        y_ref_offset <- trimForWob(now, setpoint + size): the static bit load
-//                       moves by size (N, default +20 kN; wob_setpoint.h)
+// Named faults an instructor picks from. Each is one timed event (events.h) computed from the
+// parameters in force when it is triggered and a size (factor, offset or change, with a default
+// and an allowed range). The table in faults.cpp is the one list: each row names the fault, says
+// what it changes and carries the maker that builds the event; `heavelab-cli faults --markdown`
+// prints it (docs/signals-and-faults.md).
 //
 // All of them continue the run (no re-balance), so every one is allowed as an event and can be
 // triggered live (FaultSpec::live). Values leaving a parameter's allowed range are refused by
@@ -26,6 +11,8 @@
 
 #include <span>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "model/run/events.h"
 #include "model/physics/params.h"
@@ -45,6 +32,9 @@ enum class FaultId {
     kWobSetpoint,
 };
 
+// Appends the fault's parameter changes for the parameters now in force and the size.
+using FaultMaker = void (*)(const Params& now, double size, std::vector<std::pair<P, double>>& set);
+
 struct FaultSpec {
     FaultId id;
     std::string_view key;          // "actuator_failure": stable id for files and the CLI
@@ -56,6 +46,8 @@ struct FaultSpec {
     double minSize, maxSize;       // allowed size (before the parameter's own range check)
     bool hasSize;
     bool live;                     // may be triggered mid-run (all continue the run)
+    std::string_view effect;       // what it changes, as a formula: "F1 <- F1 * size"
+    FaultMaker make;
 };
 
 std::span<const FaultSpec> faultTable();

@@ -1,4 +1,4 @@
-// Named faults (issue 10): each produces one event that validateEvents accepts on the presets,
+// Named faults: each produces one event that validateEvents accepts on the presets,
 // with the documented arithmetic on the parameters in force, and a live (continued) edit.
 #include <gtest/gtest.h>
 
@@ -22,9 +22,10 @@ double valueOf(const ScenarioEvent& e, P k) {
 }
 }  // namespace
 
-TEST(Faults, TableHasTheTenFaultsOfTheIssueWithUniqueKeysAndNames) {
+TEST(Faults, TableRowsHaveUniqueKeysAndNamesAnEffectAndAMaker) {
     const auto t = faultTable();
-    ASSERT_EQ(t.size(), 10u);
+    ASSERT_FALSE(t.empty());
+    EXPECT_EQ(t.front().id, FaultId::kActuatorFailure);
     std::set<std::string_view> keys, names;
     for (const FaultSpec& f : t) {
         keys.insert(f.key);
@@ -33,14 +34,16 @@ TEST(Faults, TableHasTheTenFaultsOfTheIssueWithUniqueKeysAndNames) {
         EXPECT_EQ(findFault(f.key), &f);
         EXPECT_EQ(findFault(f.name), &f);
         EXPECT_FALSE(f.description.empty());
+        EXPECT_FALSE(f.effect.empty());
+        EXPECT_NE(f.make, nullptr);
         EXPECT_TRUE(f.live);
         if (f.hasSize) {
             EXPECT_GE(f.defaultSize, f.minSize);
             EXPECT_LE(f.defaultSize, f.maxSize);
         }
     }
-    EXPECT_EQ(keys.size(), 10u);
-    EXPECT_EQ(names.size(), 10u);
+    EXPECT_EQ(keys.size(), t.size());
+    EXPECT_EQ(names.size(), t.size());
     EXPECT_EQ(findFault("no such fault"), nullptr);
 }
 
