@@ -1,11 +1,20 @@
 # Writes OUT: a C++ file defining heavelab::detail::FUNC() (default presetFiles) with the text of
-# each DIR/*.json.
+# each DIR/*.json, in the order of ORDER (comma-separated ids: DIR/<id>.json) when given, else in
+# file-name order.
 if(NOT DEFINED FUNC)
   set(FUNC presetFiles)
 endif()
 set(_body "")
-file(GLOB FILES ${DIR}/*.json)
-list(SORT FILES)
+if(DEFINED ORDER)
+  string(REPLACE "," ";" _ids "${ORDER}")
+  set(FILES "")
+  foreach(_id IN LISTS _ids)
+    list(APPEND FILES ${DIR}/${_id}.json)
+  endforeach()
+else()
+  file(GLOB FILES ${DIR}/*.json)
+  list(SORT FILES)
+endif()
 foreach(f IN LISTS FILES)
   file(READ ${f} _txt)
   get_filename_component(_name ${f} NAME)

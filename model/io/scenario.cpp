@@ -30,9 +30,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::array<ParamGroup, 4> kSections{ParamGroup::kModel, ParamGroup::kHeave,
                                               ParamGroup::kSolver, ParamGroup::kMetrics};
-// Spec section 11 order.
-constexpr std::array<std::string_view, 12> kPresetOrder{"P0", "A1", "A2", "A3", "A4", "A5",
-                                                        "A6", "I1", "I2", "L1", "K0", "J1"};
 
 [[noreturn]] void fail(const std::string& source, const std::string& what) {
     throw std::invalid_argument(shortenForMessage(source) + ": " + what);
@@ -555,18 +552,11 @@ void saveScenarioFile(const Scenario& sc, const std::filesystem::path& path) {
 }
 
 std::span<const Scenario> presets() {
+    // in the order of the preset list in resources/CMakeLists.txt, which embeds them
     static const std::vector<Scenario> all = [] {
         std::vector<Scenario> v;
-        for (const auto& [name, text] : detail::presetFiles()) {
-            Scenario sc = parseScenario(text, "resources/scenarios/" + std::string(name));
-            v.push_back(std::move(sc));
-        }
-        auto rank = [](const Scenario& s) {
-            const auto it = std::find(kPresetOrder.begin(), kPresetOrder.end(), s.id);
-            return static_cast<std::size_t>(it - kPresetOrder.begin());
-        };
-        std::stable_sort(v.begin(), v.end(),
-                         [&](const Scenario& a, const Scenario& b) { return rank(a) < rank(b); });
+        for (const auto& [name, text] : detail::presetFiles())
+            v.push_back(parseScenario(text, "resources/scenarios/" + std::string(name)));
         return v;
     }();
     return all;

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(heavelab_model_tests
   physics/params_test.cpp
+  physics/signal_table_test.cpp
   physics/model_setup_test.cpp
   physics/heave_and_feedforward_test.cpp
   analysis/modal_test.cpp
@@ -13,6 +14,7 @@ add_executable(heavelab_model_tests
   run/simulation_test.cpp
   analysis/metrics_test.cpp
   io/scenario_test.cpp
+  io/csv_writer_test.cpp
   analysis/plausibility_test.cpp
   physics/feedforward_spectrum_test.cpp
   io/hostile_input_test.cpp
@@ -28,6 +30,9 @@ add_executable(heavelab_model_tests
   solver/solver_kernels_test.cpp
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
+# only the registry test reads the shipped files (a target-wide define would rebuild every test)
+set_source_files_properties(io/scenario_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS HEAVELAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 heavelab_warnings(heavelab_model_tests)
 gtest_discover_tests(heavelab_model_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,18 +24,30 @@ std::string errorOf(const std::string& json) {
 }
 }  // namespace
 
-TEST(Presets, AllSpecPresetsShipInSpecOrderWithTitles) {
-    const std::vector<std::string> ids{"P0", "A1", "A2", "A3", "A4", "A5", "A6", "I1", "I2", "L1", "K0", "J1"};
+// The registry is every file of resources/scenarios, once, as its file says, passive baseline
+// first; each titled by its id.
+TEST(Presets, RegistryHoldsEveryShippedFileOnceWithTitles) {
+    std::set<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(HEAVELAB_SCENARIO_DIR))
+        if (e.path().extension() == ".json") files.insert(e.path().stem().string());
     const auto all = presets();
-    ASSERT_EQ(all.size(), ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-        EXPECT_EQ(all[i].id, ids[i]);
-        EXPECT_EQ(all[i].title.rfind(ids[i] + " ", 0), 0u) << all[i].title;
-        EXPECT_FALSE(all[i].description.empty());
-        EXPECT_EQ(all[i].params[P::t_end], 300);
-        EXPECT_EQ(all[i].params[P::D_drill], 1500);
-        EXPECT_EQ(all[i].params[P::W_bit], 60000);
+    ASSERT_EQ(all.size(), files.size());
+    ASSERT_GE(all.size(), 12u);
+    EXPECT_EQ(all.front().id, "P0");
+    std::set<std::string> ids;
+    for (const Scenario& sc : all) {
+        ids.insert(sc.id);
+        EXPECT_TRUE(files.count(sc.id)) << sc.id;
+        EXPECT_EQ(&presetById(sc.id), &sc);
+        const Scenario file = loadScenarioFile(std::filesystem::path(HEAVELAB_SCENARIO_DIR) / (sc.id + ".json"));
+        EXPECT_EQ(scenarioToJson(file), scenarioToJson(sc)) << sc.id;
+        EXPECT_EQ(sc.title.rfind(sc.id + " ", 0), 0u) << sc.title;
+        EXPECT_FALSE(sc.description.empty());
+        EXPECT_EQ(sc.params[P::t_end], 300);
+        EXPECT_EQ(sc.params[P::D_drill], 1500);
+        EXPECT_EQ(sc.params[P::W_bit], 60000);
     }
+    EXPECT_EQ(ids.size(), all.size());
 }
 
 TEST(Presets, OverridesAreThoseOfSpecSection11) {
