@@ -2,10 +2,12 @@
 # The subcommands live in a small library (their engine is the model's study/ folder).
 add_library(heavelab_cli_core STATIC
   cli/cli_common.cpp
+  cli/catalog_commands.cpp
   cli/cell_table.cpp
   cli/compare_command.cpp
   cli/freq_command.cpp
   cli/info_commands.cpp
+  cli/markdown_table.cpp
   cli/merge_command.cpp
   cli/operability_command.cpp
   cli/progress.cpp
@@ -20,6 +22,12 @@ add_executable(heavelab-cli cli_main.cpp)
 target_compile_definitions(heavelab-cli PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavelab-cli PRIVATE heavelab_cli_core heavelab_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 heavelab_warnings(heavelab-cli)
+# docs/parameters.md and docs/signals-and-faults.md from the CLI's markdown (ctest
+# cli_docs_tables_current checks that the committed files are current)
+add_custom_target(docs_tables
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:heavelab-cli> -DDOCS=${PROJECT_SOURCE_DIR}/docs
+          -DMODE=write -P ${PROJECT_SOURCE_DIR}/cmake/docs_tables.cmake
+  DEPENDS heavelab-cli VERBATIM)
 # start-up (issue 9): scripts and cluster jobs start `run` many times. A fully static CLI has
 # no dynamic loader work (symbol binding, mapping libc/libm: ~2 ms and ~60 page faults per
 # process here); it uses no NSS, dlopen or named locales, which static glibc lacks. Where the
@@ -41,5 +49,7 @@ endif()
 if(HEAVELAB_BUILD_GUI)
   add_executable(heavelab gui_main.cpp)
   target_link_libraries(heavelab PRIVATE heavelab_ui)
+  # the version both programs report: the project VERSION in the top-level CMakeLists.txt
+  target_compile_definitions(heavelab PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")
   heavelab_warnings(heavelab)
 endif()

@@ -1,6 +1,6 @@
 // heavelab-cli: the headless front end of the HeaveLab model (no Qt). Subcommands run one
-// scenario, sweep a parameter grid, list presets and parameters, print the linear modes and the
-// small-signal frequency response, and compare configurations side by side.
+// scenario, sweep a parameter grid, list presets, parameters, signals and faults, print the
+// linear modes and the small-signal frequency response, and compare configurations side by side.
 // Argument parsing is CLI11's; each subcommand lives in app/cli/.
 #include <cstdio>
 #include <exception>
@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/catalog_commands.h"
 #include "cli/cli_common.h"
 #include "cli/compare_command.h"
 #include "cli/freq_command.h"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
     const std::vector<hc::Command> commands{
         hc::addRunCommand(app),     hc::addSweepCommand(app),   hc::addModesCommand(app),
         hc::addFreqCommand(app),    hc::addCompareCommand(app), hc::addPresetsCommand(app),
-        hc::addParamsCommand(app),
+        hc::addParamsCommand(app),  hc::addSignalsCommand(app), hc::addFaultsCommand(app),
         hc::addOperabilityCommand(app), hc::addMergeCommand(app)};
 
     // CLI11 says only "A subcommand is required" for a mistyped command; name it instead

@@ -9,6 +9,7 @@
 
 #include "model/analysis/modal.h"
 #include "model/physics/params.h"
+#include "markdown_table.h"
 #include "text_table.h"
 
 namespace heavelab::cli {
@@ -20,7 +21,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 // ---- presets
 
-void listPresets(bool json) {
+void listPresets(bool json, bool markdown) {
+    if (markdown) {
+        MarkdownTable t({"id", "title", "description"});
+        for (const auto& s : presets()) t.addRow({markdownCode(s.id), s.title, s.description});
+        t.print(std::cout);
+        return;
+    }
     if (json) {
         Json arr = Json::array();
         for (const auto& s : presets())
@@ -106,24 +113,12 @@ Json paramsJson() {
     return arr;
 }
 
-std::string markdownCell(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '|') out += '\\';
-        out += c;
-    }
-    return out;
-}
-
 void printParamsMarkdown(std::ostream& out) {
-    // units and keys as code spans: "N*s/m" would otherwise turn into emphasis
-    out << "| key | unit | default | allowed range | section | description |\n"
-        << "|---|---|---|---|---|---|\n";
-    for (const auto& s : paramTable()) {
-        out << "| `" << s.key << "` | `" << s.unit << "` | " << markdownCell(defaultText(s))
-            << " | " << markdownCell(rangeText(s)) << " | " << groupName(s.group) << " | "
-            << markdownCell(description(s)) << " |\n";
-    }
+    MarkdownTable t({"key", "unit", "default", "allowed range", "section", "description"});
+    for (const auto& s : paramTable())
+        t.addRow({markdownCode(s.key), markdownCode(s.unit), defaultText(s), rangeText(s),
+                  std::string(groupName(s.group)), description(s)});
+    t.print(out);
 }
 
 void listParams(bool json, bool markdown) {
@@ -193,9 +188,12 @@ void printModes(const Scenario& sc, bool json) {
 
 Command addPresetsCommand(CLI::App& app) {
     auto json = std::make_shared<bool>(false);
-    auto* sub = app.add_subcommand("presets", "List the scenario presets of spec section 11");
-    sub->add_flag("--json", *json, "Machine-readable output (id, title, description)");
-    return {sub, [json] { listPresets(*json); }};
+    auto markdown = std::make_shared<bool>(false);
+    auto* sub = app.add_subcommand("presets", "List the scenario presets (id, title)");
+    auto* jsonFlag = sub->add_flag("--json", *json, "Machine-readable output (id, title, description)");
+    sub->add_flag("--markdown", *markdown, "Markdown table (for docs/parameters.md)")
+        ->excludes(jsonFlag);
+    return {sub, [json, markdown] { listPresets(*json, *markdown); }};
 }
 
 Command addParamsCommand(CLI::App& app) {
@@ -204,7 +202,8 @@ Command addParamsCommand(CLI::App& app) {
     auto* sub = app.add_subcommand(
         "params", "List every parameter: key, unit, default, allowed range, description");
     auto* jsonFlag = sub->add_flag("--json", *json, "Machine-readable output");
-    sub->add_flag("--markdown", *markdown, "Markdown table (for the README)")->excludes(jsonFlag);
+    sub->add_flag("--markdown", *markdown, "Markdown table (for docs/parameters.md)")
+        ->excludes(jsonFlag);
     return {sub, [json, markdown] { listParams(*json, *markdown); }};
 }
 

@@ -1,4 +1,5 @@
-// Informational subcommands: `presets`, `params` (the parameter table) and `modes` (spec 14).
+// Informational subcommands: `presets` (the preset registry), `params` (the parameter table)
+// and `modes` (the linearised modes). The first two print the markdown of docs/parameters.md.
 #pragma once
 
 #include "cli_common.h"

@@ -17,3 +17,9 @@ gtest_discover_tests(heavelab_cli_tests PROPERTIES LABELS cli TIMEOUT 120)
 # smoke: the binary runs a preset end to end (Drake-style demo-as-test)
 add_test(NAME cli_smoke_run_A3 COMMAND heavelab-cli run --preset A3 --t-end 5 --quiet)
 set_tests_properties(cli_smoke_run_A3 PROPERTIES LABELS cli)
+
+# the generated documentation tables are current (cmake/docs_tables.cmake)
+add_test(NAME cli_docs_tables_current
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:heavelab-cli> -DDOCS=${PROJECT_SOURCE_DIR}/docs
+                 -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/docs_tables.cmake)
+set_tests_properties(cli_docs_tables_current PROPERTIES LABELS cli)

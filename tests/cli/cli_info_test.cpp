@@ -1,8 +1,7 @@
-// `heavelab-cli modes`, `params` and `presets`.
+// `heavelab-cli modes`, `params`, `presets`, `signals` and `faults`.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +9,8 @@
 #include "cli_test_util.h"
 #include "model/physics/params.h"
 #include "model/io/scenario.h"
+#include "model/physics/signal_table.h"
+#include "model/training/faults.h"
 
 namespace heavelab::cli::test {
 namespace {
@@ -107,7 +108,7 @@ TEST(CliPresets, ListsEveryPreset) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto lines = splitLines(r.out);
     const auto all = presets();
-    ASSERT_GE(all.size(), 12u);  // spec 11
+    ASSERT_GE(all.size(), 12u);
     ASSERT_EQ(lines.size(), all.size() + 1);
     for (std::size_t i = 0; i < all.size(); ++i)
         EXPECT_TRUE(lines[i + 1].starts_with(all[i].id + " ")) << lines[i + 1];
@@ -116,10 +117,52 @@ TEST(CliPresets, ListsEveryPreset) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = json::parse(r.out);
     ASSERT_EQ(j.size(), all.size());
-    std::set<std::string> ids;
-    for (const auto& p : j) ids.insert(p["id"].get<std::string>());
-    for (const char* id : {"P0", "A1", "A2", "A3", "A4", "A5", "A6", "I1", "I2", "L1", "K0", "J1"})
-        EXPECT_TRUE(ids.count(id)) << id;
+    for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(j[i]["id"], all[i].id);
+
+    r = runCli({"presets", "--markdown"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto md = splitLines(r.out);
+    ASSERT_EQ(md.size(), all.size() + 2);
+    EXPECT_EQ(md[0], "| id | title | description |");
+    EXPECT_EQ(md[1], "|---|---|---|");
+    for (std::size_t i = 0; i < all.size(); ++i)
+        EXPECT_EQ(md[i + 2], "| `" + all[i].id + "` | " + all[i].title + " | " + all[i].description + " |");
+}
+
+TEST(CliSignals, MarkdownHasOneRowPerSignalWithItsCsvColumn) {
+    TempDir tmp;
+    const auto r = runCli({"signals", "--markdown"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto md = splitLines(r.out);
+    const auto table = signalTable();
+    ASSERT_EQ(md.size(), table.size() + 2);
+    EXPECT_EQ(md[0], "| key | quantity | unit | CSV column | linear-model output | label |");
+    for (std::size_t i = 0; i < table.size(); ++i)
+        EXPECT_TRUE(md[i + 2].starts_with("| `" + std::string(table[i].key) + "` |")) << md[i + 2];
+    // the CSV's 9th column (t is the 1st) is bit_load in kN, and bit_load is a linear output
+    EXPECT_EQ(md[2 + static_cast<std::size_t>(Sig::bit_load)],
+              "| `bit_load` | force | `N` | `bit_load [kN]` (9) | yes | bit load F_c |");
+    EXPECT_EQ(md[2 + static_cast<std::size_t>(Sig::bit_vel)],
+              "| `bit_vel` | velocity | `m/s` |  | no | bit velocity v_b |");
+}
+
+TEST(CliFaults, TextAndMarkdownListEveryFault) {
+    TempDir tmp;
+    auto r = runCli({"faults"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto table = faultTable();
+    const auto lines = splitLines(r.out);
+    ASSERT_EQ(lines.size(), table.size() + 1);
+    for (std::size_t i = 0; i < table.size(); ++i)
+        EXPECT_TRUE(lines[i + 1].starts_with(std::string(table[i].key) + " ")) << lines[i + 1];
+
+    r = runCli({"faults", "--markdown"}, tmp);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto md = splitLines(r.out);
+    ASSERT_EQ(md.size(), table.size() + 2);
+    EXPECT_EQ(md[2 + static_cast<std::size_t>(FaultId::kSealWear)],
+              "| `seal_wear` | seal wear | `F1 <- F1 * size` | factor on F1: default 2, [1, 10] | "
+              "The compensator seals wear: their Coulomb friction F1 is multiplied by the size. |");
 }
 
 }  // namespace
