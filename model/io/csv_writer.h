@@ -1,8 +1,7 @@
-// CSV trajectory output: one row per output sample, the time and then the signals of
-// model-spec 12.1 that have a CSV column in the signal table (model/physics/signal_table.h), in
-// that column order. Header carries units ("t [s]", "bit_load [kN]", ...; csvUnit()). Numbers
-// are written with the shortest round-trip representation, so a CSV is bit-for-bit reproducible
-// and lossless.
+// CSV trajectory output: one row per output sample, the time and then the output signals that
+// have a CSV column in the signal table (model/physics/signal_table.h), in that column order.
+// Header carries units ("t [s]", "bit_load [kN]", ...; csvUnit()). Numbers are written with the
+// shortest round-trip representation, so a CSV is bit-for-bit reproducible and lossless.
 #pragma once
 
 #include <ostream>

@@ -1,4 +1,4 @@
-// The one table of output signals (model-spec section 12.1, plus the actuator extension x5):
+// The one table of the model's output signals (plus the actuator extension x5):
 // key, SI unit, quantity, label, how each is read from a Sample, its column in the trajectory
 // CSV and its linear form for the small-signal model. The CSV writer, the linear model's outputs,
 // the GUI's trace catalog, its run record and the session files iterate this table, so adding a
