@@ -18,10 +18,6 @@ const std::vector<std::pair<std::string_view, std::string_view>>& exerciseAnswer
 
 namespace {
 
-// The order presets are listed in (menus, heavelab-cli presets): by case, not by file name.
-constexpr std::array<std::string_view, 12> kPresetOrder{"P0", "A1", "A2", "A3", "A4", "A5",
-                                                        "A6", "I1", "I2", "L1", "K0", "J1"};
-
 std::vector<Scenario> loadEmbedded(
     const std::vector<std::pair<std::string_view, std::string_view>>& files, const std::string& dir) {
     std::vector<Scenario> v;
@@ -44,18 +40,11 @@ const Scenario& byId(std::span<const Scenario> all, std::string_view id, const c
 }  // namespace
 
 std::span<const Scenario> presets() {
+    // in the order of the preset list in resources/CMakeLists.txt, which embeds them
     static const std::vector<Scenario> all = [] {
         std::vector<Scenario> v;
-        for (const auto& [name, text] : detail::presetFiles()) {
-            Scenario sc = parseScenario(text, "resources/scenarios/" + std::string(name));
-            v.push_back(std::move(sc));
-        }
-        auto rank = [](const Scenario& s) {
-            const auto it = std::find(kPresetOrder.begin(), kPresetOrder.end(), s.id);
-            return static_cast<std::size_t>(it - kPresetOrder.begin());
-        };
-        std::stable_sort(v.begin(), v.end(),
-                         [&](const Scenario& a, const Scenario& b) { return rank(a) < rank(b); });
+        for (const auto& [name, text] : detail::presetFiles())
+            v.push_back(parseScenario(text, "resources/scenarios/" + std::string(name)));
         return v;
     }();
     return all;
