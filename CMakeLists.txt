@@ -14,18 +14,21 @@ endif()
 
 option(HEAVELAB_BUILD_GUI "Build the Qt desktop application (ui/, heavelab)" ON)
 option(HEAVELAB_BUILD_TESTS "Build the test suite" ON)
-option(HEAVELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HEAVELAB_BUILD_BENCHMARKS
+       "Build the benchmarks and the manual performance probes (not part of ctest)" ON)
 option(HEAVELAB_WERROR "Treat warnings as errors" OFF)
-option(HEAVELAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+option(HEAVELAB_FUZZ
+       "clang: instrument everything for libFuzzer + ASan + UBSan, build the fuzz targets" OFF)
 
 include(cmake/warnings.cmake)
+include(cmake/precompiled_headers.cmake)
 
 if(HEAVELAB_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "HEAVELAB_FUZZ needs clang (libFuzzer): CXX=clang++ cmake --preset fuzz")
+    message(FATAL_ERROR "HEAVELAB_FUZZ needs clang (libFuzzer): cmake --preset sanitize")
   endif()
   # everything instrumented for coverage and checked by ASan/UBSan; only the fuzz executables
-  # link libFuzzer's main (tests/fuzz)
+  # link libFuzzer's main (tests/fuzz), the tests link the sanitizer runtimes alone
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
@@ -62,6 +65,12 @@ if(HEAVELAB_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+
+heavelab_precompile_headers(heavelab_cli_core cli)
+if(HEAVELAB_BUILD_GUI)
+  heavelab_precompile_headers(heavelab_session qt_core)
+  heavelab_precompile_headers(heavelab_views qt_widgets)
+endif()
 
 if(HEAVELAB_BUILD_TESTS)
   enable_testing()

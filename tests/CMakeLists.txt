@@ -1,4 +1,6 @@
-# ctest entry point. Labels: unit (model), behaviour (spec 15.5), cli, ui, slow.
+# ctest entry point. Labels: unit (model), behaviour (the presets' expected behaviours and
+# convergence), cli, ui, slow. Benchmarks and performance probes are not tests
+# (HEAVELAB_BUILD_BENCHMARKS).
 find_package(GTest REQUIRED)
 add_subdirectory(model)
 add_subdirectory(cli)

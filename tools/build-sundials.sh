@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds SUNDIALS' CVODE with optimisation into .deps/ (speed, issue 9); run by install-deps.sh.
+# Builds SUNDIALS' CVODE with optimisation into .deps/ (run speed); run by install-deps.sh.
 #
 # Why: Debian 12's libsundials packages (6.4.1+dfsg1-3) are compiled without optimisation. Their
 # debian/rules passes -DCMAKE_C_FLAGS=-fcommon, which replaces dpkg's CFLAGS (-O2 ...), and the
@@ -14,6 +14,7 @@
 # warns and leaves the build on Debian's library (correct, slower).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+tools="$PWD/tools"
 ver="$(dpkg-query -W -f='${Version}' libsundials-dev 2>/dev/null || true)"  # 6.4.1+dfsg1-3
 if [ -z "$ver" ]; then
   echo "heavelab: libsundials-dev is not installed; run tools/install-deps.sh first" >&2
@@ -32,10 +33,14 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 if ! apt-get source --download-only -qq "sundials=$ver" >/dev/null 2>&1; then
-  # no deb-src entry yet: Debian's own archive, the suites of the installed system
+  # no deb-src entry yet: the source twins of the system's own deb entries (same archive,
+  # mirror or proxy), for the suites of the installed system
   codename="$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")"
-  printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: %s %s-updates\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' \
-    "$codename" "$codename" | $SUDO tee /etc/apt/sources.list.d/heavelab-deb-src.sources >/dev/null
+  bash "$tools/deb-src-entries.sh" "$codename" "$work/apt" ||
+    warn "no deb entry for $codename in apt's sources to take a deb-src entry from"
+  parts="$(eval "$(apt-config shell d Dir::Etc::sourceparts/d)" && echo "$d")"
+  $SUDO rm -f "$parts"/heavelab-deb-src.*
+  $SUDO cp "$work"/apt/heavelab-deb-src.* "$parts/"
   $SUDO apt-get update -qq >/dev/null 2>&1 || warn "apt-get update with deb-src failed"
   apt-get source --download-only -qq "sundials=$ver" >/dev/null 2>&1 ||
     warn "cannot download the source package sundials=$ver"

@@ -1,15 +1,27 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages HeaveLab needs to build, test and run (as root, apt reachable).
-# Skips apt entirely when every package is already installed.
+# Installs the Debian 12 packages HeaveLab needs (as root, apt reachable), then builds the
+# optimised CVODE (tools/build-sundials.sh). Skips apt entirely when every package is installed.
+#   --run   what building and running the two programs needs (tools/run.sh)
+#   --test  that plus the tests, benchmarks, clang with its sanitizer and libFuzzer runtimes,
+#           and the tools the tests call (the default)
 set -euo pipefail
+mode="${1:---test}"
+case "$mode" in
+  --run | --test) ;;
+  *) echo "usage: tools/install-deps.sh [--run | --test]" >&2; exit 2 ;;
+esac
 pkgs=(build-essential cmake ninja-build pkg-config
       qt6-base-dev qt6-charts-dev qt6-svg-dev libxkbcommon-dev
       libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
-      libgtest-dev libgmock-dev libbenchmark-dev
-      qt6-qpa-plugins fonts-dejavu-core xvfb xauth parallel poppler-utils)
-# clang build check (tools/sanitizers.sh) and libFuzzer + clang's sanitizer runtimes (preset
-# fuzz); without recommends, which would pull in the whole LLVM development kit
-lean=(clang libclang-rt-14-dev)
+      qt6-qpa-plugins fonts-dejavu-core)
+# installed without recommends, which for clang would pull in the whole LLVM development kit
+lean=()
+if [ "$mode" = --test ]; then
+  # pdftotext/pdfinfo/pdfimages for the report test; xvfb, xauth and parallel for the manual's
+  # display-less and sharded runs
+  pkgs+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth parallel poppler-utils)
+  lean+=(clang libclang-rt-14-dev)
+fi
 missing=(); missingLean=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

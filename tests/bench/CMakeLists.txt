@@ -7,7 +7,7 @@ heavelab_warnings(heavelab_model_bench)
 target_compile_definitions(heavelab_model_bench PRIVATE HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>")
 add_dependencies(heavelab_model_bench heavelab-cli)
 
-# Issue 9: the study runner's scaling, 8 A3 cases with 1 and 2 jobs.
+# the study runner's scaling, 8 A3 cases with 1 and 2 jobs.
 add_executable(heavelab_study_bench study_bench.cpp)
 target_link_libraries(heavelab_study_bench PRIVATE heavelab_model benchmark::benchmark)
 heavelab_warnings(heavelab_study_bench)
