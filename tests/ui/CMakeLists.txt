@@ -1,5 +1,6 @@
 # UI tests (QtTest, ctest label "ui"), run headless with QT_QPA_PLATFORM=offscreen, plus the
-# UI benchmark (Google Benchmark) and a manual performance probe (not part of ctest).
+# UI benchmarks (Google Benchmark) and a manual performance probe (HEAVELAB_BUILD_BENCHMARKS,
+# not part of ctest).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Svg)
 
 set(_ui_test_env
@@ -14,6 +15,13 @@ function(heavelab_ui_test name timeout)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_compile_definitions(${name} PRIVATE HEAVELAB_CLI_PATH="$<TARGET_FILE:heavelab-cli>")
   heavelab_warnings(${name})
+  # the Qt headers compiled once, by the first UI test, for all of them
+  if(_ui_pch_owner)
+    heavelab_reuse_precompiled_headers(${name} ${_ui_pch_owner})
+  else()
+    heavelab_precompile_headers(${name} qt_test)
+    set(_ui_pch_owner ${name} PARENT_SCOPE)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT ${timeout}
                        ENVIRONMENT "${_ui_test_env}")
@@ -21,22 +29,24 @@ endfunction()
 
 # pure logic of the UI layer: decimation, axis scaling, buffers, detectors, KPI window, spool
 heavelab_ui_test(ui_logic_test 60)
+add_dependencies(ui_logic_test heavelab-cli)  # its recipe CSV is compared with the real CLI's
 # the window end to end: edits, run control, exports, CSV = heavelab-cli, KPIs, errors, shutdown
 heavelab_ui_test(ui_window_test 120)
 add_dependencies(ui_window_test heavelab-cli)  # the CSV test also compares with the real CLI
-# issue "charts that hold up": resize = fresh, wheel without focus, KPI reset, record, identity
+# charts that hold up: resize = fresh, wheel without focus, KPI reset, record, identity
 heavelab_ui_test(ui_layout_test 120)
 # lanes on the same sea: exact single-run metrics, CSV with a lane column, aligned restarts
 heavelab_ui_test(ui_lanes_test 180)
-# issue 10: the driller's console = the model's instruments, live score = CLI score, session
+add_dependencies(ui_lanes_test heavelab-cli)
+# the driller's console = the model's instruments, live score = CLI score, session
 # record/replay bit for bit, damaged session files refused, the console at 1024x700
 heavelab_ui_test(ui_console_test 180)
 add_dependencies(ui_console_test heavelab-cli)
 target_link_libraries(ui_console_test PRIVATE nlohmann_json::nlohmann_json)
-# responsiveness while the model runs as fast as possible
-# issue 10, instructor station: events live at exact times, trigger now, timeline, backtrack
+# the instructor station: events live at exact times, trigger now, timeline, backtrack
 heavelab_ui_test(ui_instructor_test 180)
 add_dependencies(ui_instructor_test heavelab-cli)
+# responsiveness while the model runs as fast as possible
 heavelab_ui_test(ui_latency_test 60)
 # a latency probe: alone on the machine, not beside another test's model at full speed
 set_tests_properties(ui_latency_test PROPERTIES RUN_SERIAL TRUE)
@@ -53,12 +63,11 @@ if(HEAVELAB_BUILD_BENCHMARKS)
   add_executable(heavelab_session_bench session_bench.cpp)
   target_link_libraries(heavelab_session_bench PRIVATE heavelab_session benchmark::benchmark)
   heavelab_warnings(heavelab_session_bench)
+  # manual probe: CPU at 1x, UI latency at full speed, RSS over a long 10x run (see --help)
+  add_executable(heavelab_ui_perf ui_perf.cpp)
+  target_link_libraries(heavelab_ui_perf PRIVATE heavelab_ui)
+  heavelab_warnings(heavelab_ui_perf)
 endif()
-
-# manual probe: CPU at 1x, UI latency at full speed, RSS over a long 10x run (see --help)
-add_executable(heavelab_ui_perf ui_perf.cpp)
-target_link_libraries(heavelab_ui_perf PRIVATE heavelab_ui)
-heavelab_warnings(heavelab_ui_perf)
 # the one-click report: KPIs = heavelab-cli run/compare, vector charts, pages, atomic writes
 heavelab_ui_test(ui_report_test 240)
 add_dependencies(ui_report_test heavelab-cli heavelab)

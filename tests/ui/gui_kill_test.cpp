@@ -1,11 +1,13 @@
-// Issue 7: the running desktop application is interrupted at random moments (SIGTERM, SIGINT,
+// The running desktop application is interrupted at random moments (SIGTERM, SIGINT,
 // QProcess::terminate) and must be gone within 2 s each time. Only the built `heavelab`
 // executable is used (next to heavelab-cli), started as a user would start it:
 // `heavelab --preset A3 --speed max --start` under QT_QPA_PLATFORM=offscreen. 20 rounds with a
 // fixed seed, about 30 s in all. The app quits on SIGINT/SIGTERM as on File > Quit (worker
 // stopped, run record removed); measured is the time from the signal to the process being gone,
-// and that its record directory is gone too. Never SIGKILL, except to clean up after a round
-// that already failed.
+// and that its record directory is gone too. Every fourth round interrupts the start-up (the
+// record may not exist yet); the others first see the record made, then interrupt start-up,
+// first chunks or full-speed running, so a record that is never made fails as one left behind
+// does. Never SIGKILL, except to clean up after a round that already failed.
 #include <QDir>
 #include <QDirIterator>
 #include <QTemporaryDir>
@@ -45,6 +47,18 @@ void GuiKillTest::exitsWithin2sAfterSignalsAtRandomMoments() {
                       QStringLiteral("max"), QStringLiteral("--start")});
         QVERIFY2(p.waitForStarted(5000), qPrintable(p.errorString()));
         const qint64 pid = p.processId();
+        // this process's run record: <cache>/.../runs/<pid>-XXXXXX
+        const auto record = [&cache, pid] {
+            QDirIterator it(cache, {QStringLiteral("%1-*").arg(pid)}, QDir::Dirs,
+                            QDirIterator::Subdirectories);
+            return it.hasNext() ? it.next() : QString();
+        };
+        const bool startUpRound = round % 4 == 0;
+        if (!startUpRound) {
+            QTRY_VERIFY2_WITH_TIMEOUT(
+                !record().isEmpty(),
+                qPrintable(QStringLiteral("round %1: no run record made").arg(round)), 10000);
+        }
         const int wait = delayMs(rng);  // start-up, first chunks or full-speed running
         QTest::qWait(wait);
         QCOMPARE(p.state(), QProcess::Running);  // still up: it must not exit by itself
@@ -73,8 +87,8 @@ void GuiKillTest::exitsWithin2sAfterSignalsAtRandomMoments() {
         QVERIFY2(gone,
                  qPrintable(QStringLiteral("round %1: not gone 2 s after the signal").arg(round)));
         // the run record went with it: no directory of this process left in the cache
-        QDirIterator it(cache, {QStringLiteral("%1-*").arg(pid)}, QDir::Dirs, QDirIterator::Subdirectories);
-        QVERIFY2(!it.hasNext(), qPrintable(QStringLiteral("round %1: run record left behind").arg(round)));
+        QVERIFY2(record().isEmpty(),
+                 qPrintable(QStringLiteral("round %1: run record left behind").arg(round)));
     }
     qInfo("worst time to exit: %lld ms", static_cast<long long>(worstMs));
 }

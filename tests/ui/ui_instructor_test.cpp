@@ -1,4 +1,4 @@
-// Issue 10, the instructor station: the live worker applies a scenario's events at exactly their
+// The instructor station: the live worker applies a scenario's events at exactly their
 // times (the live record equals the model's run with the same events, sample for sample, and the
 // CSV export equals heavelab-cli's byte for byte); a fault triggered now is logged and marked at
 // the sample time with its keys; timeline edits round-trip through a saved v2 file; a backtrack
@@ -7,7 +7,6 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
-#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -32,10 +31,12 @@
 #include "ui/views/instructor_panel.h"
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
+#include "cli_process.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
+using heavelab::ui::test::heavelabCliCsv;
 using heavelab::ui::test::kDt;
 using heavelab::ui::test::loadAndWait;
 using heavelab::ui::test::runTo;
@@ -163,19 +164,10 @@ void UiInstructorTest::eventsApplyLiveAtExactTimes() {
     w->exportCsv(csv);
     QVERIFY(done.wait(10000));
     QVERIFY(done.last().at(0).toBool());
-    std::ostringstream inproc;
-    CsvSink sink(inproc);
-    runToEnd(sc.params, sc.events, sink);
-    QVERIFY2(readAll(csv).toStdString() == inproc.str(), "UI CSV differs from the in-process run");
-    const QString cli = QStringLiteral(HEAVELAB_CLI_PATH);
-    if (!QFile::exists(cli)) QSKIP("heavelab-cli is not built");
-    const QString cliCsv = dir.filePath(QStringLiteral("cli.csv"));
-    QProcess proc;
-    proc.start(cli, {QStringLiteral("run"), QStringLiteral("--scenario"), file, QStringLiteral("--csv"), cliCsv,
-                     QStringLiteral("--quiet")});
-    QVERIFY(proc.waitForFinished(60000));
-    QCOMPARE(proc.exitCode(), 0);
-    QVERIFY2(readAll(cliCsv) == readAll(csv), "UI CSV differs from heavelab-cli's");
+    const QByteArray cli = heavelabCliCsv({QStringLiteral("--scenario"), file},
+                                          dir.filePath(QStringLiteral("cli.csv")));
+    QVERIFY2(!cli.isEmpty(), "heavelab-cli run failed");
+    QVERIFY2(cli == readAll(csv), "UI CSV differs from heavelab-cli's");
 
     // Reset replays the exercise: start values back, the events apply again at their times
     w->reset();

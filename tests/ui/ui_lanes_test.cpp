@@ -1,4 +1,4 @@
-// Issue "compare configurations on the same sea": lanes A, B, C run in lockstep on lane A's sea;
+// Configurations compared on the same sea: lanes A, B, C run in lockstep on lane A's sea;
 // a lane's metrics equal a single run of the same configuration on that sea, exactly; the CSV
 // export covers every lane; restarts keep the lanes aligned; the KPI panel shows the change
 // against A; the frequency response overlays the lanes.
@@ -12,7 +12,6 @@
 #include <memory>
 #include <sstream>
 
-#include "model/io/csv_writer.h"
 #include "model/run/lanes.h"
 #include "model/analysis/metrics.h"
 #include "model/io/scenario.h"
@@ -27,10 +26,12 @@
 #include "ui/views/param_control.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "cli_process.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
+using heavelab::ui::test::heavelabCliCsv;
 using heavelab::ui::test::waitUntil;
 using heavelab::ui::test::kDt;
 using heavelab::ui::test::loadAndWait;
@@ -117,20 +118,26 @@ void UiLanesTest::csvExportCoversEveryLane() {
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const std::string got = f.readAll().toStdString();
-    // expected: "lane," + the CLI header, then each lane's CLI rows prefixed with its letter
+    // expected: "lane," + the CLI's header, then each lane's rows from heavelab-cli run, prefixed
+    // with its letter; lane B is I1 on A3's sea, given to the CLI as a scenario file
+    Params onSea = onTheSeaOf(presetById("I1").params, presetById("A3").params);
+    onSea.set(P::t_end, 20.0);
+    const QString laneB = dir.filePath(QStringLiteral("laneB.json"));
+    saveScenarioFile(Scenario{"laneB", "I1 on A3's sea", "", onSea}, laneB.toStdString());
+    const QByteArray cliA = heavelabCliCsv(
+        {QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("--t-end"), QStringLiteral("20")},
+        dir.filePath(QStringLiteral("a.csv")));
+    const QByteArray cliB = heavelabCliCsv({QStringLiteral("--scenario"), laneB}, dir.filePath(QStringLiteral("b.csv")));
+    QVERIFY2(!cliA.isEmpty() && !cliB.isEmpty(), "heavelab-cli run failed");
     std::ostringstream want;
-    want << "lane,";
-    writeCsvHeader(want);
-    const Params pa = presetById("A3").params;
-    for (const auto& [letter, p] : {std::pair<const char*, Params>{"A", pa},
-                                    std::pair<const char*, Params>{"B", onTheSeaOf(presetById("I1").params, pa)}}) {
-        Params q = p;
-        q.set(P::t_end, 20.0);
-        std::ostringstream rows;
-        CsvSink sink(rows, false);
-        runToEnd(q, sink);
-        std::istringstream in(rows.str());
-        for (std::string line; std::getline(in, line);) want << letter << ',' << line << '\n';
+    bool header = true;
+    for (const auto& [letter, csv] : {std::pair{"A", cliA.toStdString()}, std::pair{"B", cliB.toStdString()}}) {
+        std::istringstream in(csv);
+        std::string line;
+        std::getline(in, line);
+        if (header) want << "lane," << line << '\n';
+        header = false;
+        while (std::getline(in, line)) want << letter << ',' << line << '\n';
     }
     QVERIFY2(got == want.str(), "lane CSV = heavelab-cli rows of each lane with a lane column");
 }

@@ -25,9 +25,11 @@
 #include "ui/session/run_store.h"
 #include "ui/views/axis_scaler.h"
 #include "ui/views/decimator.h"
+#include "cli_process.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
+using heavelab::ui::test::heavelabCliCsv;
 
 namespace {
 
@@ -178,9 +180,10 @@ void UiLogicTest::recipeCsvEqualsTheCliWithAndWithoutEdits() {
     QTemporaryDir dir;
     Params p = presetById("A3").params;
     p.set(P::t_end, 20.0);
-    std::ostringstream ref;
-    CsvSink sink(ref);
-    runToEnd(p, sink);
+    const QByteArray cli = heavelabCliCsv(
+        {QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("--t-end"), QStringLiteral("20")},
+        dir.filePath(QStringLiteral("cli.csv")));
+    QVERIFY2(!cli.isEmpty(), "heavelab-cli run failed");
     RunRecipe recipe{p, {}};
     recipe.initial.setRaw(P::t_end, 1e6);  // as the live worker runs it: open-ended
     const QString path = dir.filePath(QStringLiteral("run.csv"));
@@ -189,7 +192,7 @@ void UiLogicTest::recipeCsvEqualsTheCliWithAndWithoutEdits() {
     QCOMPARE(writeRecipeCsv(recipe, 4001, path, [&](long, long) { ++progressCalls; }, cancel), QString());
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
-    QVERIFY(f.readAll().toStdString() == ref.str());
+    QVERIFY(f.readAll() == cli);
     f.close();
     QVERIFY(progressCalls > 0);
 

@@ -14,7 +14,6 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScreen>
@@ -28,9 +27,7 @@
 
 #include <cmath>
 #include <memory>
-#include <sstream>
 
-#include "model/io/csv_writer.h"
 #include "model/physics/feedforward.h"
 #include "model/analysis/metrics.h"
 #include "model/io/scenario.h"
@@ -43,10 +40,12 @@
 #include "ui/views/param_control.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "cli_process.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
 using namespace heavelab::ui;
+using heavelab::ui::test::heavelabCliCsv;
 using heavelab::ui::test::waitUntil;
 using heavelab::ui::test::kDt;
 using heavelab::ui::test::loadAndWait;
@@ -75,15 +74,6 @@ void closeBoxes(MainWindow& w) {
 QByteArray readAll(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-std::string referenceCsv(const char* preset, double tEnd) {
-    Params p = presetById(preset).params;
-    p.set(P::t_end, tEnd);
-    std::ostringstream out;
-    CsvSink sink(out);
-    runToEnd(p, sink);  // what `heavelab-cli run --preset ID --t-end T --csv F` does
-    return out.str();
 }
 
 }  // namespace
@@ -126,7 +116,7 @@ void UiWindowTest::controlsAndChartsCarryUnits() {
         QVERIFY(c->labelText().contains(qstr(paramSpec(e.id).label)));
         QVERIFY(c->toolTipText().contains(qstr(paramSpec(e.id).doc).toHtmlEscaped().left(30)));
     }
-    // every switch of the issue has a control
+    // every model switch has a control
     for (P id : {P::active_on, P::sub_on, P::k_bs, P::F_bs, P::m_bs, P::heave_amp, P::heave_type,
                  P::gamma, P::seed, P::Tp, P::tau_d, P::linear_seal})
         QVERIFY(pp->control(id) != nullptr);
@@ -299,13 +289,16 @@ void UiWindowTest::exportsProduceValidFiles() {
     QVERIFY(done.wait(10000));
     QCOMPARE(done.last().at(0).toBool(), true);
     const QList<QByteArray> lines = readAll(csv).trimmed().split('\n');
-    QStringList header;
-    for (const std::string& c : csvColumns()) header << QString::fromStdString(c);
-    QCOMPARE(QString::fromUtf8(lines.first()), header.join(QLatin1Char(',')));
+    // the file format's header (docs: the CSV columns), written out here, not taken from the writer
+    const QByteArray header =
+        "t [s],heave_x1 [m],comp_x7 [m],block_x9 [m],upper_x11 [m],lower_x13 [m],bit_pos [m],"
+        "stroke [m],bit_load [kN],rope_load [kN],act_force [kN],hook_load_T3 [kN],lower_T4 [kN],"
+        "air_pressure [MPa],sub_z [m],sub_force [kN]";
+    QCOMPARE(lines.first(), header);
     QCOMPARE(lines.size() - 1, static_cast<qsizetype>(20.0 / kDt) + 1);  // t = 0 ... 20 s
     for (qsizetype i = 1; i < lines.size(); i += 997) {
         const QList<QByteArray> cells = lines[i].split(',');
-        QCOMPARE(cells.size(), header.size());
+        QCOMPARE(cells.size(), header.count(',') + 1);
         QVERIFY(std::abs(cells[0].toDouble() - static_cast<double>(i - 1) * kDt) < 1e-9);
     }
 }
@@ -337,20 +330,13 @@ void UiWindowTest::csvOfA3Run60sEqualsHeavelabCli() {
     QVERIFY(done.last().at(0).toBool());
     const QByteArray ui = readAll(path);
     QCOMPARE(ui.count('\n'), qsizetype{1 + 12001});
-    // the model run exactly as heavelab-cli runs it: byte for byte
-    const std::string ref = referenceCsv("A3", 60.0);
-    QVERIFY2(ui.toStdString() == ref, "UI CSV differs from the in-process CLI run");
-    // and the real CLI binary, when it has been built
-    const QString cli = QStringLiteral(HEAVELAB_CLI_PATH);
-    if (!QFile::exists(cli)) QSKIP("heavelab-cli is not built; compared with the in-process run only");
-    const QString cliCsv = dir.filePath(QStringLiteral("cli.csv"));
-    QProcess proc;
-    proc.start(cli, {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"),
-                     QStringLiteral("--t-end"), QStringLiteral("60"), QStringLiteral("--csv"), cliCsv,
-                     QStringLiteral("--quiet")});
-    QVERIFY(proc.waitForFinished(60000));
-    QCOMPARE(proc.exitCode(), 0);
-    QVERIFY2(readAll(cliCsv) == ui, "UI CSV differs from heavelab-cli's");
+    // the real CLI binary: byte for byte
+    const QByteArray cli =
+        heavelabCliCsv({QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("--t-end"),
+                        QStringLiteral("60")},
+                       dir.filePath(QStringLiteral("cli.csv")));
+    QVERIFY2(!cli.isEmpty(), "heavelab-cli run failed");
+    QVERIFY2(cli == ui, "UI CSV differs from heavelab-cli's");
 }
 
 void UiWindowTest::kpiPanelEqualsComputeMetricsOnTheSameWindow() {

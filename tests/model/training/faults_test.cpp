@@ -1,7 +1,9 @@
-// Named faults (issue 10): each produces one event that validateEvents accepts on the presets,
-// with the documented arithmetic on the parameters in force, and a live (continued) edit.
+// Named faults: each produces one event that validateEvents accepts on the presets, with the
+// documented arithmetic on the parameters in force, and a live (continued) edit whose physical
+// effect on the run is the fault's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -22,7 +24,7 @@ double valueOf(const ScenarioEvent& e, P k) {
 }
 }  // namespace
 
-TEST(Faults, TableHasTheTenFaultsOfTheIssueWithUniqueKeysAndNames) {
+TEST(Faults, TableHasTenFaultsWithUniqueKeysAndNames) {
     const auto t = faultTable();
     ASSERT_EQ(t.size(), 10u);
     std::set<std::string_view> keys, names;
@@ -113,17 +115,98 @@ TEST(Faults, SizesOutsideTheRangeAreRefusedNamingTheFault) {
     }
 }
 
-TEST(Faults, ApplyingEachFaultLiveContinuesTheRun) {
-    const Params p = presetById("A3").params;
+namespace {
+// Mean and peak-to-peak of the signals a fault acts on, over the samples from t0 on.
+struct Window : SampleSink {
+    explicit Window(double from) : t0(from) {}
+    struct Range {
+        double sum = 0, lo = INFINITY, hi = -INFINITY;
+        void add(double v) {
+            sum += v;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        double pp() const { return hi - lo; }
+    };
+    double t0;
+    long n = 0;
+    Range bit, air, heave, comp, act;
+    void onSample(const Sample& smp) override {
+        if (smp.t < t0) return;
+        ++n;
+        bit.add(smp.s.bitLoad);
+        air.add(smp.s.airPressure);
+        heave.add(smp.s.heave);
+        comp.add(smp.s.comp);
+        act.add(smp.s.actForce);
+    }
+    double mean(const Range& r) const { return r.sum / static_cast<double>(n); }
+};
+
+// A3 to 20 s, the fault (if any) applied there, then the window [40, 60] s after it settled.
+Window runA3(const FaultSpec* fault) {
+    Simulation sim(presetById("A3").params);
+    struct : SampleSink {
+        void onSample(const Sample&) override {}
+    } drop;
+    sim.advanceTo(20.0, drop);
+    if (fault) {
+        const ScenarioEvent e = makeFaultEvent(fault->id, sim.params(), sim.time());
+        EXPECT_EQ(sim.setParams(applyEvent(sim.params(), e)), EditEffect::kContinued);
+        EXPECT_EQ(sim.time(), 20.0);
+    }
+    Window w(40.0);
+    sim.advanceTo(60.0, w);
+    return w;
+}
+}  // namespace
+
+// Each fault, triggered mid-run on A3 (active compensation, regular sea: bit-load variation
+// 6.6 kN peak to peak), continues the run and changes it the way the fault means, by a margin
+// far beyond solver noise.
+TEST(Faults, EachFaultAppliedLiveContinuesTheRunAndHasItsPhysicalEffect) {
+    const Window base = runA3(nullptr);
+    ASSERT_GT(base.n, 0);
     for (const FaultSpec& f : faultTable()) {
         SCOPED_TRACE(std::string(f.key));
-        Simulation sim(p);
-        struct : SampleSink {
-            void onSample(const Sample&) override {}
-        } d;
-        sim.advanceTo(2.0, d);
-        const ScenarioEvent e = makeFaultEvent(f.id, sim.params(), sim.time());
-        EXPECT_EQ(sim.setParams(applyEvent(sim.params(), e)), EditEffect::kContinued);
-        EXPECT_EQ(sim.time(), 2.0);
+        const Window w = runA3(&f);
+        ASSERT_EQ(w.n, base.n);
+        switch (f.id) {
+        case FaultId::kActuatorFailure:  // no actuator force; the string follows the sea again
+            EXPECT_EQ(w.act.lo, 0.0);
+            EXPECT_EQ(w.act.hi, 0.0);
+            EXPECT_GT(w.bit.pp(), 10 * base.bit.pp());
+            break;
+        case FaultId::kSealWear:  // twice the seal friction: more actuator force, rougher bit
+            EXPECT_GT(w.act.pp(), 1.2 * base.act.pp());
+            EXPECT_GT(w.bit.pp(), 1.5 * base.bit.pp());
+            break;
+        case FaultId::kAirBankIsolation:  // a fifth of the gas volume: a stiffer spring
+            EXPECT_GT(w.air.pp(), 3 * base.air.pp());
+            break;
+        case FaultId::kSensorGainError:  // 80 % of the heave measured: a fifth left uncompensated
+            EXPECT_GT(w.bit.pp(), 10 * base.bit.pp());
+            break;
+        case FaultId::kSensorBias:  // a rate bias integrates into an offset of the compensator
+            EXPECT_LT(w.mean(w.comp), base.mean(base.comp) - 0.05);
+            EXPECT_GT(w.mean(w.bit), base.mean(base.bit) + 30000);
+            break;
+        case FaultId::kSensorDropout:  // the held measurement: the compensator stops following
+            EXPECT_GT(w.comp.pp(), 50 * base.comp.pp());
+            EXPECT_GT(w.bit.pp(), 30 * base.bit.pp());
+            break;
+        case FaultId::kTransportDelay:  // compensation 50 ms late
+            EXPECT_GT(w.bit.pp(), 2 * base.bit.pp());
+            break;
+        case FaultId::kSeaStateRising:  // twice the heave amplitude, exactly
+            EXPECT_NEAR(w.heave.pp(), 2 * base.heave.pp(), 1e-9);
+            break;
+        case FaultId::kHardStringer:  // a stiffer formation: more bit-load variation
+            EXPECT_GT(w.bit.pp(), 1.3 * base.bit.pp());
+            break;
+        case FaultId::kWobSetpoint:  // +20 kN of static bit load
+            EXPECT_NEAR(w.mean(w.bit) - base.mean(base.bit), 20000, 200);
+            break;
+        }
     }
 }
