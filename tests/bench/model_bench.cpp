@@ -1,7 +1,7 @@
 // Speed of the model (Google Benchmark): a 300 s run of A1, A3 and I1 at the spec's tolerances
 // (rtol 1e-8, atol 1e-9, max step 0.05 s, 200 Hz output), with the metrics recorder attached as
 // the CLI has it. Counters: real-time factor (simulated s per wall s), CVODE steps, RHS calls.
-// Issue 9 (speed): "A3 300 s case as in a sweep" (Simulation + MetricsRecorder + metrics(), CPU
+// "A3 300 s case as in a sweep" (Simulation + MetricsRecorder + metrics(), CPU
 // time of the process, target <= 60 ms) and the whole `heavelab-cli run --preset A3` process
 // (posix_spawn, output to /dev/null, CPU time from wait4's rusage, target <= 1.15 x the
 // in-process case). Each iteration of the latter also runs the in-process case right before
@@ -9,7 +9,7 @@
 // the pairs) and min_process_over_min_in_process (of the fastest of each) compare the two
 // under the same machine load. The CLI path comes from HEAVELAB_CLI (default: the build
 // tree's app/heavelab-cli).
-// Issue 8: the small-signal model and its frequency response for one lane (model built from the
+// The small-signal model and its frequency response for one lane (model built from the
 // parameters, 400 log-spaced frequencies 0.02-20 Hz, every output), target <= 20 ms.
 #include <benchmark/benchmark.h>
 

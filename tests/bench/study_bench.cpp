@@ -1,11 +1,11 @@
-// Scaling of the study runner (issue 9: two jobs on two cores >= 1.8x one job, tables
+// Scaling of the study runner (target: two jobs on two cores >= 1.8x one job, tables
 // identical): a fixed sweep of 8 A3 cases of 300 s (k6 log-spaced 1e6..4e6, metrics recorded as
 // in `heavelab-cli sweep`) run with 1 and 2 jobs. Wall time per study; counters: cases per wall
 // second and the machine's 1-minute load average at the start (other processes share the
 // cores, so a speed-up below 2 may be theirs), and cpu_ms_per_case, the thread CPU time of a
 // case: equal for 1 and 2 jobs when the jobs share nothing (no lock, allocator or cache
 // contention), whatever the load. The identity of the tables for 1, 2 and 3 jobs is
-// asserted by tests/model/test_study.cpp, not here.
+// asserted by tests/model/study/study_test.cpp, not here.
 #include <benchmark/benchmark.h>
 
 #include <atomic>

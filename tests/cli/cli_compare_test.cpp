@@ -1,4 +1,4 @@
-// `heavelab-cli compare` (issue 8): every lane is an independent run on lane A's sea, and its
+// `heavelab-cli compare`: every lane is an independent run on lane A's sea, and its
 // metrics are exactly those of `heavelab-cli run` of the same configuration on that sea.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `heavelab-cli freq` (issue 8): JSON shape, default grid, phase range, CSV, text, errors; and
+// `heavelab-cli freq`: JSON shape, default grid, phase range, CSV, text, errors; and
 // the --f parser directly.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ namespace {
 
 using nlohmann::json;
 
-TEST(CliFreq, JsonHasExactlyTheIssueShapeOnTheDefaultGrid) {
+TEST(CliFreq, JsonHasExactlyTheDocumentedShapeOnTheDefaultGrid) {
     TempDir tmp;
     const auto r = runCli({"freq", "--preset", "A3", "--json"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -1,7 +1,7 @@
-// Issue 7, heavelab-cli as a hostile user would drive it: outputs that must not destroy what
+// heavelab-cli as a hostile user would drive it: outputs that must not destroy what
 // their path names (devices, symlinks, FIFOs, inputs, each other), "-" for stdout, interruption
 // (no temporary files left, exit 130/143), bounded messages, bounded metric memory, exact shard
-// arithmetic and the small refusals of defect 10. Each test failed before the fix.
+// arithmetic and small refusals (an empty preset id, a sweep axis too long).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -73,7 +73,7 @@ int interruptWhenWriting(const std::vector<std::string>& args, const TempDir& tm
 
 }  // namespace
 
-// ---- defect 2: devices, symlinks, FIFOs, "-"
+// ---- devices, symlinks, FIFOs, "-"
 TEST(CliOutputs, DevNullStaysADevice) {
     TempDir tmp;
     const auto r = runCli({"run", "--preset", "A3", "--t-end", "2", "-q", "--csv", "/dev/null",
@@ -133,7 +133,7 @@ TEST(CliOutputs, DashMeansStandardOutput) {
     EXPECT_FALSE(fs::exists(tmp.path("-")));
 }
 
-// ---- defect 3: outputs against inputs and each other
+// ---- outputs against inputs and each other
 TEST(CliOutputs, OutputNamingAnInputOrAnotherOutputIsRefused) {
     TempDir tmp;
     const std::string in = tmp.path("in.json").string();
@@ -165,7 +165,7 @@ TEST(CliOutputs, OutputNamingAnInputOrAnotherOutputIsRefused) {
     EXPECT_EQ(r.out, "");
 }
 
-// ---- defect 7: interruption
+// ---- interruption
 TEST(CliInterrupt, SigintAndSigtermRemoveTemporariesAndKeepTheTarget) {
     for (int sig : {SIGINT, SIGTERM}) {
         TempDir tmp;
@@ -191,7 +191,7 @@ TEST(CliInterrupt, SigintAndSigtermRemoveTemporariesAndKeepTheTarget) {
     }
 }
 
-// ---- defect 6: long and control-character text in messages
+// ---- long and control-character text in messages
 TEST(CliMessages, HugeKeysAndValuesGiveOneShortLine) {
     TempDir tmp;
     const std::string key(100000, 'k');  // one argv string may hold 128 kB
@@ -225,7 +225,7 @@ TEST(CliMessages, HugeKeysAndValuesGiveOneShortLine) {
         << r.err.substr(0, 300);
 }
 
-// ---- defects 1, 5, 10: scenario files and small refusals
+// ---- scenario files and small refusals
 TEST(CliScenarioInput, DeepDuplicateTrailingAndHugeInputsExit2WithOneLine) {
     TempDir tmp;
     writeFile(tmp.path("deep.json"),
@@ -254,7 +254,7 @@ TEST(CliScenarioInput, DeepDuplicateTrailingAndHugeInputsExit2WithOneLine) {
     EXPECT_NE(r.err.find("at most 10000000"), std::string::npos) << r.err;
 }
 
-// ---- defect 4: memory of the metrics
+// ---- memory of the metrics
 TEST(CliMetrics, WindowTooLongIsRefusedNamingTheKeysAndFailedSweepsExitNonZero) {
     TempDir tmp;
     auto r = runCli({"run", "--preset", "A3", "--t-end", "1e6", "--set", "dt_out=1e-4", "-q"}, tmp);
@@ -270,7 +270,7 @@ TEST(CliMetrics, WindowTooLongIsRefusedNamingTheKeysAndFailedSweepsExitNonZero) 
     EXPECT_EQ(r.out.find("bad_alloc"), std::string::npos) << r.out;
 }
 
-// ---- defect 9: empty metric window
+// ---- empty metric window
 TEST(CliMetrics, EmptyWindowGivesNullMetricsAndAWarningNamingTWin0) {
     TempDir tmp;
     const auto r =
@@ -282,7 +282,7 @@ TEST(CliMetrics, EmptyWindowGivesNullMetricsAndAWarningNamingTWin0) {
     EXPECT_NE(r.err.find("t_win0"), std::string::npos) << r.err;
 }
 
-// ---- defect 8: shard arithmetic
+// ---- shard arithmetic
 TEST(CliSweepShards, ExtremeShardIndicesAreExact) {
     TempDir tmp;
     // 3 cases: 3 * i overflowed 64 bits for i near 2^63, so the last slice came out empty

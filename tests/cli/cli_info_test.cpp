@@ -16,7 +16,7 @@ namespace {
 
 using nlohmann::json;
 
-TEST(CliModes, A1MatchesSpec154) {
+TEST(CliModes, A1MatchesTheReferenceModes) {
     TempDir tmp;
     const auto r = runCli({"modes", "--preset", "A1", "--json"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -57,7 +57,7 @@ TEST(CliModes, SubAddsFifthModeAndOmegaBs) {
 
 TEST(CliModes, SetOverridesApply) {
     TempDir tmp;
-    // active_on=0 turns A1 into P0 (spec 11), so the P0 modes of 15.4 appear
+    // active_on=0 turns A1 into P0, so the P0 modes of the reference table appear
     const auto r = runCli({"modes", "--preset", "A1", "--set", "active_on=false", "--json"}, tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = json::parse(r.out);
@@ -107,7 +107,7 @@ TEST(CliPresets, ListsEveryPreset) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto lines = splitLines(r.out);
     const auto all = presets();
-    ASSERT_GE(all.size(), 12u);  // spec 11
+    ASSERT_GE(all.size(), 12u);  // the shipped presets
     ASSERT_EQ(lines.size(), all.size() + 1);
     for (std::size_t i = 0; i < all.size(); ++i)
         EXPECT_TRUE(lines[i + 1].starts_with(all[i].id + " ")) << lines[i + 1];

@@ -1,4 +1,4 @@
-// `heavelab-cli run --score [--score-out FILE]` (issue 10): headless assessment of an exercise.
+// `heavelab-cli run --score [--score-out FILE]`: headless assessment of an exercise.
 #include <gtest/gtest.h>
 
 #include <string>

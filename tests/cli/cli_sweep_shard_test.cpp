@@ -1,4 +1,4 @@
-// `heavelab-cli sweep --shard` and `merge` (issue 9, "Beyond one machine"): a shard opens with
+// `heavelab-cli sweep --shard` and `merge` (studies beyond one machine): a shard opens with
 // the study identity (magic line, FNV-1a 64 study id of the definition line, shard line); shards
 // run through GNU parallel merge to the unsharded table byte for byte; merge refuses gaps,
 // duplicates, other sweeps, operability shards and edited definitions with one line and exit 2.

@@ -56,7 +56,7 @@ TEST(CliSweep, FormationSweepRowsInOrderAndShardsMergeToTheTable) {
         EXPECT_EQ(row.back(), "ok");
         EXPECT_TRUE(row[column(header, "sub_z_pp_mm")].empty());  // no sub in A1
         EXPECT_NEAR(std::stod(row[mean]), 60.0, 0.5);
-        // spec 15.5(4): softer formation, smaller bit-load variation
+        // softer formation, smaller bit-load variation (a preset behaviour)
         const double v = std::stod(row[pp]);
         EXPECT_GT(v, lastPp) << "bit_pp_kN not increasing with k6 at case " << i;
         lastPp = v;
@@ -115,7 +115,7 @@ TEST(CliSweep, FailingCaseIsReportedAndDoesNotStopTheSweep) {
     const auto r = runCli({"sweep", "--preset", "A1", "--param", "W_bit=60000,800000,30000",
                            "--t-end", "1", "-q"},
                           tmp);
-    // the table is complete, but the exit code says a case failed (issue 7: it was 0)
+    // the table is complete, but the exit code says a case failed
     ASSERT_EQ(r.exitCode, 3) << r.err;
     EXPECT_NE(r.err.find("1 of 3 cases failed"), std::string::npos) << r.err;
     const auto lines = splitLines(r.out);

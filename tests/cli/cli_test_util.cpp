@@ -87,7 +87,7 @@ long countNewlines(const std::string& text) {
 }
 
 const std::vector<std::string>& specMetricNames(bool withSub) {
-    // transcribed from model-spec 12.3, independently of the model's metrics.cpp
+    // transcribed from the metric definitions, independently of the model's metrics.cpp
     static const std::vector<std::string> base{
         "bit_mean_kN",     "bit_pp_kN",         "bit_std_kN",     "bit_min_kN",
         "bit_max_kN",      "off_bottom_frac",   "liftoffs",       "bit_hf_rms_kN",

@@ -35,7 +35,7 @@ std::vector<std::string> splitLines(const std::string& text);
 std::vector<std::string> splitCsv(const std::string& line);  // no quoted commas expected
 long countNewlines(const std::string& text);
 
-// Spec 12.3 metric names in order (the sub-only ones last).
+// The metric names in order (the sub-only ones last).
 const std::vector<std::string>& specMetricNames(bool withSub);
 
 }  // namespace heavelab::cli::test

@@ -19,7 +19,7 @@ struct WindowPoint {
 
 struct PresetRun {
     MetricList metrics;
-    std::vector<WindowPoint> window;  // spec 12.2 window samples
+    std::vector<WindowPoint> window;  // metric window samples
     double m(const std::string& name) const { return metricValue(metrics, name); }
 };
 

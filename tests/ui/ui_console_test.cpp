@@ -1,4 +1,4 @@
-// The driller's console, live score, session record/replay (issue 10):
+// The driller's console, live score, session record/replay:
 //  * the console shows the model's instruments (RigInstruments on a headless run of the same
 //    scenario, to the same sample) — bit for bit;
 //  * the live score at the stop time equals `heavelab-cli run --scenario X --score` of the saved

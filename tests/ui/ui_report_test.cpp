@@ -1,4 +1,4 @@
-// The one-click report (issue 9): the PDF of A3 + lane I1 says, for every spec 12.3 KPI, exactly
+// The one-click report: the PDF of A3 + lane I1 says, for every KPI, exactly
 // the text `heavelab-cli run` (lane A) and `heavelab-cli compare --json` (lane B) print; its
 // page count is the footers' "page i of n" and pdfinfo's; its charts are vector (pdfimages
 // lists no image, the axis titles are text); it is written atomically (a failed write leaves

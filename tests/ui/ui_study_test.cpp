@@ -1,4 +1,4 @@
-// The study tabs (issue 9): a 2 x 2 sweep in the GUI gives exactly `heavelab-cli sweep`'s CSV;
+// The study tabs: a 2 x 2 sweep in the GUI gives exactly `heavelab-cli sweep`'s CSV;
 // Cancel stops it and shows the finished part (each shown KPI equal to a lone run of its case);
 // the operability tables of a tiny study equal `heavelab-cli operability`'s per-cell table
 // (mean, worst, PASS/FAIL) and CSV, for lane A and lane B side by side; clicking a case or a

@@ -1,6 +1,6 @@
-// Small-signal linear model and frequency response (issue 8) against independent expectations:
-// closed-form static gains of the spring chain, the feed-forward chain's own poles (spec 14),
-// the spec 6.3 notch of heave -> actuator rod end, and the 15.4 table from the same A.
+// Small-signal linear model and frequency response against independent expectations:
+// closed-form static gains of the spring chain, the feed-forward chain's own poles, the design
+// rule's notch of heave -> actuator rod end, and the mode table from the same A.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,9 +105,9 @@ TEST(LinearModel, StaticSealForceGainSplitsBetweenGroundAndString) {
 }
 
 // The feed-forward chain does not see the mechanics, so A is block triangular and its poles
-// are those listed in spec 14: swash -50 and -1/60, Pade -42.86 +- 24.74j at 70 ms, and the pump
-// s^2 + c_eq s + kp2 with the describing-function damping c_eq of spec 6.3.
-TEST(LinearModel, FeedForwardPolesAreSpec14s) {
+// are the documented ones: swash -50 and -1/60, Pade -42.86 +- 24.74j at 70 ms, and the pump
+// s^2 + c_eq s + kp2 with the describing-function damping c_eq of the design rule.
+TEST(LinearModel, FeedForwardPolesAreTheChainsOwn) {
     const Params p = presetById("A3").params;
     const LinearModel m = buildLinearModel(p);
     const double wd = 2 * kPi / 10.0;
@@ -123,7 +123,7 @@ TEST(LinearModel, FeedForwardPolesAreSpec14s) {
     }
 }
 
-// Spec 15.4 from the same matrices: the eigenvalues of the whole A (spec 14 linearisation) are
+// The mode table from the same matrices: the eigenvalues of the whole A (the small-signal linearisation) are
 // the mechanical modes of calcModes plus the feed-forward poles, and calcModes still gives 15.4.
 TEST(LinearModel, ModalTableComesFromTheSameA) {
     const Params p = presetById("I1").params;
@@ -140,7 +140,7 @@ TEST(LinearModel, ModalTableComesFromTheSameA) {
                               std::abs(std::abs(ev(i)) / (2 * kPi) - modes.modes[k].freqHz) < 1e-9);
         EXPECT_TRUE(found) << "mode " << k << " is not an eigenvalue of the full A";
     }
-    // the describing-function model is the issue 8 default: more seal damping than spec 14's
+    // the describing-function model is the default: more seal damping than the literal
     const LinearModel df = buildLinearModel(p);
     EXPECT_NEAR(df.sealDamping, 25000.0 + 4 * 15000.0 / (kPi * 2 * kPi / 10 * 0.6), 1e-6);
     EXPECT_NEAR(df.dollyDamping, 4 * 1000.0 / (kPi * 2 * kPi / 10 * 0.6), 1e-9);
@@ -148,7 +148,7 @@ TEST(LinearModel, ModalTableComesFromTheSameA) {
     EXPECT_EQ(m.dollyDamping, 0.0);
 }
 
-// Spec 6.3: the design makes the linearised chain x1 -> x5 exactly -1 at 1/heave_T, so the rod
+// The design rule makes the linearised chain x1 -> x5 exactly -1 at 1/heave_T, so the rod
 // end x1 + x5 stands still in space there.
 TEST(FeedForwardNotch, RodEndVanishesAtTheDesignFrequency) {
     // defaults: ks2, ks3 are the design values printed to 10 digits

@@ -1,4 +1,4 @@
-// The small-signal model (issue 8) against the full nonlinear time-domain model where they must
+// The small-signal model against the full nonlinear time-domain model where they must
 // agree: Coulomb friction off (F1 = F3 = 0), mud drag off (Cf_drag = 0), small amplitude (the
 // air spring and the pump's quadratic loss are then linear to well below 0.1 %). A long
 // sinusoidal run is integrated by CVODE, and the steady-state fundamental of each output is
@@ -37,7 +37,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kHeaveAmp = 1e-3;  // m
 // At 1-2 Hz the pump is within an octave of its 4 Hz resonance, where the phase of
 // kp1/(kp2 - w^2 + j c_eq w) is most sensitive to c_eq; the describing function's c_eq
-// (8/(3 pi) frp X w, spec 6.3) assumes an actuator rate X w, which the actuator there exceeds.
+// (8/(3 pi) frp X w, the design rule) assumes an actuator rate X w, which the actuator there exceeds.
 // That error is proportional to X (0.8 % at 2 Hz with X = 1 mm), so the fast runs use less.
 constexpr double kHeaveAmpFast = 2e-4;  // m
 constexpr double kForceAmp = 100.0;     // N
@@ -215,7 +215,7 @@ TEST_P(HeaveAgreement, SinusoidalRunMatchesTheLinearModel) {
         viaTestOde(id, "heave", f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue8, HeaveAgreement,
+INSTANTIATE_TEST_SUITE_P(Frequencies, HeaveAgreement,
                          ::testing::Combine(::testing::Values("A3", "I1"),
                                             ::testing::Values(0.05, 0.1, 0.3, 1.0, 2.0)));
 
@@ -226,6 +226,6 @@ TEST_P(SealForceAgreement, SinusoidalForceOnTheCompensatorMatchesTheLinearModel)
     viaTestOde(id, "seal_force", f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Issue8, SealForceAgreement,
+INSTANTIATE_TEST_SUITE_P(Frequencies, SealForceAgreement,
                          ::testing::Combine(::testing::Values("A3", "I1"),
                                             ::testing::Values(0.05, 0.3, 1.0, 1.9, 4.3)));

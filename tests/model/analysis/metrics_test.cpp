@@ -1,4 +1,4 @@
-// Metric definitions of spec 12.3 against closed forms on synthetic signals.
+// Metric definitions against closed forms on synthetic signals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,7 +83,7 @@ TEST(Metrics, StatisticsLiftOffsAndOffBottomFraction) {
     EXPECT_THROW(metricValue(m, "sub_z_mean_m"), std::out_of_range);
 }
 
-TEST(Metrics, NamesAreExactlyThoseOfSpec123) {
+TEST(Metrics, NamesAreExactlyTheDocumentedOnes) {
     const std::vector<std::string> expected{
         "bit_mean_kN", "bit_pp_kN", "bit_std_kN", "bit_min_kN", "bit_max_kN", "off_bottom_frac",
         "liftoffs", "bit_hf_rms_kN", "rope_mean_kN", "rope_pp_kN", "rope_std_kN", "rope_hf_rms_kN",

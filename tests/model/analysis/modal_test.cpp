@@ -1,4 +1,5 @@
-// Linearised modal analysis against spec 15.4 and eq. (10).
+// Linearised modal analysis against the reference mode table and the sub's local frequency
+// (paper eq. (10)).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,7 @@ struct ModalRow {
 
 class ModalTable : public ::testing::TestWithParam<ModalRow> {};
 
-TEST_P(ModalTable, MatchesSpec154) {
+TEST_P(ModalTable, MatchesTheReferenceModes) {
     const ModalRow& r = GetParam();
     const ModalResult m = calcModes(presetById(r.id).params);
     ASSERT_EQ(m.modes.size(), r.modes.size());
@@ -47,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
         ModalRow{"I2", {{0.500, 0.036}, {1.601, 0.022}, {4.311, 0.045}, {8.753, 0.792}, {12.837, 0.002}}}),
     [](const auto& row) { return std::string(row.param.id); });
 
-TEST(SubLocalFrequency, Eq10GivesFiftyFiveRadPerSecondOnVeryHardRock) {
+TEST(SubLocalFrequency, IsFiftyFiveRadPerSecondOnVeryHardRock) {
     const Params p = presetById("I1").params;
     EXPECT_NEAR(subLocalFrequency(p), 55.0, 0.05);
     EXPECT_NEAR(subLocalFrequency(p) / (2 * std::numbers::pi), 8.75, 0.01);

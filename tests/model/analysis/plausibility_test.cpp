@@ -1,4 +1,4 @@
-// Plausibility warnings of spec 13.3 on hand-built signals.
+// Plausibility warnings on hand-built signals.
 #include <gtest/gtest.h>
 
 #include "model/analysis/plausibility.h"

@@ -1,5 +1,5 @@
-// Convergence (spec 13.1): rtol 1e-8 vs 1e-10 agree on the p-p metrics to 0.02 kN (bit, rope)
-// and 0.06 mm (displacements); the regularisation v_eps sensitivity has the spec's sign and size.
+// Convergence: rtol 1e-8 vs 1e-10 agree on the p-p metrics to 0.02 kN (bit, rope)
+// and 0.06 mm (displacements); the regularisation v_eps sensitivity has the documented sign and size.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -32,7 +32,7 @@ TEST_P(Convergence, TightTolerancesAgreeOnPeakToPeak) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, Convergence, ::testing::Values("P0", "A1", "A3", "I1"));
 
-// Spec 13.2: v_eps 1e-3 -> 4e-3 m/s lowers the active rope p-p by about 0.95 kN.
+// Regularisation sensitivity: v_eps 1e-3 -> 4e-3 m/s lowers the active rope p-p by about 0.95 kN.
 TEST(Regularisation, WiderFrictionBandLowersTheRopeSpike) {
     Params p = presetById("A1").params;
     const auto base = runPreset(p);

@@ -1,4 +1,5 @@
-// The behaviour each preset must show (model-spec 15.5, items 1-9: the paper's claims), on the
+// The behaviour each preset must show (the paper's nine claims, docs/model.md "How the model
+// is checked"), on the
 // metric window [100, 300) s with the default parameters.
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ std::vector<double> strokeReversals(const char* id) {
 }  // namespace
 
 // 1. Passive: the crown block floats, bit load varies 80-150 kN p-p, brief stick at reversals.
-TEST(Spec155, Item1PassiveFloatsAndVariesAbout100kN) {
+TEST(PresetBehaviour, PassiveFloatsAndVariesAbout100kN) {
     EXPECT_GT(m("P0", "comp_disp_pp_mm"), 100.0);
     EXPECT_LT(m("P0", "comp_disp_pp_mm"), 1000.0);
     EXPECT_GT(m("P0", "bit_pp_kN"), 80.0);
@@ -58,7 +59,7 @@ TEST(Spec155, Item1PassiveFloatsAndVariesAbout100kN) {
 
 // 2. Active: compensator, block and bit move a few mm; bit load < 10 kN p-p; its steps happen at
 // the stroke reversals.
-TEST(Spec155, Item2ActiveHoldsTheStringStill) {
+TEST(PresetBehaviour, ActiveHoldsTheStringStill) {
     EXPECT_LT(m("A1", "bit_pp_kN"), 10.0);
     for (const char* d : {"comp_disp_pp_mm", "block_disp_pp_mm", "bit_disp_pp_mm"}) {
         EXPECT_LT(m("A1", d), 10.0) << d;
@@ -84,7 +85,7 @@ TEST(Spec155, Item2ActiveHoldsTheStringStill) {
 }
 
 // 3. The wire rope varies more than the bit, and has more high-frequency content.
-TEST(Spec155, Item3RopeVariesMoreThanTheBit) {
+TEST(PresetBehaviour, RopeVariesMoreThanTheBit) {
     for (const char* id : {"A1", "A2", "A3", "A4", "A5", "A6"}) {
         EXPECT_GT(m(id, "rope_pp_kN"), m(id, "bit_pp_kN")) << id;
         EXPECT_GT(m(id, "rope_hf_rms_kN"), m(id, "bit_hf_rms_kN")) << id;
@@ -92,7 +93,7 @@ TEST(Spec155, Item3RopeVariesMoreThanTheBit) {
 }
 
 // 4. Softer formation, smaller bit-load variation; rope HF marginally up on the soft formation.
-TEST(Spec155, Item4SofterFormationSmallerVariation) {
+TEST(PresetBehaviour, SofterFormationSmallerVariation) {
     EXPECT_LT(m("A2", "bit_pp_kN"), m("A1", "bit_pp_kN"));
     EXPECT_LT(m("A1", "bit_pp_kN"), m("A3", "bit_pp_kN"));
     EXPECT_LT(m("A5", "bit_pp_kN"), m("A4", "bit_pp_kN"));
@@ -102,7 +103,7 @@ TEST(Spec155, Item4SofterFormationSmallerVariation) {
 }
 
 // 5. At 100 m the very hard formation gives a jerky bit load; rope variation similar.
-TEST(Spec155, Item5ShallowVeryHardIsJerky) {
+TEST(PresetBehaviour, ShallowVeryHardIsJerky) {
     EXPECT_GT(m("A6", "bit_hf_rms_kN"), m("A4", "bit_hf_rms_kN"));
     EXPECT_GT(m("A4", "bit_hf_rms_kN"), m("A5", "bit_hf_rms_kN"));
     const double a4 = m("A4", "rope_pp_kN"), a6 = m("A6", "rope_pp_kN");
@@ -110,7 +111,7 @@ TEST(Spec155, Item5ShallowVeryHardIsJerky) {
 }
 
 // 6. The impedance sub cuts the bit-load variation tenfold; the rope fluctuations remain.
-TEST(Spec155, Item6ImpedanceSubSmoothsTheBitNotTheRope) {
+TEST(PresetBehaviour, ImpedanceSubSmoothsTheBitNotTheRope) {
     for (auto [sub, plain] : {std::pair{"I1", "A3"}, std::pair{"I2", "A6"}}) {
         EXPECT_LE(m(sub, "bit_pp_kN"), 0.1 * m(plain, "bit_pp_kN")) << sub;
         EXPECT_NEAR(m(sub, "bit_mean_kN"), 60.0, 0.1) << sub;
@@ -120,17 +121,17 @@ TEST(Spec155, Item6ImpedanceSubSmoothsTheBitNotTheRope) {
 }
 
 // 7. Linear seal friction removes the sharp rope spikes.
-TEST(Spec155, Item7LinearSealRemovesRopeSpikes) {
+TEST(PresetBehaviour, LinearSealRemovesRopeSpikes) {
     EXPECT_LT(m("L1", "rope_hf_rms_kN"), 0.5 * m("A3", "rope_hf_rms_kN"));
 }
 
 // 8. With the literal Table A1 k_h, active compensation does nothing.
-TEST(Spec155, Item8LiteralKhIsNoBetterThanPassive) {
+TEST(PresetBehaviour, LiteralKhIsNoBetterThanPassive) {
     EXPECT_GT(m("K0", "bit_pp_kN"), 0.8 * m("P0", "bit_pp_kN"));
 }
 
 // 9. Every active preset keeps the mean bit load within 0.05 kN of W, and stays on bottom.
-TEST(Spec155, Item9ActiveMeanAtWAndOnBottom) {
+TEST(PresetBehaviour, ActiveMeanAtWAndOnBottom) {
     for (const char* id : {"A1", "A2", "A3", "A4", "A5", "A6", "I1", "I2", "L1", "J1"}) {
         EXPECT_NEAR(m(id, "bit_mean_kN"), 60.0, 0.05) << id;
         EXPECT_EQ(m(id, "off_bottom_frac"), 0.0) << id;
@@ -138,7 +139,7 @@ TEST(Spec155, Item9ActiveMeanAtWAndOnBottom) {
     }
 }
 
-// Golden metrics: every shipped preset's spec 12.3 metrics against tests/model/golden/metrics.json.
+// Golden metrics: every shipped preset's metrics against tests/model/golden/metrics.json.
 // Tolerance 2e-4 absolute (kN, mm, m) + 1e-5 relative, scaled by HEAVELAB_GOLDEN_TOL_SCALE:
 // rounding-level changes (another LU, compiler or CPU) move the metrics by ~2e-5 kN and the spec
 // puts integrator-to-integrator differences at <= 1e-4 kN, while any real model change moves

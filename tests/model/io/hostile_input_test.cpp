@@ -1,4 +1,4 @@
-// Issue 7, model side: hostile scenario text (deep nesting, duplicate keys, NUL and trailing
+// Hostile input, model side: hostile scenario text (deep nesting, duplicate keys, NUL and trailing
 // bytes, huge files and keys), message shortening, the atomic output file (regular files,
 // symlinks, FIFOs, devices, interruption registry) and metric windows that are empty or too
 // long to keep.
@@ -68,7 +68,7 @@ class TmpDir {
 
 }  // namespace
 
-// ---- defect 1: nesting depth
+// ---- nesting depth
 TEST(HostileScenario, DeepNestingIsRefusedWithoutRecursion) {
     const std::string deep =
         "{\"schema_version\": " + std::string(70000, '[') + std::string(70000, ']') + "}";
@@ -82,7 +82,7 @@ TEST(HostileScenario, DeepNestingIsRefusedWithoutRecursion) {
         << parseError(ok);
 }
 
-// ---- defect 5: duplicate keys
+// ---- duplicate keys
 TEST(HostileScenario, DuplicateKeysAreRefusedByName) {
     EXPECT_NE(parseError(R"({"schema_version": 1, "model": {"k6": 1e6}, "model": {"k6": 2e6}})")
                   .find("duplicate key \"model\""),
@@ -98,7 +98,7 @@ TEST(HostileScenario, DuplicateKeysAreRefusedByName) {
               "(accepted)");
 }
 
-// ---- defect 10: trailing bytes, size cap
+// ---- trailing bytes, size cap
 TEST(HostileScenario, TextAfterTheJsonValueIsRefused) {
     const std::string base = R"({"schema_version": 1})";
     EXPECT_EQ(parseError(base), "(accepted)");
@@ -122,7 +122,7 @@ TEST(HostileScenario, UnboundedInputIsCappedWithAClearError) {
     EXPECT_THROW(loadScenarioFile("/"), std::invalid_argument);
 }
 
-// ---- defect 6: long and control-character keys and values in messages
+// ---- long and control-character keys and values in messages
 TEST(HostileScenario, HugeKeysAndValuesAreShortenedInMessages) {
     const std::string key(1 << 20, 'k');
     const std::string e1 = parseError("{\"schema_version\": 1, \"" + key + "\": 1}");
@@ -184,7 +184,7 @@ TEST(ShortenForMessage, CutsWithAnEllipsisAndEscapesControlCharacters) {
     EXPECT_EQ(s.size(), 49u * 4u + 3u);  // 49 escapes of 4 characters + the ellipsis
 }
 
-// ---- defect 2: outputs never destroy what the path names
+// ---- outputs never destroy what the path names
 TEST(OutputFileTest, RegularFileIsReplacedAtomicallyKeepingItsMode) {
     TmpDir d;
     const auto p = d / "out.csv";
@@ -278,7 +278,7 @@ TEST(OutputFileTest, SameFileSeesThroughLinksAndSpellings) {
     EXPECT_FALSE(sameFile("-", d / "in.json"));
 }
 
-// ---- defect 4 and 9: metric windows
+// ---- metric windows
 TEST(MetricsWindowLimits, EmptyWindowGivesNullMetricsAndAWarning) {
     Params p = presetById("A1").params;
     p.set(P::t_end, 0.5);

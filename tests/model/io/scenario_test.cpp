@@ -37,7 +37,7 @@ TEST(Presets, AllSpecPresetsShipInSpecOrderWithTitles) {
     }
 }
 
-TEST(Presets, OverridesAreThoseOfSpecSection11) {
+TEST(Presets, OverridesAreThoseOfThePresetTable) {
     EXPECT_FALSE(presetById("P0").params.flag(P::active_on));
     EXPECT_EQ(presetById("A2").params[P::k6], 3.6e5);
     EXPECT_EQ(presetById("A6").params[P::D_sea], 100);

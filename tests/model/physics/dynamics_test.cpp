@@ -25,7 +25,7 @@ Params quiet(const char* id) {
 
 }  // namespace
 
-// At the balanced state with the vessel still, every derivative is zero (spec 9).
+// At the balanced state with the vessel still, every derivative is zero.
 TEST(Rhs, BalancedStateIsAnEquilibrium) {
     for (const char* id : {"P0", "A1", "A4", "I1", "I2", "K0"}) {
         const Params p = quiet(id);
@@ -170,7 +170,7 @@ TEST(Energy, NoDissipativeTermCreatesEnergy) {
 
 // Reduced case with a closed form: sub and bit on k_bs + k6 above a (near) immovable lump
 // oscillate at omega_bs = sqrt((k_bs + k6)/m_bs), paper eq. (10).
-TEST(ReducedCase, SubAndBitRingAtTheEq10Frequency) {
+TEST(ReducedCase, SubAndBitRingAtTheirLocalFrequency) {
     Params p = presetById("I1").params;
     p.set(P::heave_amp, 0.0);
     p.set(P::c6, 0.0);

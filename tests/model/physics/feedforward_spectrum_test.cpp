@@ -1,4 +1,4 @@
-// Spectrum-weighted feed-forward design (issue 9): optimality against an independent evaluation
+// Spectrum-weighted feed-forward design: optimality against an independent evaluation
 // of J through the small-signal model's rod-end response, the narrow-band limit, the ff_design key
 // in scenario files, and the J1 run with both designs.
 #include <gtest/gtest.h>
@@ -153,7 +153,7 @@ TEST(FeedForwardSpectrum, NarrowSpectrumApproachesTheSingleFrequencyDesign) {
     }
 }
 
-TEST(FeedForwardSpectrum, RegularSeaAndSingleKeepTheSpec63Numbers) {
+TEST(FeedForwardSpectrum, RegularSeaAndSingleKeepTheDesignRuleNumbers) {
     Params p;  // regular sea
     p.setFromString("ff_design", "spectrum");
     const FeedForwardGains a = designFeedForward(p);

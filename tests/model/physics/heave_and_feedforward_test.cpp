@@ -1,4 +1,5 @@
-// Heave input (spec 10, 15.3), SplitMix64 (10.2) and the feed-forward design rule (6.3, 15.2).
+// Heave input (regular and JONSWAP), SplitMix64 and the feed-forward design rule, against their
+// closed forms and reference values.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,14 +13,14 @@
 
 using namespace heavelab;
 
-TEST(SplitMix64, MatchesSpecCheckValues) {
+TEST(SplitMix64, MatchesTheReferenceCheckValues) {
     SplitMix64 g(1);
     EXPECT_DOUBLE_EQ(g.nextUniform(), 0.5665615751722809);
     EXPECT_DOUBLE_EQ(g.nextUniform(), 0.7457817572627011);
     EXPECT_DOUBLE_EQ(g.nextUniform(), 0.9710027535867962);
 }
 
-TEST(RegularHeave, MatchesSpec153InsideTheRamp) {
+TEST(RegularHeave, MatchesTheClosedFormInsideTheRamp) {
     const HeaveInput h(presetById("A1").params);
     const HeaveSample s = h.eval(15.0);
     EXPECT_NEAR(s.z, 0.0, 1e-12);
@@ -51,7 +52,7 @@ TEST(RegularHeave, DerivativesAreConsistentThroughTheRamp) {
     }
 }
 
-TEST(JonswapHeave, AmplitudesMatchSpec102) {
+TEST(JonswapHeave, AmplitudesMatchTheSpectrum) {
     Params p = presetById("J1").params;
     const auto comps = buildWaveComponents(p);
     ASSERT_EQ(comps.size(), 200u);
@@ -104,7 +105,7 @@ TEST(FeedForward, DesignRuleGivesTheSpecDefaults) {
     EXPECT_NEAR(g.ks3, 0.0606288004, 1e-9);
 }
 
-TEST(FeedForward, DesignRuleWithoutDelayMatchesSpec63) {
+TEST(FeedForward, DesignRuleWithoutDelayMatchesTheClosedForm) {
     Params p;
     p.set(P::tau_d, 0.0);
     const FeedForwardGains g = designFeedForward(p);

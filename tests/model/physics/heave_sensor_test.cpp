@@ -1,4 +1,4 @@
-// Heave-sensor faults of the feed-forward (issue 10): defaults are the old model, gain 0 and a
+// Heave-sensor faults of the feed-forward: the defaults leave the ideal sensor, gain 0 and a
 // dropout remove the feed-forward, a rate bias drives the swash plate to ks2 b / ks4.
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ double bitPp(const Collect& c, double t0) {
 
 }  // namespace
 
-TEST(HeaveSensor, HealthyValuesGiveTheOldRunBitForBit) {
+TEST(HeaveSensor, HealthyValuesGiveTheDefaultRunBitForBit) {
     const Params p = presetById("A3").params;
     Params q = p;
     q.set(P::sensor_gain, 1.0);

@@ -1,4 +1,5 @@
-// Depth-dependent quantities (spec 8.2 table) and closed-form static balancing (spec 15.1).
+// Depth-dependent quantities (their reference table) and closed-form static balancing (the
+// balance table of the presets).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,7 +13,7 @@ namespace {
 Params preset(const char* id) { return presetById(id).params; }
 }  // namespace
 
-TEST(DepthQuantities, MatchSpecTable82At1200m) {
+TEST(DepthQuantities, MatchTheReferenceTableAt1200m) {
     const DepthQuantities d = calcDepthQuantities(preset("A1"));
     EXPECT_NEAR(d.k3, 2.275e6, 1.0);
     EXPECT_NEAR(d.k4, 1.82e6, 1.0);
@@ -28,7 +29,7 @@ TEST(DepthQuantities, MatchSpecTable82At1200m) {
     EXPECT_NEAR(d.rhoMud, 1750.55, 1e-9);
 }
 
-TEST(DepthQuantities, MatchSpecTable82At100m) {
+TEST(DepthQuantities, MatchTheReferenceTableAt100m) {
     const DepthQuantities d = calcDepthQuantities(preset("A4"));
     EXPECT_NEAR(d.k3, 2.73e7, 1.0);
     EXPECT_NEAR(d.m3, 3600, 0.01);
@@ -64,7 +65,7 @@ struct BalanceRow {
 
 class BalanceTable : public ::testing::TestWithParam<BalanceRow> {};
 
-TEST_P(BalanceTable, MatchesSpec151) {
+TEST_P(BalanceTable, MatchesTheReferenceBalance) {
     const BalanceRow r = GetParam();
     const ModelConstants c = buildModelConstants(preset(r.id));
     const Balance& b = c.bal;
@@ -83,7 +84,7 @@ TEST_P(BalanceTable, MatchesSpec151) {
     EXPECT_NEAR(b.kAir * 1e-3, r.kAir, 1e-3);
 }
 
-// Spec 15.1 (I1/I2 at 3600 kN/m; A1/A4 at 1200 kN/m).
+// The reference balance (I1/I2 at 3600 kN/m; A1/A4 at 1200 kN/m).
 INSTANTIATE_TEST_SUITE_P(
     Spec, BalanceTable,
     ::testing::Values(
@@ -100,7 +101,7 @@ TEST(Balance, OtherFormationsOnlyMoveYRefByWOverK6) {
     EXPECT_NEAR(a3.bal.yRef - a1.bal.yRef, 60000.0 / 3.6e6 - 60000.0 / 1.2e6, 1e-12);
 }
 
-TEST(Balance, SubSitsAboveMidStrokeAsSpec133Says) {
+TEST(Balance, SubSitsAboveMidStroke) {
     const ModelConstants c = buildModelConstants(preset("I1"));
     EXPECT_NEAR(c.bal.x15 - c.bal.x13, 1.195, 5e-4);
 }
@@ -122,5 +123,5 @@ TEST(Balance, BhaTooLightForTheBitWeightIsRefusedWithTheNumbers) {
 TEST(Balance, LinearSealGivesTheSpecEquivalentDamping) {
     const ModelConstants c = buildModelConstants(preset("L1"));
     EXPECT_DOUBLE_EQ(c.F1, 0.0);
-    EXPECT_NEAR(c.c1, 75660.6, 0.1);  // spec 11, L1
+    EXPECT_NEAR(c.c1, 75660.6, 0.1);  // preset L1
 }

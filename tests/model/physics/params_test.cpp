@@ -38,7 +38,7 @@ TEST(ParamTable, KeysAreUniqueAndInEnumOrder) {
     EXPECT_EQ(keys.size(), kParamCount);
 }
 
-TEST(ParamTable, DefaultsAreThoseOfSpecSection7) {
+TEST(ParamTable, DefaultsAreThePaperParameters) {
     const Params p;
     EXPECT_DOUBLE_EQ(p[P::D_sea], 1200);
     EXPECT_DOUBLE_EQ(p[P::D_drill], 1500);

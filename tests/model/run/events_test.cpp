@@ -1,4 +1,4 @@
-// Timed events (issue 10): parsing and refusal, round trip, and the run: untouched before the
+// Timed events: parsing and refusal, round trip, and the run: untouched before the
 // event, the new parameters from the event on, the same rules as a live edit.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// Long runs must not drift (issue 7): A1 at the spec's tolerances (rtol 1e-8, atol 1e-9) over
-// 24 000 s keeps its mean bit load at the tight-tolerance value, and its state repeats wave after
-// wave. Before the fix the integrated vessel heave walked off (x2 error ~1.6e-8 m/s) and the
-// mean fell from 59.99 to 59.90 kN.
+// Long runs must not drift: A1 at the model's tolerances (rtol 1e-8, atol 1e-9) over 24 000 s
+// keeps its mean bit load at the tight-tolerance value, and its state repeats wave after wave.
+// An integrated vessel heave would walk off (x2 error ~1.6e-8 m/s) and take the mean from 59.99
+// to 59.90 kN; the heave is prescribed, not integrated.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,7 +51,7 @@ TEST(LongRun, A1MeanBitLoadHoldsOver24000s) {
 
     // Tight-tolerance truth (rtol 1e-10, atol 1e-11, measured with the pre-fix integration,
     // which drifts 100x less there): 59.9924 kN over [100, 6000) s, 59.9941 kN over
-    // [100, 24000) s. The issue requires 0.02 kN; the fixed integration gives 59.9924/59.9924.
+    // [100, 24000) s. The bound is 0.02 kN; the run gives 59.9924/59.9924.
     EXPECT_NEAR(sink.early_.kN(), 59.9924, 0.005);
     EXPECT_NEAR(sink.all_.kN(), 59.9941, 0.02);
     // no drift: the last 6000 s have the same mean as the first ones

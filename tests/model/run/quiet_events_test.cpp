@@ -1,4 +1,4 @@
-// Events added while running (Simulation::addEvent, issue 10: a trainee's console action): added
+// Events added while running (Simulation::addEvent: a trainee's console action): added
 // at or after nextQuietEventTime(), the run is bit for bit the run that had the event in its
 // schedule from t = 0 -- so a live session re-runs exactly from its file, and the live score
 // equals `heavelab-cli run --score` with the actions written as events.

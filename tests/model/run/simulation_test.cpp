@@ -106,7 +106,7 @@ TEST(Simulation, DepthEditRebalancesAndRestartsFromTheNewEquilibrium) {
     Collect after;
     sim.advanceTo(1.0, after);
     EXPECT_EQ(after.samples.front().t, 0.0);
-    EXPECT_NEAR(after.samples.front().x[kX13LowerPos], -0.630247, 1e-6);  // spec 15.1, A4
+    EXPECT_NEAR(after.samples.front().x[kX13LowerPos], -0.630247, 1e-6);  // static balance of A4
 }
 
 TEST(Simulation, ABadEditIsRefusedAndTheRunContinuesUnchanged) {
@@ -176,7 +176,7 @@ TEST(Simulation, SolverFailureSaysWhatAndWhen) {
 }
 
 TEST(Simulation, LiftOffAndTouchDownAreLocatedByRootFinding) {
-    // a passive, literal-damping run bounces the bit (spec 5: off bottom ~19 % of the time)
+    // a passive, literal-damping run bounces the bit (off bottom ~19 % of the time)
     Params p = presetById("P0").params;
     for (P k : {P::c1, P::c2, P::c_mud, P::c6}) p.set(k, 0.0);
     p.set(P::tau_d, 0.0);

@@ -1,4 +1,4 @@
-// Simulation snapshots (issue 10): restoring a snapshot continues exactly as the original does,
+// Simulation snapshots: restoring a snapshot continues exactly as the original does,
 // bit for bit, in the same Simulation and in a fresh one, with events still pending, contact
 // events, a sea cross-fade in progress, and before the first sample.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The integrator's speed kernels against independent references (issue 9):
+// The integrator's speed kernels against independent references:
 // * the fast serial N_Vector operations (model/serial_vector_ops) give bit for bit what
 //   SUNDIALS' stock serial N_Vector gives, for every operation CVODE uses, with its special
 //   coefficients (+-1, a == b, a == -b, 0) and with the output vector aliasing an input, for

@@ -60,7 +60,7 @@ TEST(SweepGrid, ShardsCoverTheCasesOnceInOrder) {
         EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
 }
 
-// Issue 7, defect 8: total * i overflowed 64 bits; the slices must stay exact for any i/N.
+// total * i can overflow 64 bits; the slices must stay exact for any i/N.
 TEST(SweepGrid, ShardRangeIsExactForHugeIndices) {
     const long big = 9223372036854775807L;
     EXPECT_EQ(shardRange(2, {big, big}).begin, 1u);
@@ -229,7 +229,7 @@ TEST(StudyRunner, AnExceptionFromACaseStopsTheRunAndPropagates) {
                  std::runtime_error);
 }
 
-// Issue 9: the same table for any job count (the rows are text, compared byte for byte).
+// The same table for any job count (the rows are text, compared byte for byte).
 TEST(StudySweep, TablesAreIdenticalForOneTwoAndThreeJobs) {
     Params base = presetById("A3").params;
     base.set(P::t_end, 12.0);

@@ -1,5 +1,5 @@
-// The shipped exercises (issue 10): they load (compiled in, listed with id/title/description),
-// and the score ranks the runs as the issue asks: the model answer (right reaction) above the
+// The shipped exercises: they load (compiled in, listed with id/title/description), and the
+// score ranks the runs as an instructor would: the model answer (right reaction) above the
 // unanswered exercise, the unanswered fault below the same exercise without the fault.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// The driller's instruments (issue 10) against closed forms: the display filter's step
-// response, the off-bottom zero of spec 9, the WOB indicator = W at equilibrium (with and
+// The driller's instruments against closed forms: the display filter's step response, the
+// off-bottom zero (the buoyant string weight of the static balance), the WOB indicator = W at equilibrium (with and
 // without the impedance sub), the slack-off setpoint, stroke bands and alarms.
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST(RigInstruments, DisplayFilterStepResponseIsTheFirstOrderClosedForm) {
     EXPECT_NEAR(inst.update(s1).hookLoad, 1.0 - std::exp(-1.0), 1e-15);
 }
 
-TEST(RigInstruments, ZeroOffBottomIsTheBuoyantStringWeightOfSpec9) {
+TEST(RigInstruments, ZeroOffBottomIsTheBuoyantStringWeight) {
     for (const char* id : {"A3", "A4", "I1", "I2"}) {
         SCOPED_TRACE(id);
         const Params p = presetById(id).params;
@@ -78,7 +78,7 @@ TEST(RigInstruments, ZeroOffBottomIsTheBuoyantStringWeightOfSpec9) {
         RigInstruments t2(p, c, rope);
         EXPECT_NEAR(t2.update(at(0)).hookLoadZero, zero + p[P::m2] * p[P::g], 1e-6);
     }
-    // spec 15.1, A1: T3 = 861.468 kN with W = 60 kN on bottom, so 921.468 kN hung off bottom
+    // static balance of A1: T3 = 861.468 kN with W = 60 kN on bottom, so 921.468 kN hung off bottom
     const Params a1 = presetById("A1").params;
     RigInstruments i(a1, buildModelConstants(a1));
     EXPECT_NEAR(i.update(at(0)).hookLoadZero, 921.468e3, 1.0);

@@ -1,4 +1,4 @@
-// Scoring (issue 10): each rule on constructed signals with a known answer, the 0-100 formula,
+// Scoring: each rule on constructed signals with a known answer, the 0-100 formula,
 // reactions (in time, late, never, wrong action, fault that never came), the setpoint following
 // events, and the scenario "scoring" section (round trip, errors naming the key, v1 unchanged).
 #include <gtest/gtest.h>
@@ -284,7 +284,7 @@ TEST(ScoringSection, ParsesRoundTripsAndKeepsV1Unchanged) {
     const Scenario tb = parseScenario(scenarioToJson(t));
     EXPECT_EQ(tb.events, t.events);
     EXPECT_NE(scenarioToJson(t).find("\"by\": \"trainee\""), std::string::npos);
-    // every v1 preset: no scoring, saved as v1 exactly as before
+    // every v1 preset: no scoring, saved as v1 byte for byte
     for (const Scenario& p : presets()) {
         EXPECT_FALSE(p.scoring.has_value());
         EXPECT_NE(scenarioToJson(p).find("\"schema_version\": 1"), std::string::npos);
