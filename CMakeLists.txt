@@ -66,7 +66,6 @@ if(HEAVELAB_BUILD_GUI)
 endif()
 add_subdirectory(app)
 
-heavelab_precompile_headers(heavelab_cli_core cli)
 if(HEAVELAB_BUILD_GUI)
   heavelab_precompile_headers(heavelab_session qt_core)
   heavelab_precompile_headers(heavelab_views qt_widgets)

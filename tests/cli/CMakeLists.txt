@@ -12,7 +12,6 @@ target_compile_definitions(heavelab_cli_tests PRIVATE
   HEAVELAB_EXERCISE_DIR="${PROJECT_SOURCE_DIR}/resources/exercises")
 add_dependencies(heavelab_cli_tests heavelab-cli)
 heavelab_warnings(heavelab_cli_tests)
-heavelab_precompile_headers(heavelab_cli_tests json)
 gtest_discover_tests(heavelab_cli_tests PROPERTIES LABELS cli TIMEOUT 120)
 
 # smoke: the binary runs a preset end to end (Drake-style demo-as-test)
