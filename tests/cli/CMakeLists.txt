@@ -12,7 +12,7 @@ target_compile_definitions(heavelab_cli_tests PRIVATE
   HEAVELAB_EXERCISE_DIR="${PROJECT_SOURCE_DIR}/resources/exercises")
 add_dependencies(heavelab_cli_tests heavelab-cli)
 heavelab_warnings(heavelab_cli_tests)
-gtest_discover_tests(heavelab_cli_tests PROPERTIES LABELS cli TIMEOUT 120)
+gtest_discover_tests(heavelab_cli_tests NO_PRETTY_VALUES PROPERTIES LABELS cli TIMEOUT 120)
 
 # smoke: the binary runs a preset end to end (Drake-style demo-as-test)
 add_test(NAME cli_smoke_run_A3 COMMAND heavelab-cli run --preset A3 --t-end 5 --quiet)

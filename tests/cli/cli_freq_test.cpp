@@ -2,6 +2,7 @@
 // the --f parser directly.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -154,7 +155,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadFreq{{"--input", "wind"}, "--input 'wind' is not an input; allowed: heave, seal_force"},
         BadFreq{{"--set", "heave_amp=0"}, "parameter 'heave_amp' = 0 m"},
         BadFreq{{"--set", "k6=-1"}, "parameter 'k6'"},
-        BadFreq{{"--json", "--csv", "x.csv"}, "--json excludes --csv"}));
+        BadFreq{{"--json", "--csv", "x.csv"}, "--json excludes --csv"}),
+    // each case named by its arguments: "--f 0.1,,2" -> f_0p1__2, "--set k6=-1" -> set_k6_minus1
+    [](const ::testing::TestParamInfo<BadFreq>& p) {
+        std::string name;
+        for (const std::string& arg : p.param.args) {
+            if (!name.empty()) name += '_';
+            for (std::size_t i = arg.rfind("--", 0) == 0 ? 2 : 0; i < arg.size(); ++i) {
+                const char c = arg[i];
+                if (std::isalnum(static_cast<unsigned char>(c))) name += c;
+                else if (c == '-') name += "minus";
+                else if (c == '.') name += 'p';
+                else name += '_';
+            }
+        }
+        return name;
+    });
 
 TEST(CliFreq, MissingSourceIsAnError) {
     TempDir tmp;

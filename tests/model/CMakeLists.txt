@@ -29,7 +29,8 @@ add_executable(heavelab_model_tests
 )
 target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_main)
 heavelab_warnings(heavelab_model_tests)
-gtest_discover_tests(heavelab_model_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# NO_PRETTY_VALUES: parameter cases are named by their generator, not by their bytes
+gtest_discover_tests(heavelab_model_tests NO_PRETTY_VALUES PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(heavelab_behaviour_tests behaviour/preset_behaviour_test.cpp)
 target_link_libraries(heavelab_behaviour_tests PRIVATE heavelab_model GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -35,7 +35,7 @@ TEST_P(ModalTable, MatchesTheReferenceModes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Spec, ModalTable,
+    Presets, ModalTable,
     ::testing::Values(
         ModalRow{"P0", {{0.337, 0.126}, {0.891, 0.085}, {1.497, 0.033}, {2.404, 0.074}}},
         ModalRow{"A1", {{0.601, 0.111}, {1.192, 0.042}, {1.924, 0.017}, {4.319, 0.045}}},

@@ -86,7 +86,7 @@ TEST_P(BalanceTable, MatchesTheReferenceBalance) {
 
 // The reference balance (I1/I2 at 3600 kN/m; A1/A4 at 1200 kN/m).
 INSTANTIATE_TEST_SUITE_P(
-    Spec, BalanceTable,
+    Presets, BalanceTable,
     ::testing::Values(
         BalanceRow{"A1", 4.835866, 1499.118, 1253.868, 861.468, 532.182, -0.417956, -0.796623, -1.089031, 0, -1.039031, 49.447},
         BalanceRow{"A4", 3.862169, 1197.272, 952.022, 559.622, 532.182, -0.317341, -0.337840, -0.630247, 0, -0.580247, 39.491},
