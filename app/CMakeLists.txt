@@ -28,7 +28,7 @@ add_custom_target(docs_tables
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:heavelab-cli> -DDOCS=${PROJECT_SOURCE_DIR}/docs
           -DMODE=write -P ${PROJECT_SOURCE_DIR}/cmake/docs_tables.cmake
   DEPENDS heavelab-cli VERBATIM)
-# start-up (issue 9): scripts and cluster jobs start `run` many times. A fully static CLI has
+# start-up: scripts and cluster jobs start `run` many times. A fully static CLI has
 # no dynamic loader work (symbol binding, mapping libc/libm: ~2 ms and ~60 page faults per
 # process here); it uses no NSS, dlopen or named locales, which static glibc lacks. Where the
 # static libraries are missing, libstdc++/libgcc alone are linked in. Not with the sanitizer

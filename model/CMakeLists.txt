@@ -44,7 +44,7 @@ add_library(heavelab_model STATIC
   study/study_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-# CVODE linked statically where the static libraries exist (speed, issue 9): its calls into the
+# CVODE linked statically where the static libraries exist (speed): its calls into the
 # vector and matrix operations become direct calls instead of PLT ones, and start-up loads one
 # shared library less. Falls back to the shared libraries. SUNDIALS' dense linear solver is
 # not used (cvode_integrator has its own), and Debian's static sunlinsoldense would pull in the

@@ -92,7 +92,7 @@ Json paramsJson() {
         j["section"] = groupName(s.group);
         j["kind"] = kindName(s.kind);
         if (s.derivable)
-            j["default"] = nullptr;  // computed from spec 8/9 unless set
+            j["default"] = nullptr;  // derived by the static balance unless set
         else if (s.kind == ParamKind::kChoice)
             j["default"] = defaultText(s);
         else
@@ -166,7 +166,7 @@ void printModes(const Scenario& sc, bool json) {
         return;
     }
     std::cout << "Linearised modes of " << (sc.title.empty() ? sc.id : sc.title)
-              << " (spec 14; shape = displacement, max |.| = 1)\n";
+              << " (shape = displacement, max |.| = 1)\n";
     std::vector<std::string> header{"mode", "f_n [Hz]", "zeta"};
     header.insert(header.end(), r.dofNames.begin(), r.dofNames.end());
     TextTable t(header);
@@ -214,7 +214,7 @@ Command addModesCommand(CLI::App& app) {
     };
     auto opts = std::make_shared<Opts>();
     auto* sub = app.add_subcommand(
-        "modes", "Linearised modal analysis (spec 14): f_n, zeta and mode shapes");
+        "modes", "Linearised modal analysis: f_n, zeta and mode shapes");
     addScenarioOptions(*sub, opts->source, false);
     sub->add_flag("--json", opts->json, "Machine-readable output");
     return {sub, [opts] { printModes(resolveScenario(opts->source), opts->json); }};

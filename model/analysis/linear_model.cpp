@@ -1,4 +1,4 @@
-// Small-signal linear model (issue 8); equations and linearisation choices in linear_model.h.
+// Small-signal linear model; equations and linearisation choices in linear_model.h.
 // A, B0, B1 come from calcJacobian (dynamics.cpp) so the linear model, the modal table and the
 // integrator's Newton matrix are one and the same set of partial derivatives.
 #include "model/analysis/linear_model.h"
@@ -97,7 +97,7 @@ LinearModel buildLinearModel(const Params& p, const LinearOptions& options) {
     m.amplitude = options.amplitude.value_or(p[P::heave_amp]);
     const bool df = options.friction == FrictionLinearisation::kDescribingFunction;
 
-    // Describing-function viscous equivalents (issue 8; as linear_seal does for F1, spec 3.7).
+    // Describing-function viscous equivalents (as linear_seal does for F1).
     // c.F1 is already 0 under linear_seal, whose equivalent is inside c.c1.
     double c1Df = 0.0, c3Df = 0.0;
     if (df && (c.F1 > 0.0 || c.F3 > 0.0)) {

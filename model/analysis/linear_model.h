@@ -1,11 +1,11 @@
-// Small-signal linear model of the drill string / heave compensator (issue 8), linearised about
-// the balanced equilibrium of spec 9 with the bit in contact:
+// Small-signal linear model of the drill string / heave compensator linearised about
+// the balanced equilibrium (docs/model.md, "Static balance and initial state") with the bit in contact:
 //
 //   x' = A x + B0 u + B1 u' + B2 u''      y = C x + D0 u + D1 u'
 //
-// x = the states of spec 2 that are live in this configuration, without x1, x2 (heave is the
+// x = the model's states that are live in this configuration, without x1, x2 (heave is the
 // input, not a state): x3..x6 (active_on), x7..x14, x15, x16 (sub_on), z1, z2 (tau_d > 0).
-// A, B0, B1 are the analytic Jacobian of dynamics.cpp (spec 3.2-3.6) at the equilibrium, with
+// A, B0, B1 are the analytic Jacobian of dynamics.cpp at the equilibrium, with
 //   * contact closed:                 F_c = k6 (y_ref - x_b) - c6 v_b            (3.5, D4)
 //   * air spring slope:               k_air = kappa p0 A1^2 / V0                   N/m   (14)
 //   * seal Coulomb F1, dolly F3:      viscous 4 F/(pi w_d X) on x2 - x8, x2 - x10  N s/m (3.5)
@@ -14,7 +14,7 @@
 //   * Pade delay a = tau/2, b = tau^2/12 as in 3.3; active_on, sub_on as in 3.7
 // with w_d = 2 pi/heave_T (rad/s) and X = heave_amp (m) unless LinearOptions says otherwise.
 // With FrictionLinearisation::kDropped the Coulomb terms and the pump loss are left out instead:
-// that is spec 14's linearisation, from which the modal table (15.4) is computed.
+// that is the modal analysis's linearisation (docs/model.md, "Modal analysis").
 //
 // Inputs (u):  "heave"      vessel heave x1, m; enters through x2 = u' and a_h = u'' too
 //                           (air spring, kh, c1 and dolly paths; swash row 3.2: ks2 (ks3 a_h + x2))
@@ -41,8 +41,8 @@
 namespace heavelab {
 
 enum class FrictionLinearisation {
-    kDescribingFunction,  // issue 8: Coulomb and pump loss -> describing-function viscous terms
-    kDropped,             // spec 14: Coulomb friction and the pump's quadratic loss dropped
+    kDescribingFunction,  // Coulomb and pump loss -> describing-function viscous terms
+    kDropped,             // modal analysis: Coulomb friction and the pump's quadratic loss dropped
 };
 
 struct LinearOptions {
@@ -52,8 +52,9 @@ struct LinearOptions {
     std::optional<double> amplitude;  // m
 };
 
-// Spec 14's linearisation (Coulomb friction and the pump loss dropped): what calcModes uses.
-inline LinearOptions spec14Linearisation() {
+// The modal analysis's linearisation (Coulomb friction and the pump loss dropped): what
+// calcModes uses.
+inline LinearOptions modalLinearisation() {
     LinearOptions o;
     o.friction = FrictionLinearisation::kDropped;
     return o;
@@ -90,7 +91,7 @@ struct LinearModel {
     int outputIndex(Sig signal) const;             // -1 if not an output here
     int stateIndex(int specState) const;           // row of a spec state in x, -1 if not live
     // Rows of x that belong to the mechanical chain (x7..x16), in order: the block whose
-    // eigenvalues are the modes of spec 14 (the feed-forward chain has no feedback from it).
+    // eigenvalues are the modes (the feed-forward chain has no feedback from it).
     std::vector<int> mechanicalRows() const;
 };
 

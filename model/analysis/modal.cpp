@@ -66,7 +66,7 @@ ModalResult calcModes(const LinearModel& lm) {
 ModalResult calcModes(const Params& p) {
     // Coulomb friction and quadratic losses dropped, contact closed, k_air; c1 is the
     // model's effective viscous seal damping (c1_eff with linear_seal)
-    ModalResult r = calcModes(buildLinearModel(p, spec14Linearisation()));
+    ModalResult r = calcModes(buildLinearModel(p, modalLinearisation()));
     r.omegaBs = p.flag(P::sub_on) ? subLocalFrequency(p) : 0.0;
     return r;
 }

@@ -1,4 +1,4 @@
-// Output signals of model-spec section 12.1, evaluated from a state at one output time.
+// Output signals (docs/model.md, "Output signals and metrics"), evaluated from a state at one output time.
 //   bit load F_c (3.5), wire-rope load T2 = k2(x7-x9) + c2(x8-x10), stroke s_c = x7 - x1,
 //   actuator force F_act = active_on*k_h(x1 + x5 - x7), section tensions T3 (hook load), T4,
 //   sub closure z = x15 - x13 and sub force F_sub, air force F_air and pressure p = F_air/A1.
@@ -39,7 +39,7 @@ struct Sample {
     Signals s;
 };
 
-// Bit contact event located by a CVODE root function (spec 13.2).
+// Bit contact event located by a CVODE root function.
 struct ContactEvent {
     enum class Kind { kLiftOff, kTouchDown };
     double t = 0;

@@ -1,7 +1,7 @@
 // Simulation: drives CVODE over the output grid t_k = k dt_out, locates bit lift-off and
 // touch-down with root functions and re-initialises at each, and applies parameter edits
 // between advances (edits that move the static balance restart the run at t = 0). The run's
-// mutable state is one RunState (run_state.h); a snapshot is a copy of it.
+// mutable state is one SimulationState (simulation_state.h); a snapshot is a copy of it.
 #include "model/run/simulation.h"
 
 #include <algorithm>
@@ -27,7 +27,7 @@ std::string timeText(double t) {
 }  // namespace
 
 struct Simulation::Impl : OdeSystem {
-    RunState run;
+    SimulationState run;
     CvodeIntegrator integ{kStateSize, kWitnessCount, *this};
 
     // x1, x2 are the prescribed vessel heave z_h(t), z_h'(t). Integrating them from
@@ -76,7 +76,7 @@ struct Simulation::Impl : OdeSystem {
     // A fresh run at t = 0 at the balanced equilibrium; the event schedule is kept as it is.
     void start(const Params& p, ModelConstants mc) {
         EventSchedule schedule = std::move(run.schedule);
-        run = RunState{};
+        run = SimulationState{};
         run.schedule = std::move(schedule);
         run.params = p;
         run.constants = std::move(mc);
@@ -185,7 +185,7 @@ void Simulation::reset(const Params& params) {
 
 void Simulation::setEventSchedule(EventSchedule schedule) {
     auto& m = *impl_;
-    RunState& r = m.run;
+    SimulationState& r = m.run;
     r.schedule = std::move(schedule);
     r.schedule.rewind();
     // events at or before the last emitted sample are past (an event at t = 0 before the first
@@ -205,7 +205,7 @@ void Simulation::setEventSchedule(EventSchedule schedule) {
 const EventSchedule& Simulation::eventSchedule() const { return impl_->run.schedule; }
 
 double Simulation::nextQuietEventTime() const {
-    const RunState& r = impl_->run;
+    const SimulationState& r = impl_->run;
     const double dt = r.params[P::dt_out];
     if (r.k < 0) return 0.0;  // nothing integrated yet: any time is quiet
     const double tSolver = std::max(r.t, impl_->integ.currentTime());
@@ -216,7 +216,7 @@ double Simulation::nextQuietEventTime() const {
 }
 
 void Simulation::addEvent(ScenarioEvent e) {
-    RunState& r = impl_->run;
+    SimulationState& r = impl_->run;
     const double earliest = nextQuietEventTime();
     if (!(e.t >= earliest))
         throw std::invalid_argument("event at t = " + timeText(e.t) + " is before the earliest quiet time " +
@@ -233,7 +233,7 @@ void Simulation::reset() { reset(impl_->run.params); }
 
 void Simulation::advanceTo(double tEnd, SampleSink& sink) {
     auto& m = *impl_;
-    RunState& r = m.run;
+    SimulationState& r = m.run;
     if (r.failed)
         throw SimulationError("the run stopped after a solver failure at t = " + timeText(r.t) +
                                   "; reset it before continuing",
@@ -284,7 +284,7 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
 
 EditEffect Simulation::setParams(const Params& params) {
     auto& m = *impl_;
-    RunState& r = m.run;
+    SimulationState& r = m.run;
     if (params == r.params) return EditEffect::kNone;
     ModelConstants nc = buildModelConstants(params);  // throws: run unchanged
     const bool rebalance = editRestartsRun(r.params, r.constants, params, nc) || r.failed;
@@ -313,7 +313,7 @@ bool Simulation::inContact() const { return impl_->run.contact; }
 bool Simulation::failed() const { return impl_->run.failed; }
 
 SolverStats Simulation::stats() const {
-    const RunState& r = impl_->run;
+    const SimulationState& r = impl_->run;
     const IntegratorStats is = impl_->integ.stats();
     SolverStats s;
     s.steps = is.steps;
@@ -333,7 +333,7 @@ SolverStats Simulation::stats() const {
 // well; original and restored then share a fresh solver start.
 SimulationSnapshot Simulation::snapshot() {
     auto& m = *impl_;
-    RunState& r = m.run;
+    SimulationState& r = m.run;
     if (r.failed)
         throw SimulationError("cannot snapshot a run that stopped after a solver failure at t = " +
                                   timeText(r.t),

@@ -15,7 +15,7 @@
 #include "model/physics/params.h"
 #include "model/physics/signals.h"
 #include "model/run/events.h"
-#include "model/run/run_state.h"
+#include "model/run/simulation_state.h"
 
 namespace heavelab {
 
@@ -47,9 +47,9 @@ enum class EditEffect {
     kRestarted    // static balance changed (depths, bit weight, masses, sub...): restarted at t = 0
 };
 
-// A snapshot is the run state (run_state.h), copied: Simulation::snapshot() returns a copy of
-// its RunState and restore() assigns one back, into this or any other Simulation.
-using SimulationSnapshot = RunState;
+// A snapshot is the run state (simulation_state.h), copied: Simulation::snapshot() returns a copy of
+// its SimulationState and restore() assigns one back, into this or any other Simulation.
+using SimulationSnapshot = SimulationState;
 
 class Simulation {
 public:

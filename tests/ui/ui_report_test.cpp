@@ -129,7 +129,7 @@ void UiReportTest::kpisEqualTheCliAndChartsAreVector() {
     // compare --json: lane A's metrics, then lane B's (then B - A deltas, ignored)
     const auto cmp = jsonNumbers(between(cliCompare, QStringLiteral("\"lane\": \"B\""), QStringLiteral("\"differences\"")));
 
-    const qsizetype kpis = text.indexOf(QStringLiteral("KPIs (spec 12.3)"));
+    const qsizetype kpis = text.indexOf(QStringLiteral("KPIs of each lane"));
     QVERIFY(kpis > 0);
     const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"), kpis);
     const QString laneB = between(text, QStringLiteral("Lane B (I1)"), QStringLiteral("Frequency response"), kpis);
@@ -348,7 +348,7 @@ void UiReportTest::kpisAreComputedOffTheUiThread() {
                                          {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("-q")}));
     QVERIFY(!cli.empty());
     const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"),
-                                  text.indexOf(QStringLiteral("KPIs (spec 12.3)")));
+                                  text.indexOf(QStringLiteral("KPIs of each lane")));
     for (const auto& [name, value] : cli)
         QVERIFY2(QRegularExpression(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)").arg(name, QRegularExpression::escape(value)))
                      .match(laneA).hasMatch(),

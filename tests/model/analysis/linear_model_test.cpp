@@ -157,7 +157,7 @@ TEST(LinearModel, FeedForwardPolesAreTheChainsOwn) {
 // the mechanical modes of calcModes plus the feed-forward poles, and calcModes still gives 15.4.
 TEST(LinearModel, ModalTableComesFromTheSameA) {
     const Params p = presetById("I1").params;
-    const LinearModel m = buildLinearModel(p, spec14Linearisation());
+    const LinearModel m = buildLinearModel(p, modalLinearisation());
     const ModalResult modes = calcModes(p);
     const std::vector<double> spec{0.387, 1.155, 1.923, 4.319, 8.753};
     ASSERT_EQ(modes.modes.size(), spec.size());
@@ -267,7 +267,7 @@ TEST(FrequencyResponse, LogGridAndErrors) {
     Params p = presetById("A3").params;
     p.set(P::heave_amp, 0.0);
     EXPECT_THROW(buildLinearModel(p), std::invalid_argument);
-    EXPECT_NO_THROW(buildLinearModel(p, spec14Linearisation()));
+    EXPECT_NO_THROW(buildLinearModel(p, modalLinearisation()));
     p.set(P::F1, 0.0);
     p.set(P::F3, 0.0);
     EXPECT_NO_THROW(buildLinearModel(p));

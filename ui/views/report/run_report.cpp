@@ -115,7 +115,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
         {QStringLiteral("Run shown in the charts"), QStringLiteral("0 \u2013 %1 s").arg(qstr(formatValue(shown)))},
         {QStringLiteral("KPIs"),
          QStringLiteral("each lane run again from t = 0 to t_end = %1 s as heavelab-cli run does; "
-                        "metric window [%2, %3) s (spec 12.2)")
+                        "metric window [%2, %3) s")
              .arg(qstr(formatValue(a.params[P::t_end])), qstr(formatValue(static_cast<double>(w.k0) * dt)),
                   qstr(formatValue(static_cast<double>(w.k1) * dt)))},
     };
@@ -175,7 +175,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
     }
 
     // KPIs: the CLI's numbers, computed by the ReportKpiJob
-    doc.addHeading(QStringLiteral("KPIs (spec 12.3)"), 1);
+    doc.addHeading(QStringLiteral("KPIs of each lane"), 1);
     for (int l = 0; l < lanes; ++l) {
         const Scenario& s = sc[static_cast<std::size_t>(l)];
         const QString cap = QStringLiteral("Lane %1 (%2)").arg(laneName(l), qstr(s.id));
@@ -214,7 +214,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
                        "phase in degrees; dotted: lane A's natural frequencies)"));
     for (int l = 0; l < lanes; ++l) {
         const Scenario& s = sc[static_cast<std::size_t>(l)];
-        const QString cap = QStringLiteral("Modes of lane %1 (%2), spec 14; shape = displacement, max |.| = 1")
+        const QString cap = QStringLiteral("Modes of lane %1 (%2); shape = displacement, max |.| = 1")
                                 .arg(laneName(l), qstr(s.id));
         try {
             const ModalResult r = calcModes(s.params);

@@ -1,4 +1,4 @@
-// RunState: the mutable state of one Simulation run, everything its future depends on, by
+// SimulationState: the mutable state of one Simulation run, everything its future depends on, by
 // value (the System/Context split: Simulation holds the solver and the equations, this holds
 // the run). A snapshot is a plain copy of it and restore assigns it back, so a field added here
 // is snapshotted and restored without a line of copying code.
@@ -6,7 +6,7 @@
 // CVODE's step history is deliberately not in it (it cannot be copied): Simulation::snapshot()
 // re-initialises CVODE at the snapshot time in the original run too, so the original and every
 // restored copy continue from the same fresh solver start with bit-identical state, hence
-// bit-identical samples (model/README.md). Copyable across threads (a value type like Params).
+// bit-identical samples (docs/model.md, "Snapshots"). Copyable across threads (a value type like Params).
 #pragma once
 
 #include "model/physics/heave.h"
@@ -17,7 +17,7 @@
 
 namespace heavelab {
 
-struct RunState {
+struct SimulationState {
     Params params;
     ModelConstants constants;  // resolved from params (model_setup.h)
     HeaveInput heave;          // the sea, with its cross-fade layers
