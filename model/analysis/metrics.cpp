@@ -80,6 +80,14 @@ public:
         return std::sqrt(acc) / nn;
     }
 
+    // Gives the plan and buffers back when they are larger than what is kept between runs.
+    void trim(std::size_t keptSamples) {
+        if (centred_.size() <= keptSamples) return;
+        fft_.impl().clear();
+        std::vector<double>().swap(centred_);
+        std::vector<std::complex<double>>().swap(spec_);
+    }
+
 private:
     Eigen::FFT<double> fft_;
     std::vector<double> centred_;
@@ -88,6 +96,24 @@ private:
 
 // Most samples a recorder reserves up front (address space only; see the constructor).
 constexpr std::size_t kReservedSamples = std::size_t{1} << 20;
+
+// One HF RMS workspace per thread, kept between runs up to this window: the next run on the
+// thread (a sweep's next case, a benchmark's next iteration) reuses the FFT plan and the buffers
+// instead of recomputing the twiddles and faulting fresh pages in.
+constexpr std::size_t kKeptSamples = std::size_t{1} << 18;
+HfRms& threadHfRms() {
+    thread_local HfRms hf;
+    return hf;
+}
+
+// The recorder's two columns, kept per thread between runs for the same reason.
+struct SpareColumns {
+    WindowColumns::Column bit, rope;
+};
+SpareColumns& threadSpareColumns() {
+    thread_local SpareColumns spare;
+    return spare;
+}
 
 // Samples in a window [k0, k1) (none when k1 <= k0).
 long samplesIn(const MetricWindow& w) { return std::max(0L, w.k1 - w.k0); }
@@ -106,7 +132,10 @@ MetricWindow metricWindow(const Params& p) {
 }
 
 double highFrequencyRms(const std::vector<double>& y, double dtOut, double fHf) {
-    return HfRms()(y, dtOut, fHf);
+    HfRms& hf = threadHfRms();
+    const double r = hf(y, dtOut, fHf);
+    hf.trim(kKeptSamples);
+    return r;
 }
 
 void WindowColumns::Running::add(double v) {
@@ -153,7 +182,7 @@ MetricList computeMetrics(const WindowColumns& w, double dtOut, double fHf, bool
     const Stats comp = statsOf(w.comp);
     const Stats block = statsOf(w.block);
     const double n = w.bit.empty() ? 1.0 : static_cast<double>(w.bit.size());
-    HfRms hf;
+    HfRms& hf = threadHfRms();
 
     out.emplace_back("bit_mean_kN", bit.mean * kN);
     out.emplace_back("bit_pp_kN", bit.pp * kN);
@@ -167,6 +196,7 @@ MetricList computeMetrics(const WindowColumns& w, double dtOut, double fHf, bool
     out.emplace_back("rope_pp_kN", rope.pp * kN);
     out.emplace_back("rope_std_kN", rope.std * kN);
     out.emplace_back("rope_hf_rms_kN", hf(w.rope, dtOut, fHf) * kN);
+    hf.trim(kKeptSamples);
     out.emplace_back("stroke_pp_m", stroke.pp);
     out.emplace_back("act_force_pp_kN", act.pp * kN);
     out.emplace_back("act_force_mean_kN", act.mean * kN);
@@ -215,8 +245,20 @@ MetricsRecorder::MetricsRecorder(const Params& p)
     // reserved up front (address space only: pages are touched as samples arrive), capped so
     // a long window that stops early never holds the whole
     const auto reserve = std::min(static_cast<std::size_t>(n), kReservedSamples);
+    SpareColumns& spare = threadSpareColumns();
+    cols_.bit.swap(spare.bit);
+    cols_.rope.swap(spare.rope);
     cols_.bit.reserve(reserve);
     cols_.rope.reserve(reserve);
+}
+
+MetricsRecorder::~MetricsRecorder() {
+    if (cols_.bit.capacity() > kKeptSamples || cols_.rope.capacity() > kKeptSamples) return;
+    SpareColumns& spare = threadSpareColumns();
+    cols_.bit.clear();
+    cols_.rope.clear();
+    cols_.bit.swap(spare.bit);
+    cols_.rope.swap(spare.rope);
 }
 
 std::string MetricsRecorder::emptyWindowWarning() const {

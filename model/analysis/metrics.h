@@ -68,6 +68,10 @@ public:
     // Throws std::invalid_argument naming t_win0, t_end and dt_out when the window holds more
     // than kMaxMetricSamples samples.
     explicit MetricsRecorder(const Params& p);
+    // Leaves its columns to the next recorder on this thread (when they are not too large).
+    ~MetricsRecorder() override;
+    MetricsRecorder(const MetricsRecorder&) = delete;
+    MetricsRecorder& operator=(const MetricsRecorder&) = delete;
     void onSample(const Sample& sample) override;
     // Every value NaN (JSON null) when the window is empty: no made-up numbers.
     MetricList metrics() const;
