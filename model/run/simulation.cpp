@@ -51,7 +51,7 @@ struct Simulation::Impl : OdeSystem {
         xs[kX1HeavePos] = h.z;
         xs[kX2HeaveVel] = h.zd;
         calcJacobian(run.constants, xs.data(), jac);
-        // the RHS no longer depends on the integrated x1, x2: their columns are zero
+        // the RHS does not depend on the integrated x1, x2: their columns are zero
         std::fill(jac, jac + 2 * kStateSize, 0.0);
         return 0;
     }
