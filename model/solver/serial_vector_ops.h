@@ -1,9 +1,9 @@
-// Fast serial N_Vector operations for CVODE (speed only: docs/performance.md). Debian's serial
-// vector spent ~45 % of a run in special-case dispatch and out-of-line helpers for our
-// 18-entry state; these are the same element-wise formulas as plain loops with the state's
-// length as a constant, in an AVX2 build chosen at run time where the CPU has it. Results are
-// bit for bit those of the stock serial N_Vector (same operations and special cases, same
-// order, no FMA); tests/model/solver/ checks that for every operation.
+// Fast serial N_Vector operations for CVODE (speed only: docs/performance.md). The same
+// element-wise formulas as SUNDIALS' serial vector, as plain loops with the state's length as a
+// constant, in an AVX2 build chosen at run time where the CPU has it. Against the stock serial
+// N_Vector with fused operations, an A3 run takes ~17 % less CPU time (~6 % of it from AVX2).
+// Results are bit for bit those of the stock serial N_Vector (same operations and special cases,
+// same order, no FMA); tests/model/solver/ checks that for every operation.
 #pragma once
 
 #include <sundials/sundials_nvector.h>

@@ -1,5 +1,7 @@
 #include "ui/views/window/run_tool_bar.h"
 
+#include "ui/session/run_clock.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QComboBox>
@@ -51,7 +53,7 @@ RunToolBar::RunToolBar(SimController& controller, PlotPanel& plot, QWidget* pare
     pause_->setStatusTip(tr("Pause the simulation (F6)"));
     step_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), tr("S&tep"), this);
     step_->setShortcut(Qt::Key_F7);
-    step_->setStatusTip(tr("Advance %1 s of simulated time, then pause (F7)").arg(0.1));
+    step_->setStatusTip(tr("Advance %1 s of simulated time, then pause (F7)").arg(RunClock::kStepSeconds));
     reset_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipBackward), tr("&Reset"), this);
     reset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     reset_->setStatusTip(tr("Back to t = 0 at the balanced equilibrium (Ctrl+R)"));
