@@ -38,22 +38,23 @@ struct Simulation::Impl : OdeSystem {
     // x1, x2 still integrate z_h', z_h'' but no longer feed back.
     int rhs(double tt, const double* y, double* yd) override {
         const HeaveSample h = run.heave.eval(tt);
-        StateArray xs;
-        std::copy(y, y + kStateSize, xs.begin());
-        xs[kX1HeavePos] = h.z;
-        xs[kX2HeaveVel] = h.zd;
+        const StateArray xs = withHeave(y, h);
         return calcRhs(run.constants, h, xs.data(), yd);
     }
     int jacobian(double tt, const double* y, double* jac) override {
-        const HeaveSample h = run.heave.eval(tt);
-        StateArray xs;
-        std::copy(y, y + kStateSize, xs.begin());
-        xs[kX1HeavePos] = h.z;
-        xs[kX2HeaveVel] = h.zd;
+        const StateArray xs = withHeave(y, run.heave.eval(tt));
         calcJacobian(run.constants, xs.data(), jac);
         // the RHS does not depend on the integrated x1, x2: their columns are zero
         std::fill(jac, jac + 2 * kStateSize, 0.0);
         return 0;
+    }
+    // CVODE's state with x1, x2 replaced by the analytic heave
+    static StateArray withHeave(const double* y, const HeaveSample& h) {
+        StateArray xs;
+        std::copy(y, y + kStateSize, xs.begin());
+        xs[kX1HeavePos] = h.z;
+        xs[kX2HeaveVel] = h.zd;
+        return xs;
     }
     void exactHeave(double tt, double* y) const {
         const HeaveSample h = run.heave.eval(tt);
