@@ -65,6 +65,7 @@ if(HEAVELAB_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(HEAVELAB_BUILD_GUI)
   heavelab_precompile_headers(heavelab_session qt_core)

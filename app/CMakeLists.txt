@@ -12,6 +12,7 @@ add_library(heavelab_cli_core STATIC
   cli/operability_command.cpp
   cli/progress.cpp
   cli/run_command.cpp
+  cli/shard_options.cpp
   cli/sweep_command.cpp
   cli/text_table.cpp
 )
@@ -47,7 +48,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_FLAGS MATCHES "sanitiz
 endif()
 
 if(HEAVELAB_BUILD_GUI)
-  add_executable(heavelab gui_main.cpp)
+  # the window's icon, compiled in (nothing is read from the source tree at run time)
+  qt_add_resources(_heavelab_icon ${PROJECT_SOURCE_DIR}/resources/desktop/heavelab.qrc)
+  add_executable(heavelab gui_main.cpp ${_heavelab_icon})
   target_link_libraries(heavelab PRIVATE heavelab_ui)
   # the version both programs report: the project VERSION in the top-level CMakeLists.txt
   target_compile_definitions(heavelab PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")

@@ -17,6 +17,7 @@
 #include <unistd.h>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QIcon>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QTimer>
@@ -38,6 +39,12 @@ void setAppInfo() {
     QCoreApplication::setOrganizationName(QStringLiteral("HeaveLab"));
     QCoreApplication::setApplicationName(QStringLiteral("heavelab"));
     QCoreApplication::setApplicationVersion(heavelab::ui::buildVersion());  // CMake's, as heavelab-cli
+}
+
+// the desktop entry's id (window managers match windows to it) and the icon it names
+void setDesktopIdentity() {
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.heavelab.heavelab"));
+    QGuiApplication::setWindowIcon(QIcon(QStringLiteral(":/heavelab/icon.svg")));
 }
 
 struct Cli {
@@ -161,6 +168,7 @@ int main(int argc, char** argv) {
 
     QApplication app(argc, argv);
     setAppInfo();
+    setDesktopIdentity();
     quitOnSignals(&app);
     QCommandLineParser parser;
     Cli cli;

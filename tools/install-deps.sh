@@ -3,7 +3,7 @@
 # optimised CVODE (tools/build-sundials.sh). Skips apt entirely when every package is installed.
 #   --run   what building and running the two programs needs (tools/run.sh)
 #   --test  that plus the tests, benchmarks, clang with its sanitizer and libFuzzer runtimes,
-#           and the tools the tests call (the default)
+#           and the tools the tests call: packaging checks, a Slurm cluster (the default)
 set -euo pipefail
 mode="${1:---test}"
 case "$mode" in
@@ -18,9 +18,11 @@ pkgs=(build-essential cmake ninja-build pkg-config
 lean=()
 if [ "$mode" = --test ]; then
   # pdftotext/pdfinfo/pdfimages for the report test; xvfb, xauth and parallel for the manual's
-  # display-less and sharded runs
-  pkgs+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth parallel poppler-utils)
-  lean+=(clang libclang-rt-14-dev)
+  # display-less and sharded runs; help2man (manual pages), desktop-file-utils, appstream,
+  # man-db and strace for the install and package test; munge and Slurm for the cluster test
+  pkgs+=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth parallel poppler-utils
+         help2man desktop-file-utils appstream man-db strace)
+  lean+=(clang libclang-rt-14-dev munge slurmctld slurmd slurm-client)
 fi
 missing=(); missingLean=()
 for p in "${pkgs[@]}"; do

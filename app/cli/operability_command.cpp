@@ -3,8 +3,10 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cell_table.h"
+#include "shard_options.h"
 #include "model/study/operability.h"
 #include "model/study/study_file.h"
 
@@ -19,6 +21,7 @@ struct OperabilityOptions {
     std::string criterion = "bit_pp_kN<=10";
     long jobs = 0;  // 0 = all cores
     std::string shard = "1/1";
+    std::optional<std::size_t> countShards;  // given: print the shard count for it, run nothing
     std::string outFile;
     bool quiet = false;
 };
@@ -63,6 +66,10 @@ void execute(const OperabilityOptions& o) {
         throw CliError(ExitCode::kBadInput, e.what());
     }
     const std::size_t total = st.caseCount();
+    if (o.countShards) {
+        printShardCount(total, *o.countShards);
+        return;
+    }
     const study::CaseRange block = study::shardRange(total, shard);
     // the output is opened before the runs, so an unwritable path fails at once
     std::unique_ptr<OutputFile> out = openOutput(o.outFile);
@@ -132,6 +139,7 @@ Command addOperabilityCommand(CLI::App& app) {
     sub->add_option("--shard", opts->shard,
                     "Run only block i of N contiguous blocks of the case list (default 1/1)")
         ->type_name("I/N");
+    addCountShardsOption(*sub, opts->countShards);
     sub->add_option("--out", opts->outFile, "Per-case CSV (study header, one row per case)")
         ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");

@@ -9,6 +9,7 @@
 #include "model/study/study_file.h"
 #include "model/study/sweep.h"
 #include "model/util/text_limits.h"
+#include "shard_options.h"
 
 namespace heavelab::cli {
 namespace {
@@ -18,6 +19,7 @@ struct SweepOptions {
     std::vector<std::string> params;
     unsigned jobs = 0;                 // 0 = all cores
     std::optional<std::string> shard;  // given: the output carries the study identity
+    std::optional<std::size_t> countShards;  // given: print the shard count for it, run nothing
     std::string outFile;
     bool header = false;
     bool quiet = false;
@@ -37,6 +39,10 @@ void execute(const SweepOptions& o) {
         total = sweep.caseCount();
     } catch (const std::invalid_argument& e) {
         throw CliError(ExitCode::kBadInput, e.what());
+    }
+    if (o.countShards) {
+        printShardCount(total, *o.countShards);
+        return;
     }
     const study::CaseRange range = study::shardRange(total, shard);
     const std::size_t count = range.size();
@@ -117,6 +123,7 @@ Command addSweepCommand(CLI::App& app) {
                     "case indices stay global; the file opens with the study identity lines "
                     "that `heavelab-cli merge` checks")
         ->type_name("I/N");
+    addCountShardsOption(*sub, opts->countShards);
     sub->add_flag("--header", opts->header,
                   "Accepted and ignored: every output has the column header");
     sub->add_option("--out,-o", opts->outFile,

@@ -1,6 +1,7 @@
 // Shard blocks of a case list; the arithmetic is in shard.h.
 #include "model/study/shard.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "model/util/text_limits.h"
@@ -30,6 +31,12 @@ CaseRange shardRange(std::size_t total, Shard shard) {
 
 std::string shardText(Shard shard) {
     return std::to_string(shard.index) + "/" + std::to_string(shard.count);
+}
+
+long shardCountFor(std::size_t total, std::size_t casesPerShard, const std::string& field) {
+    if (casesPerShard == 0)
+        throw std::invalid_argument(field + " 0: the cases per shard must be at least 1");
+    return static_cast<long>(std::max<std::size_t>(1, (total + casesPerShard - 1) / casesPerShard));
 }
 
 }  // namespace heavelab::study

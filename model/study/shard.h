@@ -28,5 +28,11 @@ Shard parseShard(const std::string& text, const std::string& field = "--shard");
 CaseRange shardRange(std::size_t total, Shard shard);
 // "i/N"
 std::string shardText(Shard shard);
+// The fewest shards of at most `casesPerShard` cases each that hold `total` cases:
+// N = ceil(total / casesPerShard), at least 1. Blocks of shardRange(total, {i, N}) then hold at
+// most ceil(total / N) <= casesPerShard cases. Throws std::invalid_argument naming `field` when
+// casesPerShard is 0.
+long shardCountFor(std::size_t total, std::size_t casesPerShard,
+                   const std::string& field = "--count-shards");
 
 }  // namespace heavelab::study

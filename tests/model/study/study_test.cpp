@@ -1,4 +1,5 @@
 // Unit tests of the study engine (model/study): sweep axis SPEC parsing, case order, shards.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -58,6 +59,25 @@ TEST(SweepGrid, ShardsCoverTheCasesOnceInOrder) {
     EXPECT_EQ(parseShard("2/5").count, 5);
     for (const char* bad : {"0/3", "4/3", "1/0", "-1/3", "1", "a/b", "1/2/3", "/2", "1/"})
         EXPECT_THROW(parseShard(bad), std::invalid_argument) << bad;
+}
+
+// The shard count for a cap of K cases per shard is the fewest shards whose blocks all hold at
+// most K cases: N = ceil(T / K), and N - 1 shards would leave a block over K.
+TEST(SweepGrid, ShardCountForACapIsTheFewestShardsWithinIt) {
+    for (std::size_t total : {0u, 1u, 7u, 8u, 400u, 1210u})
+        for (std::size_t cap : {1u, 2u, 3u, 7u, 100u, 5000u}) {
+            const long n = shardCountFor(total, cap);
+            EXPECT_EQ(n, std::max<long>(1, static_cast<long>((total + cap - 1) / cap)));
+            for (long i = 1; i <= n; ++i) EXPECT_LE(shardRange(total, {i, n}).size(), cap);
+            if (n > 1) {
+                std::size_t largest = 0;
+                for (long i = 1; i < n; ++i)
+                    largest = std::max(largest, shardRange(total, {i, n - 1}).size());
+                EXPECT_GT(largest, cap) << total << " cases, cap " << cap;
+            }
+        }
+    EXPECT_EQ(shardCountFor(400, 7), 58);
+    EXPECT_THROW(shardCountFor(10, 0), std::invalid_argument);
 }
 
 // total * i can overflow 64 bits; the slices must stay exact for any i/N.
