@@ -2,5 +2,4 @@
 add_test(NAME package_install_tree_man_pages_and_deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_and_package_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(package_install_tree_man_pages_and_deb PROPERTIES LABELS package TIMEOUT 300
-                     RUN_SERIAL TRUE)
+set_tests_properties(package_install_tree_man_pages_and_deb PROPERTIES LABELS package TIMEOUT 300)

@@ -31,13 +31,13 @@ echo "installed $(find "$stage" -type f | wc -l) files into a staging /usr"
 
 # the installed programs, from elsewhere, give the build tree's results
 mkdir "$work/elsewhere" && cd "$work/elsewhere"
-"$stage/usr/bin/heavelab-cli" run --preset A3 >installed.txt
-"$build/app/heavelab-cli" run --preset A3 >built.txt
+"$stage/usr/bin/heavelab-cli" run --preset A3 -q >installed.txt
+"$build/app/heavelab-cli" run --preset A3 -q >built.txt
 cmp installed.txt built.txt || fail "installed heavelab-cli run --preset A3 differs from the build tree's"
 grep -q 'bit' installed.txt || fail "no metrics from the installed heavelab-cli"
 QT_QPA_PLATFORM=offscreen "$stage/usr/bin/heavelab" --preset A3 --run-for 10 --size 1280x800 \
   --screenshot shot.png >shot.log 2>&1 || fail "installed heavelab --screenshot: $(tail -n 3 shot.log)"
-size=$(od -An -tu1 -j16 -N8 shot.png | awk '{print $3 * 65536 + $4 * 256 + $5 "x" $7 * 65536 + $8 * 256 + $9}')
+size=$(od -An -tu1 -j16 -N8 shot.png | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4 "x" $5 * 16777216 + $6 * 65536 + $7 * 256 + $8}')
 [ "$size" = 1280x800 ] || fail "screenshot is $size, not 1280x800"
 [ "$(head -c 8 shot.png | od -An -tx1 | tr -d ' ')" = 89504e470d0a1a0a ] || fail "screenshot is not a PNG"
 if command -v strace >/dev/null; then
@@ -80,8 +80,9 @@ echo "manual pages: $(echo "$subs" | wc -w) subcommands, every option of --help"
 deb=$(ls "$build"/package/heavelab_*_*.deb)
 dpkg-deb --info "$deb" >info.txt
 depends=$(sed -n 's/^ Depends: //p' info.txt)
+names=$(tr ',' '\n' <<<"$depends" | awk '{print $1}')
 for lib in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 qt6-qpa-plugins libc6 libstdc++6; do
-  grep -q -E "(^|, )$lib( |,|$)" <<<"$depends" || fail "Depends lacks $lib: $depends"
+  grep -q -x -F "$lib" <<<"$names" || fail "Depends lacks $lib: $depends"
 done
 ! grep -q -- '-dev' <<<"$depends" || fail "Depends names a -dev package: $depends"
 dpkg-deb --contents "$deb" | awk '{print $6}' | sed 's|^\./|/|; s|/$||' | sort >contents.txt
@@ -94,12 +95,12 @@ echo "package $(basename "$deb"): $(du -k "$deb" | cut -f1) kB, Depends: $depend
 if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null && ! dpkg-query -W heavelab >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$deb" >apt.log 2>&1 ||
     fail "apt-get install: $(tail -n 5 apt.log)"
-  /usr/bin/heavelab-cli run --preset A3 >system.txt || { apt-get purge -y -qq heavelab >/dev/null 2>&1; fail "installed /usr/bin/heavelab-cli"; }
+  /usr/bin/heavelab-cli run --preset A3 -q >system.txt || { apt-get purge -y -qq heavelab >/dev/null 2>&1; fail "installed /usr/bin/heavelab-cli"; }
   cmp system.txt built.txt || { apt-get purge -y -qq heavelab >/dev/null 2>&1; fail "/usr/bin/heavelab-cli differs"; }
   man -w heavelab-cli >/dev/null || { apt-get purge -y -qq heavelab >/dev/null 2>&1; fail "man heavelab-cli not found"; }
   dpkg -L heavelab | sort >listed.txt
   DEBIAN_FRONTEND=noninteractive apt-get purge -y -qq heavelab >>apt.log 2>&1 || fail "apt-get purge: $(tail -n 5 apt.log)"
-  left=$(while read -r f; do [ -f "$f" ] && echo "$f"; done <listed.txt)
+  left=$(while read -r f; do if [ -f "$f" ]; then echo "$f"; fi; done <listed.txt)
   [ -z "$left" ] || fail "files left after purge: $left"
   ! dpkg-query -W heavelab >/dev/null 2>&1 || fail "heavelab still registered after purge"
   echo "apt-get installed and purged the package cleanly"
