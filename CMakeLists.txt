@@ -28,9 +28,10 @@ if(HEAVELAB_FUZZ)
     message(FATAL_ERROR "HEAVELAB_FUZZ needs clang (libFuzzer): cmake --preset sanitize")
   endif()
   # everything instrumented for coverage and checked by ASan/UBSan; only the fuzz executables
-  # link libFuzzer's main (tests/fuzz), the tests link the sanitizer runtimes alone
+  # link libFuzzer's main (tests/fuzz), the tests link the sanitizer runtimes alone. Line tables
+  # are all the reports' stack traces need (full debug info costs a fifth more compile time).
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
