@@ -22,6 +22,8 @@ add_library(heavelab_model STATIC
   analysis/modal.cpp
   analysis/linear_model.cpp
   analysis/frequency_response.cpp
+  analysis/psd.cpp
+  analysis/peak_statistics.cpp
   io/scenario.cpp
   io/scenario_json.cpp
   io/scenario_values.cpp

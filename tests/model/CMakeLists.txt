@@ -16,6 +16,8 @@ add_executable(heavelab_model_tests
   io/scenario_test.cpp
   io/csv_writer_test.cpp
   analysis/plausibility_test.cpp
+  analysis/psd_test.cpp
+  analysis/peak_statistics_test.cpp
   physics/feedforward_spectrum_test.cpp
   io/hostile_input_test.cpp
   run/events_test.cpp
