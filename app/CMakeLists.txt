@@ -12,6 +12,7 @@ add_library(heavelab_cli_core STATIC
   cli/operability_command.cpp
   cli/progress.cpp
   cli/run_command.cpp
+  cli/spectra_output.cpp
   cli/sweep_command.cpp
   cli/text_table.cpp
 )

@@ -16,6 +16,7 @@
 #include "model/run/simulation.h"
 #include "model/util/text_limits.h"
 #include "progress.h"
+#include "spectra_output.h"
 
 namespace heavelab::cli {
 namespace {
@@ -32,6 +33,7 @@ struct RunOptions {
     std::string saveScenarioFile;
     bool score = false;      // --score: assess the run (scoring.h), JSON to stdout or --score-out
     std::string scoreFile;   // --score-out (implies --score)
+    SpectraOptions spectra;  // --psd, --psd-out, --psd-resolution, --peaks, --peaks-duration
     bool stats = false;
     bool quiet = false;
 };
@@ -39,12 +41,13 @@ struct RunOptions {
 // Feeds every sample to the CSV writer (if any) and the metrics recorder.
 class TeeSink : public SampleSink {
 public:
-    TeeSink(SampleSink* csv, SampleSink& metrics, Scorer* scorer)
-        : csv_(csv), metrics_(metrics), scorer_(scorer) {}
+    TeeSink(SampleSink* csv, SampleSink& metrics, Scorer* scorer, SpectraRecorder* spectra)
+        : csv_(csv), metrics_(metrics), scorer_(scorer), spectra_(spectra) {}
     void onSample(const Sample& s) override {
         if (csv_ != nullptr) csv_->onSample(s);
         metrics_.onSample(s);
         if (scorer_ != nullptr) scorer_->onSample(s);
+        if (spectra_ != nullptr) spectra_->onSample(s);
     }
     void onScheduledEvent(const ScenarioEvent& e, double t) override {
         if (scorer_ != nullptr) scorer_->onEvent(e, t);
@@ -57,6 +60,7 @@ private:
     SampleSink* csv_;
     SampleSink& metrics_;
     Scorer* scorer_;
+    SpectraRecorder* spectra_;
 };
 
 nlohmann::ordered_json metricsJson(const MetricList& metrics) {
@@ -89,11 +93,13 @@ void execute(const RunOptions& o) {
     const std::string scorePath = score ? (o.scoreFile.empty() ? "-" : o.scoreFile) : "";
     const std::string metricsPath =
         !o.metricsFile.empty() ? o.metricsFile : (scorePath == "-" ? "" : "-");
-    checkDistinctPaths({{"--scenario", o.source.scenarioFile, false},
-                        {"--csv", o.csvFile, true},
-                        {"--metrics", metricsPath, true},
-                        {"--score-out", scorePath, true},
-                        {"--save-scenario", o.saveScenarioFile, true}});
+    std::vector<NamedPath> paths{{"--scenario", o.source.scenarioFile, false},
+                                 {"--csv", o.csvFile, true},
+                                 {"--metrics", metricsPath, true},
+                                 {"--score-out", scorePath, true},
+                                 {"--save-scenario", o.saveScenarioFile, true}};
+    for (NamedPath& n : spectraPaths(o.spectra)) paths.push_back(std::move(n));
+    checkDistinctPaths(paths);
     Scenario sc = resolveScenario(o.source);
     const Params& p = sc.params;
 
@@ -125,7 +131,8 @@ void execute(const RunOptions& o) {
     if (csvFile) csv = std::make_unique<CsvSink>(csvFile->stream());
     std::unique_ptr<OutputFile> metricsFile = openOutput(metricsPath);
     std::unique_ptr<OutputFile> scoreFile = openOutput(scorePath);
-    TeeSink sink(csv.get(), *recorder, scorer.get());
+    SpectraRecorder spectra(o.spectra, p);
+    TeeSink sink(csv.get(), *recorder, scorer.get(), spectra.active() ? &spectra : nullptr);
 
     const double tEnd = p[P::t_end];
     const double dtOut = p[P::dt_out];
@@ -150,6 +157,7 @@ void execute(const RunOptions& o) {
     if (o.stats) printStats(sim->stats(), wall, tEnd);
 
     if (csvFile) commitOutput(*csvFile);
+    spectra.finish(o.quiet);
     // NaN metrics (empty window) are written as null
     if (metricsFile) {
         metricsFile->stream() << metricsJson(recorder->metrics()).dump(2) << "\n";
@@ -183,10 +191,12 @@ Command addRunCommand(CLI::App& app) {
     sub->add_option("--score-out", opts->scoreFile,
                     "Write the score JSON here (implies --score; - = stdout)")
         ->type_name("FILE");
+    addSpectraOptions(*sub, opts->spectra);
     sub->add_flag("--stats", opts->stats, "Print solver statistics and wall time on stderr");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
     sub->footer("Example: heavelab-cli run --preset A1 --set k6=2e6 --t-end 120 --csv a1.csv --stats\n"
-                "Exercise: heavelab-cli run --scenario resources/exercises/EX1.json --score");
+                "Exercise: heavelab-cli run --scenario resources/exercises/EX1.json --score\n"
+                "Spectrum: heavelab-cli run --preset J1 --psd bit_load --psd-out bit_psd.csv --peaks peaks.json");
     return {sub, [opts] { execute(*opts); }};
 }
 

@@ -21,7 +21,9 @@ PeakStatistics peakStatistics(std::span<const double> y, double dt) {
     for (double v : y) ss += (v - s.mean) * (v - s.mean);
     s.std = std::sqrt(ss / n);
     s.duration = n * dt;
-    s.observedMax = *std::max_element(y.begin(), y.end());
+    const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+    s.observedMin = *lo;
+    s.observedMax = *hi;
 
     // a crest is the largest excursion between two up-crossings; the part before the first
     // up-crossing and after the last is an incomplete cycle and has none
@@ -50,11 +52,18 @@ double rayleighExceedance(double x, double sigma) {
     return std::exp(-x * x / (2.0 * sigma * sigma));
 }
 
-double mostProbableMaximum(const PeakStatistics& s, double duration) {
+namespace {
+// sigma sqrt(2 ln N), N = duration / T_z; NaN below one crest
+double extremeExcursion(const PeakStatistics& s, double duration) {
     const double count = duration / s.upcrossingPeriod;
     if (!(count >= 1.0)) return std::numeric_limits<double>::quiet_NaN();
-    return s.mean + s.std * std::sqrt(2.0 * std::log(count));
+    return s.std * std::sqrt(2.0 * std::log(count));
 }
+}  // namespace
+
+double mostProbableMaximum(const PeakStatistics& s, double duration) { return s.mean + extremeExcursion(s, duration); }
+
+double mostProbableMinimum(const PeakStatistics& s, double duration) { return s.mean - extremeExcursion(s, duration); }
 
 std::vector<ExceedancePoint> exceedanceCurve(const PeakStatistics& s) {
     std::vector<ExceedancePoint> out;

@@ -6,7 +6,7 @@
 //   mean up-crossing period of the record (its length / its up-crossings), and the mode of the
 //   largest of N independent Rayleigh crests is
 //   MPM = mean + sigma sqrt(2 ln N).
-// Troughs are the crests of the negated record: the most probable minimum is mean - sigma sqrt(2 ln N).
+// A Gaussian record is symmetric about its mean: the most probable minimum is mean - sigma sqrt(2 ln N).
 // Units are the record's. The assumption fails for a broad-band or clipped record (docs/model.md,
 // section "Peak statistics").
 #pragma once
@@ -23,6 +23,7 @@ struct PeakStatistics {
     double upcrossingPeriod = 0;  // T_z, s; NaN without an up-crossing
     double duration = 0;          // record length n dt, s
     double observedMax = 0;       // largest sample
+    double observedMin = 0;       // smallest sample
     std::vector<double> crests;   // amplitudes above the mean, largest first
 };
 
@@ -34,6 +35,8 @@ double rayleighExceedance(double x, double sigma);
 
 // mean + sigma sqrt(2 ln N), N = duration / T_z; NaN when N < 1 or T_z is unknown.
 double mostProbableMaximum(const PeakStatistics& s, double duration);
+// mean - sigma sqrt(2 ln N), likewise.
+double mostProbableMinimum(const PeakStatistics& s, double duration);
 
 // One point of the exceedance curve: the i-th largest crest amplitude (i = 1 ..) with its
 // empirical exceedance probability i / (n + 1) and the Rayleigh one.

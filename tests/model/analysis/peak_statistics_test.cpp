@@ -30,6 +30,8 @@ TEST(PeakStatistics, SineHasOneCrestPerPeriodAtItsAmplitude) {
     ASSERT_EQ(s.crests.size(), 99u);               // complete cycles only
     for (double a : s.crests) EXPECT_NEAR(a, 2.0, 1e-5);
     EXPECT_NEAR(s.observedMax, 7.0, 1e-5);
+    EXPECT_NEAR(s.observedMin, 3.0, 1e-5);
+    EXPECT_NEAR(mostProbableMinimum(s, 10800.0), 5.0 - std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
     EXPECT_NEAR(mostProbableMaximum(s, 10800.0), 5.0 + std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
     EXPECT_TRUE(std::isnan(mostProbableMaximum(s, 5.0)));  // fewer than one crest
 }
