@@ -46,7 +46,7 @@ nlohmann::ordered_json peaksJson(const std::vector<double>& y, double dt, double
 void addSpectraOptions(CLI::App& sub, SpectraOptions& o) {
     auto* psd = sub.add_option("--psd", o.psdSignal,
                                "Welch PSD (Hann window, 50 % overlap) of this output signal over the "
-                               "metric window (keys: heavelab-cli signals); needs --psd-out")
+                               "metric window (keys: heavelab-cli signals)")
                     ->type_name("SIGNAL");
     auto* out = sub.add_option("--psd-out", o.psdFile,
                                "Write the PSD as CSV f_Hz,psd_<unit>2_per_Hz (SI unit; - = stdout)")

@@ -34,6 +34,7 @@
 
 #include "model/analysis/frequency_response.h"
 #include "model/analysis/metrics.h"
+#include "model/analysis/peak_statistics.h"
 #include "model/io/scenario.h"
 #include "model/run/simulation.h"
 #include "ui/session/messages.h"
@@ -41,6 +42,7 @@
 #include "ui/session/run_store.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
+#include "ui/views/spectrum_panel.h"
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/kpi_panel.h"
@@ -107,6 +109,7 @@ private slots:
     void everySignalCanBePlottedAndTheLayoutIsSaved();
     void hugeErrorTextIsShortened();
     void bodeViewShowsTheLinearModelAndFollowsEdits();
+    void spectrumViewShowsTheWelchPsdOfTheMetricWindow();
     void exportsWriteThroughSymlinksNeverReplaceThem();
 };
 
@@ -373,6 +376,51 @@ void UiLayoutTest::bodeViewShowsTheLinearModelAndFollowsEdits() {
         QTest::qWait(100);
         bode->grab().save(QStringLiteral("/tmp/bode.png"));
     }
+}
+
+// The spectrum view: A1's heave over its metric window (100 - 200 s, past the ramp) is the
+// regular wave, so its Welch PSD peaks at 1/heave_T with area heave_amp^2 / 2 in m^2; the peak
+// statistics are those of the same record.
+void UiLayoutTest::spectrumViewShowsTheWelchPsdOfTheMetricWindow() {
+    auto w = makeWindow(QSize(1280, 800));
+    QVERIFY(loadAndWait(*w, "A1"));
+    QVERIFY(runTo(*w, 200.0));
+    SpectrumPanel* sp = w->spectrumPanel();
+    QSignalSpy spy(sp, &SpectrumPanel::computed);
+    sp->signalBox()->setCurrentIndex(static_cast<int>(Sig::heave));
+    w->centralTabs()->setCurrentWidget(sp);
+    QVERIFY(waitUntil([&] { return !spy.isEmpty() && !sp->busy(); }));
+    // 20 000 samples: 4096-sample segments, resolution 200 / 4096 Hz
+    QVERIFY2(sp->info().contains(QStringLiteral("t = 100.0 \u2013 200.0 s")), qPrintable(sp->info()));
+    QVERIFY2(sp->info().contains(QStringLiteral("Hann window, 50 % overlap, 4096-sample segments (20.48 s), 8 averaged, "
+                                                "resolution 0.04883 Hz")),
+             qPrintable(sp->info()));
+    QCOMPARE(sp->chart()->axisTitle(0), QStringLiteral("PSD [m\u00b2/Hz]"));
+    const QList<QPointF> pts = sp->chart()->curvePoints(0);
+    QVERIFY(!pts.isEmpty());
+    const double df = 200.0 / 4096.0;
+    QCOMPARE(pts.front().x(), df);
+    double area = 0, fPeak = 0, peak = 0;
+    for (const QPointF& p : pts) {
+        if (p.x() < 0.3) area += p.y() * df;
+        if (p.y() > peak) {
+            peak = p.y();
+            fPeak = p.x();
+        }
+    }
+    const Params& a1 = presetById("A1").params;
+    QVERIFY(std::abs(fPeak - 1.0 / a1[P::heave_T]) <= df);
+    QVERIFY2(std::abs(area - a1[P::heave_amp] * a1[P::heave_amp] / 2) < 0.02 * 0.18, qPrintable(QString::number(area)));
+    // the bit load's statistics from the same float record
+    const RunStore& store = w->controller().runStore();
+    std::vector<double> bit;
+    for (long k = store.lowerBound(100.0); k < store.rows(); ++k) bit.push_back(store.value(k, Sig::bit_load));
+    const PeakStatistics st = peakStatistics(bit, kDt);
+    const QString want = QStringLiteral("\u03c3 %1 kN, T_z %2 s, largest %3 kN, most probable maximum in 3 h %4 kN")
+                             .arg(QString::number(st.std * 1e-3, 'f', 2), QString::number(st.upcrossingPeriod, 'g', 4),
+                                  QString::number(st.observedMax * 1e-3, 'f', 2),
+                                  QString::number(mostProbableMaximum(st, 10800.0) * 1e-3, 'f', 2));
+    QVERIFY2(sp->peaks().contains(want), qPrintable(sp->peaks() + QStringLiteral(" / ") + want));
 }
 
 // Issue 7 for the GUI: an export to a symlink writes its target and keeps the link (the one

@@ -19,6 +19,7 @@
 #include "ui/session/scenario_session.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
+#include "ui/views/spectrum_panel.h"
 #include "ui/views/event_log_panel.h"
 #include "ui/views/kpi_panel.h"
 #include "ui/views/parameter_panel.h"
@@ -69,12 +70,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent) : QMainWindow(pa
     plot_ = new PlotPanel(this);
     plot_->setStore(&controller_->runStore());
     bode_ = new BodePanel(this);
+    spectrum_ = new SpectrumPanel(this);
+    spectrum_->setStores({&controller_->runStore()});
+    spectrum_->setParams(0, first.params());
     tabs_ = new QTabWidget(this);
     tabs_->setObjectName(QStringLiteral("centralTabs"));
     tabs_->setDocumentMode(true);
     tabs_->addTab(plot_, tr("Time series"));
+    tabs_->addTab(spectrum_, tr("Spectrum"));
+    tabs_->setTabToolTip(tabs_->indexOf(spectrum_), tr("Welch power spectral density of a recorded signal per lane, "
+                                                       "with the peak statistics of bit load and rope load"));
     tabs_->addTab(bode_, tr("Frequency response"));
-    tabs_->setTabToolTip(1, tr("Small-signal response from heave or seal force to bit load, rope load "
+    tabs_->setTabToolTip(tabs_->indexOf(bode_), tr("Small-signal response from heave or seal force to bit load, rope load "
                                "and stroke; follows every edit"));
     setCentralWidget(tabs_);
     addStudyTabs(*this);  // Sweep, Operability (ui/views/study)
@@ -252,6 +259,7 @@ void MainWindow::onStatus(const RunStatus& st) {
 void MainWindow::onParamsApplied(const ParamsReport& r) {
     if (r.lane == params_->lane()) params_->setParams(r.params);
     if (r.lane >= 0) bode_->setParams(r.lane, r.params);  // the frequency response follows every edit
+    if (r.lane >= 0) spectrum_->setParams(r.lane, r.params);
     updateTitle();
     plot_->drawPromptly();  // the edit's effect is on screen within ~100 ms
     if (!r.message.isEmpty()) showInfo(r.message);
@@ -291,6 +299,8 @@ void MainWindow::showLanes(int n) {
     std::vector<const RunStore*> stores;
     for (int l = 0; l < n; ++l) stores.push_back(&controller_->runStore(l));
     plot_->setStores(stores);
+    for (int l = 0; l < n; ++l) spectrum_->setParams(l, controller_->params(l));
+    spectrum_->setStores(stores);
     instructor_->eventLog()->setStores(stores);
     params_->setLaneCount(n);
     kpi_->setLanes(session_->laneTitles());

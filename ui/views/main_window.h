@@ -30,6 +30,7 @@ class QTabWidget;
 namespace heavelab::ui {
 
 class BodePanel;
+class SpectrumPanel;
 class ConsolePanel;
 class EventLogPanel;
 class FileMenu;
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
     ParameterPanel* parameterPanel() const { return params_; }
     KpiPanel* kpiPanel() const { return kpi_; }
     BodePanel* bodePanel() const { return bode_; }
+    SpectrumPanel* spectrumPanel() const { return spectrum_; }
     QTabWidget* centralTabs() const { return tabs_; }
     RunToolBar* runToolBar() const { return toolBar_; }
     FileMenu* fileMenu() const { return fileMenu_; }
@@ -178,6 +180,7 @@ class MainWindow : public QMainWindow {
     std::unique_ptr<ScenarioSession> session_;
     PlotPanel* plot_ = nullptr;
     BodePanel* bode_ = nullptr;
+    SpectrumPanel* spectrum_ = nullptr;
     QTabWidget* tabs_ = nullptr;
     ParameterPanel* params_ = nullptr;
     KpiPanel* kpi_ = nullptr;

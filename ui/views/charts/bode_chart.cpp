@@ -46,6 +46,8 @@ struct BodeChart::Impl {
     View* view = nullptr;
     QLogValueAxis* x = nullptr;
     std::array<QValueAxis*, 2> y{};
+    QLogValueAxis* yLog = nullptr;  // replaces y[0] once setLogYAxis() is called
+    std::vector<int> curveAxis;
     QLineSeries* anchor = nullptr;
     std::vector<QLineSeries*> curves;
     std::vector<std::pair<double, QString>> markers;
@@ -166,6 +168,7 @@ void BodeChart::setCurves(const std::vector<Curve>& curves) {
         delete s;
     }
     d_->curves.clear();
+    d_->curveAxis.clear();
     for (const Curve& c : curves) {
         auto* s = new QLineSeries;
         s->setName(c.name);
@@ -175,8 +178,12 @@ void BodeChart::setCurves(const std::vector<Curve>& curves) {
         s->setPen(pen);
         d_->chart->addSeries(s);
         s->attachAxis(d_->x);
-        s->attachAxis(d_->y[c.axis == 1 ? 1 : 0]);
+        if (c.axis != 1 && d_->yLog != nullptr)
+            s->attachAxis(d_->yLog);
+        else
+            s->attachAxis(d_->y[c.axis == 1 ? 1 : 0]);
         d_->curves.push_back(s);
+        d_->curveAxis.push_back(c.axis == 1 ? 1 : 0);
     }
     d_->chart->legend()->markers(d_->anchor).value(0)->setVisible(false);
 }
@@ -212,8 +219,34 @@ void BodeChart::setYAxis(int axis, double lo, double hi, const QString& title, d
     d_->place();
 }
 
+void BodeChart::setLogYAxis(double lo, double hi, const QString& title) {
+    if (d_->yLog == nullptr) {
+        auto* y = new QLogValueAxis;
+        y->setBase(10);
+        y->setLabelFormat(QStringLiteral("%g"));
+        y->setMinorTickCount(8);
+        y->setTruncateLabels(false);
+        y->setTitleFont(d_->y[0]->titleFont());
+        y->setLabelsFont(d_->y[0]->labelsFont());
+        d_->chart->addAxis(y, Qt::AlignLeft);
+        for (std::size_t i = 0; i < d_->curves.size(); ++i)
+            if (d_->curveAxis[i] == 0) {
+                d_->curves[i]->detachAxis(d_->y[0]);
+                d_->curves[i]->attachAxis(y);
+            }
+        d_->y[0]->setVisible(false);
+        d_->yLog = y;
+    }
+    if (!(lo > 0)) lo = 1e-12;
+    if (!(hi > lo)) hi = lo * 10;
+    d_->yLog->setTitleText(title);
+    d_->yLog->setRange(std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi))));
+    d_->place();
+}
+
 QString BodeChart::axisTitle(int axis) const {
     if (axis == 2) return d_->x->titleText();
+    if (axis == 0 && d_->yLog != nullptr) return d_->yLog->titleText();
     const QValueAxis* y = d_->y[axis == 1 ? 1 : 0];
     return y->isVisible() ? y->titleText() : QString();
 }

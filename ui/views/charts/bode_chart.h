@@ -1,5 +1,6 @@
 // BodeChart: one chart of a Bode plot — curves against log frequency (Qt Charts, confined to
-// ui/views/charts/ with ChartWidget). Left and optional right y axis (linear: dB or degrees),
+// ui/views/charts/ with ChartWidget). Left and optional right y axis (linear: dB or degrees; or
+// the left one logarithmic: a power spectral density),
 // labelled vertical markers (natural frequencies) and a shaded frequency band (the waves).
 // Thread: UI thread only.
 #pragma once
@@ -36,6 +37,8 @@ public:
     // axis 0 left, 1 right: range and title (empty title hides the axis)
     // fixedStep > 0: ticks at multiples of it (phase: 90 degrees); else a 1/2/2.5/5 step
     void setYAxis(int axis, double lo, double hi, const QString& title, double fixedStep = 0);
+    // The left axis logarithmic (base 10, whole decades around [lo, hi], lo > 0) from now on.
+    void setLogYAxis(double lo, double hi, const QString& title);
     QString axisTitle(int axis) const;  // 2 = frequency
     void setMarkers(const std::vector<std::pair<double, QString>>& markers);  // vertical lines
     void setBand(double f0, double f1, const QString& label);                // f1 <= f0: none
