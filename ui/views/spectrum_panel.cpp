@@ -209,8 +209,10 @@ void SpectrumPanel::apply(const std::shared_ptr<Result>& r) {
                            .arg(kMinSamples));
     } else {
         const QString desc = QString::fromStdString(describePsd(*r->psd.front()));
+        QString label = t.label;
+        label[0] = label[0].toUpper();
         info_->setText(tr("%1, t = %2 \u2013 %3 s%4: %5.")
-                           .arg(t.label, QString::number(a.t0, 'f', 1), QString::number(a.t1, 'f', 1),
+                           .arg(label, QString::number(a.t0, 'f', 1), QString::number(a.t1, 'f', 1),
                                 r->lanes.size() > 1 ? tr(" of lane A") : QString(), desc));
     }
     const DisplayScale fs = displayScale(Quantity::kForce, false);
