@@ -12,7 +12,8 @@ namespace heavelab {
 
 PeakStatistics peakStatistics(std::span<const double> y, double dt) {
     if (y.size() < 2 || !(dt > 0))
-        throw std::invalid_argument("peak statistics need at least two samples and a positive sample interval");
+        throw std::invalid_argument(
+            "peak statistics need at least two samples and a positive sample interval");
     PeakStatistics s;
     const double n = static_cast<double>(y.size());
     for (double v : y) s.mean += v;
@@ -61,9 +62,13 @@ double extremeExcursion(const PeakStatistics& s, double duration) {
 }
 }  // namespace
 
-double mostProbableMaximum(const PeakStatistics& s, double duration) { return s.mean + extremeExcursion(s, duration); }
+double mostProbableMaximum(const PeakStatistics& s, double duration) {
+    return s.mean + extremeExcursion(s, duration);
+}
 
-double mostProbableMinimum(const PeakStatistics& s, double duration) { return s.mean - extremeExcursion(s, duration); }
+double mostProbableMinimum(const PeakStatistics& s, double duration) {
+    return s.mean - extremeExcursion(s, duration);
+}
 
 std::vector<ExceedancePoint> exceedanceCurve(const PeakStatistics& s) {
     std::vector<ExceedancePoint> out;

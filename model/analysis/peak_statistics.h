@@ -6,9 +6,10 @@
 //   mean up-crossing period of the record (its length / its up-crossings), and the mode of the
 //   largest of N independent Rayleigh crests is
 //   MPM = mean + sigma sqrt(2 ln N).
-// A Gaussian record is symmetric about its mean: the most probable minimum is mean - sigma sqrt(2 ln N).
-// Units are the record's. The assumption fails for a broad-band or clipped record (docs/model.md,
-// section "Peak statistics").
+// A Gaussian record is symmetric about its mean: the most probable minimum is
+//   mean - sigma sqrt(2 ln N).
+// Units are the record's. The assumption fails for a non-Gaussian, broad-band or clipped record
+// (docs/model.md, section "Spectra and peak statistics").
 #pragma once
 
 #include <cstddef>

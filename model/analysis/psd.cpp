@@ -40,15 +40,18 @@ std::size_t segmentLengthForResolution(double df, double dt) {
 Psd welchPsd(std::span<const double> y, double dt, const PsdSettings& settings) {
     if (!(dt > 0)) throw std::invalid_argument("PSD sample interval must be positive");
     const std::size_t n = y.size();
-    const std::size_t l = settings.segmentLength != 0 ? settings.segmentLength : defaultSegmentLength(n);
+    const std::size_t l =
+        settings.segmentLength != 0 ? settings.segmentLength : defaultSegmentLength(n);
     if (l < kMinSegment || l > n)
-        throw std::invalid_argument("PSD segment of " + std::to_string(l) + " samples does not fit the record of " +
-                                    std::to_string(n) + " samples (allowed " + std::to_string(kMinSegment) +
+        throw std::invalid_argument("PSD segment of " + std::to_string(l) +
+                                    " samples does not fit the record of " + std::to_string(n) +
+                                    " samples (allowed " + std::to_string(kMinSegment) +
                                     " .. record length)");
     std::vector<double> w(l);
     double w2 = 0;
     for (std::size_t i = 0; i < l; ++i) {
-        w[i] = 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(l)));
+        w[i] = 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * static_cast<double>(i) /
+                                     static_cast<double>(l)));
         w2 += w[i] * w[i];
     }
     Psd out;
@@ -83,15 +86,17 @@ Psd welchPsd(std::span<const double> y, double dt, const PsdSettings& settings) 
 }
 
 std::string describePsd(const Psd& psd) {
-    return "Welch PSD: Hann window, 50 % overlap, " + std::to_string(psd.segmentLength) + "-sample segments (" +
-           formatG(static_cast<double>(psd.segmentLength) * psd.dt) + " s), " + std::to_string(psd.segments) +
-           " averaged, resolution " + formatG(psd.resolution) + " Hz";
+    return "Welch PSD: Hann window, 50 % overlap, " + std::to_string(psd.segmentLength) +
+           "-sample segments (" + formatG(static_cast<double>(psd.segmentLength) * psd.dt) +
+           " s), " + std::to_string(psd.segments) + " averaged, resolution " +
+           formatG(psd.resolution) + " Hz";
 }
 
 std::string psdUnitToken(std::string_view siUnit) {
     const auto slash = siUnit.find('/');
     if (slash == std::string_view::npos) return std::string(siUnit) + "2";
-    return std::string(siUnit.substr(0, slash)) + "2_per_" + std::string(siUnit.substr(slash + 1)) + "2";
+    return std::string(siUnit.substr(0, slash)) + "2_per_" + std::string(siUnit.substr(slash + 1)) +
+           "2";
 }
 
 }  // namespace heavelab

@@ -24,9 +24,9 @@ struct Psd {
     std::vector<double> f;        // Hz, k / (L dt), k = 0 .. L/2
     std::vector<double> density;  // unit^2/Hz, one-sided
     std::size_t segmentLength = 0;
-    std::size_t segments = 0;     // segments averaged
-    double resolution = 0;        // df = 1 / (L dt), Hz
-    double dt = 0;                // sample interval, s
+    std::size_t segments = 0;  // segments averaged
+    double resolution = 0;     // df = 1 / (L dt), Hz
+    double dt = 0;             // sample interval, s
 };
 
 // The largest power of two not above n / 4 (so about seven segments at 50 % overlap), at least 8;

@@ -24,10 +24,10 @@
 namespace heavelab::ui {
 namespace {
 
-constexpr std::size_t kMinSamples = 64;       // fewer in the metric window: the whole record
-constexpr double kMpmDuration = 10800.0;      // s: the sea state's three hours
-constexpr double kFreqMaxHz = 20.0;           // the right edge, as the frequency response
-constexpr double kDecadesShown = 8.0;         // the density's range below its peak
+constexpr std::size_t kMinSamples = 64;   // fewer in the metric window: the whole record
+constexpr double kMpmDuration = 10800.0;  // s: the sea state's three hours
+constexpr double kFreqMaxHz = 20.0;       // the right edge, as the frequency response
+constexpr double kDecadesShown = 8.0;     // the density's range below its peak
 constexpr Sig kPeakSignals[] = {Sig::bit_load, Sig::rope_load};
 
 // One lane's copied record of the signal shown and of the two loads.
@@ -43,7 +43,9 @@ std::vector<double> column(const RunStore& s, Sig sig, long k0, long k1) {
     return y;
 }
 
-QString g4(double v) { return QString::number(v, 'g', 4); }
+QString g4(double v) {
+    return QString::number(v, 'g', 4);
+}
 
 }  // namespace
 
@@ -105,7 +107,8 @@ SpectrumPanel::~SpectrumPanel() {
 }
 
 void SpectrumPanel::setStores(const std::vector<const RunStore*>& stores) {
-    stores_.assign(stores.begin(), stores.begin() + static_cast<long>(std::min<std::size_t>(stores.size(), 3)));
+    stores_.assign(stores.begin(),
+                   stores.begin() + static_cast<long>(std::min<std::size_t>(stores.size(), 3)));
     shownRows_.fill(-1);
     rebuildCurves();
     if (isVisible()) refresh();
@@ -115,8 +118,12 @@ void SpectrumPanel::setParams(int lane, const Params& p) {
     if (lane >= 0 && lane < 3) params_[static_cast<std::size_t>(lane)] = p;
 }
 
-QString SpectrumPanel::info() const { return info_->text(); }
-QString SpectrumPanel::peaks() const { return peaks_->text(); }
+QString SpectrumPanel::info() const {
+    return info_->text();
+}
+QString SpectrumPanel::peaks() const {
+    return peaks_->text();
+}
 
 void SpectrumPanel::showEvent(QShowEvent* e) {
     QWidget::showEvent(e);
@@ -130,8 +137,9 @@ void SpectrumPanel::rebuildCurves() {
     std::vector<BodeChart::Curve> curves;
     const int lanes = std::max<int>(1, static_cast<int>(stores_.size()));
     for (int l = 0; l < lanes; ++l)
-        curves.push_back({lanes > 1 ? QStringLiteral("%1 \u00b7 %2").arg(name, QChar(u'A' + l)) : name, t.color, 0,
-                          kLaneStyle[l]});
+        curves.push_back(
+            {lanes > 1 ? QStringLiteral("%1 \u00b7 %2").arg(name, QChar(u'A' + l)) : name, t.color,
+             0, kLaneStyle[l]});
     chart_->setCurves(curves);
 }
 
@@ -171,7 +179,8 @@ void SpectrumPanel::refresh() {
             r->peaks.push_back(pk);
         }
         // the destructor waits for this thread, so the panel outlives the post
-        QMetaObject::invokeMethod(this, [this, r] { apply(r); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, r] { apply(r); }, Qt::QueuedConnection);
     });
 }
 
@@ -223,20 +232,28 @@ void SpectrumPanel::apply(const std::shared_ptr<Result>& r) {
             const auto& s = r->peaks[l][i];
             if (!s) continue;
             const double mpm = mostProbableMaximum(*s, kMpmDuration);
-            const auto kn = [&fs](double v) { return QString::number(v * fs.factor, 'f', fs.decimals); };
-            parts << tr("%1: \u03c3 %2 %3, T_z %4 s, largest %5 %3, most probable maximum in 3 h %6")
-                         .arg(traceInfo(kPeakSignals[i]).label.section(QStringLiteral(" ("), 0, 0), kn(s->std),
-                              fs.unit, g4(s->upcrossingPeriod), kn(s->observedMax),
-                              std::isfinite(mpm) ? kn(mpm) + QLatin1Char(' ') + fs.unit : tr("\u2014"));
+            const auto kn = [&fs](double v) {
+                return QString::number(v * fs.factor, 'f', fs.decimals);
+            };
+            parts
+                << tr("%1: \u03c3 %2 %3, T_z %4 s, largest %5 %3, most probable maximum in 3 h %6")
+                       .arg(traceInfo(kPeakSignals[i]).label.section(QStringLiteral(" ("), 0, 0),
+                            kn(s->std), fs.unit, g4(s->upcrossingPeriod), kn(s->observedMax),
+                            std::isfinite(mpm) ? kn(mpm) + QLatin1Char(' ') + fs.unit
+                                               : tr("\u2014"));
         }
         if (!parts.isEmpty())
-            lines << (r->peaks.size() > 1 ? tr("Lane %1 \u2014 ").arg(QChar(u'A' + static_cast<int>(l))) : QString()) +
+            lines << (r->peaks.size() > 1
+                          ? tr("Lane %1 \u2014 ").arg(QChar(u'A' + static_cast<int>(l)))
+                          : QString()) +
                          parts.join(QStringLiteral("; "));
     }
-    peaks_->setText(lines.isEmpty() ? QString()
-                                    : lines.join(QLatin1Char('\n')) +
-                                          tr("\n(Rayleigh crests of a narrow-band Gaussian record; see the model "
-                                             "documentation for when this fails.)"));
+    peaks_->setText(
+        lines.isEmpty()
+            ? QString()
+            : lines.join(QLatin1Char('\n')) +
+                  tr("\n(Rayleigh crests of a narrow-band Gaussian record; see the model "
+                     "documentation for when this fails.)"));
     emit computed();
 }
 

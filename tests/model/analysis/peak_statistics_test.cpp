@@ -22,17 +22,20 @@ constexpr double kPi = std::numbers::pi;
 TEST(PeakStatistics, SineHasOneCrestPerPeriodAtItsAmplitude) {
     const double dt = 0.01;
     std::vector<double> y(100000);  // 1000 s, 100 periods of 10 s
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] = 5.0 + 2.0 * std::sin(2 * kPi * 0.1 * static_cast<double>(i) * dt + 0.4);
+    for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = 5.0 + 2.0 * std::sin(2 * kPi * 0.1 * static_cast<double>(i) * dt + 0.4);
     const PeakStatistics s = peakStatistics(y, dt);
     EXPECT_NEAR(s.mean, 5.0, 1e-6);
     EXPECT_NEAR(s.std, 2.0 / std::sqrt(2.0), 1e-6);
     EXPECT_NEAR(s.upcrossingPeriod, 10.0, 1e-9);  // 100 up-crossings in 1000 s
-    ASSERT_EQ(s.crests.size(), 99u);               // complete cycles only
+    ASSERT_EQ(s.crests.size(), 99u);              // complete cycles only
     for (double a : s.crests) EXPECT_NEAR(a, 2.0, 1e-5);
     EXPECT_NEAR(s.observedMax, 7.0, 1e-5);
     EXPECT_NEAR(s.observedMin, 3.0, 1e-5);
-    EXPECT_NEAR(mostProbableMinimum(s, 10800.0), 5.0 - std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
-    EXPECT_NEAR(mostProbableMaximum(s, 10800.0), 5.0 + std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
+    EXPECT_NEAR(mostProbableMinimum(s, 10800.0),
+                5.0 - std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
+    EXPECT_NEAR(mostProbableMaximum(s, 10800.0),
+                5.0 + std::sqrt(2.0) * std::sqrt(2 * std::log(1080.0)), 1e-6);
     EXPECT_TRUE(std::isnan(mostProbableMaximum(s, 5.0)));  // fewer than one crest
 }
 
@@ -89,8 +92,11 @@ TEST(PeakStatistics, NarrowBandGaussianCrestsFollowRayleigh) {
     const double n = static_cast<double>(s.crests.size());
     for (double x : {1.0, 1.5, 2.0, 2.5}) {
         const double empirical =
-            static_cast<double>(std::count_if(s.crests.begin(), s.crests.end(), [x](double a) { return a > x; })) / n;
-        EXPECT_NEAR(empirical, rayleighExceedance(x, 1.0), (x < 2.2 ? 0.12 : 0.3) * rayleighExceedance(x, 1.0))
+            static_cast<double>(
+                std::count_if(s.crests.begin(), s.crests.end(), [x](double a) { return a > x; })) /
+            n;
+        EXPECT_NEAR(empirical, rayleighExceedance(x, 1.0),
+                    (x < 2.2 ? 0.12 : 0.3) * rayleighExceedance(x, 1.0))
             << "level " << x << " sigma";
     }
 }
@@ -106,7 +112,8 @@ TEST(PeakStatistics, NarrowBandMpmIsTheClosedFormAndBoundsBlockMaximaOnTheSafeSi
     const auto perBlock = static_cast<std::size_t>(block / nb.dt);
     int below = 0, blocks = 0;
     for (std::size_t b = 0; b + perBlock <= nb.y.size(); b += perBlock, ++blocks)
-        if (*std::max_element(nb.y.begin() + static_cast<long>(b), nb.y.begin() + static_cast<long>(b + perBlock)) <= mpm)
+        if (*std::max_element(nb.y.begin() + static_cast<long>(b),
+                              nb.y.begin() + static_cast<long>(b + perBlock)) <= mpm)
             ++below;
     const double crests = block / s.upcrossingPeriod;
     const double independent = std::pow(1.0 - 1.0 / crests, crests);

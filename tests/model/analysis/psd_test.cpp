@@ -27,7 +27,8 @@ double variance(const std::vector<double>& y) {
 double areaNear(const Psd& p, double f, int half) {
     const long k0 = std::lround(f / p.resolution);
     double a = 0;
-    for (long k = k0 - half; k <= k0 + half; ++k) a += p.density[static_cast<std::size_t>(k)] * p.resolution;
+    for (long k = k0 - half; k <= k0 + half; ++k)
+        a += p.density[static_cast<std::size_t>(k)] * p.resolution;
     return a;
 }
 
@@ -37,7 +38,8 @@ TEST(WelchPsd, SumOfSinesPeaksSitAtTheirFrequenciesWithAreaHalfTheAmplitudeSquar
     // frequencies off the bin grid on purpose: the Hann window's leakage stays within +-3 bins
     for (std::size_t i = 0; i < y.size(); ++i) {
         const double t = static_cast<double>(i) * dt;
-        y[i] = 3.0 + 2.0 * std::sin(2 * kPi * 0.1037 * t) + 0.5 * std::sin(2 * kPi * 1.713 * t + 0.3);
+        y[i] =
+            3.0 + 2.0 * std::sin(2 * kPi * 0.1037 * t) + 0.5 * std::sin(2 * kPi * 1.713 * t + 0.3);
     }
     const Psd p = welchPsd(y, dt);
     EXPECT_EQ(p.segmentLength, 8192u);
@@ -110,8 +112,9 @@ TEST(WelchPsd, RecordShorterThanOneSegmentIsRefusedNamingBothLengths) {
 TEST(WelchPsd, DescriptionStatesWindowOverlapSegmentAndResolution) {
     std::vector<double> y(4096, 0.0);
     const Psd p = welchPsd(y, 0.005, {1024});
-    EXPECT_EQ(describePsd(p), "Welch PSD: Hann window, 50 % overlap, 1024-sample segments (5.12 s), 7 averaged, "
-                              "resolution 0.1953 Hz");
+    EXPECT_EQ(describePsd(p),
+              "Welch PSD: Hann window, 50 % overlap, 1024-sample segments (5.12 s), 7 averaged, "
+              "resolution 0.1953 Hz");
 }
 
 TEST(WelchPsd, UnitTokenSquaresTheSiUnit) {
