@@ -104,8 +104,8 @@ TEST(CliSpectra, BadPsdRequestsAreRefusedWithOneLineNamingTheOption) {
          "--psd-resolution 0.001 Hz needs 262144 samples, the metric window has 20000 (allowed >= "
          "0.01220703125 Hz)"},
         {{"--psd", "heave", "--psd-out", out, "--csv", out}, "--csv"},
-        {{"--psd", "heave", "--psd-out", out, "--set", "dt_out=1", "--t-end", "5"},
-         "--psd: the metric window holds 2 samples, a spectrum needs at least 8"},
+        {{"--psd", "heave", "--psd-out", out, "--set", "dt_out=1", "--set", "t_win0=145"},
+         "--psd: the metric window holds 5 samples, a spectrum needs at least 8"},
     };
     for (const Case& c : cases) {
         const auto r = runCli(with(kRegularWave, c.extra), tmp);

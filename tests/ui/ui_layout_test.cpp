@@ -390,6 +390,15 @@ void UiLayoutTest::spectrumViewShowsTheWelchPsdOfTheMetricWindow() {
     sp->signalBox()->setCurrentIndex(static_cast<int>(Sig::heave));
     w->centralTabs()->setCurrentWidget(sp);
     QVERIFY(waitUntil([&] { return !spy.isEmpty() && !sp->busy(); }));
+    // the UI thread only copies the record; the transforms run on the panel's own thread
+    QElapsedTimer clock;
+    clock.start();
+    sp->refresh();
+    const qint64 copyNs = clock.nsecsElapsed();
+    QVERIFY(sp->busy());
+    QVERIFY(waitUntil([&] { return spy.size() >= 2 && !sp->busy(); }));
+    qInfo("Spectrum view: 20 000 samples x 3 signals copied on the UI thread in %.2f ms, shown after %lld ms",
+          static_cast<double>(copyNs) * 1e-6, clock.elapsed());
     // 20 000 samples: 4096-sample segments, resolution 200 / 4096 Hz
     QVERIFY2(sp->info().contains(QStringLiteral("t = 100.0 \u2013 200.0 s")), qPrintable(sp->info()));
     QVERIFY2(sp->info().contains(QStringLiteral("Hann window, 50 % overlap, 4096-sample segments (20.48 s), 8 averaged, "

@@ -1,6 +1,7 @@
 #include "ui/views/spectrum_panel.h"
 
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -9,7 +10,6 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -29,19 +29,31 @@ constexpr double kMpmDuration = 10800.0;  // s: the sea state's three hours
 constexpr double kFreqMaxHz = 20.0;       // the right edge, as the frequency response
 constexpr double kDecadesShown = 8.0;     // the density's range below its peak
 constexpr Sig kPeakSignals[] = {Sig::bit_load, Sig::rope_load};
+constexpr int kRefreshMs = 2000;  // live refresh while shown and the run grows
 
 // One lane's copied record of the signal shown and of the two loads.
 struct LaneInput {
-    std::vector<double> shown, bit, rope;
+    std::vector<float> shown, bit, rope;  // as recorded (float32)
     double dt = 0, t0 = 0, t1 = 0;
 };
 
-std::vector<double> column(const RunStore& s, Sig sig, long k0, long k1) {
-    std::vector<double> y;
-    y.reserve(static_cast<std::size_t>(k1 - k0));
-    for (long k = k0; k < k1; ++k) y.push_back(s.value(k, sig));
-    return y;
+// The three columns in one pass over the rows (one record look-up per row): this copy is the
+// only part on the UI thread.
+void copyColumns(const RunStore& s, Sig sig, long k0, long k1, LaneInput& in) {
+    const auto n = static_cast<std::size_t>(k1 - k0);
+    in.shown.reserve(n);
+    in.bit.reserve(n);
+    in.rope.reserve(n);
+    for (long k = k0; k < k1; ++k) {
+        const float* row = s.row(k);
+        if (row == nullptr) continue;  // unreadable (the record was replaced): skipped
+        in.shown.push_back(row[static_cast<std::size_t>(sig)]);
+        in.bit.push_back(row[static_cast<std::size_t>(Sig::bit_load)]);
+        in.rope.push_back(row[static_cast<std::size_t>(Sig::rope_load)]);
+    }
 }
+
+std::vector<double> toDouble(const std::vector<float>& v) { return {v.begin(), v.end()}; }
 
 QString g4(double v) {
     return QString::number(v, 'g', 4);
@@ -88,7 +100,7 @@ SpectrumPanel::SpectrumPanel(QWidget* parent) : QWidget(parent) {
     rebuildCurves();
     chart_->setLogYAxis(1e-6, 1, tr("PSD"));
     timer_ = new QTimer(this);
-    timer_->setInterval(2000);
+    timer_->setInterval(kRefreshMs);
     connect(timer_, &QTimer::timeout, this, [this] {
         if (!isVisible()) return;
         for (std::size_t l = 0; l < stores_.size(); ++l)
@@ -145,6 +157,8 @@ void SpectrumPanel::rebuildCurves() {
 
 void SpectrumPanel::refresh() {
     if (job_.valid() || stores_.empty()) return;
+    QElapsedTimer copyClock;
+    copyClock.start();
     auto r = std::make_shared<Result>();
     r->sig = static_cast<Sig>(signal_->currentData().toInt());
     for (std::size_t l = 0; l < stores_.size(); ++l) {
@@ -157,21 +171,19 @@ void SpectrumPanel::refresh() {
         const long k1 = s.rows();
         in.t0 = s.time(k0);
         in.t1 = s.time(std::max(k0, k1 - 1));
-        if (k1 > k0) {
-            in.shown = column(s, r->sig, k0, k1);
-            in.bit = column(s, Sig::bit_load, k0, k1);
-            in.rope = column(s, Sig::rope_load, k0, k1);
-        }
+        if (k1 > k0) copyColumns(s, r->sig, k0, k1, in);
         r->lanes.push_back(std::move(in));
     }
+    // a long record refreshes less often live: the copy takes at most 2 % of the UI thread
+    timer_->setInterval(static_cast<int>(std::max<qint64>(kRefreshMs, 50 * copyClock.elapsed())));
     job_ = std::async(std::launch::async, [this, r] {
         for (const LaneInput& in : r->lanes) {
             std::optional<Psd> psd;
             std::array<std::optional<PeakStatistics>, 2> pk;
             try {
-                if (in.shown.size() >= kMinSamples) psd = welchPsd(in.shown, in.dt);
-                if (in.bit.size() >= 2) pk[0] = peakStatistics(in.bit, in.dt);
-                if (in.rope.size() >= 2) pk[1] = peakStatistics(in.rope, in.dt);
+                if (in.shown.size() >= kMinSamples) psd = welchPsd(toDouble(in.shown), in.dt);
+                if (in.bit.size() >= 2) pk[0] = peakStatistics(toDouble(in.bit), in.dt);
+                if (in.rope.size() >= 2) pk[1] = peakStatistics(toDouble(in.rope), in.dt);
             } catch (const std::exception& e) {
                 r->error = shortMessage(e.what());
             }

@@ -5,7 +5,8 @@
 // units squared per Hz. Below it, each lane's peak statistics of bit load and rope load
 // (model/analysis/peak_statistics.h: standard deviation, up-crossing period, largest value and
 // the most probable maximum in three hours). Recomputed when shown, when the signal or the lanes
-// change and every two seconds while shown and the run grows.
+// change and, while shown and the run grows, every two seconds (less often for a record so long
+// that copying it would take more than 2 % of the UI thread).
 // Thread: UI thread; the records are copied on it, the spectra computed on a thread of their own.
 #pragma once
 
