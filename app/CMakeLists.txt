@@ -13,6 +13,7 @@ add_library(heavelab_cli_core STATIC
   cli/progress.cpp
   cli/run_command.cpp
   cli/shard_options.cpp
+  cli/spectra_output.cpp
   cli/sweep_command.cpp
   cli/text_table.cpp
 )
