@@ -21,6 +21,8 @@ add_library(heavelab_views STATIC
   plot/layout_settings.h plot/layout_settings.cpp
   plot_panel.h plot_panel.cpp
   bode_panel.h bode_panel.cpp
+  unit_system.h unit_system.cpp
+  unit_choice.h unit_choice.cpp
   display_units.h display_units.cpp
   wheel_guard.h wheel_guard.cpp
   param_control.h param_control.cpp

@@ -11,14 +11,17 @@ QString prettyUnit(std::string_view siUnit) {
     return u;
 }
 
-DisplayUnit displayUnit(P id) {
-    const std::string_view si = paramSpec(id).unit;
-    if (id == P::tau_d) return {QStringLiteral("ms"), 1e3};
-    if (si == "N") return {QStringLiteral("kN"), 1e-3};
-    if (si == "N/m") return {QStringLiteral("kN/m"), 1e-3};
-    if (si == "N*s/m") return {QStringLiteral("kN\u00b7s/m"), 1e-3};
-    if (si == "Pa") return {QStringLiteral("MPa"), 1e-6};
-    return {prettyUnit(si), 1.0};
+UnitScale displayUnit(P id, UnitSystem u) {
+    const ParamSpec& spec = paramSpec(id);
+    const std::optional<Quantity> q = quantityOfSiUnit(spec.unit);
+    // every unit of the parameter table has a quantity (a UI test checks it)
+    if (!q) return {prettyUnit(spec.unit), 1.0, spec.displayDecimals};
+    const bool fine = id == P::tau_d;  // a transport delay of tens of milliseconds
+    UnitScale s = unitScale(u, *q, fine);
+    s.decimals = spec.displayDecimals < 0
+                     ? -1
+                     : decimalsIn(unitScale(UnitSystem::kSi, *q, fine), s, spec.displayDecimals);
+    return s;
 }
 
 }  // namespace heavelab::ui

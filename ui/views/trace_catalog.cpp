@@ -36,24 +36,16 @@ const std::vector<TraceInfo>& traceCatalog() {
 const TraceInfo& traceInfo(Sig s) { return traceCatalog()[static_cast<std::size_t>(s)]; }
 
 DisplayScale displayScale(Quantity q, bool aboutStatic) {
-    switch (q) {
-        case Quantity::kLength:
-            return aboutStatic ? DisplayScale{QStringLiteral("mm"), 1e3, 2} : DisplayScale{QStringLiteral("m"), 1.0, 4};
-        case Quantity::kVelocity: return {QStringLiteral("m/s"), 1.0, 4};
-        case Quantity::kForce: return {QStringLiteral("kN"), 1e-3, 2};
-        case Quantity::kPressure: return {QStringLiteral("MPa"), 1e-6, 4};
-    }
-    return {};
+    const UnitScale s = shownScale(q, aboutStatic);
+    return {s.unit, 1.0 / s.siPerUnit, s.decimals};
 }
 
-QString quantityName(Quantity q) {
-    switch (q) {
-        case Quantity::kLength: return QStringLiteral("Position");
-        case Quantity::kVelocity: return QStringLiteral("Velocity");
-        case Quantity::kForce: return QStringLiteral("Force");
-        case Quantity::kPressure: return QStringLiteral("Pressure");
-    }
-    return {};
+double layoutToShown(Quantity q, bool aboutStatic, double layoutValue) {
+    return shownScale(q, aboutStatic).toShown(unitScale(UnitSystem::kSi, q, aboutStatic).toSi(layoutValue));
+}
+
+double shownToLayout(Quantity q, bool aboutStatic, double shown) {
+    return unitScale(UnitSystem::kSi, q, aboutStatic).toShown(shownScale(q, aboutStatic).toSi(shown));
 }
 
 QString yModeName(YMode m) {

@@ -11,10 +11,9 @@
 #include <vector>
 
 #include "model/physics/signal_table.h"
+#include "ui/views/unit_system.h"
 
 namespace heavelab::ui {
-
-enum class Quantity { kLength, kVelocity, kForce, kPressure };
 
 struct TraceInfo {
     Sig sig;
@@ -29,15 +28,18 @@ struct TraceInfo {
 const std::vector<TraceInfo>& traceCatalog();
 const TraceInfo& traceInfo(Sig s);
 
-// Display unit of a quantity; "about static" shows lengths in mm and forces in kN relative to
-// the balanced equilibrium (t = 0).
+// Display unit of a quantity in the current unit system (unit_system.h); "about static" shows
+// lengths on the fine scale (mm, in), relative to the balanced equilibrium (t = 0).
 struct DisplayScale {
     QString unit;
     double factor = 1;  // display = SI * factor
     int decimals = 3;   // read-out decimals
 };
 DisplayScale displayScale(Quantity q, bool aboutStatic);
-QString quantityName(Quantity q);  // "Displacement", "Force", ...
+// The chart layout keeps spans and fixed ranges in the SI system's display units (kN, m, mm):
+// such a value in the current display unit, and back.
+double layoutToShown(Quantity q, bool aboutStatic, double layoutValue);
+double shownToLayout(Quantity q, bool aboutStatic, double shown);
 
 // How a chart's y axes find their range.
 enum class YMode {
@@ -50,8 +52,8 @@ struct ChartConfig {
     QString title;
     std::vector<Sig> traces;
     YMode mode = YMode::kAuto;
-    double fixedLo = 0, fixedHi = 1;  // kFixed, left-axis display units
-    double minSpan = 0;               // kAuto/kAboutStatic: smallest span, left display units (0 = default)
+    double fixedLo = 0, fixedHi = 1;  // kFixed, left axis, layout units (SI system: kN, m, MPa)
+    double minSpan = 0;               // kAuto/kAboutStatic: smallest span, left axis, layout units (0 = default)
 };
 
 std::vector<ChartConfig> defaultCharts();
