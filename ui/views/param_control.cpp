@@ -8,6 +8,8 @@
 #include <QSlider>
 #include <QSpinBox>
 
+#include "ui/views/unit_choice.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -76,27 +78,18 @@ ParamControl::ParamControl(P id, QWidget* parent)
             spin_->setToolTip(tip);
             spin_->setKeyboardTracking(false);
             spin_->setAccelerated(true);
-            const double dlo = min_ * unit_.factor, dhi = max_ * unit_.factor;
-            const double span = std::abs(dhi - dlo);
-            int dec = s.displayDecimals;
-            if (dec < 0)
-                dec = std::clamp(3 - static_cast<int>(std::floor(std::log10(std::max(span, 1e-12)))), 0, 6);
-            spin_->setDecimals(dec);
-            spin_->setRange(std::min(dlo, dhi), std::max(dlo, dhi));
-            spin_->setSingleStep(std::max(std::pow(10.0, std::floor(std::log10(std::max(span, 1e-12))) - 1),
-                                          std::pow(10.0, -dec)));
-            if (!unit_.unit.isEmpty()) spin_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            configureSpin();
             spin_->setMinimumWidth(96);
             row->addWidget(slider_, 1);
             row->addWidget(spin_, 0);
             connect(slider_, &QSlider::valueChanged, this, [this](int pos) {
                 const double si = fromSlider(pos);
                 const QSignalBlocker block(spin_);
-                spin_->setValue(si * unit_.factor);
+                spin_->setValue(unit_.toShown(si));
                 userChanged(si);
             });
             connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
-                const double si = shown / unit_.factor;
+                const double si = unit_.toSi(shown);
                 const QSignalBlocker block(slider_);
                 slider_->setValue(toSlider(si));
                 userChanged(si);
@@ -105,6 +98,34 @@ ParamControl::ParamControl(P id, QWidget* parent)
         }
     }
     setValue(s.derivable ? 0.0 : s.def);
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, &ParamControl::applyUnits);
+}
+
+void ParamControl::configureSpin() {
+    const double dlo = unit_.toShown(min_), dhi = unit_.toShown(max_);
+    const double span = std::abs(dhi - dlo);
+    int dec = unit_.decimals;
+    if (dec < 0) dec = std::clamp(3 - static_cast<int>(std::floor(std::log10(std::max(span, 1e-12)))), 0, 6);
+    spin_->setDecimals(dec);
+    spin_->setRange(std::min(dlo, dhi), std::max(dlo, dhi));
+    spin_->setSingleStep(
+        std::max(std::pow(10.0, std::floor(std::log10(std::max(span, 1e-12))) - 1), std::pow(10.0, -dec)));
+    spin_->setSuffix(unit_.unit.isEmpty() ? QString() : QLatin1Char(' ') + unit_.unit);
+}
+
+void ParamControl::applyUnits() {
+    unit_ = displayUnit(id_);
+    const QString tip = toolTipText();
+    setToolTip(tip);
+    for (QWidget* w : std::initializer_list<QWidget*>{slider_, spin_, intBox_, check_, combo_})
+        if (w != nullptr) w->setToolTip(tip);
+    if (intBox_ != nullptr) intBox_->setSuffix(unit_.unit.isEmpty() ? QString() : QLatin1Char(' ') + unit_.unit);
+    if (spin_ != nullptr) {
+        const QSignalBlocker block(spin_);
+        configureSpin();
+    }
+    // the stored SI value stays as it is: only its picture changes
+    showValue(value_);
 }
 
 QString ParamControl::labelText() const {
@@ -124,7 +145,7 @@ QString ParamControl::toolTipText() const {
         range = names.join(tr(" or "));
     }
     else
-        range = tr("%1 to %2 %3").arg(number(min_ * unit_.factor), number(max_ * unit_.factor), unit_.unit);
+        range = tr("%1 to %2 %3").arg(number(unit_.toShown(min_)), number(unit_.toShown(max_)), unit_.unit);
     QString doc = qstr(s.doc).toHtmlEscaped();
     if (doc.isEmpty()) doc = qstr(s.label).toHtmlEscaped();
     return QStringLiteral("<b>%1</b> <tt>%2</tt><br>%3<br><i>Range here: %4</i>")
@@ -144,7 +165,7 @@ double ParamControl::fromSlider(int pos) const {
     // round to what the spin box can show, so slider and spin box agree exactly
     if (spin_ != nullptr) {
         const double q = std::pow(10.0, spin_->decimals());
-        si = std::round(si * unit_.factor * q) / q / unit_.factor;
+        si = unit_.toSi(std::round(unit_.toShown(si) * q) / q);
     }
     return std::clamp(si, std::min(min_, max_), std::max(min_, max_));
 }
@@ -163,7 +184,7 @@ void ParamControl::showValue(double si) {
         const QSignalBlocker b1(spin_);
         const QSignalBlocker b2(slider_);
         // a scenario may hold a value outside the slider's range: widen the spin box for it
-        const double shown = si * unit_.factor;
+        const double shown = unit_.toShown(si);
         if (shown < spin_->minimum()) spin_->setMinimum(shown);
         if (shown > spin_->maximum()) spin_->setMaximum(shown);
         spin_->setValue(shown);

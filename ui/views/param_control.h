@@ -2,8 +2,10 @@
 //   real  -> slider (linear or log, per the table or an override) + spin box in display units
 //   int   -> spin box;  bool -> check box;  choice -> combo box (heave_type)
 // Label, unit, tooltip (ParamSpec::doc plus the allowed range), slider range and scale and the
-// decimals shown all come from the table (ParamSpec::sliderMin/sliderMax/displayDecimals).
-// edited() carries the SI value; setValue() updates the widgets without emitting it.
+// decimals shown all come from the table (ParamSpec::sliderMin/sliderMax/displayDecimals), in the
+// window's unit system (display_units.h), redrawn when it changes. edited() carries the SI value:
+// a typed number n is stored as n * UnitScale::siPerUnit (one rounding); setValue() updates the
+// widgets without emitting it, and a change of units never edits.
 // Thread: UI thread only.
 #pragma once
 
@@ -46,13 +48,15 @@ signals:
     void edited(heavelab::P id, double si);
 
 private:
+    void configureSpin();  // range, decimals, step and suffix of the spin box in unit_
+    void applyUnits();
     int toSlider(double si) const;
     double fromSlider(int pos) const;
     void showValue(double si);
     void userChanged(double si);
 
     P id_;
-    DisplayUnit unit_;
+    UnitScale unit_;
     double min_, max_;  // SI range of the slider
     bool log_;
     double value_ = 0;

@@ -16,6 +16,7 @@
 
 #include "model/physics/feedforward.h"
 #include "ui/views/param_control.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
@@ -77,8 +78,13 @@ ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* 
         for (int i = 0; i < 3; ++i) {
             auto* b = new QPushButton(tr(names[i]), row);
             b->setCheckable(true);
-            b->setToolTip(tr("Formation stiffness k6 = %1 kN/m (paper Sec. 4)").arg(values[i] * 1e-3));
             const double k6 = values[i];
+            const auto tip = [b, k6] {
+                const UnitScale u = displayUnit(P::k6);
+                b->setToolTip(tr("Formation stiffness k6 = %1 %2 (paper Sec. 4)").arg(u.toShown(k6), 0, 'g', 4).arg(u.unit));
+            };
+            tip();
+            connect(&UnitChoice::instance(), &UnitChoice::changed, b, tip);
             connect(b, &QPushButton::clicked, this, [this, k6] { control(P::k6)->edit(k6); });
             formation_[static_cast<std::size_t>(i)] = b;
             h->addWidget(b);
@@ -172,6 +178,10 @@ ParamControl* ParameterPanel::add(QFormLayout* form, P id) {
         auto* label = new QLabel(c->labelText(), this);
         label->setToolTip(c->toolTipText());
         label->setBuddy(c);
+        connect(&UnitChoice::instance(), &UnitChoice::changed, label, [label, c] {
+            label->setText(c->labelText());
+            label->setToolTip(c->toolTipText());
+        });
         form->addRow(label, c);
     }
     return c;
