@@ -21,6 +21,7 @@
 #include "ui/views/plot/refresh_pacer.h"
 #include "ui/views/plot/time_view.h"
 #include "ui/views/plot/traces_menu.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
@@ -195,7 +196,14 @@ void PlotPanel::Impl::updateCursor() {
 
 // ---- PlotPanel
 
-PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>(this)) { d_->build(); }
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>(this)) {
+    d_->build();
+    // axis titles, scales and the smallest spans follow the unit system
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, [this] {
+        for (int i = 0; i < chartCount(); ++i) d_->rebuild(i);
+        d_->refresh();
+    });
+}
 
 PlotPanel::~PlotPanel() = default;
 

@@ -101,8 +101,10 @@ void TracesMenu::editFixedRange() {
         b->setDecimals(4);
         b->setSuffix(QLatin1Char(' ') + unit);
     }
-    lo->setValue(c.cfg.mode == YMode::kFixed ? c.cfg.fixedLo : cur.lo);
-    hi->setValue(c.cfg.mode == YMode::kFixed ? c.cfg.fixedHi : cur.hi);
+    // the layout keeps the range in kN, m, MPa; the dialog shows the window's units
+    const Quantity q = c.axes[0].quantity;
+    lo->setValue(c.cfg.mode == YMode::kFixed ? layoutToShown(q, false, c.cfg.fixedLo) : cur.lo);
+    hi->setValue(c.cfg.mode == YMode::kFixed ? layoutToShown(q, false, c.cfg.fixedHi) : cur.hi);
     form->addRow(tr("From"), lo);
     form->addRow(tr("To"), hi);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
@@ -112,8 +114,8 @@ void TracesMenu::editFixedRange() {
     if (dlg.exec() != QDialog::Accepted || !(hi->value() > lo->value())) return;
     ChartConfig cfg = hooks_.chart().cfg;
     cfg.mode = YMode::kFixed;
-    cfg.fixedLo = lo->value();
-    cfg.fixedHi = hi->value();
+    cfg.fixedLo = shownToLayout(q, false, lo->value());
+    cfg.fixedHi = shownToLayout(q, false, hi->value());
     hooks_.apply(cfg);
 }
 

@@ -7,16 +7,19 @@
 namespace heavelab::ui {
 namespace {
 
-// A readable smallest span per quantity (display units), so a flat signal never gets an axis
-// at noise scale.
+// A readable smallest span per quantity (layout units: kN, m, mm, MPa), so a flat signal never
+// gets an axis at noise scale.
 double defaultSpan(const PlotChart& c, int axis) {
-    switch (c.axes[static_cast<std::size_t>(axis)].quantity) {
-        case Quantity::kLength: return c.aboutStatic() ? 2.0 : 0.004;  // mm / m
-        case Quantity::kVelocity: return 0.01;
-        case Quantity::kForce: return 2.0;      // kN
-        case Quantity::kPressure: return 0.05;  // MPa
+    const Quantity q = c.axes[static_cast<std::size_t>(axis)].quantity;
+    double span = 1e-3;
+    switch (q) {
+        case Quantity::kLength: span = c.aboutStatic() ? 2.0 : 0.004; break;
+        case Quantity::kVelocity: span = 0.01; break;
+        case Quantity::kForce: span = 2.0; break;
+        case Quantity::kPressure: span = 0.05; break;
+        default: break;
     }
-    return 1e-3;
+    return layoutToShown(q, c.aboutStatic(), span);
 }
 
 // The chart's own span (ChartConfig::minSpan) is in its default traces' unit: it holds only
@@ -57,7 +60,8 @@ void planAxes(PlotChart& c) {
 }
 
 void resetAxes(PlotChart& c, int index) {
-    c.scaler[0] = AxisScaler(ownSpanApplies(c, index) ? c.cfg.minSpan : defaultSpan(c, 0));
+    c.scaler[0] = AxisScaler(ownSpanApplies(c, index) ? layoutToShown(c.axes[0].quantity, c.aboutStatic(), c.cfg.minSpan)
+                                                    : defaultSpan(c, 0));
     c.scaler[1] = AxisScaler(defaultSpan(c, 1));
     for (int a = 0; a < 2; ++a)
         c.w->setYAxis(a, niceRange(0, 1), c.axes[static_cast<std::size_t>(a)].used ? c.axisTitle(a) : QString());
@@ -73,7 +77,9 @@ void updateYAxes(PlotChart& c, std::size_t lanes, double now) {
         }
         const QString title = c.axisTitle(a);
         if (c.cfg.mode == YMode::kFixed && a == 0) {
-            c.w->setYAxis(a, NiceRange{c.cfg.fixedLo, c.cfg.fixedHi, niceRange(c.cfg.fixedLo, c.cfg.fixedHi, kAxisTicks, 0).step}, title);
+            const double lo = layoutToShown(plan.quantity, false, c.cfg.fixedLo);
+            const double hi = layoutToShown(plan.quantity, false, c.cfg.fixedHi);
+            c.w->setYAxis(a, NiceRange{lo, hi, niceRange(lo, hi, kAxisTicks, 0).step}, title);
             continue;
         }
         FieldRange r;

@@ -60,7 +60,7 @@ TimeChartSpec timeChartOfStores(const std::vector<const RunStore*>& lanes, const
     if (options.markEdits && !lanes.empty())
         for (const Marker& m : lanes.front()->markers())
             if (m.kind == MarkerKind::kEdit && m.t >= spec.t0 && m.t <= spec.t1) spec.events.emplace_back(m.t, m.label);
-    fitTimeChartAxes(spec, options.minSpan);
+    fitTimeChartAxes(spec, axes.empty() ? 0.0 : layoutToShown(axes.front(), options.aboutStatic, options.minSpan));
     return spec;
 }
 

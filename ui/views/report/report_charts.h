@@ -22,7 +22,7 @@ class RunStore;
 struct ReportChartOptions {
     bool aboutStatic = false;
     int columns = 1200;      // decimation buckets over [t0, t1]
-    double minSpan = 0;      // smallest left-axis span, display units
+    double minSpan = 0;      // smallest left-axis span, layout units (kN, m, mm)
     bool markEdits = false;  // edit markers of lane A as labelled vertical lines
 };
 

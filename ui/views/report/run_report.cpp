@@ -22,6 +22,7 @@
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/unit_system.h"
 #include "ui/views/window/build_version.h"
 
 namespace heavelab::ui {
@@ -184,9 +185,20 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
             doc.addParagraph(QStringLiteral("%1: no KPIs: %2").arg(cap, k.error));
             continue;
         }
+        // the CLI's text (SI, the unit in the name) and, outside SI, the value in the window's units
+        const bool convert = currentUnitSystem() != UnitSystem::kSi;
         std::vector<QStringList> rows;
-        for (const auto& [name, value] : k.metrics) rows.push_back({qstr(name), qstr(metricText(value))});
-        doc.addTable({QStringLiteral("metric"), QStringLiteral("value")}, std::move(rows), cap, {false, true});
+        for (const auto& [name, value] : k.metrics) {
+            QStringList row{qstr(name), qstr(metricText(value))};
+            if (convert) {
+                const ShownMetric m = shownMetric(name, value, 3);
+                row << (m.unit.isEmpty() ? QString() : QStringLiteral("%1 %2").arg(m.value, 0, 'f', m.decimals).arg(m.unit));
+            }
+            rows.push_back(row);
+        }
+        QStringList header{QStringLiteral("metric"), QStringLiteral("value")};
+        if (convert) header << unitSystemName(currentUnitSystem());
+        doc.addTable(header, std::move(rows), cap, convert ? std::vector<bool>{false, true, true} : std::vector<bool>{false, true});
     }
 
     // frequency response and modes
