@@ -10,6 +10,8 @@
 
 #include <cmath>
 
+#include "ui/views/unit_choice.h"
+
 namespace heavelab::ui {
 namespace {
 
@@ -17,7 +19,7 @@ struct Row {
     const char* metric;  // metric name
     const char* label;
     const char* unit;
-    double factor;       // metric value -> shown value
+    double factor;       // metric value -> shown value in the metric's own unit (then the unit system)
     int decimals;
     const char* tip;
 };
@@ -87,6 +89,7 @@ KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
         emit modeChanged(i == 0 ? KpiMode::kLastPeriods : KpiMode::kScenarioWindow);
     });
     setResult(KpiResult{});
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, &KpiPanel::fillColumns);
 }
 
 int KpiPanel::periods() const { return periods_->value(); }
@@ -179,7 +182,10 @@ void KpiPanel::fillColumns() {
     };
     for (int row = 0; row < table_->rowCount(); ++row) {
         const Row& def = kRows[row];
-        const QString unit = def.unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def.unit) : QString();
+        // one metric unit in the window's unit system (kN -> klbf); metrics without one keep def.unit
+        const ShownMetric one = shownMetric(def.metric, def.factor, def.decimals);
+        const QString unitText = one.unit.isEmpty() ? QString::fromUtf8(def.unit) : one.unit;
+        const QString unit = unitText.isEmpty() ? QString() : QLatin1Char(' ') + unitText;
         double a = 0;
         const bool haveA = valueOf(result_, def.metric, a);
         int col = 1;
@@ -187,14 +193,14 @@ void KpiPanel::fillColumns() {
             const KpiResult& r = l == 0 ? result_ : results_[static_cast<std::size_t>(l)];
             double v = 0;
             const bool have = valueOf(r, def.metric, v) && r.runId == result_.runId;
-            table_->item(row, col++)->setText(have ? QString::number(v * def.factor, 'f', def.decimals) + unit
+            table_->item(row, col++)->setText(have ? QString::number(v * one.value, 'f', one.decimals) + unit
                                                    : QStringLiteral("\u2013"));
             if (l == 0) continue;
             QString diff = QStringLiteral("\u2013");
             if (have && haveA) {
-                const double d = (v - a) * def.factor;
+                const double d = (v - a) * one.value;
                 diff = QStringLiteral("%1%2").arg(d >= 0 ? QStringLiteral("+") : QString())
-                           .arg(d, 0, 'f', def.decimals);
+                           .arg(d, 0, 'f', one.decimals);
                 if (a != 0) diff += QStringLiteral(" (%1%2 %)").arg(v >= a ? QStringLiteral("+") : QString())
                                         .arg(100.0 * (v - a) / std::abs(a), 0, 'f', 0);
             }

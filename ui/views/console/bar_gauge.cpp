@@ -49,6 +49,11 @@ void BarGauge::setBands(std::vector<Band> bands) {
     update();
 }
 
+void BarGauge::setUnit(const QString& unit) {
+    unit_ = unit;
+    update();
+}
+
 void BarGauge::setDecimals(int d) { decimals_ = d; }
 
 void BarGauge::setValue(double v) {

@@ -27,6 +27,8 @@ public:
     void setRange(double min, double max);
     void setBands(std::vector<Band> bands);
     void setDecimals(int d);
+    int decimals() const { return decimals_; }
+    void setUnit(const QString& unit);
     void setValue(double v);              // display units; NaN shows "—"
     void setSetpoint(double v, double halfBand);  // NaN = none
     void setReference(double v, const QString& label);  // NaN = none

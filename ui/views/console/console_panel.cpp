@@ -15,14 +15,27 @@
 #include "ui/views/console/alarm_lamp.h"
 #include "ui/views/console/bar_gauge.h"
 #include "ui/views/console/score_panel.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
 
-constexpr double kN = 1e-3;  // display: kN
 const QColor kAmber(0xe0, 0x9a, 0x1f);
 const QColor kRed(0xd6, 0x2b, 0x2b);
 const double kSteps[] = {1e3, 2e3, 5e3, 10e3, 20e3};  // N
+
+// A round gauge scale step near `shown`: 1, 2 or 5 times a power of ten.
+double roundStep(double shown) {
+    const double p = std::pow(10.0, std::floor(std::log10(shown)));
+    const double m = shown / p;
+    return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
+}
+
+// Gauge top: at least `floorN`, `needN` rounded up to a round step near `stepN` (all N), shown.
+double gaugeTop(const UnitScale& u, double floorN, double needN, double stepN) {
+    const double step = roundStep(u.toShown(stepN));
+    return std::max(roundStep(u.toShown(floorN)), std::ceil(u.toShown(needN) / step) * step);
+}
 
 QPushButton* bigButton(const QString& text, QWidget* parent) {
     auto* b = new QPushButton(text, parent);
@@ -45,23 +58,23 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     pal.setColor(QPalette::WindowText, QColor(0xe8, 0xec, 0xf0));
     setPalette(pal);
 
-    hook_ = new BarGauge(tr("Hook load"), tr("kN"), Qt::Vertical, this);
+    hook_ = new BarGauge(tr("Hook load"), QString(), Qt::Vertical, this);
     hook_->setObjectName(QStringLiteral("hookGauge"));
     hook_->setCaption(tr("hook-load cell"));
-    wob_ = new BarGauge(tr("WOB indicator"), tr("kN"), Qt::Vertical, this);
+    wob_ = new BarGauge(tr("WOB indicator"), QString(), Qt::Vertical, this);
     wob_->setObjectName(QStringLiteral("wobGauge"));
     wob_->setCaption(tr("rig: off-bottom zero \u2212 hook load"));
     wob_->setDecimals(1);
-    bit_ = new BarGauge(tr("True bit load"), tr("kN"), Qt::Vertical, this);
+    bit_ = new BarGauge(tr("True bit load"), QString(), Qt::Vertical, this);
     bit_->setObjectName(QStringLiteral("bitGauge"));
     bit_->setCaption(tr("simulator truth"));
     bit_->setDecimals(1);
-    sensor_ = new BarGauge(tr("String load sensor"), tr("kN"), Qt::Vertical, this);
+    sensor_ = new BarGauge(tr("String load sensor"), QString(), Qt::Vertical, this);
     sensor_->setObjectName(QStringLiteral("sensorGauge"));
     sensor_->setCaption(tr("below the impedance sub"));
     sensor_->setDecimals(1);
     sensor_->setUnavailableText(tr("no sub"));
-    stroke_ = new BarGauge(tr("Compensator stroke"), tr("m"), Qt::Horizontal, this);
+    stroke_ = new BarGauge(tr("Compensator stroke"), QString(), Qt::Horizontal, this);
     stroke_->setObjectName(QStringLiteral("strokeGauge"));
     stroke_->setDecimals(2);
 
@@ -106,7 +119,7 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     setpoint_->setStyleSheet(QStringLiteral("color: #ffd14a; font-weight: bold; font-size: 26px;"));
     step_ = new QComboBox(controls);
     step_->setObjectName(QStringLiteral("stepBox"));
-    for (double s : kSteps) step_->addItem(tr("step %1 kN").arg(s * kN, 0, 'f', 0));
+    for (std::size_t i = 0; i < std::size(kSteps); ++i) step_->addItem(QString());
     step_->setCurrentIndex(2);
     slackOff_ = bigButton(tr("\u25bc Slack off"), controls);
     slackOff_->setObjectName(QStringLiteral("slackOffButton"));
@@ -169,6 +182,8 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
         for (AlarmLamp* l : lamps_) l->setBlinkPhase(blink_);
     });
     blinkTimer_->start();
+    applyUnits();
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, &ConsolePanel::applyUnits);
     clear();
 }
 
@@ -202,41 +217,60 @@ void ConsolePanel::acknowledge() {
 void ConsolePanel::setReport(const ConsoleReport& r) {
     if (r.runId != last_.runId) latch_.clear();
     last_ = r;
-    const ConsoleSetup& su = r.setup;
-    const ConsoleReading& n = r.now;
-
-    const double hookMax = su.hookLoadMax > 0 ? su.hookLoadMax * kN : std::max(100.0, n.hookLoad * kN * 1.5);
-    hook_->setRange(0, hookMax);
-    hook_->setValue(n.hookLoad * kN);
-    // one scale for the three WOB readings, so they compare at a glance
-    const double wobMax = std::max(50.0, std::ceil(std::max(2.0 * su.wobSetpoint, 1.2 * n.bitLoad) * kN / 50.0) * 50.0);
-    for (BarGauge* g : {wob_, bit_, sensor_}) {
-        g->setRange(0, wobMax);
-        g->setSetpoint(su.wobSetpoint * kN, su.wobBand * kN);
-    }
-    wob_->setValue(n.wobIndicator * kN);
-    bit_->setValue(n.bitLoad * kN);
-    wob_->setReference(n.bitLoad * kN, tr("true"));
-    sensor_->setValue(su.subFitted ? n.stringSensor * kN : std::nan(""));
-    sensor_->setEnabled(su.subFitted);
-    difference_->setText(tr("WOB indicator \u2212 true bit load: <b>%1 kN</b>")
-                             .arg((n.wobIndicator - n.bitLoad) * kN, 0, 'f', 1));
-
-    const double sMax = su.strokeMax > 0 ? su.strokeMax : 1.0;
-    stroke_->setRange(-sMax, sMax);
-    const double alarmAt = su.strokeAlarm > 0 ? su.strokeAlarm : 0.9 * sMax;
-    const double warnAt = su.strokeWarn > 0 ? su.strokeWarn : 0.8 * alarmAt;
-    stroke_->setBands({{-sMax, -alarmAt, kRed}, {-alarmAt, -warnAt, kAmber}, {warnAt, alarmAt, kAmber}, {alarmAt, sMax, kRed}});
-    stroke_->setValue(n.stroke);
-    stroke_->setCaption(tr("amber beyond \u00b1%1 m, limit \u00b1%2 m, stroke \u00b1%3 m")
-                            .arg(warnAt, 0, 'f', 2)
-                            .arg(alarmAt, 0, 'f', 2)
-                            .arg(sMax, 0, 'f', 2));
-
-    latch_.update(n.alarms, r.raised);
+    latch_.update(r.now.alarms, r.raised);
+    drawReadings();
     updateLamps();
     score_->setScore(r.score);
     updateControls();
+}
+
+void ConsolePanel::applyUnits() {
+    const UnitScale kn = unitScale(UnitSystem::kSi, Quantity::kForce), f = shownScale(Quantity::kForce);
+    for (BarGauge* g : {hook_, wob_, bit_, sensor_}) g->setUnit(f.unit);
+    for (BarGauge* g : {wob_, bit_, sensor_}) g->setDecimals(decimalsIn(kn, f, 1));
+    stroke_->setUnit(shownScale(Quantity::kLength).unit);
+    stroke_->setDecimals(decimalsIn(unitScale(UnitSystem::kSi, Quantity::kLength), shownScale(Quantity::kLength), 2));
+    for (int i = 0; i < step_->count(); ++i)
+        step_->setItemText(i, tr("step %1 %2").arg(f.toShown(kSteps[i]), 0, 'g', 3).arg(f.unit));
+    if (last_.runId == 0) return;  // nothing read yet: the gauges show "—"
+    drawReadings();
+    updateControls();
+}
+
+void ConsolePanel::drawReadings() {
+    const ConsoleSetup& su = last_.setup;
+    const ConsoleReading& n = last_.now;
+    const UnitScale f = shownScale(Quantity::kForce), len = shownScale(Quantity::kLength);
+
+    const double hookMax = su.hookLoadMax > 0 ? f.toShown(su.hookLoadMax) : gaugeTop(f, 100e3, 1.5 * n.hookLoad, 50e3);
+    hook_->setRange(0, hookMax);
+    hook_->setValue(f.toShown(n.hookLoad));
+    // one scale for the three WOB readings, so they compare at a glance
+    const double wobMax = gaugeTop(f, 50e3, std::max(2.0 * su.wobSetpoint, 1.2 * n.bitLoad), 50e3);
+    for (BarGauge* g : {wob_, bit_, sensor_}) {
+        g->setRange(0, wobMax);
+        g->setSetpoint(f.toShown(su.wobSetpoint), f.toShown(su.wobBand));
+    }
+    wob_->setValue(f.toShown(n.wobIndicator));
+    bit_->setValue(f.toShown(n.bitLoad));
+    wob_->setReference(f.toShown(n.bitLoad), tr("true"));
+    sensor_->setValue(su.subFitted ? f.toShown(n.stringSensor) : std::nan(""));
+    sensor_->setEnabled(su.subFitted);
+    difference_->setText(tr("WOB indicator \u2212 true bit load: <b>%1 %2</b>")
+                             .arg(f.toShown(n.wobIndicator - n.bitLoad), 0, 'f', wob_->decimals())
+                             .arg(f.unit));
+
+    const double sMax = len.toShown(su.strokeMax > 0 ? su.strokeMax : 1.0);
+    stroke_->setRange(-sMax, sMax);
+    const double alarmAt = su.strokeAlarm > 0 ? len.toShown(su.strokeAlarm) : 0.9 * sMax;
+    const double warnAt = su.strokeWarn > 0 ? len.toShown(su.strokeWarn) : 0.8 * alarmAt;
+    stroke_->setBands({{-sMax, -alarmAt, kRed}, {-alarmAt, -warnAt, kAmber}, {warnAt, alarmAt, kAmber}, {alarmAt, sMax, kRed}});
+    stroke_->setValue(len.toShown(n.stroke));
+    stroke_->setCaption(tr("amber beyond \u00b1%1 %4, limit \u00b1%2 %4, stroke \u00b1%3 %4")
+                            .arg(warnAt, 0, 'f', 2)
+                            .arg(alarmAt, 0, 'f', 2)
+                            .arg(sMax, 0, 'f', 2)
+                            .arg(len.unit));
 }
 
 void ConsolePanel::updateLamps() {
@@ -247,7 +281,8 @@ void ConsolePanel::updateLamps() {
 void ConsolePanel::updateControls() {
     const bool live = !replay_ && last_.runId != 0;
     const ConsoleSetup& su = last_.setup;
-    setpoint_->setText(tr("%1 kN").arg(su.wobSetpoint * kN, 0, 'f', 1));
+    const UnitScale f = shownScale(Quantity::kForce);
+    setpoint_->setText(tr("%1 %2").arg(f.toShown(su.wobSetpoint), 0, 'f', wob_->decimals()).arg(f.unit));
     active_->setChecked(su.activeOn);
     active_->setText(su.activeOn ? tr("Active compensation: ON") : tr("Active compensation: OFF"));
     for (QWidget* w : std::initializer_list<QWidget*>{slackOff_, pickUp_, active_, step_}) w->setEnabled(live);

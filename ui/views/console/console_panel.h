@@ -68,6 +68,8 @@ signals:
     void actionRequested(const heavelab::ui::ConsoleAction& action);
 
 private:
+    void applyUnits();    // gauge units, decimals and step labels in the window's unit system
+    void drawReadings();  // the gauges and read-outs of last_
     void updateLamps();
     void updateControls();
 
