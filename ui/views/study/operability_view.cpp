@@ -30,6 +30,7 @@
 #include "ui/session/session_types.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/study/study_job.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
@@ -145,6 +146,10 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
         else if (cancelled) setStatus(tr("Cancelled: %1 of %2 cases ran (shown).").arg(n).arg(total));
         else setStatus(tr("%1 cases in %2 s on %3 %4.").arg(n).arg(wallSeconds_, 0, 'f', 2).arg(jobs_).arg(jobs_ == 1 ? tr("job") : tr("jobs")));
         emit studyFinished(cancelled);
+    });
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, [this] {
+        rebuildTables();
+        for (int l = 0; l < studyCount(); ++l) updateTable(l);
     });
 }
 
@@ -289,7 +294,8 @@ void OperabilityView::rebuildTables() {
         l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
-        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(h, 0, 'g', 6);
+        const UnitScale len = shownScale(Quantity::kLength);
+        for (double h : l.study.hs) rows << tr("Hs %1 %2").arg(len.toShown(h), 0, 'g', 6).arg(len.unit);
         for (double t : l.study.tp) cols << tr("Tp %1 s").arg(t, 0, 'g', 6);
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
@@ -312,25 +318,34 @@ void OperabilityView::rebuildTables() {
 void OperabilityView::updateTable(int lane) {
     Lane& l = lanes_[static_cast<std::size_t>(lane)];
     if (l.table == nullptr) return;
-    for (const study::CellSummary& cell : cells(lane)) {
+    // the KPI (mean, worst, margin) and Hs in the window's units; the colour from the SI margin
+    const std::string& kpi = l.study.criterion.kpi;
+    const auto shown = [&kpi](std::optional<double> v) { return v ? std::optional(shownMetric(kpi, *v).value) : v; };
+    const UnitScale len = shownScale(Quantity::kLength);
+    const QString unit = metricUnit(kpi) ? shownMetric(kpi, 0).unit : qstr(kpi).section(QLatin1Char('_'), -1);
+    for (const study::CellSummary& si : cells(lane)) {
+        study::CellSummary cell = si;
+        cell.mean = shown(si.mean);
+        cell.worst = shown(si.worst);
+        cell.margin = shown(si.margin);
         const auto r = std::find(l.study.hs.begin(), l.study.hs.end(), cell.hs) - l.study.hs.begin();
         const auto c = std::find(l.study.tp.begin(), l.study.tp.end(), cell.tp) - l.study.tp.begin();
         QTableWidgetItem* item = l.table->item(static_cast<int>(r), static_cast<int>(c));
         if (item == nullptr) continue;
         const bool complete = cell.seeds == static_cast<std::size_t>(l.study.seeds);
         item->setText(cellText(cell) + (complete ? QString() : tr(" (%1 of %2 seeds)").arg(cell.seeds).arg(l.study.seeds)));
-        const QColor bg = marginColor(cell, l.study.criterion);
+        const QColor bg = marginColor(si, l.study.criterion);
         item->setBackground(bg);
         item->setForeground(bg.lightnessF() < 0.45 ? Qt::white : Qt::black);
-        const QString unit = qstr(l.study.criterion.kpi).section(QLatin1Char('_'), -1);
-        item->setToolTip(tr("Hs %1 m, Tp %2 s: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10")
-                             .arg(qstr(formatValue(cell.hs)), qstr(formatValue(cell.tp)), qstr(l.study.criterion.kpi))
+        item->setToolTip(tr("Hs %1 %11, Tp %2 s: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10")
+                             .arg(len.siPerUnit == 1.0 ? qstr(formatValue(cell.hs)) : QString::number(len.toShown(cell.hs), 'g', 6),
+                                  qstr(formatValue(cell.tp)), qstr(kpi))
                              .arg(cell.seeds)
                              .arg(cell.mean ? QString::number(*cell.mean, 'g', 6) : QStringLiteral("-"),
                                   cell.worst ? QString::number(*cell.worst, 'g', 6) : QStringLiteral("-"),
                                   cell.pass ? tr("pass") : tr("fail"),
                                   cell.margin ? QString::number(*cell.margin, 'g', 4) : QStringLiteral("-"), unit,
-                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString()));
+                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString(), len.unit));
     }
 }
 

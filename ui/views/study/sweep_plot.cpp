@@ -16,6 +16,7 @@
 #include "ui/views/chart_export.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"
+#include "ui/views/unit_system.h"
 
 namespace heavelab::ui {
 namespace {
@@ -25,11 +26,13 @@ QString axisTitle(const study::SweepAxis& a) { return QStringLiteral("%1 [%2]").
 }  // namespace
 
 QString metricUnit(const QString& metric) {
-    const QString last = metric.section(QLatin1Char('_'), -1);
-    if (last == QLatin1String("kN") || last == QLatin1String("m") || last == QLatin1String("mm")) return last;
-    if (last == QLatin1String("frac")) return QStringLiteral("-");
+    const std::string name = metric.toStdString();
+    if (metricUnit(std::string_view(name))) return shownMetric(name, 0).unit;
+    if (metric.section(QLatin1Char('_'), -1) == QLatin1String("frac")) return QStringLiteral("-");
     return {};
 }
+
+double shownKpi(const QString& metric, double value) { return shownMetric(metric.toStdString(), value).value; }
 
 SweepPlot::SweepPlot(QWidget* owner)
     : stack_(new QStackedWidget(owner)), line_(new ChartWidget(owner)), heat_(new HeatMap(owner)) {
@@ -60,16 +63,18 @@ void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi
 void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis, const QString& kpi) {
     const QString unit = metricUnit(kpi);
     const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(kpi, unit);
+    std::vector<double> shown(kpis.size());
+    std::transform(kpis.begin(), kpis.end(), shown.begin(), [&kpi](double v) { return shownKpi(kpi, v); });
     if (sweep.axes.size() == 2) {
         heat_->setValueTitle(title);
-        heat_->setValues(kpis);
+        heat_->setValues(shown);
         return;
     }
     if (sweep.axes.empty()) return;
     QList<QPointF> pts;
     double lo = 1e300, hi = -1e300;
-    for (std::size_t i = 0; i < kpis.size(); ++i) {
-        const double k = kpis[i];
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        const double k = shown[i];
         if (!std::isfinite(k)) continue;
         pts.append(QPointF(std::stod(sweep.axes[0].values[i]), k));
         lo = std::min(lo, k);

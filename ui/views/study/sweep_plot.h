@@ -43,7 +43,9 @@ private:
     HeatMap* heat_;
 };
 
-// The unit text of a metric name: "bit_pp_kN" -> "kN", "liftoffs" -> "".
+// The unit text of a metric name in the window's unit system: "bit_pp_kN" -> "kN" (SI) or "klbf"
+// (oilfield), "liftoffs" -> "", and a metric's value in that unit.
 QString metricUnit(const QString& metric);
+double shownKpi(const QString& metric, double value);
 
 }  // namespace heavelab::ui

@@ -26,6 +26,7 @@
 #include "ui/views/study/heat_map.h"
 #include "ui/views/study/study_job.h"
 #include "ui/views/study/sweep_plot.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 
@@ -106,6 +107,9 @@ SweepView::SweepView(Source source, QWidget* parent)
     connect(plot_->heat(), &HeatMap::clicked, this, [this](int r, int c) {
         if (sweep_.axes.size() == 2)
             loadCase(static_cast<std::size_t>(r) * sweep_.axes[1].values.size() + static_cast<std::size_t>(c));
+    });
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, [this] {
+        if (!results_.empty()) updatePlot();
     });
 }
 
@@ -210,7 +214,7 @@ QString SweepView::caseText(std::size_t index) const {
     if (!results_[index]->result.ok())
         return tr("case %1: %2 failed: %3").arg(index).arg(label, shortMessage(results_[index]->result.error));
     const QString unit = metricUnit(kpi_);
-    return tr("case %1: %2: %3 = %4 %5").arg(index).arg(label, kpi_, QString::number(kpiOf(index), 'g', 7), unit);
+    return tr("case %1: %2: %3 = %4 %5").arg(index).arg(label, kpi_, QString::number(shownKpi(kpi_, kpiOf(index)), 'g', 7), unit);
 }
 
 QString SweepView::csvText() const {
