@@ -5,6 +5,7 @@
 //   heavelab --preset A3 [--compare I1] --run-for 300 --report report.pdf          (headless)
 //   heavelab --session run.hlsession --debrief debrief.pdf                           (headless)
 //   heavelab --console [--session run.hlsession]   the driller's console window (and a replay)
+//   heavelab --units si|metric|oilfield ...         the units shown (remembered; files stay SI)
 // The window opens paused (press Start, F5); --start runs at once. --run-for S --quit runs the
 // real window to S at --speed and exits 0 (for timing the live speed from outside).
 // --help and --version work without a display. Without a display, a screenshot run switches
@@ -26,9 +27,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 #include "ui/views/headless_run.h"
 #include "ui/views/main_window.h"
+#include "ui/views/unit_choice.h"
 #include "ui/views/window/build_version.h"
 #include "ui/session/session_types.h"
 
@@ -75,6 +78,10 @@ struct Cli {
                               QStringLiteral("Run as fast as possible to --run-for (default: the scenario's "
                                              "t_end), write the PDF report and exit."),
                               QStringLiteral("FILE")};
+    QCommandLineOption units{QStringLiteral("units"),
+                             QStringLiteral("Units shown: si (kN, m, MPa), metric (t, m, bar) or oilfield "
+                                            "(klbf, ft, psi); remembered. Files and heavelab-cli stay SI."),
+                             QStringLiteral("SYSTEM")};
     QCommandLineOption quit{QStringLiteral("quit"),
                             QStringLiteral("With --run-for: run to that time at --speed, print the "
                                            "wall time and exit.")};
@@ -86,7 +93,7 @@ struct Cli {
         p.addHelpOption();
         p.addVersionOption();
         p.addOptions({preset, scenario, compare, speed, runFor, screenshot, report, size, paused, startNow, quit,
-                      session, debrief, console});
+                      session, debrief, console, units});
     }
 };
 
@@ -177,6 +184,15 @@ int main(int argc, char** argv) {
         if (!ok || !(speed == 0.1 || speed == 1.0 || speed == 10.0))
             return fail(QStringLiteral("--speed must be 0.1, 1, 10 or max"));
     }
+    std::optional<heavelab::ui::UnitSystem> units;
+    if (parser.isSet(cli.units)) {
+        units = heavelab::ui::parseUnitSystem(parser.value(cli.units));
+        if (!units) return fail(QStringLiteral("--units must be si, metric or oilfield"));
+    }
+    // after the window restored the remembered choice: the command line wins
+    const auto applyUnits = [&units] {
+        if (units) heavelab::ui::UnitChoice::instance().set(*units);
+    };
     double runFor = heavelab::ui::kNoStopTime;
     if (parser.isSet(cli.runFor)) {
         bool ok = false;
@@ -196,6 +212,7 @@ int main(int argc, char** argv) {
         o.useSettings = false;
         o.interactive = false;
         heavelab::ui::MainWindow window(o);
+        applyUnits();
         window.resize(size);
         if (!window.openSession(parser.value(cli.session))) return fail(window.lastError());
         if (!window.writeDebrief(parser.value(cli.debrief))) return fail(window.lastError());
@@ -209,6 +226,7 @@ int main(int argc, char** argv) {
     options.useSettings = !headless;  // screenshots are reproducible: no remembered layout
     options.interactive = !headless;
     heavelab::ui::MainWindow window(options);
+    applyUnits();
     if (headless || parser.isSet(cli.size)) window.resize(size);
 
     if (parser.isSet(cli.preset) && !window.loadPreset(parser.value(cli.preset)))

@@ -32,6 +32,7 @@
 #include "ui/views/window/run_tool_bar.h"
 #include "ui/views/window/status_line.h"
 #include "ui/views/window/training_station.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
@@ -136,6 +137,7 @@ void MainWindow::buildMenus() {
     view->setObjectName(QStringLiteral("viewMenu"));
     view->addActions(toolBar_->viewActions());
     view->addAction(tr("Reset chart &layout"), this, [this] { plot_->resetLayout(); });
+    view->addMenu(UnitChoice::instance().makeMenu(view));
     view->addSeparator();
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -351,6 +353,7 @@ void MainWindow::restoreSettings() {
     fileMenu_->setLastDir(s.value(QStringLiteral("lastDir")).toString());
     toolBar_->setWindowSeconds(s.value(QStringLiteral("view/windowSeconds"), 60).toInt());
     kpi_->setPeriods(s.value(QStringLiteral("kpi/periods"), KpiPanel::kDefaultPeriods).toInt());
+    UnitChoice::instance().restore(s);
     plot_->restoreLayout(s);
 }
 
@@ -375,6 +378,7 @@ void MainWindow::saveSettings() {
     s.setValue(QStringLiteral("lastDir"), fileMenu_->lastDir());
     s.setValue(QStringLiteral("view/windowSeconds"), toolBar_->windowSeconds());
     s.setValue(QStringLiteral("kpi/periods"), kpi_->periods());
+    UnitChoice::instance().save(s);
     plot_->saveLayout(s);
 }
 
