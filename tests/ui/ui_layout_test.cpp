@@ -1,7 +1,9 @@
 // Issue "charts that hold up": after any resize the charts look exactly as in a window started
 // at that size; the wheel over the Parameters dock scrolls instead of editing; KPIs clear on
 // every restart and load; the run record is compact and goes away; a saved, edited scenario has
-// its own identity; every signal can be plotted; long messages are shortened.
+// its own identity; every signal can be plotted; long messages are shortened. Unit systems: every
+// quantity, signal, parameter and metric converts in SI, metric drilling and oilfield; a spin box
+// round trip in oilfield units stores the same SI value; axes and KPIs carry the chosen unit.
 #include <QAbstractSlider>
 #include <QApplication>
 #include <QDir>
@@ -14,8 +16,11 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QScrollBar>
@@ -29,8 +34,10 @@
 #include <QToolButton>
 #include <QWheelEvent>
 
+#include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "model/analysis/frequency_response.h"
 #include "model/analysis/metrics.h"
@@ -48,6 +55,7 @@
 #include "ui/views/param_control.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/unit_choice.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -108,6 +116,10 @@ private slots:
     void hugeErrorTextIsShortened();
     void bodeViewShowsTheLinearModelAndFollowsEdits();
     void exportsWriteThroughSymlinksNeverReplaceThem();
+    void everyQuantityConvertsInEverySystem();
+    void everySignalParameterAndMetricHasItsUnit();
+    void oilfieldSpinBoxRoundTripStoresTheSameSi();
+    void axesReadoutsAndKpisCarryTheChosenUnit();
 };
 
 // Defect 1: a one-step resize (maximise/restore, xdotool windowsize) must end exactly like a
@@ -405,6 +417,266 @@ void UiLayoutTest::exportsWriteThroughSymlinksNeverReplaceThem() {
         QVERIFY(f.open(QIODevice::ReadOnly));
         QVERIFY2(f.size() > 100, qPrintable(ext));  // and its target has the new content
     }
+}
+
+// ---- unit systems
+
+namespace {
+
+// A unit's SI factor and dimension (exponents of kg, m, s), parsed from its text with factors
+// typed here from NIST SP 811 (not taken from the unit table under test).
+struct Parsed {
+    bool ok = true;
+    double si = 1;
+    std::array<int, 3> dim{};  // kg, m, s
+};
+
+Parsed parseUnit(const QString& unit, bool tonneIsMass) {
+    struct Token {
+        const char* name;
+        double si;
+        std::array<int, 3> dim;
+    };
+    const double lbf = 0.45359237 * 9.80665;
+    const Token tokens[] = {
+        {"m", 1, {0, 1, 0}},         {"mm", 1e-3, {0, 1, 0}},           {"ft", 0.3048, {0, 1, 0}},
+        {"in", 0.0254, {0, 1, 0}},   {"cm", 0.01, {0, 1, 0}},           {"s", 1, {0, 0, 1}},
+        {"ms", 1e-3, {0, 0, 1}},     {"Hz", 1, {0, 0, -1}},             {"rad", 1, {0, 0, 0}},
+        {"kg", 1, {1, 0, 0}},        {"g", 1e-3, {1, 0, 0}},            {"lb", 0.45359237, {1, 0, 0}},
+        {"N", 1, {1, 1, -2}},        {"kN", 1e3, {1, 1, -2}},           {"lbf", lbf, {1, 1, -2}},
+        {"klbf", 1e3 * lbf, {1, 1, -2}},
+        {"Pa", 1, {1, -1, -2}},      {"MPa", 1e6, {1, -1, -2}},         {"bar", 1e5, {1, -1, -2}},
+        {"psi", lbf / (0.0254 * 0.0254), {1, -1, -2}},
+        {"ppg", 0.45359237 / (231 * 0.0254 * 0.0254 * 0.0254), {1, -3, 0}},  // lb per US gallon of 231 in³
+    };
+    Parsed p;
+    if (unit.isEmpty()) return p;
+    const QStringList parts = unit.split(QLatin1Char('/'));
+    if (parts.size() > 2) return {false};
+    for (int side = 0; side < parts.size(); ++side) {
+        const int sign = side == 0 ? 1 : -1;
+        for (QString tok : parts[side].split(QChar(0x00b7))) {
+            int power = 1;
+            if (tok.endsWith(QChar(0x00b2))) power = 2;
+            if (tok.endsWith(QChar(0x00b3))) power = 3;
+            if (power > 1) tok.chop(1);
+            if (tok == QLatin1String("1") && side == 0) continue;
+            double si = 0;
+            std::array<int, 3> dim{};
+            if (tok == QLatin1String("t")) {
+                si = tonneIsMass ? 1e3 : 9.80665e3;
+                dim = tonneIsMass ? std::array<int, 3>{1, 0, 0} : std::array<int, 3>{1, 1, -2};
+            }
+            for (const Token& t : tokens)
+                if (tok == QLatin1String(t.name)) si = t.si, dim = t.dim;
+            if (si == 0) return {false};
+            p.si *= std::pow(si, sign * power);
+            for (int i = 0; i < 3; ++i) p.dim[static_cast<std::size_t>(i)] += sign * power * dim[static_cast<std::size_t>(i)];
+        }
+    }
+    return p;
+}
+
+QString systemText(UnitSystem u, Quantity q, bool fine) {
+    return QStringLiteral("%1 / %2%3").arg(unitSystemKey(u), quantityName(q), fine ? QStringLiteral(" (fine)") : QString());
+}
+
+}  // namespace
+
+void UiLayoutTest::everyQuantityConvertsInEverySystem() {
+    for (std::size_t i = 0; i < kQuantityCount; ++i) {
+        const auto q = static_cast<Quantity>(i);
+        for (bool fine : {false, true}) {
+            const UnitScale si = unitScale(UnitSystem::kSi, q, fine);
+            const Parsed ps = parseUnit(si.unit, q == Quantity::kMass);
+            QVERIFY2(ps.ok, qPrintable(systemText(UnitSystem::kSi, q, fine) + QStringLiteral(": ") + si.unit));
+            for (UnitSystem u : kUnitSystems) {
+                const UnitScale s = unitScale(u, q, fine);
+                const QString what = systemText(u, q, fine) + QStringLiteral(": ") + s.unit;
+                const Parsed p = parseUnit(s.unit, q == Quantity::kMass);
+                QVERIFY2(p.ok, qPrintable(what));
+                // the same physical dimension as the SI unit, and the factor its name says
+                QVERIFY2(p.dim == ps.dim, qPrintable(what));
+                QVERIFY2(std::abs(s.siPerUnit - p.si) <= 1e-14 * p.si, qPrintable(what));
+                QVERIFY2(s.decimals >= 0 && s.decimals <= 8, qPrintable(what));
+                // nothing falls through to SI: oilfield shows no metric unit, metric drilling
+                // no kN or MPa
+                const QStringList tokens = s.unit.split(QRegularExpression(QStringLiteral("[/\u00b7\u00b2\u00b3]")),
+                                                        Qt::SkipEmptyParts);
+                const QStringList metricOnly{QStringLiteral("m"), QStringLiteral("mm"), QStringLiteral("kN"),
+                                             QStringLiteral("N"), QStringLiteral("MPa"), QStringLiteral("kg"),
+                                             QStringLiteral("t"), QStringLiteral("bar"), QStringLiteral("cm"),
+                                             QStringLiteral("g")};
+                for (const QString& t : tokens) {
+                    if (u == UnitSystem::kOilfield) QVERIFY2(!metricOnly.contains(t), qPrintable(what));
+                    if (u == UnitSystem::kMetric)
+                        QVERIFY2(t != QLatin1String("kN") && t != QLatin1String("MPa"), qPrintable(what));
+                }
+            }
+        }
+    }
+    // the exact factors the docs cite
+    QCOMPARE(unitScale(UnitSystem::kOilfield, Quantity::kForce).siPerUnit, 4448.2216152605);
+    QCOMPARE(unitScale(UnitSystem::kOilfield, Quantity::kLength).siPerUnit, 0.3048);
+    // psi is lbf/in² by definition: 6894.757293168361 Pa, the quoted 6894.757293168 to 13 digits
+    QVERIFY(std::abs(unitScale(UnitSystem::kOilfield, Quantity::kPressure).siPerUnit - 6894.757293168) < 1e-9);
+    QCOMPARE(unitScale(UnitSystem::kMetric, Quantity::kForce).siPerUnit, 9806.65);
+    QCOMPARE(unitScale(UnitSystem::kMetric, Quantity::kPressure).unit, QStringLiteral("bar"));
+    // resolution kept: 0.01 kN -> 0.001 t or klbf; 0.0001 MPa -> 0.001 bar, 0.01 psi
+    QCOMPARE(unitScale(UnitSystem::kMetric, Quantity::kForce).decimals, 3);
+    QCOMPARE(unitScale(UnitSystem::kOilfield, Quantity::kForce).decimals, 3);
+    QCOMPARE(unitScale(UnitSystem::kMetric, Quantity::kPressure).decimals, 3);
+    QCOMPARE(unitScale(UnitSystem::kOilfield, Quantity::kPressure).decimals, 2);
+    for (UnitSystem u : kUnitSystems) QCOMPARE(parseUnitSystem(unitSystemKey(u)), std::optional(u));
+    QVERIFY(!parseUnitSystem(u"imperial"));
+}
+
+void UiLayoutTest::everySignalParameterAndMetricHasItsUnit() {
+    struct Restore {
+        ~Restore() { setCurrentUnitSystem(UnitSystem::kSi); }
+    } restore;
+    // every parameter unit of the model's table is a known quantity
+    for (const ParamSpec& s : paramTable())
+        QVERIFY2(quantityOfSiUnit(s.unit).has_value(), qPrintable(qstr(s.key) + QStringLiteral(" [") + qstr(s.unit) + ']'));
+    // the SI system shows the rig's units the controls always showed
+    QCOMPARE(displayUnit(P::W_bit, UnitSystem::kSi).unit, QStringLiteral("kN"));
+    QCOMPARE(displayUnit(P::k2, UnitSystem::kSi).unit, QStringLiteral("kN/m"));
+    QCOMPARE(displayUnit(P::c2, UnitSystem::kSi).unit, QStringLiteral("kN\u00b7s/m"));
+    QCOMPARE(displayUnit(P::p0, UnitSystem::kSi).unit, QStringLiteral("MPa"));
+    QCOMPARE(displayUnit(P::tau_d, UnitSystem::kSi).unit, QStringLiteral("ms"));
+    QCOMPARE(displayUnit(P::W_bit, UnitSystem::kSi).decimals, 1);  // the table's displayDecimals
+    QCOMPARE(displayUnit(P::D_sea, UnitSystem::kOilfield).unit, QStringLiteral("ft"));
+    QCOMPARE(displayUnit(P::mu_hw, UnitSystem::kOilfield).unit, QStringLiteral("lb/ft"));
+    for (UnitSystem u : kUnitSystems) {
+        setCurrentUnitSystem(u);
+        for (const TraceInfo& t : traceCatalog()) {
+            // the catalog's quantity is the model's: one conversion per signal
+            const SignalSpec& spec = signalSpec(t.sig);
+            QCOMPARE(quantityOfSiUnit(spec.unit), std::optional(t.quantity));
+            for (bool fine : {false, true}) {
+                const DisplayScale d = displayScale(t.quantity, fine);
+                const UnitScale s = unitScale(u, t.quantity, fine);
+                QCOMPARE(d.unit, s.unit);
+                QCOMPARE(d.factor, 1.0 / s.siPerUnit);
+            }
+        }
+        // every metric with a unit in its name converts (the KPIs, sweep and operability views)
+        for (const std::string& name : metricNames(true)) {
+            const std::optional<MetricUnit> m = metricUnit(name);
+            const QString last = qstr(name).section(QLatin1Char('_'), -1);
+            const bool named = last == QLatin1String("kN") || last == QLatin1String("m") || last == QLatin1String("mm");
+            QCOMPARE(m.has_value(), named);
+            if (!m) continue;
+            const ShownMetric shown = shownMetric(name, 2.5);
+            const UnitScale s = unitScale(u, m->quantity, m->fine);
+            QCOMPARE(shown.unit, s.unit);
+            QVERIFY2(std::abs(shown.value * s.siPerUnit - 2.5 * m->siPerMetricUnit) <= 1e-12 * m->siPerMetricUnit,
+                     name.c_str());
+        }
+    }
+    // a value of the SI system passes through untouched (the CLI's numbers)
+    setCurrentUnitSystem(UnitSystem::kSi);
+    QCOMPARE(shownMetric("bit_pp_kN", 0.1).value, 0.1);
+    QCOMPARE(displayScale(Quantity::kForce, false).factor, 1e-3);
+    QCOMPARE(displayScale(Quantity::kLength, true).factor, 1e3);
+}
+
+void UiLayoutTest::oilfieldSpinBoxRoundTripStoresTheSameSi() {
+    UnitChoice& units = UnitChoice::instance();
+    struct Restore {
+        ~Restore() { UnitChoice::instance().set(UnitSystem::kSi); }
+    } restore;
+    ParamControl wob(P::W_bit);
+    ParamControl depth(P::D_sea);
+    QSignalSpy edits(&wob, &ParamControl::edited);
+    wob.setValue(60000.0);
+    depth.setValue(1200.0);
+    units.set(UnitSystem::kOilfield);
+    // a change of units never edits: the stored values stay bit for bit, the picture converts
+    QCOMPARE(edits.count(), 0);
+    QCOMPARE(wob.value(), 60000.0);
+    QCOMPARE(depth.value(), 1200.0);
+    QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" klbf"));
+    QCOMPARE(wob.labelText(), QStringLiteral("Weight on bit setpoint [klbf]"));
+    QCOMPARE(wob.spinBox()->decimals(), 2);  // 0.1 kN -> 0.01 klbf
+    QCOMPARE(wob.spinBox()->value(), 13.49);  // 60 kN = 13.4885 klbf
+    QCOMPARE(depth.spinBox()->suffix(), QStringLiteral(" ft"));
+    const double q = std::pow(10.0, depth.spinBox()->decimals());
+    QCOMPARE(depth.spinBox()->value(), std::round(1200.0 / 0.3048 * q) / q);  // 3937 ft
+    // typed in oilfield units: stored as typed x the cited factor, rounded once
+    wob.spinBox()->setValue(20.0);
+    QCOMPARE(edits.count(), 1);
+    QCOMPARE(wob.value(), 20.0 * 4448.2216152605);
+    QCOMPARE(edits.last().at(1).toDouble(), 20.0 * 4448.2216152605);
+    const double typed = wob.value();
+    // through SI and back: the spin box reads what was typed, the value is untouched
+    units.set(UnitSystem::kSi);
+    QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" kN"));
+    QCOMPARE(wob.spinBox()->value(), 89.0);  // 88.96 kN at 1 decimal
+    units.set(UnitSystem::kOilfield);
+    QCOMPARE(wob.spinBox()->value(), 20.0);
+    QCOMPARE(wob.value(), typed);
+    QCOMPARE(edits.count(), 1);
+    // the slider's steps land on values the spin box shows exactly
+    wob.slider()->setValue(ParamControl::kSliderSteps / 3);
+    const double fromSlider = wob.value();
+    QCOMPARE(fromSlider, wob.spinBox()->value() * 4448.2216152605);
+    units.set(UnitSystem::kMetric);
+    QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" t"));
+    QCOMPARE(wob.value(), fromSlider);
+}
+
+void UiLayoutTest::axesReadoutsAndKpisCarryTheChosenUnit() {
+    struct Restore {
+        ~Restore() { UnitChoice::instance().set(UnitSystem::kSi); }
+    } restore;
+    auto w = makeWindow(QSize(1280, 800));
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 12.0));
+    PlotPanel* plot = w->plotPanel();
+    auto menu = w->menuBar()->findChild<QMenu*>(QStringLiteral("unitsMenu"));
+    QVERIFY(menu != nullptr);
+    QCOMPARE(menu->actions().size(), 3);
+    QVERIFY(plot->axisTitle(2, 0).endsWith(QStringLiteral("[kN]")));
+    const RunStore& st = w->controller().runStore();
+    const double lastBit = static_cast<double>(st.value(st.rows() - 1, Sig::bit_load));
+    plot->refreshNow();
+    const double kn = plot->seriesPoints(2, 0).last().y();
+    QVERIFY(std::abs(kn - lastBit * 1e-3) <= 1e-9 * std::abs(kn));
+    menu->actions().at(2)->trigger();  // oilfield, as a user picks it
+    QCOMPARE(currentUnitSystem(), UnitSystem::kOilfield);
+    plot->refreshNow();
+    QCOMPARE(plot->axisTitle(0, 0), QStringLiteral("\u0394 Position [in]"));
+    QCOMPARE(plot->axisTitle(2, 0), QStringLiteral("Force [klbf]"));
+    QCOMPARE(plot->axisTitle(1, 0), QStringLiteral("Position [ft]"));
+    const double klbf = plot->seriesPoints(2, 0).last().y();
+    QVERIFY(std::abs(klbf - lastBit / 4448.2216152605) <= 1e-9 * std::abs(klbf));
+    // a fixed range is kept in the layout's kN and drawn in klbf
+    ChartConfig fixed = plot->chartConfig(2);
+    fixed.mode = YMode::kFixed;
+    fixed.fixedLo = 0;
+    fixed.fixedHi = 100;
+    plot->setChartConfig(2, fixed);
+    QCOMPARE(plot->chart(2)->yRange(0).hi, 100e3 / 4448.2216152605);
+    QCOMPARE(plot->chart(2)->yRange(0).lo, 0.0);
+    // the KPI dock: the bit load's peak-to-peak in klbf
+    QVERIFY(waitUntil([&] { return !w->kpiPanel()->shownText("bit_pp_kN").startsWith(QChar(0x2013)); }, 5000));
+    QVERIFY(w->kpiPanel()->shownText("bit_pp_kN").endsWith(QStringLiteral(" klbf")));
+    QVERIFY(w->kpiPanel()->shownText("stroke_pp_m").endsWith(QStringLiteral(" ft")));
+    // the parameter panel's labels follow
+    QVERIFY(w->parameterPanel()->findChildren<QLabel*>().size() > 0);
+    bool found = false;
+    for (QLabel* l : w->parameterPanel()->findChildren<QLabel*>())
+        if (l->text() == QStringLiteral("Weight on bit setpoint [klbf]")) found = true;
+    QVERIFY(found);
+    // saved with the window's settings, read back by the next one
+    QSettings s;
+    UnitChoice::instance().save(s);
+    QCOMPARE(s.value(QStringLiteral("units")).toString(), QStringLiteral("oilfield"));
+    UnitChoice::instance().set(UnitSystem::kSi);
+    UnitChoice::instance().restore(s);
+    QCOMPARE(currentUnitSystem(), UnitSystem::kOilfield);
+    s.remove(QStringLiteral("units"));
 }
 
 QTEST_MAIN(UiLayoutTest)

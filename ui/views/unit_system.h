@@ -3,7 +3,7 @@
 // people read convert, through one table keyed by physical quantity.
 //   shown = SI / siPerUnit,  SI = shown * siPerUnit  (no unit here has an offset)
 // Exact factors (NIST SP 811, appendix B): ft = 0.3048 m, in = 0.0254 m, lb = 0.45359237 kg,
-// lbf = lb * 9.80665 m/s^2 = 4.4482216152605 N, psi = lbf/in^2 = 6894.757293168 Pa, US gallon =
+// lbf = lb * 9.80665 m/s^2 = 4.4482216152605 N, psi = lbf/in^2 = 6894.757293168361 Pa, US gallon =
 // 3.785411784e-3 m^3, bar = 1e5 Pa, t (tonne-force, a load) = 1000 kg * 9.80665 m/s^2 = 9.80665 kN.
 // Thread: pure functions, any thread.
 #pragma once
