@@ -594,8 +594,8 @@ void UiLayoutTest::oilfieldSpinBoxRoundTripStoresTheSameSi() {
     units.set(UnitSystem::kOilfield);
     // a change of units never edits: the stored values stay bit for bit, the picture converts
     QCOMPARE(edits.count(), 0);
-    QCOMPARE(wob.value(), 60000.0);
-    QCOMPARE(depth.value(), 1200.0);
+    QVERIFY(wob.value() == 60000.0);
+    QVERIFY(depth.value() == 1200.0);
     QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" klbf"));
     QCOMPARE(wob.labelText(), QStringLiteral("Weight on bit setpoint [klbf]"));
     QCOMPARE(wob.spinBox()->decimals(), 2);  // 0.1 kN -> 0.01 klbf
@@ -603,27 +603,31 @@ void UiLayoutTest::oilfieldSpinBoxRoundTripStoresTheSameSi() {
     QCOMPARE(depth.spinBox()->suffix(), QStringLiteral(" ft"));
     const double q = std::pow(10.0, depth.spinBox()->decimals());
     QCOMPARE(depth.spinBox()->value(), std::round(1200.0 / 0.3048 * q) / q);  // 3937 ft
-    // typed in oilfield units: stored as typed x the cited factor, rounded once
+    // typed in oilfield units: stored as typed x the cited factor, rounded once, to the last bit
+    // (QCOMPARE on doubles is fuzzy: these compare with ==)
     wob.spinBox()->setValue(20.0);
     QCOMPARE(edits.count(), 1);
-    QCOMPARE(wob.value(), 20.0 * 4448.2216152605);
-    QCOMPARE(edits.last().at(1).toDouble(), 20.0 * 4448.2216152605);
+    QVERIFY(wob.value() == 20.0 * 4448.2216152605);
+    wob.spinBox()->setValue(13.49);  // 13.49 / (1 / 4448.2216152605) is one bit off this
+    QCOMPARE(edits.count(), 2);
+    QVERIFY(wob.value() == 13.49 * 4448.2216152605);
+    QVERIFY(edits.last().at(1).toDouble() == 13.49 * 4448.2216152605);
     const double typed = wob.value();
     // through SI and back: the spin box reads what was typed, the value is untouched
     units.set(UnitSystem::kSi);
     QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" kN"));
-    QCOMPARE(wob.spinBox()->value(), 89.0);  // 88.96 kN at 1 decimal
+    QVERIFY(wob.spinBox()->value() == 60.0);  // 60.0065 kN at 1 decimal
     units.set(UnitSystem::kOilfield);
-    QCOMPARE(wob.spinBox()->value(), 20.0);
-    QCOMPARE(wob.value(), typed);
-    QCOMPARE(edits.count(), 1);
+    QVERIFY(wob.spinBox()->value() == 13.49);
+    QVERIFY(wob.value() == typed);
+    QCOMPARE(edits.count(), 2);
     // the slider's steps land on values the spin box shows exactly
     wob.slider()->setValue(ParamControl::kSliderSteps / 3);
     const double fromSlider = wob.value();
-    QCOMPARE(fromSlider, wob.spinBox()->value() * 4448.2216152605);
+    QVERIFY(fromSlider == wob.spinBox()->value() * 4448.2216152605);
     units.set(UnitSystem::kMetric);
     QCOMPARE(wob.spinBox()->suffix(), QStringLiteral(" t"));
-    QCOMPARE(wob.value(), fromSlider);
+    QVERIFY(wob.value() == fromSlider);
 }
 
 void UiLayoutTest::axesReadoutsAndKpisCarryTheChosenUnit() {
