@@ -64,19 +64,15 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     wob_ = new BarGauge(tr("WOB indicator"), QString(), Qt::Vertical, this);
     wob_->setObjectName(QStringLiteral("wobGauge"));
     wob_->setCaption(tr("rig: off-bottom zero \u2212 hook load"));
-    wob_->setDecimals(1);
     bit_ = new BarGauge(tr("True bit load"), QString(), Qt::Vertical, this);
     bit_->setObjectName(QStringLiteral("bitGauge"));
     bit_->setCaption(tr("simulator truth"));
-    bit_->setDecimals(1);
     sensor_ = new BarGauge(tr("String load sensor"), QString(), Qt::Vertical, this);
     sensor_->setObjectName(QStringLiteral("sensorGauge"));
     sensor_->setCaption(tr("below the impedance sub"));
-    sensor_->setDecimals(1);
     sensor_->setUnavailableText(tr("no sub"));
     stroke_ = new BarGauge(tr("Compensator stroke"), QString(), Qt::Horizontal, this);
     stroke_->setObjectName(QStringLiteral("strokeGauge"));
-    stroke_->setDecimals(2);
 
     badge_ = new QLabel(this);
     badge_->setObjectName(QStringLiteral("replayBadge"));
@@ -228,8 +224,9 @@ void ConsolePanel::applyUnits() {
     const UnitScale kn = unitScale(UnitSystem::kSi, Quantity::kForce), f = shownScale(Quantity::kForce);
     for (BarGauge* g : {hook_, wob_, bit_, sensor_}) g->setUnit(f.unit);
     for (BarGauge* g : {wob_, bit_, sensor_}) g->setDecimals(decimalsIn(kn, f, 1));
-    stroke_->setUnit(shownScale(Quantity::kLength).unit);
-    stroke_->setDecimals(decimalsIn(unitScale(UnitSystem::kSi, Quantity::kLength), shownScale(Quantity::kLength), 2));
+    const UnitScale m = unitScale(UnitSystem::kSi, Quantity::kLength), len = shownScale(Quantity::kLength);
+    stroke_->setUnit(len.unit);
+    stroke_->setDecimals(decimalsIn(m, len, 2));
     for (int i = 0; i < step_->count(); ++i)
         step_->setItemText(i, tr("step %1 %2").arg(f.toShown(kSteps[i]), 0, 'g', 3).arg(f.unit));
     if (last_.runId == 0) return;  // nothing read yet: the gauges show "—"
