@@ -62,7 +62,11 @@ void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi
 
 void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis, const QString& kpi) {
     const QString unit = metricUnit(kpi);
-    const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(kpi, unit);
+    // a converted KPI drops the unit of its name: "bit_pp [klbf]", not "bit_pp_kN [klbf]"
+    const QString suffix = QLatin1Char('_') + kpi.section(QLatin1Char('_'), -1);
+    const bool renamed = kpi.endsWith(suffix) && suffix.mid(1) != unit && unit != QLatin1String("-");
+    const QString name = renamed ? kpi.chopped(suffix.size()) : kpi;
+    const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(name, unit);
     std::vector<double> shown(kpis.size());
     std::transform(kpis.begin(), kpis.end(), shown.begin(), [&kpi](double v) { return shownKpi(kpi, v); });
     if (sweep.axes.size() == 2) {
