@@ -22,6 +22,8 @@ add_library(heavelab_views STATIC
   plot_panel.h plot_panel.cpp
   bode_panel.h bode_panel.cpp
   spectrum_panel.h spectrum_panel.cpp
+  unit_system.h unit_system.cpp
+  unit_choice.h unit_choice.cpp
   display_units.h display_units.cpp
   wheel_guard.h wheel_guard.cpp
   param_control.h param_control.cpp
