@@ -5,6 +5,8 @@
 #include "model/run/continued_edit.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace heavelab {
 namespace {
@@ -56,6 +58,23 @@ void adaptStateToEdit(const ModelConstants& from, const ModelConstants& to, Stat
         x[kZ1Pade] = x[kX3Swash] - to.padeA * x[kX4SwashRate];
     }
     if (!to.pade) x[kZ1Pade] = x[kZ2Pade] = 0.0;
+}
+
+double trappedGasPressure(const ModelConstants& from, const ModelConstants& to, const StateArray& x) {
+    const double s = x[kX1HeavePos] - x[kX7CompPos];
+    const double before = 1.0 - from.A1 * s / from.V0;
+    const double after = 1.0 - to.A1 * s / to.V0;
+    if (!(after > 0.0))
+        throw std::invalid_argument("V0 = " + formatValue(to.V0) + " m^3 holds no gas at the present stroke " +
+                                    formatValue(s) + " m (V0 must exceed A1 * stroke)");
+    const double present = from.p0 * std::pow(before, -from.kappa);  // Pa, the gas now
+    return present * std::pow(after, to.kappa);
+}
+
+void setGasPressure(ModelConstants& c, double p0) {
+    c.p0 = p0;
+    c.bal.p0 = p0;
+    c.bal.kAir = c.kappa * p0 * c.A1 * c.A1 / c.V0;
 }
 
 }  // namespace heavelab

@@ -20,4 +20,14 @@ IntegratorSettings settingsOf(const Params& p);
 // delay line started in its ramp steady state when it is switched on, zeroed when it is off.
 void adaptStateToEdit(const ModelConstants& from, const ModelConstants& to, StateArray& x);
 
+// An edit that changes the gas volume V0 mid-run (the air bank valved off, or on again) traps
+// the gas at its present pressure: the mid-stroke pressure p0' of the new volume that keeps the
+// air force at the present stroke s = x1 - x7 unchanged,
+//   p0 (1 - A1 s/V0)^-kappa = p0' (1 - A1 s/V0')^-kappa'                          (Pa)
+// from the constants in force (`from`, possibly trapped already) to the edited ones (`to`).
+// Throws std::invalid_argument if the new volume holds no gas at that stroke (V0' <= A1 s).
+double trappedGasPressure(const ModelConstants& from, const ModelConstants& to, const StateArray& x);
+// c with the mid-stroke gas pressure p0 (Pa) and the air-spring stiffness k_air it gives.
+void setGasPressure(ModelConstants& c, double p0);
+
 }  // namespace heavelab

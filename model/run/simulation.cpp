@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "model/physics/dynamics.h"
 #include "model/run/continued_edit.h"
@@ -92,6 +93,7 @@ struct Simulation::Impl : OdeSystem {
     // at an event time): the actuator chain and Pade line adapted (continued_edit.h), a new sea
     // cross-faded, and CVODE re-initialised at tt.
     void continueWith(const Params& np, ModelConstants nc, double tt, StateArray& xs) {
+        trapGas(np, nc, xs);
         adaptStateToEdit(run.constants, nc, xs);
         if (anyHeaveKeyChanged(run.params, np)) {
             // cross-fade to the new sea over one (new) wave period so the heave stays C2
@@ -108,6 +110,17 @@ struct Simulation::Impl : OdeSystem {
             integ.reinit(tt, xs.data());
         }
         ++run.reinits;
+    }
+
+    // The gas state across a continued edit: a change of V0 traps the gas at its present
+    // pressure (continued_edit.h), an explicit p0 ends any trapped state, else it carries on.
+    // Throws std::invalid_argument before anything of the run has changed.
+    void trapGas(const Params& np, ModelConstants& nc, const StateArray& xs) {
+        if (np.overrideOf(P::p0) != run.params.overrideOf(P::p0))
+            run.trappedP0.reset();
+        else if (np[P::V0] != run.params[P::V0])
+            run.trappedP0 = trappedGasPressure(run.constants, nc, xs);
+        if (run.trappedP0) setGasPressure(nc, *run.trappedP0);
     }
 
     // Applies every scheduled event with t <= te to the state y at te (events.h). Before
@@ -133,7 +146,11 @@ struct Simulation::Impl : OdeSystem {
                 start(np, std::move(nc));
                 y = run.x;
             } else {
-                continueWith(np, std::move(nc), te, y);
+                try {
+                    continueWith(np, std::move(nc), te, y);
+                } catch (const std::invalid_argument& err) {
+                    fail("event at " + timeText(e->t) + ": " + err.what(), te);
+                }
             }
             sink.onScheduledEvent(*e, te);
         }

@@ -9,6 +9,8 @@
 // bit-identical samples (docs/model.md, "Snapshots"). Copyable across threads (a value type like Params).
 #pragma once
 
+#include <optional>
+
 #include "model/physics/heave.h"
 #include "model/physics/model_setup.h"
 #include "model/physics/params.h"
@@ -26,6 +28,9 @@ struct SimulationState {
     long k = -1;               // index of the last emitted sample (-1: nothing emitted yet)
     bool contact = true;       // bit on bottom at t
     bool failed = false;       // a solver failure or non-finite state stopped the run
+    // Pa: the mid-stroke pressure of gas trapped by a continued change of V0 (continued_edit.h),
+    // in force until p0 is set or the run restarts; empty: p0 as the balance gives it
+    std::optional<double> trappedP0;
     EventSchedule schedule;    // timed events with their cursor: those not yet applied are pending
     long roots = 0, liftOffs = 0, touchDowns = 0, reinits = 0;  // SolverStats counters
     // contact-chattering guard: roots counted in the simulated second from rootWindowStart

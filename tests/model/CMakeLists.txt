@@ -19,6 +19,7 @@ add_executable(heavelab_model_tests
   physics/feedforward_spectrum_test.cpp
   io/hostile_input_test.cpp
   run/events_test.cpp
+  run/air_bank_isolation_test.cpp
   physics/heave_sensor_test.cpp
   run/quiet_events_test.cpp
   study/study_test.cpp
