@@ -43,10 +43,12 @@ heavelab_ui_test(ui_layout_test 120)
 heavelab_ui_test(ui_lanes_test 180)
 add_dependencies(ui_lanes_test heavelab-cli)
 # the driller's console = the model's instruments, live score = CLI score, session
-# record/replay bit for bit, damaged session files refused, the console at 1024x700
+# record/replay bit for bit, damaged session files refused, the console at 1024x700, an exercise
+# ends at its t_end
 heavelab_ui_test(ui_console_test 180)
-add_dependencies(ui_console_test heavelab-cli)
+add_dependencies(ui_console_test heavelab-cli heavelab)  # heavelab: an exercise's --run-for --quit
 target_link_libraries(ui_console_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(ui_console_test PRIVATE HEAVELAB_GUI_PATH="$<TARGET_FILE:heavelab>")
 # the instructor station: events live at exact times, trigger now, timeline, backtrack
 heavelab_ui_test(ui_instructor_test 180)
 add_dependencies(ui_instructor_test heavelab-cli)

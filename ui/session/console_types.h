@@ -67,6 +67,7 @@ struct ScoreSnapshot {
     double score = 0;          // 0..100
     std::vector<ScoreLine> rules;
     bool final = false;        // the run stopped (stop time / pause at t_end)
+    bool exerciseOver = false; // the exercise reached its t_end (final too)
 };
 
 struct ConsoleReport {

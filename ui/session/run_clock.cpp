@@ -14,8 +14,10 @@ void RunClock::setSpeed(double speed, double simTime) {
 
 void RunClock::setStopTime(double t) { stopTime_ = t > 0 ? t : std::numeric_limits<double>::infinity(); }
 
+void RunClock::setEndTime(double t) { endTime_ = t > 0 ? t : std::numeric_limits<double>::infinity(); }
+
 void RunClock::start(double simTime, double dt, std::int64_t nowNs) {
-    if (atStop(simTime, dt)) stopTime_ = std::numeric_limits<double>::infinity();
+    if (simTime >= stopTime_ - 0.5 * dt) stopTime_ = std::numeric_limits<double>::infinity();
     targetTime_ = simTime;
     lastTickNs_ = nowNs;
     rtfWallNs_ = nowNs;
@@ -31,8 +33,8 @@ void RunClock::rearm(double simTime, std::int64_t nowNs) {
 RunClock::Tick RunClock::beginTick(std::int64_t nowNs) {
     const double wallDt = std::min(static_cast<double>(nowNs - lastTickNs_) * 1e-9, kMaxWallStep);
     lastTickNs_ = nowNs;
-    const double target = fastest() ? stopTime_ : targetTime_ + speed_ * wallDt;
-    return {std::min(target, stopTime_), nowNs + (fastest() ? kMaxTickBudgetNs : kTickBudgetNs)};
+    const double target = fastest() ? effectiveStop() : targetTime_ + speed_ * wallDt;
+    return {std::min(target, effectiveStop()), nowNs + (fastest() ? kMaxTickBudgetNs : kTickBudgetNs)};
 }
 
 void RunClock::endTick(const Tick& tick, double simTime, double dt) {
@@ -50,7 +52,7 @@ void RunClock::measure(double simTime, std::int64_t nowNs) {
 }
 
 double RunClock::stepTarget(double simTime, double dt) const {
-    return gridFloor(std::min(simTime + std::max(kStepSeconds, dt), stopTime_), dt);
+    return gridFloor(std::min(simTime + std::max(kStepSeconds, dt), effectiveStop()), dt);
 }
 
 }  // namespace heavelab::ui

@@ -11,9 +11,11 @@
 // the first figure after a (re)start exists, so one shows up soon).
 //
 // Stop time: +inf = never (kNoStopTime); the run pauses when it is within half an output interval
-// of it. Times are s, wall clock ns.
+// of it. End time: an exercise's t_end, beyond which the run never goes (+inf: a plain scenario,
+// open-ended); the run pauses at the earlier of the two. Times are s, wall clock ns.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -40,6 +42,8 @@ public:
 
     double speed() const { return speed_; }
     double stopTime() const { return stopTime_; }
+    double endTime() const { return endTime_; }
+    double effectiveStop() const { return std::min(stopTime_, endTime_); }
     double realTimeFactor() const { return rtf_; }
     bool fastest() const { return std::isinf(speed_); }
     int intervalMs() const { return fastest() ? 0 : static_cast<int>(kTickIntervalMs); }
@@ -47,6 +51,7 @@ public:
     // speed <= 0 means 1; the paced clock continues from simTime
     void setSpeed(double speed, double simTime);
     void setStopTime(double t);  // t <= 0: never
+    void setEndTime(double t);   // t <= 0 or +inf: none
     // Running from simTime: a stop time already reached is cleared.
     void start(double simTime, double dt, std::int64_t nowNs);
     // The run continues from simTime (t = 0 after a restart, a snapshot's time after backtrack).
@@ -57,13 +62,15 @@ public:
     void endTick(const Tick& tick, double simTime, double dt);
     void measure(double simTime, std::int64_t nowNs);
 
-    bool atStop(double simTime, double dt) const { return simTime >= stopTime_ - 0.5 * dt; }
+    bool atStop(double simTime, double dt) const { return simTime >= effectiveStop() - 0.5 * dt; }
+    bool atEnd(double simTime, double dt) const { return simTime >= endTime_ - 0.5 * dt; }
     // "Step": kStepSeconds (at least one output interval) on, not beyond the stop time.
     double stepTarget(double simTime, double dt) const;
 
 private:
     double speed_ = 1.0;
     double stopTime_ = std::numeric_limits<double>::infinity();
+    double endTime_ = std::numeric_limits<double>::infinity();
     double targetTime_ = 0;  // s: where the paced run should be now
     std::int64_t lastTickNs_ = 0;
     std::int64_t rtfWallNs_ = 0;

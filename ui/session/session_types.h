@@ -75,7 +75,8 @@ struct RunStatus {
     double simTime = 0;          // time of the last sample, s
     double realTimeFactor = 0;   // simulated s per wall s (last measured)
     double speed = 1.0;          // requested factor (kAsFastAsPossible = max)
-    double stopTime = kNoStopTime;
+    double stopTime = kNoStopTime;     // s: where the run pauses (the stop time or the exercise end)
+    double exerciseEnd = kNoStopTime;  // s: the exercise's t_end, beyond which it does not run
     long samples = 0;            // samples in this run
     std::int64_t recordBytes = 0;  // size of the run record on disk
     bool recordTrimmed = false;  // the oldest history was dropped (record cap)

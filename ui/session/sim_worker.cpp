@@ -129,7 +129,13 @@ void SimWorker::start() {
              QStringLiteral("The run failed at t = %1 s; press Reset to start again.").arg(t, 0, 'f', 3), t);
         return;
     }
-    clock_.start(t, lanes_.a().params[P::dt_out], wall_.nsecsElapsed());
+    const double dt = lanes_.a().params[P::dt_out];
+    if (clock_.atEnd(t, dt)) {  // the exercise is over: Reset or a backtrack runs it again
+        reportNow(true);
+        toUi(&SimController::deliverStopTimeReached, t);
+        return;
+    }
+    clock_.start(t, dt, wall_.nsecsElapsed());
     state_ = RunState::kRunning;
     updateTimer();
     emitStatus();
@@ -305,7 +311,8 @@ void SimWorker::emitStatus() {
     st.simTime = ready() ? simTime() : 0.0;
     st.realTimeFactor = clock_.realTimeFactor();
     st.speed = clock_.speed();
-    st.stopTime = clock_.stopTime();
+    st.stopTime = clock_.effectiveStop();
+    st.exerciseEnd = clock_.endTime();
     st.samples = ready() ? lanes_.a().samples : 0;
     lanes_.recordStatus(st);
     st.warnings = fanout_.takeWarnings();

@@ -31,6 +31,9 @@ void SimWorker::restartConsole() {
 
 void SimWorker::setConsoleScenario(const Scenario& scenario) {
     console_.setScenario(scenario);
+    // an exercise ends at its t_end; a plain scenario runs on
+    clock_.setEndTime(scenario.scoring ? scenario.params[P::t_end] : kNoStopTime);
+    emitStatus();
     // otherwise from the next run (a scenario load restarts the run right after this)
     if (ready() && lanes_.simA().sampleIndex() <= 0) {
         restartConsole();
@@ -40,7 +43,11 @@ void SimWorker::setConsoleScenario(const Scenario& scenario) {
 
 void SimWorker::emitConsole(bool final) {
     if (!ready()) return;
-    if (auto r = console_.report(runId_, final, wall_.nsecsElapsed())) toUi(&SimController::deliverConsoleReady, *r);
+    if (auto r = console_.report(runId_, final, wall_.nsecsElapsed())) {
+        r->score.exerciseOver = ready() && clock_.atEnd(lanes_.simA().time(), lanes_.a().params[P::dt_out]);
+        r->score.final = r->score.final || r->score.exerciseOver;
+        toUi(&SimController::deliverConsoleReady, *r);
+    }
 }
 
 void SimWorker::applyConsoleAction(const ConsoleAction& action) {

@@ -194,7 +194,12 @@ void MainWindow::connectController() {
     connect(c, &SimController::paramsRejected, this, &MainWindow::onParamsRejected);
     connect(c, &SimController::runFailed, this, &MainWindow::onRunFailed);
     connect(c, &SimController::stopTimeReached, this,
-            [this](double t) { showInfo(tr("Paused at the stop time t = %1 s").arg(t, 0, 'f', 3)); });
+            [this](double t) {
+                if (t >= controller_->status().exerciseEnd - 1e-6)
+                    showInfo(tr("Exercise over at t = %1 s: the score is final").arg(t, 0, 'f', 1));
+                else
+                    showInfo(tr("Paused at the stop time t = %1 s").arg(t, 0, 'f', 3));
+            });
     connect(statusLine_, &StatusLine::notice, this, &MainWindow::showInfo);
     controller_->setKpiPeriods(kpi_->periods());
     controller_->setKpiMode(kpi_->mode());

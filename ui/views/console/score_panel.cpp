@@ -54,6 +54,7 @@ void ScorePanel::clear() {
 }
 
 QString ScorePanel::scoreText() const { return score_->text(); }
+QString ScorePanel::stateText() const { return state_->text(); }
 
 void ScorePanel::setScore(const ScoreSnapshot& s) {
     last_ = s;
@@ -62,8 +63,11 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
         return;
     }
     score_->setText(QString::number(s.score, 'f', 1));
-    state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
-                            : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
+    if (s.exerciseOver)
+        state_->setText(tr("<b>exercise over</b> at t = %1 s: final score").arg(s.t, 0, 'f', 1));
+    else
+        state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
+                                : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
     table_->setRowCount(static_cast<int>(s.rules.size()));
     for (int i = 0; i < static_cast<int>(s.rules.size()); ++i) {
         const ScoreLine& l = s.rules[static_cast<std::size_t>(i)];

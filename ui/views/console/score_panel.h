@@ -20,6 +20,7 @@ public:
     void setScore(const ScoreSnapshot& s);
     void clear();
     QString scoreText() const;
+    QString stateText() const;  // "live, t = ...", "final ...", "exercise over ..."
     QTableWidget* table() const { return table_; }
     const ScoreSnapshot& snapshot() const { return last_; }
 
