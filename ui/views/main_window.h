@@ -69,6 +69,7 @@ class MainWindow : public QMainWindow {
     BodePanel* bodePanel() const { return bode_; }
     QTabWidget* centralTabs() const { return tabs_; }
     RunToolBar* runToolBar() const { return toolBar_; }
+    StatusLine* statusLine() const { return statusLine_; }
     FileMenu* fileMenu() const { return fileMenu_; }
 
     // Scenario handling. Each returns false (and reports lastError()) on failure.

@@ -219,6 +219,9 @@ void PlotPanel::onBatch(const SimBatch& batch) {
         d_->pacer.markDirty();
     }
     d_->pacer.markData();
+    // the run's end moved back (a replay scrubbed or played again from the start): a new
+    // picture, not a scroll
+    if (d_->store != nullptr && d_->store->lastTime() < d_->pacer.drawnUpTo()) d_->pacer.markDirty();
     // right after an edit: draw its first samples now instead of at the next tick
     if (d_->pacer.prompt(d_->wall.elapsed()) && isVisible()) d_->refresh();
 }

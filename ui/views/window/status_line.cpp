@@ -76,15 +76,25 @@ StatusLine::StatusLine(QStatusBar& bar) : QObject(&bar), bar_(bar) {
     rtf_->setToolTip(tr("Real-time factor: simulated seconds per wall-clock second"));
 }
 
+void StatusLine::showReplay(double t, bool playing) {
+    replay_ = true;
+    state_->setText(playing ? tr("Replay playing") : tr("Replay paused"));
+    time_->setText(tr("t = %1 s").arg(t, 0, 'f', 2));
+    time_->setToolTip(tr("Time in the replayed session"));
+    rtf_->setText(tr("RTF \u2013"));
+}
+
 void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
-    time_->setText(tr("t = %1 s").arg(st.simTime, 0, 'f', 2));
-    time_->setToolTip(tr("Simulated time. CVODE: %1 steps, %2 RHS evaluations, %3 Jacobians; "
-                         "%4 bit lift-offs, %5 touch-downs")
-                          .arg(st.stats.steps)
-                          .arg(st.stats.rhsEvals)
-                          .arg(st.stats.jacEvals)
-                          .arg(st.stats.liftOffs)
-                          .arg(st.stats.touchDowns));
+    if (!replay_) {
+        time_->setText(tr("t = %1 s").arg(st.simTime, 0, 'f', 2));
+        time_->setToolTip(tr("Simulated time. CVODE: %1 steps, %2 RHS evaluations, %3 Jacobians; "
+                             "%4 bit lift-offs, %5 touch-downs")
+                              .arg(st.stats.steps)
+                              .arg(st.stats.rhsEvals)
+                              .arg(st.stats.jacEvals)
+                              .arg(st.stats.liftOffs)
+                              .arg(st.stats.touchDowns));
+    }
     // a warning shown while it persists (a running run reports every 0.1 s; keep it while paused)
     if (st.state == RunState::kRunning || st.warnings != 0) {
         QStringList w;
@@ -107,6 +117,7 @@ void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
     }
     if (!st.recordTrimmed) trimAnnounced_ = false;
     if (!st.recordError.isEmpty()) warning_->setText(shortMessage(st.recordError));
+    if (replay_) return;  // the replay's time and state stay
     if (st.state == RunState::kRunning && st.realTimeFactor > 0)  // the last measured figure
         rtf_->setText(
             tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f', st.realTimeFactor < 10 ? 2 : 0));

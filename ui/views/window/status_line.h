@@ -25,6 +25,10 @@ class StatusLine : public QObject {
 
     // recordA: lane A's store (where the charts start once the record was trimmed).
     void showStatus(const RunStatus& st, const RunStore& recordA);
+    // A session replay: its time and whether it plays stand where the live run's are, until
+    // endReplay() (the live run's status then shows again at its next report).
+    void showReplay(double t, bool playing);
+    void endReplay() { replay_ = false; }
     // A job's progress: fraction in [0, 1], or < 0 for "busy, share unknown".
     void showCsvProgress(double fraction);
     void hideCsvProgress();
@@ -47,7 +51,8 @@ class StatusLine : public QObject {
     QToolButton* csvCancel_ = nullptr;
     QProgressBar* reportProgress_ = nullptr;
     QToolButton* reportCancel_ = nullptr;
-    bool trimAnnounced_ = false;  // the record's size cap was announced once per run
+    bool trimAnnounced_ = false;
+    bool replay_ = false;  // a replay's time and state are shown  // the record's size cap was announced once per run
 };
 
 }  // namespace heavelab::ui

@@ -28,6 +28,7 @@
 #include "ui/views/plot_panel.h"
 #include "ui/views/window/file_menu.h"
 #include "ui/views/window/run_tool_bar.h"
+#include "ui/views/window/status_line.h"
 
 namespace heavelab::ui {
 namespace {
@@ -208,6 +209,7 @@ bool TrainingStation::openSession(const QString& path) {
         play_->setIcon(
             window_.style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
         play_->setText(playing ? tr("Pause") : tr("Play"));
+        updateReplayBar(replay_->cursor());
     });
     r->setSpeed(kReplaySpeeds[std::max(0, replaySpeed_->currentIndex())].factor);
     console_->clear();
@@ -244,6 +246,7 @@ void TrainingStation::leaveReplay() {
     console_->clear();
     console_->setReport(window_.controller().lastConsole());
     replayBar_->hide();
+    window_.statusLine()->endReplay();
     window_.runToolBar()->setReplay(false);
     window_.updateTitle();
     window_.plotPanel()->refreshNow();
@@ -257,6 +260,7 @@ void TrainingStation::updateReplayBar(double t) {
         replaySlider_->setValue(d > 0 ? static_cast<int>(std::lround(t / d * kSliderSteps)) : 0);
     }
     replayTime_->setText(tr("t = %1 / %2 s").arg(t, 0, 'f', 1).arg(d, 0, 'f', 1));
+    window_.statusLine()->showReplay(t, replay_->playing());
 }
 
 bool TrainingStation::writeDebrief(const QString& path) {
