@@ -12,6 +12,7 @@
 #include "model/run/lanes.h"
 #include "ui/session/console_session.h"
 #include "ui/session/edit_applier.h"
+#include "ui/session/exercise_timeline.h"
 #include "ui/session/run_clock.h"
 #include "ui/session/snapshot_store.h"
 
@@ -52,6 +53,8 @@ private slots:
     void clockSpeedChangeContinuesFromTheRunsTime();
     void clockStopTimeCapsTargetsAndIsClearedOnceReached();
     void clockRealTimeFactorOverItsPeriods();
+    void clockNeverPassesAnExercisesEndWhateverTheStopTime();
+    void proposedEventTimeIsTheNextFreeSecondInsideTheExercise();
     void editPlanSendsSeaKeysToEveryLaneOthersToTheirOwn();
     void editPlanCollectsRefusalsAndIgnoresMissingLanes();
     void backtrackLeavesNoSnapshotOfTheDiscardedFuture();
@@ -226,6 +229,36 @@ void UiSessionPiecesTest::consoleStateRoundTrips() {
     QCOMPARE(console.log().edits.size(), std::size_t{1});
     console.restore(saved);
     QCOMPARE(console.log(), then.log);
+}
+
+void UiSessionPiecesTest::clockNeverPassesAnExercisesEndWhateverTheStopTime() {
+    RunClock c;
+    c.setEndTime(300.0);
+    c.setSpeed(kAsFastAsPossible, 0.0);
+    c.start(0.0, kDt, 0);
+    QCOMPARE(c.beginTick(1 * kMs).target, 300.0);  // no stop time: the end
+    QCOMPARE(c.effectiveStop(), 300.0);
+    c.setStopTime(400.0);  // later than the end: the end still holds
+    QCOMPARE(c.beginTick(2 * kMs).target, 300.0);
+    c.setStopTime(120.0);  // earlier: the stop time first
+    QCOMPARE(c.beginTick(3 * kMs).target, 120.0);
+    QVERIFY(c.atStop(120.0, kDt));
+    QVERIFY(!c.atEnd(120.0, kDt));
+    c.start(120.0, kDt, 4 * kMs);  // Start at the stop time clears it, not the end
+    QCOMPARE(c.beginTick(5 * kMs).target, 300.0);
+    QVERIFY(c.atEnd(300.0 - 0.4 * kDt, kDt));
+    QCOMPARE(c.stepTarget(300.0, kDt), 300.0);  // Step does not pass it either
+    c.setEndTime(kNoStopTime);  // a plain scenario: open-ended again
+    QVERIFY(std::isinf(c.effectiveStop()));
+}
+
+void UiSessionPiecesTest::proposedEventTimeIsTheNextFreeSecondInsideTheExercise() {
+    const std::vector<ScenarioEvent> timeline{{130.0, {{P::active_on, 0.0}}, "a"}, {131.5, {{P::F1, 1e4}}, "b"}};
+    QCOMPARE(nextFreeEventTime(12.3, 300.0, timeline), 23.0);    // 10 s ahead, whole second
+    QCOMPARE(nextFreeEventTime(119.2, 300.0, timeline), 133.0);  // 130, 131, 132 lie within 1 s of events
+    QCOMPARE(nextFreeEventTime(295.0, 300.0, timeline), 300.0);  // never past the end
+    QCOMPARE(nextFreeEventTime(417.0, 300.0, timeline), 300.0);
+    QCOMPARE(nextFreeEventTime(-1.0, 300.0, {}), 10.0);
 }
 
 QTEST_GUILESS_MAIN(UiSessionPiecesTest)

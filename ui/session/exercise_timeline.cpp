@@ -1,6 +1,8 @@
 // Scheduled events mirrored into the lanes, and "trigger now" (exercise_timeline.h).
 #include "ui/session/exercise_timeline.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "ui/session/messages.h"
@@ -13,6 +15,15 @@ ParamsReport mirrorScheduledEvent(Lane& l, const ScenarioEvent& e, double t) {
     l.params = p;
     l.mark(Marker{t, 0.0, MarkerKind::kEvent, eventLabel(e), keyValues(e.set)});
     return paramsReport(l.index, EditEffect::kContinued, keyNames(e.set), l.params, {}, t, &l.base);
+}
+
+double nextFreeEventTime(double now, double tEnd, const std::vector<ScenarioEvent>& events) {
+    const auto taken = [&events](double t) {
+        return std::any_of(events.begin(), events.end(), [t](const ScenarioEvent& e) { return std::abs(e.t - t) < 1.0; });
+    };
+    double t = std::ceil(std::max(0.0, now) + 10.0);
+    while (t < tEnd && taken(t)) t += 1.0;
+    return std::min(t, tEnd);
 }
 
 TriggerResult triggerOnLanes(LaneSet& lanes, ScenarioEvent e, double t) {

@@ -25,6 +25,11 @@ struct TriggerResult {
     std::vector<ParamsReport> applied;    // one per lane applied (before any failure)
 };
 
+// The time a new event is proposed at (s): 10 s ahead of now on a whole second, moved on by whole
+// seconds while an event of the timeline lies within 1 s of it, and never beyond tEnd (the
+// exercise's t_end, where an event is last allowed).
+double nextFreeEventTime(double now, double tEnd, const std::vector<ScenarioEvent>& events);
+
 // e's keys at time t (e.t is ignored) on every lane: each lane's recipe gets the edit.
 TriggerResult triggerOnLanes(LaneSet& lanes, ScenarioEvent e, double t);
 

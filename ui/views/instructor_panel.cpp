@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/session/exercise_timeline.h"
 #include "ui/session/messages.h"
 
 namespace heavelab::ui {
@@ -255,12 +256,11 @@ void InstructorPanel::setFrozen(bool frozen) {
     frozenLabel_->setText(frozen ? tr("<b style='color:#1060c0'>FROZEN</b>") : tr("running"));
 }
 
-void InstructorPanel::setSimTime(double t) {
-    // propose a time just ahead of the run until the instructor types one
-    if (!addAtEdited_ && !addAt_->hasFocus()) {
-        const QSignalBlocker b(addAt_);
-        addAt_->setValue(std::ceil(t + 10.0));
-    }
+void InstructorPanel::setSimTime(double t, double tEnd) {
+    const QSignalBlocker b(addAt_);
+    addAt_->setMaximum(tEnd);  // an event past the end would be refused
+    // propose a free time ahead of the run until the instructor types one
+    if (!addAtEdited_ && !addAt_->hasFocus()) addAt_->setValue(nextFreeEventTime(t, tEnd, events_));
 }
 
 }  // namespace heavelab::ui

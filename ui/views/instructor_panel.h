@@ -32,7 +32,9 @@ public:
     void setEvents(const std::vector<ScenarioEvent>& events);  // the document's timeline
     void setSnapshots(const std::vector<SnapshotInfo>& snapshots);
     void setFrozen(bool frozen);  // the run is paused
-    void setSimTime(double t);    // the "Add at t" field proposes a time just ahead
+    // The "Add at t" field proposes the next free time ahead of t (s) and takes times up to
+    // tEnd, the scenario's t_end, only.
+    void setSimTime(double t, double tEnd);
 
     // The selected fault and size (its default until edited).
     FaultId selectedFault() const;

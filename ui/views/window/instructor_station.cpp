@@ -84,7 +84,7 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
             [this] { panel_->setSnapshots(window_.controller().snapshots()); });
     connect(&ctl, &SimController::statusChanged, this, [this](const RunStatus& st) {
         panel_->setFrozen(st.state != RunState::kRunning);
-        panel_->setSimTime(st.simTime);
+        panel_->setSimTime(st.simTime, window_.document().params()[P::t_end]);
     });
     // every scenario load of lane A brings its timeline
     connect(&window_.session(), &ScenarioSession::loaded, this, [this](int lane) {
