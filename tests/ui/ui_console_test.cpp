@@ -8,6 +8,8 @@
 //  * save -> open: the replayed samples equal the originals bit for bit (float64 in the file, the
 //    live float32 record on the charts), the replay console equals the live one at the end;
 //  * damaged session files are refused with one line naming what is wrong;
+//  * an exercise pauses at its t_end with the score final, in the window and with
+//    `heavelab --scenario X --run-for T --quit`; a plain scenario runs on past its t_end;
 //  * the console window at 1024x700: every control and gauge inside the window, none overlapping,
 //    no button text clipped.
 #include <QComboBox>
@@ -17,6 +19,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -42,6 +45,7 @@
 #include "ui/views/console/bar_gauge.h"
 #include "ui/views/console/console_panel.h"
 #include "ui/views/console/score_panel.h"
+#include "ui/views/plot_panel.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -75,6 +79,19 @@ struct Rows : SampleSink {
     }
 };
 
+// The first chart's first line as drawn ends at t (s), within one decimation bucket.
+bool chartsEndAt(MainWindow& w, double t) {
+    const QList<QPointF> pts = w.plotPanel()->seriesPoints(0, 0);
+    return !pts.isEmpty() && std::abs(pts.back().x() - t) <= 0.1;
+}
+
+// A label of the status bar reads exactly text.
+bool statusShows(MainWindow& w, const QString& text) {
+    for (const QLabel* l : w.statusBar()->findChildren<QLabel*>())
+        if (l->text() == text) return true;
+    return false;
+}
+
 bool waitConsoleAt(MainWindow& w, double t) {
     return waitUntil([&] { return std::abs(w.controller().lastConsole().now.t - t) < 1e-9; }, 20000);
 }
@@ -89,6 +106,7 @@ private slots:
     void consoleShowsTheModelsInstruments();
     void liveScoreSessionReplayAndRerun();
     void consoleLayoutAt1024x700();
+    void exerciseEndsAtItsEndTime();
 };
 
 void UiConsoleTest::alarmLatchSequence() {
@@ -339,12 +357,25 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     QCOMPARE(r->store().rows(), 15001L);
     QCOMPARE(r->consoleAt(75.0).now.t, 75.0);
     QCOMPARE(c->report().now.t, 75.0);
+    // ... and so do the charts' picture and the status bar, without pressing Follow
+    QVERIFY(waitUntil([&] { return chartsEndAt(*w, 75.0); }, 2000));
+    QVERIFY(statusShows(*w, QStringLiteral("t = 75.00 s")));
+    QVERIFY(statusShows(*w, QStringLiteral("Replay paused")));
     // play at 50x: it moves on by about 50 s per second
     r->setSpeed(50.0);
     r->play();
     QTest::qWait(300);
     r->pause();
     QVERIFY2(r->cursor() > 79.0 && r->cursor() <= 150.0, qPrintable(QString::number(r->cursor())));
+    QVERIFY(waitUntil([&] { return chartsEndAt(*w, r->cursor()); }, 2000));
+    QVERIFY(statusShows(*w, QStringLiteral("t = %1 s").arg(r->cursor(), 0, 'f', 2)));
+    // played again from the start (the cursor was at the end): the picture starts over
+    r->seek(r->duration());
+    r->play();
+    QTest::qWait(100);
+    r->pause();
+    QVERIFY(r->cursor() < 75.0);
+    QVERIFY(waitUntil([&] { return chartsEndAt(*w, r->cursor()); }, 2000));
 
     // the debrief PDF: the score and every event label are in its text
     const QString pdf = dir.filePath(QStringLiteral("debrief.pdf"));
@@ -406,6 +437,65 @@ void UiConsoleTest::consoleLayoutAt1024x700() {
     // the big gauges are big: at least 20 px digits
     QVERIFY(c->hookGauge()->height() >= 200);
     QVERIFY(c->strokeGauge()->height() >= 96);
+}
+
+
+void UiConsoleTest::exerciseEndsAtItsEndTime() {
+    QTemporaryDir dir;
+    Scenario ex = exercise();
+    ex.params.set(P::t_end, 20.0);
+    ex.events.clear();  // its fault comes later than the end
+    ex.scoring->reactions.clear();
+    const QString exPath = dir.filePath(QStringLiteral("short-exercise.json"));
+    saveScenarioFile(ex, fsPath(exPath));
+    auto w = makeWindow(QSize(1200, 800), false);
+    auto before = w->controller().status().runId;
+    QVERIFY(w->openScenario(exPath));
+    QVERIFY(waitUntil([&] { return w->controller().status().runId > before && w->controller().params() == ex.params; }));
+    QVERIFY(waitUntil([&] { return w->controller().status().stopTime == 20.0; }));  // "Stop at" shows the end
+    w->setStopTime(kNoStopTime);  // never: the exercise still ends at 20 s
+    w->setSpeed(kAsFastAsPossible);
+    w->start();
+    const auto pausedAtEnd = [&] {
+        const RunStatus& st = w->controller().status();
+        return st.state == RunState::kPaused && std::abs(st.simTime - 20.0) < 0.5 * kDt;
+    };
+    QVERIFY(waitUntil(pausedAtEnd, 30000));
+    QVERIFY(waitConsoleAt(*w, 20.0));
+    QVERIFY(w->controller().lastConsole().score.final);
+    QVERIFY(w->controller().lastConsole().score.exerciseOver);
+    QVERIFY2(w->consolePanel()->scorePanel()->stateText().contains(QStringLiteral("exercise over")),
+             qPrintable(w->consolePanel()->scorePanel()->stateText()));
+    w->start();  // over: Start does not run it on
+    QTest::qWait(300);
+    QVERIFY(pausedAtEnd());
+    QCOMPARE(w->controller().runStore(0).lastTime(), 20.0);
+
+    // the same scenario without its scoring section is no exercise: it runs on past t_end
+    Scenario plain = ex;
+    plain.scoring.reset();
+    const QString plainPath = dir.filePath(QStringLiteral("plain.json"));
+    saveScenarioFile(plain, fsPath(plainPath));
+    before = w->controller().status().runId;
+    QVERIFY(w->openScenario(plainPath));
+    QVERIFY(waitUntil([&] { return w->controller().status().runId > before; }));
+    QVERIFY(runTo(*w, 25.0));
+
+    // the command line: EX1 (t_end 300 s) with --run-for 400 stops at 300 s
+    const QString ex1Path = dir.filePath(QStringLiteral("EX1.json"));
+    saveScenarioFile(exerciseById("EX1"), fsPath(ex1Path));
+    const QString gui = QStringLiteral(HEAVELAB_GUI_PATH);
+    QVERIFY(QFile::exists(gui));
+    QProcess proc;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CACHE_HOME"), dir.path());
+    proc.setProcessEnvironment(env);
+    proc.start(gui, {QStringLiteral("--scenario"), ex1Path, QStringLiteral("--run-for"), QStringLiteral("400"),
+                     QStringLiteral("--speed"), QStringLiteral("max"), QStringLiteral("--quit")});
+    QVERIFY(proc.waitForFinished(60000));
+    const QString out = QString::fromUtf8(proc.readAllStandardOutput());
+    QCOMPARE(proc.exitCode(), 0);
+    QVERIFY2(out.contains(QStringLiteral("heavelab: t = 300.000 s")), qPrintable(out));
 }
 
 QTEST_MAIN(UiConsoleTest)
