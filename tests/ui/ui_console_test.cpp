@@ -107,6 +107,7 @@ private slots:
     void liveScoreSessionReplayAndRerun();
     void consoleLayoutAt1024x700();
     void exerciseEndsAtItsEndTime();
+    void scoreTableShowsADashForARuleWithoutData();
 };
 
 void UiConsoleTest::alarmLatchSequence() {
@@ -496,6 +497,18 @@ void UiConsoleTest::exerciseEndsAtItsEndTime() {
     const QString out = QString::fromUtf8(proc.readAllStandardOutput());
     QCOMPARE(proc.exitCode(), 0);
     QVERIFY2(out.contains(QStringLiteral("heavelab: t = 300.000 s")), qPrintable(out));
+}
+
+void UiConsoleTest::scoreTableShowsADashForARuleWithoutData() {
+    ScorePanel p;
+    ScoreSnapshot s;
+    s.valid = true;
+    s.rules = {{QStringLiteral("wob_band"), std::nan(""), QStringLiteral("-"), 0.0, 40.0},
+               {QStringLiteral("liftoffs"), 3.0, QString(), 7.0, 10.0}};
+    p.setScore(s);
+    QCOMPARE(p.table()->item(0, 1)->text(), QStringLiteral("\u2013"));  // not "nan"
+    QCOMPARE(p.table()->item(1, 1)->text(), QStringLiteral("3"));
+    QCOMPARE(p.table()->item(1, 2)->text(), QStringLiteral("7.0 / 10"));
 }
 
 QTEST_MAIN(UiConsoleTest)

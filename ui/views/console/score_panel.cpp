@@ -6,6 +6,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace heavelab::ui {
 
 ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
@@ -81,7 +83,10 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
             it->setTextAlignment(a | Qt::AlignVCenter);
         };
         set(0, l.name, Qt::AlignLeft);
-        set(1, QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed(), Qt::AlignRight);
+        // a rule without data yet (nothing scored so far) has no value
+        set(1, std::isfinite(l.value) ? QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed()
+                                      : QStringLiteral("\u2013"),
+            Qt::AlignRight);
         set(2, QStringLiteral("%1 / %2").arg(l.points, 0, 'f', 1).arg(l.maxPoints, 0, 'f', 0), Qt::AlignRight);
     }
 }
