@@ -454,6 +454,10 @@ void UiConsoleTest::exerciseEndsAtItsEndTime() {
     QVERIFY(w->openScenario(exPath));
     QVERIFY(waitUntil([&] { return w->controller().status().runId > before && w->controller().params() == ex.params; }));
     QVERIFY(waitUntil([&] { return w->controller().status().stopTime == 20.0; }));  // "Stop at" shows the end
+    // before Start the console shows the scenario's setpoint and compensation state
+    QVERIFY(waitUntil([&] { return w->controller().lastConsole().now.t == 0.0 && w->controller().lastConsole().runId > 0; }));
+    QCOMPARE(w->consolePanel()->setpointLabel()->text(), QStringLiteral("60.0 kN"));
+    QCOMPARE(w->consolePanel()->activeButton()->text(), QStringLiteral("Active compensation: ON"));
     w->setStopTime(kNoStopTime);  // never: the exercise still ends at 20 s
     w->setSpeed(kAsFastAsPossible);
     w->start();

@@ -213,6 +213,7 @@ void SimWorker::newRun() {
     if (auto f = lanes_.advanceTo(0.0)) fail(f->what, f->t);
     flushBatch();
     emitKpi();
+    emitConsole(false);  // the console before Start: the scenario's setpoint and compensation state
 }
 
 void SimWorker::drainEdits() {
