@@ -71,6 +71,7 @@ class MainWindow : public QMainWindow {
     SpectrumPanel* spectrumPanel() const { return spectrum_; }
     QTabWidget* centralTabs() const { return tabs_; }
     RunToolBar* runToolBar() const { return toolBar_; }
+    StatusLine* statusLine() const { return statusLine_; }
     FileMenu* fileMenu() const { return fileMenu_; }
 
     // Scenario handling. Each returns false (and reports lastError()) on failure.

@@ -6,6 +6,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace heavelab::ui {
 
 ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
@@ -54,6 +56,7 @@ void ScorePanel::clear() {
 }
 
 QString ScorePanel::scoreText() const { return score_->text(); }
+QString ScorePanel::stateText() const { return state_->text(); }
 
 void ScorePanel::setScore(const ScoreSnapshot& s) {
     last_ = s;
@@ -62,8 +65,11 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
         return;
     }
     score_->setText(QString::number(s.score, 'f', 1));
-    state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
-                            : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
+    if (s.exerciseOver)
+        state_->setText(tr("<b>exercise over</b> at t = %1 s: final score").arg(s.t, 0, 'f', 1));
+    else
+        state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
+                                : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
     table_->setRowCount(static_cast<int>(s.rules.size()));
     for (int i = 0; i < static_cast<int>(s.rules.size()); ++i) {
         const ScoreLine& l = s.rules[static_cast<std::size_t>(i)];
@@ -77,7 +83,10 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
             it->setTextAlignment(a | Qt::AlignVCenter);
         };
         set(0, l.name, Qt::AlignLeft);
-        set(1, QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed(), Qt::AlignRight);
+        // a rule without data yet (nothing scored so far) has no value
+        set(1, std::isfinite(l.value) ? QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed()
+                                      : QStringLiteral("\u2013"),
+            Qt::AlignRight);
         set(2, QStringLiteral("%1 / %2").arg(l.points, 0, 'f', 1).arg(l.maxPoints, 0, 'f', 0), Qt::AlignRight);
     }
 }
