@@ -4,6 +4,7 @@
 // edits and solver failures give messages rather than crashes, and closing while the model runs
 // at full speed is quick.
 #include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -11,6 +12,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -24,6 +26,7 @@
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <cmath>
 #include <memory>
@@ -40,6 +43,7 @@
 #include "ui/views/param_control.h"
 #include "ui/views/parameter_panel.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/study/operability_view.h"
 #include "ui/views/window/file_menu.h"
 #include "cli_process.h"
 #include "ui_test_util.h"
@@ -103,6 +107,11 @@ private slots:
     void firstStartFitsTheScreen();
     void closingWhileRunningFullSpeedIsQuick();
     void fileMenuHoldsTheSessionEntriesAboveQuit();
+    void typedValuesOutOfRangeAreRefusedWithTheRange();
+    void quitAsksAboutUnsavedEdits();
+    void aSavedGeometryLargerThanTheScreenIsFitted();
+    void aLongMessageNeverWidensTheWindow();
+    void chartExportsFollowTheExtension();
 };
 
 void UiWindowTest::controlsAndChartsCarryUnits() {
@@ -516,10 +525,12 @@ void UiWindowTest::settingsRememberRecentFilesAndLayout() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("remembered.json"));
     MainWindow::Options o;  // useSettings = true
+    QSize saved;
     {
         MainWindow w(o);
-        w.resize(1500, 950);
+        w.resize(760, 700);  // inside the offscreen screen (800 x 800): remembered as it is
         w.show();
+        saved = w.size();
         QVERIFY(waitUntil([&] { return w.controller().status().runId > 0; }));
         QVERIFY(w.saveScenario(path));
         w.findChild<QDockWidget*>(QStringLiteral("kpiDock"))->hide();
@@ -529,7 +540,7 @@ void UiWindowTest::settingsRememberRecentFilesAndLayout() {
     MainWindow again(o);
     again.show();
     QVERIFY(again.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
-    QCOMPARE(again.size(), QSize(1500, 950));
+    QCOMPARE(again.size(), saved);
     QVERIFY(!again.findChild<QDockWidget*>(QStringLiteral("kpiDock"))->isVisible());
     QCOMPARE(again.kpiPanel()->periods(), 7);
     again.close();
@@ -594,6 +605,165 @@ void UiWindowTest::fileMenuHoldsTheSessionEntriesAboveQuit() {
     QCOMPARE(texts.count(QStringLiteral("Save sess&ion\u2026")), 1);
     const QAction* save = file->actions()[static_cast<int>(texts.indexOf(QStringLiteral("Save sess&ion\u2026")))];
     QCOMPARE(save->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+}
+
+
+// Typed values outside the table's allowed range: refused, the old value kept, the allowed range
+// said under the box, nothing sent (no restart). Qt's own range used to drop the keys that left
+// it: 99999 became 999 m, -5 became 5 kN, and the run restarted with them.
+void UiWindowTest::typedValuesOutOfRangeAreRefusedWithTheRange() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A1"));
+    const auto runId = w->controller().status().runId;
+    struct Case { P id; const char* typed; const char* refused; const char* allowed; };
+    for (const Case& c : {Case{P::D_sea, "99999", "99999 m", "50 to 3000 m"},
+                          Case{P::W_bit, "-5", "-5 kN", "1 to 1000 kN"},
+                          Case{P::W_bit, "9000", "9000 kN", "1 to 1000 kN"}}) {
+        ParamControl* pc = w->parameterPanel()->control(c.id);
+        const double before = pc->value();
+        QSignalSpy edited(pc, &ParamControl::edited);
+        QDoubleSpinBox* box = pc->spinBox();
+        box->setFocus();
+        box->selectAll();
+        QTest::keyClicks(box, QString::fromLatin1(c.typed));
+        QTest::keyClick(box, Qt::Key_Return);
+        QCOMPARE(edited.count(), 0);
+        QCOMPARE(pc->value(), before);
+        QCOMPARE(box->value(), before * displayUnit(c.id).factor);  // the box shows the old value again
+        QVERIFY2(pc->refusedText().contains(QString::fromLatin1(c.refused)) &&
+                     pc->refusedText().contains(QString::fromLatin1(c.allowed)),
+                 qPrintable(pc->refusedText()));
+        QCOMPARE(w->controller().params(0)[c.id], before);
+    }
+    // an allowed value beyond the slider's span is taken as typed and clears the refusal
+    ParamControl* depth = w->parameterPanel()->control(P::D_sea);
+    QDoubleSpinBox* box = depth->spinBox();
+    box->selectAll();
+    QTest::keyClicks(box, QStringLiteral("2500"));
+    QTest::keyClick(box, Qt::Key_Return);
+    QCOMPARE(depth->value(), 2500.0);
+    QVERIFY(depth->refusedText().isEmpty());
+    QVERIFY(waitUntil([&] { return w->controller().params(0)[P::D_sea] == 2500.0; }));
+    QVERIFY(w->controller().status().runId > runId);  // that one re-balances and restarts
+}
+
+namespace {
+
+// Presses `button` in the unsaved-changes box once it is up (it runs its own event loop).
+void answerUnsavedBox(QMessageBox::StandardButton button, bool* seen) {
+    QTimer::singleShot(0, [button, seen] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (box == nullptr || box->objectName() != QLatin1String("unsavedChangesBox")) return;
+        *seen = box->button(QMessageBox::Save) != nullptr && box->button(QMessageBox::Discard) != nullptr &&
+                box->button(QMessageBox::Cancel) != nullptr;
+        box->button(button)->click();
+    });
+}
+
+}  // namespace
+
+// Quit with unsaved edits (the title's *) asks as Open and Presets do: Save / Discard / Cancel.
+void UiWindowTest::quitAsksAboutUnsavedEdits() {
+    auto w = makeWindow();  // interactive
+    QVERIFY(loadAndWait(*w, "A1"));
+    w->parameterPanel()->control(P::D_sea)->edit(1300.0);
+    QVERIFY(waitUntil([&] { return w->document().isModified(); }));
+    bool seen = false;
+    answerUnsavedBox(QMessageBox::Cancel, &seen);
+    QVERIFY(!w->close());  // Cancel: the window and its edits stay
+    QVERIFY(seen);
+    QVERIFY(w->isVisible());
+    QVERIFY(w->document().isModified());
+    seen = false;
+    answerUnsavedBox(QMessageBox::Cancel, &seen);
+    QVERIFY(!w->mayDiscardEdits(QStringLiteral("load preset A3")));  // the same box for a preset
+    QVERIFY(seen);
+    seen = false;
+    answerUnsavedBox(QMessageBox::Discard, &seen);
+    QVERIFY(w->close());
+    QVERIFY(seen);
+    // nothing modified: no question
+    auto clean = makeWindow();
+    QVERIFY(!clean->document().isModified());
+    QVERIFY(clean->close());
+}
+
+// A geometry saved on a larger screen (or grown by a message before this fix) is fitted to the
+// screen at the next start instead of putting the docks off it.
+void UiWindowTest::aSavedGeometryLargerThanTheScreenIsFitted() {
+    QSettings().clear();
+    {
+        MainWindow big(MainWindow::Options{false, false, {}});
+        big.resize(2373, 1000);
+        big.show();
+        QVERIFY(waitUntil([&] { return big.width() == 2373; }));
+        QSettings().setValue(QStringLiteral("mainWindow/geometry"), big.saveGeometry());
+    }
+    MainWindow w{MainWindow::Options{}};
+    w.show();
+    const QRect avail = w.screen()->availableGeometry();
+    const QSize least = w.minimumSizeHint();
+    QVERIFY2(w.width() <= std::max(avail.width(), least.width()) && w.height() <= std::max(avail.height(), least.height()),
+             qPrintable(QStringLiteral("%1 x %2 on %3 x %4").arg(w.width()).arg(w.height()).arg(avail.width()).arg(avail.height())));
+    QVERIFY(avail.contains(w.geometry().topLeft()));
+    QSettings().clear();
+}
+
+// An unknown KPI in the Operability criterion gives a long one-line error: it wraps in the tab,
+// it does not grow the window (it grew to 2373 px, beyond a 1280 px screen).
+void UiWindowTest::aLongMessageNeverWidensTheWindow() {
+    auto w = makeWindow();
+    w->resize(1280, 800);
+    QVERIFY(waitUntil([&] { return w->width() == 1280; }));
+    auto* op = w->findChild<OperabilityView*>(QStringLiteral("operabilityView"));
+    QVERIFY(op != nullptr);
+    w->centralTabs()->setCurrentWidget(op);
+    const QString key = QStringLiteral("no_such_kpi_") + QString(200, QLatin1Char('x'));
+    op->setRequest(QStringLiteral("1:3:2"), QStringLiteral("8:10:2"), 1, key + QStringLiteral("<=1"));
+    QVERIFY(!op->start());
+    QVERIFY2(op->statusText().contains(QStringLiteral("no_such_kpi")), qPrintable(op->statusText()));
+    QTest::qWait(50);
+    QCOMPARE(w->width(), 1280);
+    QVERIFY2(w->minimumSizeHint().width() <= 1280, qPrintable(QString::number(w->minimumSizeHint().width())));
+    // the same for a long plausibility or record warning in the status bar
+    QVERIFY(w->statusBar()->minimumSizeHint().width() <= 1280);
+}
+
+// The chart exports write the format of the name's extension, or refuse a name that says
+// another (an SVG export named charts.png wrote SVG). The CSV's size estimate is close to the
+// file's (the File menu asks before one over 1 GB).
+void UiWindowTest::chartExportsFollowTheExtension() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 10.0));
+    QTemporaryDir dir;
+    const QString mismatch = dir.filePath(QStringLiteral("charts.png"));
+    QVERIFY(!w->exportChartsSvg(mismatch));
+    QVERIFY(!QFileInfo::exists(mismatch));
+    QVERIFY2(w->lastError().contains(QStringLiteral("charts.png")) && w->lastError().contains(QStringLiteral(".svg")),
+             qPrintable(w->lastError()));
+    closeBoxes(*w);
+    QVERIFY(!w->exportChartsPng(dir.filePath(QStringLiteral("charts.pdf"))));
+    closeBoxes(*w);
+    // by the extension, any case
+    QVERIFY(w->exportCharts(dir.filePath(QStringLiteral("a.SVG"))));
+    QVERIFY(readAll(dir.filePath(QStringLiteral("a.SVG"))).contains("<svg"));
+    QVERIFY(w->exportCharts(dir.filePath(QStringLiteral("a.png"))));
+    QVERIFY(readAll(dir.filePath(QStringLiteral("a.png"))).startsWith("\x89PNG"));
+    QVERIFY(w->exportCharts(dir.filePath(QStringLiteral("a.pdf"))));
+    QVERIFY(readAll(dir.filePath(QStringLiteral("a.pdf"))).startsWith("%PDF-"));
+    QVERIFY(!w->exportCharts(dir.filePath(QStringLiteral("a.txt"))));
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("a.txt"))));
+    closeBoxes(*w);
+
+    const double estimate = w->csvSizeEstimate();
+    const QString csv = dir.filePath(QStringLiteral("run.csv"));
+    QSignalSpy done(w.get(), &MainWindow::csvExportFinished);
+    w->exportCsv(csv);
+    QVERIFY(done.wait(10000));
+    const double actual = static_cast<double>(QFileInfo(csv).size());
+    qInfo("CSV of 10 s: estimate %.0f bytes, file %.0f bytes", estimate, actual);
+    QVERIFY2(std::abs(estimate - actual) < 0.15 * actual, qPrintable(QStringLiteral("%1 vs %2").arg(estimate).arg(actual)));
 }
 
 QTEST_MAIN(UiWindowTest)

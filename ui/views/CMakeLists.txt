@@ -23,6 +23,7 @@ add_library(heavelab_views STATIC
   bode_panel.h bode_panel.cpp
   display_units.h display_units.cpp
   wheel_guard.h wheel_guard.cpp
+  message_label.h message_label.cpp
   param_control.h param_control.cpp
   parameter_panel.h parameter_panel.cpp
   kpi_panel.h kpi_panel.cpp

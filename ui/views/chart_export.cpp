@@ -2,6 +2,7 @@
 
 #include <QBuffer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QPageSize>
 #include <QPainter>
@@ -30,6 +31,13 @@ QString writeExportBytes(const QByteArray& bytes, const QString& path) {
     } catch (const std::exception& e) {
         return QString::fromUtf8(e.what());
     }
+    return {};
+}
+
+QString chartFormatOf(const QString& path) {
+    const QString ext = QFileInfo(path).suffix().toLower();
+    for (const char* f : {"png", "svg", "pdf"})
+        if (ext == QLatin1String(f)) return ext;
     return {};
 }
 

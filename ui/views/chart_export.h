@@ -17,6 +17,10 @@ class PlotPanel;
 // path by which the views' exports (charts, sweep and operability tables and pictures) reach disk.
 QString writeExportBytes(const QByteArray& bytes, const QString& path);
 
+// The chart format a file name asks for by its extension (case-insensitive): "png", "svg",
+// "pdf", or empty for any other name. The exports follow it, never the menu entry alone.
+QString chartFormatOf(const QString& path);
+
 QString exportChartsPng(PlotPanel& panel, const QString& path);
 QString exportChartsSvg(PlotPanel& panel, const QString& path, const QString& title);
 QString exportChartsPdf(PlotPanel& panel, const QString& path, const QString& title);

@@ -6,12 +6,12 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -182,6 +182,13 @@ void MainWindow::buildDocks() {
     connect(params_, &ParameterPanel::message, this, &MainWindow::showInfo);
     connect(kpi_, &KpiPanel::periodsChanged, this, [this](int n) { controller_->setKpiPeriods(static_cast<double>(n)); });
     connect(kpi_, &KpiPanel::modeChanged, this, [this](KpiMode m) { controller_->setKpiMode(m); });
+    // with lanes the table is wider: the right docks widen so that B - A shows without scrolling,
+    // up to 40 % of the window
+    connect(kpi_, &KpiPanel::widthWanted, this, [this, kd](int want) {
+        if (kd->isFloating() || !kd->isVisible() || kd->widget()->width() >= want) return;
+        const int extra = kd->width() - kd->widget()->width();
+        resizeDocks({kd}, {std::min(want + extra, width() * 2 / 5)}, Qt::Horizontal);
+    });
     WheelGuard::protect(kpi_, nullptr);
 }
 
@@ -345,26 +352,15 @@ void MainWindow::updateTitle() {
 
 void MainWindow::restoreSettings() {
     QSettings s;
-    if (!restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray())) fitDefaultSizeToScreen();
+    // a geometry saved on a larger screen (or grown by a long message) is fitted to this one
+    restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    fitToScreen();
     restoreState(s.value(QStringLiteral("mainWindow/state")).toByteArray());
     fileMenu_->setRecentFiles(s.value(QStringLiteral("recentFiles")).toStringList());
     fileMenu_->setLastDir(s.value(QStringLiteral("lastDir")).toString());
     toolBar_->setWindowSeconds(s.value(QStringLiteral("view/windowSeconds"), 60).toInt());
     kpi_->setPeriods(s.value(QStringLiteral("kpi/periods"), KpiPanel::kDefaultPeriods).toInt());
     plot_->restoreLayout(s);
-}
-
-// First start (nothing remembered): the default 1600 x 1000 would put the docks off a 1280 x 800
-// laptop screen. Keep it inside the screen's available area, less the window manager's frame.
-void MainWindow::fitDefaultSizeToScreen() {
-    const QScreen* sc = screen();
-    if (sc == nullptr) return;
-    const QRect avail = sc->availableGeometry();
-    constexpr int kFrameWidth = 8, kFrameHeight = 32;  // borders and title bar, typical
-    const QSize room(avail.width() - kFrameWidth, avail.height() - kFrameHeight);
-    if (width() <= room.width() && height() <= room.height()) return;
-    resize(size().boundedTo(room));
-    move(avail.topLeft());
 }
 
 void MainWindow::saveSettings() {
@@ -379,6 +375,10 @@ void MainWindow::saveSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!mayDiscardEdits(tr("quit"))) {
+        e->ignore();
+        return;
+    }
     if (options_.useSettings) saveSettings();
     report_->cancel();
     controller_->shutdown();  // stop and join the worker (bounded by one integration chunk)

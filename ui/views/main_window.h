@@ -73,7 +73,9 @@ class MainWindow : public QMainWindow {
 
     // Scenario handling. Each returns false (and reports lastError()) on failure.
     bool loadPreset(const QString& id);
-    // Interactive windows ask before unsaved edits of the scenario are discarded.
+    // Interactive windows ask before unsaved edits of the scenario are discarded (Open, Presets,
+    // exercises, Quit): Save (the save dialog), Discard or Cancel. `what` completes "before you
+    // ...": "quit", "open x.json". True = go ahead.
     bool mayDiscardEdits(const QString& what);
     bool openScenario(const QString& path);
     bool saveScenario(const QString& path, const QString& title = QString());
@@ -105,10 +107,16 @@ class MainWindow : public QMainWindow {
 
     // Exports. The CSV export is asynchronous (the run is recomputed on a pool thread, with
     // progress and Cancel in the status bar): csvExportFinished().
+    // The chart exports refuse a name whose extension says another format; exportCharts picks
+    // the format from the extension (.png, .svg, .pdf) and refuses any other.
+    bool exportCharts(const QString& path);
     bool exportChartsPng(const QString& path);
     bool exportChartsSvg(const QString& path);
     bool exportChartsPdf(const QString& path);
     void exportCsv(const QString& path);
+    // The CSV export's size in bytes, estimated from the rows of every lane (the File menu asks
+    // before one over 1 GB).
+    double csvSizeEstimate() const;
     // The one-click PDF report (report/run_report.h), asynchronous: its KPI runs go to pool
     // threads (progress and Cancel in the status bar), then it is written atomically and
     // reportFinished() follows. False (and lastError()) if refused at once.
@@ -169,7 +177,8 @@ class MainWindow : public QMainWindow {
     void onParamsRejected(const ParamsReport& r);
     void onRunFailed(const QString& message, double t);
     bool finishExport(const QString& what, const QString& path, const QString& err);
-    void fitDefaultSizeToScreen();
+    QString chartNameMismatch(const QString& path, const QString& format) const;
+    void fitToScreen();
     void restoreSettings();
     void saveSettings();
 

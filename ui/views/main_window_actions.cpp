@@ -1,12 +1,17 @@
 // MainWindow's public actions: scenarios and lanes (through the ScenarioSession's one load()),
-// exports, and the entry points of the instructor and training stations.
+// the window's fit to the screen, exports, and the entry points of the instructor and training
+// stations.
 #include <QFile>
+#include <QFileInfo>
 #include <QMessageBox>
+#include <QScreen>
 
 #include <exception>
 #include <filesystem>
 
+#include "model/io/csv_writer.h"
 #include "ui/session/messages.h"
+#include "ui/session/run_store.h"
 #include "ui/session/scenario_session.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/chart_export.h"
@@ -70,12 +75,21 @@ bool MainWindow::mayDiscardEdits(const QString& what) {
     if (!options_.interactive || !doc.isModified()) return true;
     const QStringList changed =
         doc.changedKeys() + (doc.eventsModified() ? QStringList{tr("timeline")} : QStringList{});
-    const auto answer =
-        QMessageBox::question(this, tr("Unsaved changes"),
-                              tr("The scenario has unsaved changes (%1). Discard them and %2?")
-                                  .arg(changed.join(QStringLiteral(", ")), what),
-                              QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
-    return answer == QMessageBox::Discard;
+    QMessageBox box(QMessageBox::Question, tr("Unsaved changes"),
+                    tr("The scenario has unsaved changes (%1). Save them before you %2?")
+                        .arg(changed.join(QStringLiteral(", ")), what),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("unsavedChangesBox"));
+    box.setDefaultButton(QMessageBox::Save);
+    box.setEscapeButton(QMessageBox::Cancel);
+    switch (box.exec()) {
+        case QMessageBox::Save:
+            return fileMenu_->saveScenarioDialog();  // a cancelled or failed save keeps the edits
+        case QMessageBox::Discard:
+            return true;
+        default:
+            return false;
+    }
 }
 
 const ScenarioDocument& MainWindow::document() const {
@@ -152,6 +166,23 @@ void MainWindow::loadLaneParams(int lane, const Params& p) {
     controller_->loadParams(lane, p);
 }
 
+// ---- the window on the screen
+
+// The default 1600 x 1000, or a geometry remembered from a larger screen, would put the docks off
+// a 1280 x 800 laptop screen. Keep the window inside the screen's available area, less the window
+// manager's frame.
+void MainWindow::fitToScreen() {
+    const QScreen* sc = screen();
+    if (sc == nullptr) return;
+    const QRect avail = sc->availableGeometry();
+    constexpr int kFrameWidth = 8, kFrameHeight = 32;  // borders and title bar, typical
+    const QSize room(avail.width() - kFrameWidth, avail.height() - kFrameHeight);
+    if (isMaximized() || isFullScreen()) return;
+    if (width() <= room.width() && height() <= room.height() && avail.contains(geometry().topLeft())) return;
+    resize(size().boundedTo(room));
+    move(avail.topLeft());
+}
+
 // ---- exports
 
 bool MainWindow::finishExport(const QString& what, const QString& path, const QString& err) {
@@ -164,21 +195,54 @@ bool MainWindow::finishExport(const QString& what, const QString& path, const QS
     return true;
 }
 
+// A chart export writes the format its name's extension says: a mismatch is refused, nothing is
+// written (an "SVG" named charts.png would be an SVG no viewer opens as PNG).
+QString MainWindow::chartNameMismatch(const QString& path, const QString& format) const {
+    if (chartFormatOf(path) == format) return {};
+    return tr("%1: a %2 export needs a file name ending in .%3").arg(QFileInfo(path).fileName(), format.toUpper(), format);
+}
+
 bool MainWindow::exportChartsPng(const QString& path) {
+    if (const QString err = chartNameMismatch(path, QStringLiteral("png")); !err.isEmpty())
+        return finishExport(tr("charts"), path, err);
     plot_->refreshNow();
     return finishExport(tr("charts"), path, ui::exportChartsPng(*plot_, path));
 }
 
 bool MainWindow::exportChartsSvg(const QString& path) {
+    if (const QString err = chartNameMismatch(path, QStringLiteral("svg")); !err.isEmpty())
+        return finishExport(tr("charts"), path, err);
     plot_->refreshNow();
     return finishExport(tr("charts"), path,
                         ui::exportChartsSvg(*plot_, path, qstr(document().base().title)));
 }
 
 bool MainWindow::exportChartsPdf(const QString& path) {
+    if (const QString err = chartNameMismatch(path, QStringLiteral("pdf")); !err.isEmpty())
+        return finishExport(tr("charts"), path, err);
     plot_->refreshNow();
     return finishExport(tr("charts"), path,
                         ui::exportChartsPdf(*plot_, path, qstr(document().base().title)));
+}
+
+bool MainWindow::exportCharts(const QString& path) {
+    const QString format = chartFormatOf(path);
+    if (format == QLatin1String("png")) return exportChartsPng(path);
+    if (format == QLatin1String("svg")) return exportChartsSvg(path);
+    if (format == QLatin1String("pdf")) return exportChartsPdf(path);
+    return finishExport(tr("charts"), path,
+                        tr("%1: the file name must end in .png, .svg or .pdf").arg(QFileInfo(path).fileName()));
+}
+
+double MainWindow::csvSizeEstimate() const {
+    // numbers in the shortest round-trip form: 16.5 to 18.6 bytes a field (comma included) in
+    // the presets' CSVs; a lane column adds "B," to every row
+    constexpr double kBytesPerField = 17.5;
+    const int lanes = laneCount();
+    const double row = static_cast<double>(csvColumns().size()) * kBytesPerField + (lanes > 1 ? 2.0 : 0.0);
+    double rows = 0;
+    for (int l = 0; l < lanes; ++l) rows += static_cast<double>(controller_->runStore(l).rows());
+    return rows * row;
 }
 
 void MainWindow::exportCsv(const QString& path) {

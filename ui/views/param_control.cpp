@@ -4,17 +4,25 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
+
+#include "ui/views/message_label.h"
 
 namespace heavelab::ui {
 namespace {
 
 QString number(double v) { return QString::number(v, 'g', 6); }
+
+// Spin boxes take any typed number: a value outside the allowed range is refused by the control
+// (its old value stays), where Qt's own range would drop the keys that leave it ("99999" -> 999).
+constexpr double kTypedLimit = 1e15;
 
 }  // namespace
 
@@ -27,9 +35,18 @@ ParamControl::ParamControl(P id, QWidget* parent)
     log_ = s.scale == SliderScale::kLog && min_ > 0;
     value_ = s.def;
 
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(0, 0, 0, 0);
+    col->setSpacing(2);
+    auto* row = new QHBoxLayout;
     row->setSpacing(6);
+    col->addLayout(row);
+    refused_ = new QLabel(this);
+    refused_->setObjectName(QStringLiteral("refusedValue"));
+    makeMessageLabel(*refused_);
+    refused_->setStyleSheet(QStringLiteral("color: #b03a2e;"));
+    refused_->hide();
+    col->addWidget(refused_);
     const QString tip = toolTipText();
     setToolTip(tip);
 
@@ -59,13 +76,16 @@ ParamControl::ParamControl(P id, QWidget* parent)
         case ParamKind::kInt:
             intBox_ = new QSpinBox(this);
             intBox_->setToolTip(tip);
-            intBox_->setRange(static_cast<int>(std::max(min_, -2.0e9)),
-                              static_cast<int>(std::min(max_, 2.0e9)));
             intBox_->setKeyboardTracking(false);
             if (!unit_.unit.isEmpty()) intBox_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            // as wide as the slider range needs, then open to any typed number
+            intBox_->setRange(static_cast<int>(std::max(min_, -2.0e9)), static_cast<int>(std::min(max_, 2.0e9)));
+            intBox_->setMinimumWidth(intBox_->sizeHint().width());
+            intBox_->setMaximumWidth(intBox_->sizeHint().width());
+            intBox_->setRange(-2000000000, 2000000000);
             row->addWidget(intBox_, 1);
             connect(intBox_, &QSpinBox::valueChanged, this,
-                    [this](int v) { userChanged(static_cast<double>(v)); });
+                    [this](int v) { typed(static_cast<double>(v)); });
             break;
         case ParamKind::kReal: {
             slider_ = new QSlider(Qt::Horizontal, this);
@@ -82,11 +102,13 @@ ParamControl::ParamControl(P id, QWidget* parent)
             if (dec < 0)
                 dec = std::clamp(3 - static_cast<int>(std::floor(std::log10(std::max(span, 1e-12)))), 0, 6);
             spin_->setDecimals(dec);
+            if (!unit_.unit.isEmpty()) spin_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            // as wide as the slider range needs, then open to any typed number
             spin_->setRange(std::min(dlo, dhi), std::max(dlo, dhi));
+            spin_->setFixedWidth(std::max(96, spin_->sizeHint().width()));
+            spin_->setRange(-kTypedLimit, kTypedLimit);
             spin_->setSingleStep(std::max(std::pow(10.0, std::floor(std::log10(std::max(span, 1e-12))) - 1),
                                           std::pow(10.0, -dec)));
-            if (!unit_.unit.isEmpty()) spin_->setSuffix(QLatin1Char(' ') + unit_.unit);
-            spin_->setMinimumWidth(96);
             row->addWidget(slider_, 1);
             row->addWidget(spin_, 0);
             connect(slider_, &QSlider::valueChanged, this, [this](int pos) {
@@ -95,12 +117,8 @@ ParamControl::ParamControl(P id, QWidget* parent)
                 spin_->setValue(si * unit_.factor);
                 userChanged(si);
             });
-            connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
-                const double si = shown / unit_.factor;
-                const QSignalBlocker block(slider_);
-                slider_->setValue(toSlider(si));
-                userChanged(si);
-            });
+            connect(spin_, &QDoubleSpinBox::valueChanged, this,
+                    [this](double shown) { typed(shown / unit_.factor); });
             break;
         }
     }
@@ -130,6 +148,35 @@ QString ParamControl::toolTipText() const {
     return QStringLiteral("<b>%1</b> <tt>%2</tt><br>%3<br><i>Range here: %4</i>")
         .arg(qstr(s.label).toHtmlEscaped(), qstr(s.key), doc, range.trimmed());
 }
+
+QString ParamControl::allowedText() const {
+    const ParamSpec& s = spec();
+    const double lo = std::min(s.min, s.max) * unit_.factor, hi = std::max(s.min, s.max) * unit_.factor;
+    return tr("%1 to %2 %3").arg(number(lo), number(hi), unit_.unit).trimmed();
+}
+
+bool ParamControl::allowed(double si) const {
+    const ParamSpec& s = spec();
+    return si >= std::min(s.min, s.max) && si <= std::max(s.min, s.max);
+}
+
+void ParamControl::typed(double si) {
+    if (!allowed(si)) {
+        refused_->setText(tr("%1 refused: allowed %2")
+                              .arg((number(si * unit_.factor) + QLatin1Char(' ') + unit_.unit).trimmed(), allowedText()));
+        refused_->show();
+        showValue(value_);  // the old value stays, nothing is sent
+        return;
+    }
+    refused_->hide();
+    if (slider_ != nullptr) {
+        const QSignalBlocker block(slider_);
+        slider_->setValue(toSlider(si));
+    }
+    userChanged(si);
+}
+
+QString ParamControl::refusedText() const { return refused_->isHidden() ? QString() : refused_->text(); }
 
 int ParamControl::toSlider(double si) const {
     double f = 0;
@@ -162,17 +209,14 @@ void ParamControl::showValue(double si) {
     } else if (spin_ != nullptr) {
         const QSignalBlocker b1(spin_);
         const QSignalBlocker b2(slider_);
-        // a scenario may hold a value outside the slider's range: widen the spin box for it
-        const double shown = si * unit_.factor;
-        if (shown < spin_->minimum()) spin_->setMinimum(shown);
-        if (shown > spin_->maximum()) spin_->setMaximum(shown);
-        spin_->setValue(shown);
+        spin_->setValue(si * unit_.factor);
         slider_->setValue(toSlider(si));
     }
 }
 
 void ParamControl::setValue(double si) {
     value_ = si;
+    refused_->hide();
     showValue(si);
 }
 

@@ -3,7 +3,9 @@
 //   int   -> spin box;  bool -> check box;  choice -> combo box (heave_type)
 // Label, unit, tooltip (ParamSpec::doc plus the allowed range), slider range and scale and the
 // decimals shown all come from the table (ParamSpec::sliderMin/sliderMax/displayDecimals).
-// edited() carries the SI value; setValue() updates the widgets without emitting it.
+// edited() carries the SI value; setValue() updates the widgets without emitting it. A typed value
+// outside the table's allowed range [min, max] is refused: the control keeps its old value, sends
+// nothing and says the allowed range under the box until the next accepted value.
 // Thread: UI thread only.
 #pragma once
 
@@ -13,6 +15,7 @@
 #include "ui/views/display_units.h"
 
 class QCheckBox;
+class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
@@ -41,6 +44,8 @@ public:
     QSpinBox* intBox() const { return intBox_; }
     QCheckBox* checkBox() const { return check_; }
     QComboBox* comboBox() const { return combo_; }
+    // The refusal shown under the box ("99999 m refused: allowed 50 to 3000 m"), or empty.
+    QString refusedText() const;
 
 signals:
     void edited(heavelab::P id, double si);
@@ -50,6 +55,9 @@ private:
     double fromSlider(int pos) const;
     void showValue(double si);
     void userChanged(double si);
+    void typed(double si);  // from a spin box: refused unless allowed()
+    bool allowed(double si) const;
+    QString allowedText() const;
 
     P id_;
     DisplayUnit unit_;
@@ -61,6 +69,7 @@ private:
     QSpinBox* intBox_ = nullptr;
     QCheckBox* check_ = nullptr;
     QComboBox* combo_ = nullptr;
+    QLabel* refused_ = nullptr;
 };
 
 }  // namespace heavelab::ui

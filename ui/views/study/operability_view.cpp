@@ -29,6 +29,7 @@
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
 #include "ui/views/chart_export.h"
+#include "ui/views/message_label.h"
 #include "ui/views/study/study_job.h"
 
 namespace heavelab::ui {
@@ -85,6 +86,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     progress_->setFormat(tr("not run yet"));  // "%v/%m" once a run starts
     row->addWidget(progress_, 1);
     status_ = new QLabel(tr("One table per lane; every lane runs on its own configuration."), this);
+    makeMessageLabel(*status_);
     row->addWidget(status_, 2);
     col->addLayout(row);
     tables_ = new QWidget(this);

@@ -23,6 +23,7 @@
 #include "ui/session/messages.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/charts/chart_widget.h"
+#include "ui/views/message_label.h"
 #include "ui/views/study/heat_map.h"
 #include "ui/views/study/study_job.h"
 #include "ui/views/study/sweep_plot.h"
@@ -60,7 +61,7 @@ SweepView::SweepView(Source source, QWidget* parent)
     row->addWidget(progress_, 1);
     col->addLayout(row);
     status_ = new QLabel(tr("Sweeps run on top of lane A's scenario, on %1 of the cores.").arg(jobs_), this);
-    status_->setWordWrap(true);
+    makeMessageLabel(*status_);
     col->addWidget(status_);
 
     plot_ = std::make_unique<SweepPlot>(this);

@@ -4,9 +4,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSettings>
 
 #include "ui/session/messages.h"
+#include "ui/views/chart_export.h"
 #include "ui/views/main_window.h"
 
 namespace heavelab::ui {
@@ -87,11 +89,11 @@ void FileMenu::openScenarioDialog() {
         window_.openScenario(path);
 }
 
-void FileMenu::saveScenarioDialog() {
+bool FileMenu::saveScenarioDialog() {
     const QString path = QFileDialog::getSaveFileName(&window_, tr("Save scenario"),
                                                       exportBaseName() + QStringLiteral(".json"),
                                                       tr("Scenario files (*.json)"));
-    if (!path.isEmpty()) window_.saveScenario(path);
+    return !path.isEmpty() && window_.saveScenario(path);
 }
 
 void FileMenu::exportDialog(const QString& kind) {
@@ -103,23 +105,25 @@ void FileMenu::exportDialog(const QString& kind) {
                                                  : 3;
     const QString suggested =
         exportBaseName() + (i == 3 ? QStringLiteral("-run.") : QStringLiteral("-charts.")) + kind;
-    const QString path =
-        QFileDialog::getSaveFileName(&window_, tr("Export"), suggested, filters[i]);
+    QString path = QFileDialog::getSaveFileName(&window_, tr("Export"), suggested, filters[i]);
     if (path.isEmpty()) return;
-    switch (i) {
-        case 0:
-            window_.exportChartsPng(path);
-            break;
-        case 1:
-            window_.exportChartsSvg(path);
-            break;
-        case 2:
-            window_.exportChartsPdf(path);
-            break;
-        default:
-            window_.exportCsv(path);
-            break;
+    // the extension typed decides the format; a name without one gets the menu entry's
+    if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kind;
+    if (!chartFormatOf(path).isEmpty() || i != 3) {
+        window_.exportCharts(path);
+    } else if (confirmCsvSize()) {
+        window_.exportCsv(path);
     }
+}
+
+bool FileMenu::confirmCsvSize() {
+    const double bytes = window_.csvSizeEstimate();
+    if (!window_.options().interactive || bytes <= kAskAboveCsvBytes) return true;
+    const auto answer = QMessageBox::question(
+        &window_, tr("Large CSV export"),
+        tr("The CSV of the whole run will be about %1 GB. Export it?").arg(bytes / 1e9, 0, 'f', 1),
+        QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+    return answer == QMessageBox::Yes;
 }
 
 void FileMenu::reportDialog() {

@@ -16,6 +16,7 @@ class FileMenu : public QMenu {
     Q_OBJECT
   public:
     static constexpr int kMaxRecentFiles = 8;
+    static constexpr double kAskAboveCsvBytes = 1e9;  // a CSV export larger than this asks first
 
     explicit FileMenu(MainWindow& window);
 
@@ -34,12 +35,15 @@ class FileMenu : public QMenu {
     QString exportBaseName() const;
 
     void openScenarioDialog();
-    void saveScenarioDialog();
-    void exportDialog(const QString& kind);  // png, svg, pdf or csv
+    // True once the scenario was saved; false if the dialog was cancelled or the save failed.
+    bool saveScenarioDialog();
+    // png, svg, pdf or csv: the format then follows the extension typed (exportCharts)
+    void exportDialog(const QString& kind);
     void reportDialog();
 
   private:
     void updateRecentMenu();
+    bool confirmCsvSize();  // true to go ahead; asks above kAskAboveCsvBytes, saying the size
 
     MainWindow& window_;
     QMenu* recentMenu_ = nullptr;

@@ -1,0 +1,17 @@
+// A label that shows messages (errors, progress, results) inside a layout: it wraps, and its
+// text never sets the width of the layout it sits in, so a long message (an unknown key, a long
+// path) never widens the window. The full text stays in the tooltip.
+// Thread: UI thread only.
+#pragma once
+
+class QLabel;
+class QString;
+
+namespace heavelab::ui {
+
+// Makes `label` a message label (word wrap, width from the layout, not from the text).
+void makeMessageLabel(QLabel& label);
+// Sets a message label's text and tooltip.
+void setMessage(QLabel& label, const QString& text);
+
+}  // namespace heavelab::ui
