@@ -3,6 +3,10 @@
 // export covers every lane; restarts keep the lanes aligned; the KPI panel shows the change
 // against A; the frequency response overlays the lanes.
 #include <QComboBox>
+#include <QHeaderView>
+#include <QMenu>
+#include <QScrollBar>
+#include <QTableWidget>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -14,6 +18,7 @@
 
 #include "model/run/lanes.h"
 #include "model/analysis/metrics.h"
+#include "model/analysis/modal.h"
 #include "model/io/scenario.h"
 #include "model/run/simulation.h"
 #include "ui/session/run_store.h"
@@ -73,6 +78,7 @@ private slots:
     void removingALaneAndTheFrequencyResponse();
     void lanesAskedForAtOnceKeepTheirScenarios();
     void aRefusedLaneGivesItsPlaceBack();
+    void aDuplicateLaneShowsNoChange();
 };
 
 void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
@@ -100,6 +106,13 @@ void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
                  diff.contains(QStringLiteral("(%1 %)").arg(100.0 * (ppB - ppA) / ppA, 0, 'f', 0)),
              qPrintable(diff));
     qInfo("A3 vs I1 over [100, 300) s: bit p-p %.3f vs %.3f kN (%s)", ppA, ppB, qPrintable(diff));
+    QVERIFY2(diff.contains(QStringLiteral(" kN")), qPrintable(diff));  // the change carries its unit
+    // at 1600 x 1000 the dock widens so that B - A shows without scrolling
+    QTableWidget* table = kpi->table();
+    QVERIFY(waitUntil([&] {
+        return table->horizontalScrollBar()->maximum() == 0 &&
+               table->columnViewportPosition(3) + table->columnWidth(3) <= table->viewport()->width();
+    }, 3000));
     // every chart overlays both lanes: line i*2 + lane
     PlotPanel* plot = w->plotPanel();
     plot->refreshNow();
@@ -189,6 +202,33 @@ void UiLanesTest::removingALaneAndTheFrequencyResponse() {
         return 0.0;
     };
     QVERIFY2(at(1, 1.9) < at(0, 1.9) - 30.0, "I1's bit load at 1.9 Hz more than 30 dB below A3's");
+    // every lane's natural frequencies are marked (= its modal analysis), labelled with its
+    // letter on the magnitude chart; the phase chart has the lines only (its curves run along
+    // the top); the legend draws each curve's dash
+    for (int l = 0; l < 3; ++l) {
+        std::vector<double> want;
+        for (const Mode& m : calcModes(w->controller().params(l)).modes)
+            if (m.freqHz > 0) want.push_back(m.freqHz);
+        const auto marks = bode->magnitudeChart()->markers(l);
+        QCOMPARE(marks.size(), want.size());
+        QVERIFY(!want.empty());
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            QCOMPARE(marks[i].first, want[i]);
+            QVERIFY2(marks[i].second.startsWith(laneName(l) + QStringLiteral(" ")), qPrintable(marks[i].second));
+            QCOMPARE(bode->phaseChart()->markers(l)[i].second, QString());
+        }
+    }
+    QVERIFY(bode->magnitudeChart()->legendDrawsLines() && bode->phaseChart()->legendDrawsLines());
+    // the Lanes menu, full: no greyed-out "lane D" entries; Remove B and C have their own letters
+    auto* lanes = w->findChild<QMenu*>(QStringLiteral("lanesMenu"));
+    QVERIFY(lanes != nullptr);
+    emit lanes->aboutToShow();
+    QStringList removeKeys;
+    for (const QAction* a : lanes->actions()) {
+        QVERIFY2(!a->text().contains(QStringLiteral("lane D")), qPrintable(a->text()));
+        if (a->text().startsWith(QStringLiteral("Remove"))) removeKeys << a->text().section(QLatin1Char('&'), 1).left(1);
+    }
+    QCOMPARE(removeKeys, (QStringList{QStringLiteral("B"), QStringLiteral("C")}));
     w->removeLane(1);
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
     // C moved up to B: lane B is now L1
@@ -242,6 +282,24 @@ void UiLanesTest::aRefusedLaneGivesItsPlaceBack() {
     QVERIFY(w->addLane(QStringLiteral("I1")));
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
     QCOMPARE(QString::fromStdString(w->laneScenario(2).id), QStringLiteral("I1"));
+}
+
+// Lane B = a copy of lane A: the same numbers, so every change against A reads "0", never
+// "+0.000" or "(+0 %)" / "(-0 %)".
+void UiLanesTest::aDuplicateLaneShowsNoChange() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    w->duplicateLaneA();
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    QVERIFY(runTo(*w, 30.0));
+    KpiPanel* kpi = w->kpiPanel();
+    const char* names[] = {"bit_mean_kN", "bit_pp_kN", "bit_std_kN", "liftoffs", "off_bottom_frac", "rope_pp_kN", "stroke_pp_m"};
+    QVERIFY(waitUntil([&] {
+        for (const char* n : names)
+            if (kpi->shownText(n, 2) == QStringLiteral("\u2013") || kpi->shownText(n, 2) != kpi->shownText(n, 1)) return false;
+        return true;
+    }));
+    for (const char* n : names) QCOMPARE(kpi->shownText(n, 3), QStringLiteral("0"));
 }
 
 QTEST_MAIN(UiLanesTest)

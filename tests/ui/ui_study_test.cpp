@@ -171,6 +171,13 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
         return w->controller().laneCount() == 2 &&
                w->controller().params(1) == onTheSeaOf(v->sweep().paramsFor(first), w->controller().params(0));
     }));
+    // every lane in use: the Sweep tab says so in its status line, and only there (no message
+    // box, no window error on top of it)
+    w->duplicateLaneA();
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QVERIFY(!v->loadCase(first));
+    QVERIFY2(v->statusText().contains(QStringLiteral("not loaded")), qPrintable(v->statusText()));
+    QVERIFY2(w->lastError().isEmpty(), qPrintable(w->lastError()));
 }
 
 void UiStudyTest::operabilityTablesEqualTheCli() {

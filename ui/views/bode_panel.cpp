@@ -14,6 +14,7 @@
 #include "model/physics/heave.h"
 #include "model/analysis/modal.h"
 #include "ui/session/messages.h"
+#include "ui/session/session_types.h"
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/trace_catalog.h"
 
@@ -96,16 +97,16 @@ void BodePanel::recompute() {
     const QString input = input_->currentData().toString();
     const std::vector<double> grid = logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
     std::vector<FrequencyResponse> frs(static_cast<std::size_t>(lanes_));
-    ModalResult modes;
+    std::vector<ModalResult> modes(static_cast<std::size_t>(lanes_));
     QString why;
     for (int l = 0; l < lanes_; ++l) {
         try {
             frs[static_cast<std::size_t>(l)] =
                 frequencyResponse(buildLinearModel(params_[static_cast<std::size_t>(l)]), input.toStdString(), grid);
-            if (l == 0) modes = calcModes(params_[0]);
+            modes[static_cast<std::size_t>(l)] = calcModes(params_[static_cast<std::size_t>(l)]);
         } catch (const std::exception& e) {
             why += (why.isEmpty() ? QString() : QStringLiteral("; ")) +
-                   (lanes_ > 1 ? QStringLiteral("lane %1: ").arg(QChar(u'A' + l)) : QString()) + shortMessage(e.what());
+                   (lanes_ > 1 ? QStringLiteral("lane %1: ").arg(laneName(l)) : QString()) + shortMessage(e.what());
         }
     }
     info_->setProperty("error", why);
@@ -143,11 +144,20 @@ void BodePanel::recompute() {
     mag_->setYAxis(1, lo[1], hi[1], tr("Stroke [dB re 1 m/%1]").arg(per));
     phase_->setYAxis(0, -180, 180, tr("Phase [\u00b0]"), 90.0);
 
-    std::vector<std::pair<double, QString>> marks;
-    for (const Mode& md : modes.modes)
-        if (md.freqHz > 0) marks.emplace_back(md.freqHz, QStringLiteral("%1 Hz").arg(md.freqHz, 0, 'f', 2));
-    mag_->setMarkers(marks);
-    phase_->setMarkers(marks);
+    // every lane's natural frequencies, in its dash; labelled on the magnitude chart only, where
+    // the curves leave room at the top (the phase curves run along +-180 degrees there)
+    for (int l = 0; l < 3; ++l) {
+        std::vector<std::pair<double, QString>> marks, lines;
+        if (l < lanes_)
+            for (const Mode& md : modes[static_cast<std::size_t>(l)].modes)
+                if (md.freqHz > 0) {
+                    const QString f = QStringLiteral("%1 Hz").arg(md.freqHz, 0, 'f', 2);
+                    marks.emplace_back(md.freqHz, lanes_ > 1 ? QStringLiteral("%1 %2").arg(laneName(l), f) : f);
+                    lines.emplace_back(md.freqHz, QString());
+                }
+        mag_->setMarkers(marks, l);
+        phase_->setMarkers(lines, l);
+    }
     double b0 = 0, b1 = 0;
     QString band;
     const Params& pa = params_[0];
@@ -180,7 +190,7 @@ void BodePanel::recompute() {
     }
     info_->setText(tr("Small-signal model about the balanced equilibrium (contact closed; seal and "
                       "dolly friction as describing-function dampers at the heave amplitude). "
-                      "Dotted: natural frequencies. Shaded: the waves."));
+                      "Vertical lines: natural frequencies (each lane in its dash). Shaded: the waves."));
 }
 
 }  // namespace heavelab::ui

@@ -3,12 +3,16 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHeaderView>
+#include <QScrollBar>
+#include <QStyle>
 #include <QLabel>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace heavelab::ui {
 namespace {
@@ -35,6 +39,30 @@ const Row kRows[] = {
     {"stroke_pp_m", "Stroke peak-to-peak", "m", 1, 4, "max - min of the stroke x7 - x1."},
     {"act_force_pp_kN", "Actuator force peak-to-peak", "kN", 1, 2, "max - min of F_act."},
 };
+
+// The panel's number formatting, in one place: a value and its change against lane A.
+QString unitSuffix(const Row& def) {
+    return def.unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def.unit) : QString();
+}
+
+QString valueText(const Row& def, double v) {
+    return QString::number(v * def.factor, 'f', def.decimals) + unitSuffix(def);
+}
+
+// "+1.234 kN (+2.1 %)"; "0" when the change rounds to nothing at the shown precision (never
+// "+0.000" or "-0 %"); the share in % with two significant digits below 10 %.
+QString changeText(const Row& def, double a, double v) {
+    const double d = (v - a) * def.factor;
+    const QString shown = QString::number(std::abs(d), 'f', def.decimals);
+    if (shown.toDouble() == 0.0) return QStringLiteral("0");
+    QString text = (d > 0 ? QStringLiteral("+") : QStringLiteral("-")) + shown + unitSuffix(def);
+    if (a != 0 && def.unit != std::string_view("%")) {
+        const double pct = 100.0 * (v - a) / std::abs(a);
+        const QString p = QString::number(std::abs(pct), 'f', std::abs(pct) < 10 ? 1 : 0);
+        if (p.toDouble() != 0.0) text += QStringLiteral(" (%1%2 %)").arg(pct > 0 ? QStringLiteral("+") : QStringLiteral("-"), p);
+    }
+    return text;
+}
 
 }  // namespace
 
@@ -79,6 +107,9 @@ KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
         value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         table_->setItem(r, 1, value);
     }
+    // at 1280 x 800 the dock still shows several rows; the rest scroll into view
+    table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() +
+                             4 * table_->verticalHeader()->defaultSectionSize() + 2 * table_->frameWidth());
     col->addWidget(table_, 1);
 
     connect(periods_, &QSpinBox::valueChanged, this, &KpiPanel::periodsChanged);
@@ -117,13 +148,13 @@ void KpiPanel::setResult(const KpiResult& r) {
                              .arg(r.t0, 0, 'f', 2)
                              .arg(r.t1, 0, 'f', 2)
                              .arg(n)
-                             .arg(r.partial ? tr(", filling") : tr(", complete: equals heavelab-cli run")));
+                             .arg(r.partial ? tr("\nfilling") : tr("\ncomplete: equals heavelab-cli run")));
     } else {
         window_->setText(tr("t = %1 \u2026 %2 s (%3 samples)%4")
                              .arg(r.t0, 0, 'f', 2)
                              .arg(r.t1, 0, 'f', 2)
                              .arg(n)
-                             .arg(r.partial ? tr(", filling: %1/%2 s")
+                             .arg(r.partial ? tr("\nfilling: %1 of %2 s")
                                                   .arg(static_cast<double>(n) * (r.t1 - r.t0) /
                                                            std::max(1.0, static_cast<double>(n - 1)),
                                                        0, 'f', 1)
@@ -165,6 +196,7 @@ void KpiPanel::setLanes(const QStringList& names) {
             }
     }
     for (int l = 1; l < kMaxLanes; ++l) results_[static_cast<std::size_t>(l)] = KpiResult{};
+    widthAsked_ = 0;
     fillColumns();
 }
 
@@ -179,7 +211,6 @@ void KpiPanel::fillColumns() {
     };
     for (int row = 0; row < table_->rowCount(); ++row) {
         const Row& def = kRows[row];
-        const QString unit = def.unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def.unit) : QString();
         double a = 0;
         const bool haveA = valueOf(result_, def.metric, a);
         int col = 1;
@@ -187,20 +218,30 @@ void KpiPanel::fillColumns() {
             const KpiResult& r = l == 0 ? result_ : results_[static_cast<std::size_t>(l)];
             double v = 0;
             const bool have = valueOf(r, def.metric, v) && r.runId == result_.runId;
-            table_->item(row, col++)->setText(have ? QString::number(v * def.factor, 'f', def.decimals) + unit
-                                                   : QStringLiteral("\u2013"));
+            table_->item(row, col++)->setText(have ? valueText(def, v) : QStringLiteral("\u2013"));
             if (l == 0) continue;
-            QString diff = QStringLiteral("\u2013");
-            if (have && haveA) {
-                const double d = (v - a) * def.factor;
-                diff = QStringLiteral("%1%2").arg(d >= 0 ? QStringLiteral("+") : QString())
-                           .arg(d, 0, 'f', def.decimals);
-                if (a != 0) diff += QStringLiteral(" (%1%2 %)").arg(v >= a ? QStringLiteral("+") : QString())
-                                        .arg(100.0 * (v - a) / std::abs(a), 0, 'f', 0);
-            }
-            table_->item(row, col++)->setText(diff);
+            table_->item(row, col++)->setText(have && haveA ? changeText(def, a, v) : QStringLiteral("\u2013"));
         }
     }
+    // the dock grows (once per width) until every column shows without scrolling
+    if (const int need = sizeHint().width(); need > widthAsked_) {
+        widthAsked_ = need;
+        emit widthWanted(need);
+    }
+}
+
+QSize KpiPanel::sizeHint() const {
+    int w = table_->frameWidth() * 2 + table_->verticalScrollBar()->sizeHint().width();
+    const QFontMetrics fm = table_->fontMetrics();
+    const int pad = 2 * table_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table_) + 8;
+    for (int c = 0; c < table_->columnCount(); ++c) {
+        int col = table_->horizontalHeader()->sectionSizeHint(c);
+        for (int r = 0; r < table_->rowCount(); ++r)
+            if (const QTableWidgetItem* it = table_->item(r, c)) col = std::max(col, fm.horizontalAdvance(it->text()) + pad);
+        w += col;
+    }
+    const QMargins m = layout()->contentsMargins();
+    return {std::max(QWidget::sizeHint().width(), w + m.left() + m.right()), QWidget::sizeHint().height()};
 }
 
 QString KpiPanel::shownText(const std::string& name, int column) const {

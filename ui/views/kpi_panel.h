@@ -43,10 +43,15 @@ public:
     QString shownText(const std::string& name, int column = 1) const;
     void setLanes(const QStringList& names);
     int lanes() const { return lanes_; }
+    QTableWidget* table() const { return table_; }
+    // Wide enough for every column (KPI, each lane, each change against A) without scrolling.
+    QSize sizeHint() const override;
 
 signals:
     void periodsChanged(int n);
     void modeChanged(heavelab::ui::KpiMode mode);
+    // The panel needs this width (sizeHint) to show every column; sent when it grows.
+    void widthWanted(int width);
 
 private:
     void fillColumns();
@@ -54,6 +59,7 @@ private:
     KpiResult result_;                                // lane A
     std::array<KpiResult, kMaxLanes> results_{};      // [1], [2]: lanes B, C
     int lanes_ = 1;
+    int widthAsked_ = 0;
     QSpinBox* periods_ = nullptr;
     QComboBox* mode_ = nullptr;
     QLabel* window_ = nullptr;

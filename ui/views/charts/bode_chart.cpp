@@ -48,8 +48,9 @@ struct BodeChart::Impl {
     std::array<QValueAxis*, 2> y{};
     QLineSeries* anchor = nullptr;
     std::vector<QLineSeries*> curves;
-    std::vector<std::pair<double, QString>> markers;
-    std::unique_ptr<charts::VerticalMarkers> markerLines;
+    static constexpr int kLanes = 3;
+    std::array<std::vector<std::pair<double, QString>>, kLanes> markers;
+    std::array<std::unique_ptr<charts::VerticalMarkers>, kLanes> markerLines;
     QGraphicsRectItem* band = nullptr;
     QGraphicsSimpleTextItem* bandLabel = nullptr;
     double band0 = 0, band1 = 0;
@@ -66,8 +67,15 @@ struct BodeChart::Impl {
     }
     void place() {
         const QRectF area = chart->plotArea();
-        if (!markerLines) markerLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(90, 90, 90), Qt::DotLine, 50);
-        markerLines->place(markers, [this](double f) { return xOf(f); }, area, x->min(), x->max(), labels, 3);
+        // the lanes' dashes as on the curves; A's natural frequencies dotted as with one lane
+        static const Qt::PenStyle kLaneStyle[kLanes] = {Qt::DotLine, Qt::DashLine, Qt::DashDotDotLine};
+        int row = 0;  // labels of every lane stacked in one sequence of rows
+        for (std::size_t l = 0; l < markerLines.size(); ++l) {
+            auto& lines = markerLines[l];
+            if (!lines) lines = std::make_unique<charts::VerticalMarkers>(chart, QColor(90, 90, 90), kLaneStyle[l], 50);
+            lines->place(markers[l], [this](double f) { return xOf(f); }, area, x->min(), x->max(), labels, 3, row);
+            row += static_cast<int>(markers[l].size());
+        }
         const bool showBand = band1 > band0;
         band->setVisible(showBand);
         bandLabel->setVisible(showBand && labels);
@@ -95,6 +103,7 @@ BodeChart::BodeChart(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
     c->legend()->setFont(lf);
     c->legend()->detachFromChart();
     c->legend()->setBackgroundVisible(false);
+    c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // a line segment in the curve's dash
     d_->x = new QLogValueAxis;
     d_->x->setBase(10);
     d_->x->setLabelFormat(QStringLiteral("%g"));
@@ -218,9 +227,19 @@ QString BodeChart::axisTitle(int axis) const {
     return y->isVisible() ? y->titleText() : QString();
 }
 
-void BodeChart::setMarkers(const std::vector<std::pair<double, QString>>& markers) {
-    d_->markers = markers;
+void BodeChart::setMarkers(const std::vector<std::pair<double, QString>>& markers, int lane) {
+    if (lane < 0 || lane >= Impl::kLanes) return;
+    d_->markers[static_cast<std::size_t>(lane)] = markers;
     d_->place();
+}
+
+std::vector<std::pair<double, QString>> BodeChart::markers(int lane) const {
+    if (lane < 0 || lane >= Impl::kLanes) return {};
+    return d_->markers[static_cast<std::size_t>(lane)];
+}
+
+bool BodeChart::legendDrawsLines() const {
+    return d_->chart->legend()->markerShape() == QLegend::MarkerShapeFromSeries;
 }
 
 void BodeChart::setBand(double f0, double f1, const QString& label) {

@@ -1,6 +1,8 @@
 // BodeChart: one chart of a Bode plot — curves against log frequency (Qt Charts, confined to
 // ui/views/charts/ with ChartWidget). Left and optional right y axis (linear: dB or degrees),
-// labelled vertical markers (natural frequencies) and a shaded frequency band (the waves).
+// labelled vertical markers (natural frequencies, one set per lane in the lane's dash) and a
+// shaded frequency band (the waves). The legend draws each curve's line with its dash, so the
+// lanes (A solid, B dashed, C dotted) are told apart there too.
 // Thread: UI thread only.
 #pragma once
 
@@ -37,7 +39,10 @@ public:
     // fixedStep > 0: ticks at multiples of it (phase: 90 degrees); else a 1/2/2.5/5 step
     void setYAxis(int axis, double lo, double hi, const QString& title, double fixedStep = 0);
     QString axisTitle(int axis) const;  // 2 = frequency
-    void setMarkers(const std::vector<std::pair<double, QString>>& markers);  // vertical lines
+    // Vertical lines of one lane (0..2), drawn in that lane's dash; empty labels: lines only.
+    void setMarkers(const std::vector<std::pair<double, QString>>& markers, int lane = 0);
+    std::vector<std::pair<double, QString>> markers(int lane) const;
+    bool legendDrawsLines() const;  // the legend shows each curve's line (dash included)
     void setBand(double f0, double f1, const QString& label);                // f1 <= f0: none
     void setFrequencyLabels(bool visible);
     void renderTo(class QPainter& painter, const QRectF& target);

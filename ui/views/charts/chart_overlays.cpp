@@ -20,7 +20,7 @@ void setFixedPlotArea(QChart* chart, const QSizeF& size, const QRectF& area) {
 
 void VerticalMarkers::place(const std::vector<std::pair<double, QString>>& markers,
                             const std::function<double(double)>& xOf, const QRectF& area, double lo,
-                            double hi, bool labels, int labelRows) {
+                            double hi, bool labels, int labelRows, int firstRow) {
     while (items_.size() < markers.size()) {
         auto* line = new QGraphicsLineItem(chart_);
         QPen pen(color_);
@@ -39,12 +39,13 @@ void VerticalMarkers::place(const std::vector<std::pair<double, QString>>& marke
         auto [line, text] = items_[i];
         const bool show = i < markers.size() && markers[i].first >= lo && markers[i].first <= hi;
         line->setVisible(show);
-        text->setVisible(show && labels);
+        text->setVisible(show && labels && !markers[i].second.isEmpty());
         if (!show) continue;
         const double x = xOf(markers[i].first);
         line->setLine(x, area.top(), x, area.bottom());
         text->setText(markers[i].second);
-        text->setPos(x + 2, area.top() + 1 + 10.0 * static_cast<double>(static_cast<int>(i) % std::max(1, labelRows)));
+        const int row = (firstRow + static_cast<int>(i)) % std::max(1, labelRows);
+        text->setPos(x + 2, area.top() + 1 + 10.0 * static_cast<double>(row));
     }
 }
 

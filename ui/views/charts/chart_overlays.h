@@ -29,10 +29,11 @@ public:
     VerticalMarkers(QChart* chart, QColor color, Qt::PenStyle style, double z)
         : chart_(chart), color_(color), style_(style), z_(z) {}
     // Lines at the markers' x values inside [lo, hi]; xOf maps a value to chart x. Labels
-    // are stacked labelRows deep so that neighbours do not overwrite each other.
+    // are stacked labelRows deep so that neighbours do not overwrite each other; firstRow
+    // continues the stacking of another set of markers on the same chart.
     void place(const std::vector<std::pair<double, QString>>& markers,
                const std::function<double(double)>& xOf, const QRectF& area, double lo, double hi,
-               bool labels, int labelRows = 1);
+               bool labels, int labelRows = 1, int firstRow = 0);
 
 private:
     QChart* chart_;

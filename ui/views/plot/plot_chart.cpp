@@ -32,6 +32,9 @@ void buildPlotChart(PlotChart& c, int index, int lanes) {
             lines.push_back({nl > 1 ? QStringLiteral("%1 \u00b7 %2").arg(t.shortName, laneName(l)) : t.label, t.color,
                              c.axisOf[i], kLaneStyle[l % 3]});
     }
+    // markers: the kind by shape (reversal circle, lift-off triangle), the lane by colour
+    static const QColor kReversal[] = {QColor(20, 20, 20), QColor(0, 114, 178), QColor(204, 121, 167)};
+    static const QColor kLiftOff[] = {QColor(255, 140, 0), QColor(0, 114, 178), QColor(204, 121, 167)};
     std::vector<ChartWidget::ScatterStyle> scatters;
     c.reversals.assign(static_cast<std::size_t>(nl), -1);
     c.liftOffs.assign(static_cast<std::size_t>(nl), -1);
@@ -41,13 +44,12 @@ void buildPlotChart(PlotChart& c, int index, int lanes) {
             if (c.shown[i] == Sig::stroke) {
                 c.reversals[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
                 scatters.push_back({(nl > 1 ? QObject::tr("reversal") : QObject::tr("stroke reversal")) + suffix,
-                                    QColor(20, 20, 20), ChartWidget::Shape::kCircle, l == 0 ? 6.0 : 4.0, c.axisOf[i]});
+                                    kReversal[l % 3], ChartWidget::Shape::kCircle, l == 0 ? 6.0 : 5.0, c.axisOf[i]});
             }
             if (c.shown[i] == Sig::bit_load) {
                 c.liftOffs[static_cast<std::size_t>(l)] = static_cast<int>(scatters.size());
                 scatters.push_back({(nl > 1 ? QObject::tr("lift-off") : QObject::tr("bit lift-off")) + suffix,
-                                    l == 0 ? QColor(255, 140, 0) : QColor(0, 114, 178), ChartWidget::Shape::kTriangle,
-                                    9, c.axisOf[i]});
+                                    kLiftOff[l % 3], ChartWidget::Shape::kTriangle, 9, c.axisOf[i]});
             }
         }
     }

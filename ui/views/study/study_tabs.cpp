@@ -2,6 +2,7 @@
 
 #include <QTabWidget>
 
+#include "ui/session/scenario_session.h"
 #include "ui/views/main_window.h"
 #include "ui/views/study/operability_view.h"
 #include "ui/views/study/sweep_view.h"
@@ -12,7 +13,8 @@ StudyTabs addStudyTabs(MainWindow& w) {
     StudyTabs t;
     SweepView::Source ss;
     ss.baseScenario = [&w] { return w.laneScenario(0); };
-    ss.loadIntoLane = [&w](const Scenario& s) { return w.addLaneScenario(s); };
+    // with every lane in use the Sweep tab says so in its own status line: no box, no status bar
+    ss.loadIntoLane = [&w](const Scenario& s) { return w.session().whyNoNewLane().isEmpty() && w.addLaneScenario(s); };
     ss.loadIntoLaneA = [&w](const Params& p) { w.loadLaneParams(0, p); };
     t.sweep = new SweepView(ss, w.centralTabs());
     t.sweep->setObjectName(QStringLiteral("sweepView"));

@@ -18,6 +18,13 @@
 #include "ui/views/wheel_guard.h"
 
 namespace heavelab::ui {
+namespace {
+
+QString eventCountText(std::size_t n) {
+    return n == 1 ? QObject::tr("1 event") : QObject::tr("%1 events").arg(n);
+}
+
+}  // namespace
 
 InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* before)
     : QObject(&window), window_(window) {
@@ -102,9 +109,9 @@ bool InstructorStation::loadExercise(const QString& id) {
         return false;
     }
     window_.session().load(0, s);
-    window_.showInfo(tr("Exercise %1 loaded (%2 events): %3")
+    window_.showInfo(tr("Exercise %1 loaded (%2): %3")
                          .arg(id)
-                         .arg(window_.document().events().size())
+                         .arg(eventCountText(window_.document().events().size()))
                          .arg(qstr(window_.document().base().description)));
     return true;
 }
@@ -151,8 +158,8 @@ bool InstructorStation::setTimeline(const std::vector<ScenarioEvent>& events) {
     window_.controller().setEvents(doc.events());
     panel_->setEvents(doc.events());
     window_.updateTitle();
-    window_.showInfo(tr("Timeline: %1 events; future events of the run follow it, Reset replays it")
-                         .arg(sorted.size()));
+    window_.showInfo(tr("Timeline: %1; future events of the run follow it, Reset replays it")
+                         .arg(eventCountText(sorted.size())));
     return true;
 }
 

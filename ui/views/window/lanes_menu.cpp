@@ -21,25 +21,24 @@ LanesMenu::LanesMenu(MainWindow& window, const FileMenu& files)
 void LanesMenu::rebuild() {
     clear();
     const int lanes = window_.laneCount();
-    const bool room = lanes < kMaxLanes;
-    QAction* dup = addAction(tr("&Duplicate A as lane %1").arg(laneName(lanes)), &window_,
-                             &MainWindow::duplicateLaneA);
-    dup->setEnabled(room);
-    QMenu* fromPreset = addMenu(tr("Lane %1 from &preset").arg(laneName(lanes)));
-    fromPreset->setEnabled(room);
-    for (const Scenario& p : presets()) {
-        const QString id = qstr(p.id);
-        QAction* a = fromPreset->addAction(qstr(p.title));
-        connect(a, &QAction::triggered, &window_, [this, id] { window_.addLane(id); });
-    }
-    QAction* fromFile =
+    if (lanes < kMaxLanes) {
+        addAction(tr("&Duplicate A as lane %1").arg(laneName(lanes)), &window_, &MainWindow::duplicateLaneA);
+        QMenu* fromPreset = addMenu(tr("Lane %1 from &preset").arg(laneName(lanes)));
+        for (const Scenario& p : presets()) {
+            const QString id = qstr(p.id);
+            QAction* a = fromPreset->addAction(qstr(p.title));
+            connect(a, &QAction::triggered, &window_, [this, id] { window_.addLane(id); });
+        }
         addAction(tr("Lane %1 from &file\u2026").arg(laneName(lanes)), this, [this] {
-            const QString path = QFileDialog::getOpenFileName(
-                &window_, tr("Scenario for a new lane"), files_.dialogDir(),
-                tr("Scenario files (*.json);;All files (*)"));
+            const QString path = QFileDialog::getOpenFileName(&window_, tr("Scenario for a new lane"),
+                                                              files_.dialogDir(),
+                                                              tr("Scenario files (*.json);;All files (*)"));
             if (!path.isEmpty()) window_.addLane(path);
         });
-    fromFile->setEnabled(room);
+    } else {
+        // no lane beyond C: one line says so instead of greyed-out "lane D" entries
+        addAction(tr("Lanes A, B and C are in use: remove one to add another"))->setEnabled(false);
+    }
     addSeparator();
     for (int l = 1; l < lanes; ++l) {
         addAction(tr("Save lane %1 scenario as\u2026").arg(laneName(l)), this, [this, l] {
@@ -49,7 +48,8 @@ void LanesMenu::rebuild() {
                 tr("Scenario files (*.json)"));
             if (!path.isEmpty()) window_.saveLaneScenario(l, path);
         });
-        addAction(tr("&Remove lane %1").arg(laneName(l)), &window_,
+        // the lane's letter is the shortcut: "Remove lane B" and "Remove lane C" differ
+        addAction(tr("Remove lane &%1").arg(laneName(l)), &window_,
                   [this, l] { window_.removeLane(l); });
     }
 }

@@ -1,5 +1,6 @@
 #include "ui/views/window/status_line.h"
 
+#include <QFontMetrics>
 #include <QLabel>
 #include <QProgressBar>
 #include <QStatusBar>
@@ -33,20 +34,29 @@ void showProgress(QProgressBar* bar, QToolButton* cancel, double fraction) {
 
 StatusLine::StatusLine(QStatusBar& bar) : QObject(&bar), bar_(bar) {
     warning_ = new QLabel(&bar_);
+    warning_->setObjectName(QStringLiteral("plausibilityWarning"));
     warning_->setStyleSheet(QStringLiteral("color: #b03a2e;"));
     warning_->setToolTip(tr("Plausibility checks of the model, over the last 0.1 s"));
+    // a long warning is cut at this width (the whole text in the tooltip), never widening the window
+    warning_->setMaximumWidth(warning_->fontMetrics().horizontalAdvance(QLatin1Char('x')) * 60);
     bar_.addPermanentWidget(warning_);
     warning_->hide();
     state_ = new QLabel(&bar_);
     time_ = new QLabel(&bar_);
     rtf_ = new QLabel(&bar_);
-    for (QLabel* l : {state_, time_, rtf_}) {
-        l->setMinimumWidth(64);
-        bar_.addPermanentWidget(l);
-    }
-    time_->setMinimumWidth(96);
     record_ = new QLabel(&bar_);
     record_->setToolTip(tr("Size of the run record (all signals, float32) in the cache directory"));
+    // each read-out as wide as its widest text, so the others do not jump as the numbers change
+    const QFontMetrics fm = bar_.fontMetrics();
+    const auto reserve = [&fm](QLabel* l, const QString& widest) {
+        l->setMinimumWidth(fm.horizontalAdvance(widest) + 8);
+        l->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    };
+    reserve(state_, tr("Solver failed"));
+    reserve(time_, tr("t = %1 s").arg(99999.99, 0, 'f', 2));
+    reserve(rtf_, tr("RTF %1\u00d7").arg(9999));
+    reserve(record_, tr("record %1 MB, charts from t = %2 s").arg(9999).arg(99999));
+    for (QLabel* l : {state_, time_, rtf_}) bar_.addPermanentWidget(l);
     bar_.insertPermanentWidget(0, record_);
 
     csvProgress_ = new QProgressBar(&bar_);
@@ -90,8 +100,7 @@ void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
         QStringList w;
         for (const std::string& d : describePlausibility(st.warnings))
             w << QString::fromStdString(d);
-        warning_->setText(w.join(QStringLiteral("; ")));
-        warning_->setVisible(!w.isEmpty());
+        showWarning(w.join(QStringLiteral("; ")));
     }
     record_->setText(
         st.recordTrimmed
@@ -106,7 +115,7 @@ void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
                "the CSV export still covers the whole run"));
     }
     if (!st.recordTrimmed) trimAnnounced_ = false;
-    if (!st.recordError.isEmpty()) warning_->setText(shortMessage(st.recordError));
+    if (!st.recordError.isEmpty()) showWarning(shortMessage(st.recordError));
     if (st.state == RunState::kRunning && st.realTimeFactor > 0)  // the last measured figure
         rtf_->setText(
             tr("RTF %1\u00d7").arg(st.realTimeFactor, 0, 'f', st.realTimeFactor < 10 ? 2 : 0));
@@ -123,6 +132,12 @@ void StatusLine::showStatus(const RunStatus& st, const RunStore& recordA) {
             state_->setText(tr("<b>Solver failed</b>"));
             break;
     }
+}
+
+void StatusLine::showWarning(const QString& text) {
+    warning_->setText(warning_->fontMetrics().elidedText(text, Qt::ElideRight, warning_->maximumWidth()));
+    warning_->setToolTip(text);
+    warning_->setVisible(!text.isEmpty());
 }
 
 void StatusLine::showCsvProgress(double fraction) {

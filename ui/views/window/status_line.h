@@ -37,6 +37,8 @@ class StatusLine : public QObject {
     void notice(const QString& text);  // a message for the status bar's transient text
 
   private:
+    void showWarning(const QString& text);  // elided to the label's width, whole in the tooltip
+
     QStatusBar& bar_;
     QLabel* warning_ = nullptr;
     QLabel* state_ = nullptr;
