@@ -2,8 +2,12 @@
 //   heavelab_ui_perf cpu [WALL_SECONDS=20] [LANES=1]
 //                                              CPU use of the process at 1x (A3; lanes B = I1,
 //                                              C = L1 on its sea), % of one core
-//   heavelab_ui_perf memory [SIM_SECONDS=3600] [SPEED=10|max]
+//   heavelab_ui_perf memory [SIM_SECONDS=3600] [SPEED=10|max] [console]
 //                                              RSS while running A3 for that long, sampled
+//                                              every 300 simulated s (10x) or hour (max),
+//                                              with the 1 h and 24 h figures marked;
+//                                              "console": with the driller's console open
+//                                              (one simulated day at Max: memory 86400 max console)
 // Run it under Xvfb (xvfb-run -a -s "-screen 0 1600x1000x24") for a real X11 window, or with
 // QT_QPA_PLATFORM=offscreen.
 #include <QApplication>
@@ -14,6 +18,8 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -43,7 +49,7 @@ long rssKb() {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: heavelab_ui_perf cpu [WALL_SECONDS] | memory [SIM_SECONDS] [10|max]\n");
+    std::fprintf(stderr, "usage: heavelab_ui_perf cpu [WALL_SECONDS] | memory [SIM_SECONDS] [10|max] [console]\n");
     return 2;
 }
 
@@ -97,19 +103,25 @@ int main(int argc, char** argv) {
     if (mode == "memory") {
         const double simSeconds = argc > 2 ? std::atof(argv[2]) : 3600.0;
         const bool max = argc > 3 && std::strcmp(argv[3], "max") == 0;
+        if (argc > 4 && std::strcmp(argv[4], "console") == 0) w.showConsole();
         w.setStopTime(simSeconds);
         w.setSpeed(max ? kAsFastAsPossible : 10.0);
         w.start();
+        // every 300 simulated s at 10x, every simulated hour at Max (a day runs in about two
+        // minutes there); the first hour and the day are marked
+        const double step = max ? 3600.0 : 300.0;
         double nextReport = 60.0;
         QTimer poll;
         QObject::connect(&poll, &QTimer::timeout, &app, [&] {
             const RunStatus& st = w.controller().status();
             if (st.simTime >= nextReport || st.state != RunState::kRunning) {
-                std::printf("sim %7.0f s  wall %6.1f s  RSS %7ld kB  (%zu chart points)\n", st.simTime,
+                const bool hour = nextReport == 3600.0, day = std::abs(st.simTime - 86400.0) < 1.0;
+                std::printf("sim %7.0f s  wall %6.1f s  RSS %7ld kB  (%zu chart points)%s\n", st.simTime,
                             static_cast<double>(wall.elapsed()) * 1e-3, rssKb(),
-                            static_cast<std::size_t>(w.plotPanel()->pointCount()));
+                            static_cast<std::size_t>(w.plotPanel()->pointCount()),
+                            day ? "  <- 24 h" : hour ? "  <- 1 h" : "");
                 std::fflush(stdout);
-                nextReport = nextReport < 300 ? 300 : nextReport + 300;
+                nextReport = std::max(nextReport + 1.0, (std::floor(st.simTime / step) + 1.0) * step);
             }
             if (st.state != RunState::kRunning && st.simTime >= simSeconds - 0.01) app.quit();
         });

@@ -12,6 +12,7 @@
 #include "model/run/lanes.h"
 #include "ui/session/console_session.h"
 #include "ui/session/edit_applier.h"
+#include "ui/session/lane_set.h"
 #include "ui/session/run_clock.h"
 #include "ui/session/snapshot_store.h"
 
@@ -56,6 +57,7 @@ private slots:
     void editPlanCollectsRefusalsAndIgnoresMissingLanes();
     void backtrackLeavesNoSnapshotOfTheDiscardedFuture();
     void consoleStateRoundTrips();
+    void laneMarkerHistoryStaysBounded();
 };
 
 void UiSessionPiecesTest::clockPacesBySpeedTimesWallTimeAndKeepsTheRemainder() {
@@ -226,6 +228,35 @@ void UiSessionPiecesTest::consoleStateRoundTrips() {
     QCOMPARE(console.log().edits.size(), std::size_t{1});
     console.restore(saved);
     QCOMPARE(console.log(), then.log);
+}
+
+// A run at full speed marks a stroke reversal every half heave period, day after day: the lane
+// keeps the latest Lane::kMaxHistory markers (as the charts' store does), counts the dropped
+// ones, and a snapshot's marker count still truncates to the right marker.
+void UiSessionPiecesTest::laneMarkerHistoryStaysBounded() {
+    Lane l;
+    const std::size_t total = Lane::kMaxHistory * 2 + 123;
+    std::size_t atSnapshot = 0;
+    for (std::size_t i = 0; i < total; ++i) {
+        Marker m;
+        m.t = 0.005 * static_cast<double>(i);
+        l.mark(m);
+        if (i + 1 == total - 1000) atSnapshot = l.markCount();
+    }
+    QVERIFY(l.history.size() <= Lane::kMaxHistory);
+    QVERIFY(l.history.size() >= Lane::kMaxHistory * 3 / 4);
+    QCOMPARE(l.markCount(), total);
+    QCOMPARE(l.history.back().t, 0.005 * static_cast<double>(total - 1));
+    QCOMPARE(l.history.front().t, 0.005 * static_cast<double>(l.historyDropped));
+    // back to a snapshot 1000 markers ago: its last marker is the one it had then
+    l.truncateHistory(atSnapshot);
+    QCOMPARE(l.markCount(), atSnapshot);
+    QCOMPARE(l.history.back().t, 0.005 * static_cast<double>(atSnapshot - 1));
+    // a snapshot older than everything kept: nothing of the history is left
+    l.truncateHistory(l.historyDropped / 2);
+    QVERIFY(l.history.empty());
+    l.clearHistory();
+    QCOMPARE(l.markCount(), std::size_t{0});
 }
 
 QTEST_GUILESS_MAIN(UiSessionPiecesTest)

@@ -36,6 +36,21 @@ Lane::~Lane() = default;
 void Lane::mark(const Marker& m) {
     pending.markers.push_back(m);
     history.push_back(m);
+    if (history.size() > kMaxHistory) {
+        // the oldest quarter at once: the erase stays amortised O(1) per marker
+        const std::size_t n = kMaxHistory / 4;
+        history.erase(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(n));
+        historyDropped += n;
+    }
+}
+
+void Lane::clearHistory() {
+    history.clear();
+    historyDropped = 0;
+}
+
+void Lane::truncateHistory(std::size_t count) {
+    history.resize(count > historyDropped ? std::min(count - historyDropped, history.size()) : 0);
 }
 
 Params runParams(const Params& p) {
@@ -127,7 +142,7 @@ void LaneSet::beginRun(std::uint64_t runId, const std::vector<ScenarioEvent>& ev
         l.scenarioKpi.configure(l.params);
         l.record->begin(runId);
         l.recipe = RunRecipe{runParams(l.params), {}, events};
-        l.history.clear();
+        l.clearHistory();
     }
 }
 

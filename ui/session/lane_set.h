@@ -52,11 +52,19 @@ struct Lane {
     KpiWindow kpi;
     ScenarioKpiWindow scenarioKpi;
     long samples = 0;
-    std::vector<Marker> history;  // every marker of this run (re-sent after a backtrack)
+    // The run's markers (re-sent after a backtrack), the latest kMaxHistory of them: a run at
+    // full speed for days marks a stroke reversal every half heave period, and the charts keep
+    // no more than that either (RunStore::kMaxMarkers). historyDropped counts the oldest dropped.
+    static constexpr std::size_t kMaxHistory = 200'000;
+    std::vector<Marker> history;
+    std::size_t historyDropped = 0;
 
     Lane();
     ~Lane();
     void mark(const Marker& m);  // into the next batch and the run's history
+    void clearHistory();
+    std::size_t markCount() const { return historyDropped + history.size(); }  // since the run began
+    void truncateHistory(std::size_t count);  // back to the first `count` markers of the run
 };
 
 // What the lanes report while they advance (on the worker thread, inside advanceTo).

@@ -22,7 +22,7 @@ std::optional<LaneFailure> captureLanes(LaneSet& lanes, Snapshot& snap) {
         re.snapshot = true;
         l.recipe.edits.push_back(std::move(re));
         snap.lanes.push_back(LaneSnapshot{std::move(ms), l.params, l.base, l.recipe, l.reversals, l.liftOffs, l.kpi,
-                                          l.scenarioKpi, l.samples, l.history.size()});
+                                          l.scenarioKpi, l.samples, l.markCount()});
     }
     return std::nullopt;
 }
@@ -39,7 +39,7 @@ void restoreLane(Lane& l, const LaneSnapshot& s, std::uint64_t runId) {
     l.kpi = s.kpi;
     l.scenarioKpi = s.scenarioKpi;
     l.samples = s.samples;
-    l.history.resize(s.markers);
+    l.truncateHistory(s.markers);
     // the record of the new run id: the old rows up to the snapshot (copied, so the UI's maps of
     // the old files stay valid until it has switched)
     l.record->restart(runId, s.samples);

@@ -29,7 +29,7 @@ struct LaneSnapshot {
     KpiWindow kpi;
     ScenarioKpiWindow scenarioKpi;
     long samples = 0;
-    std::size_t markers = 0;  // history size
+    std::size_t markers = 0;  // markers since the run began (Lane::markCount)
 };
 
 struct Snapshot {
