@@ -4,19 +4,27 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 #include "ui/views/unit_choice.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "ui/views/message_label.h"
+
 namespace heavelab::ui {
 namespace {
 
 QString number(double v) { return QString::number(v, 'g', 6); }
+
+// Spin boxes take any typed number: a value outside the allowed range is refused by the control
+// (its old value stays), where Qt's own range would drop the keys that leave it ("99999" -> 999).
+constexpr double kTypedLimit = 1e15;
 
 }  // namespace
 
@@ -29,9 +37,18 @@ ParamControl::ParamControl(P id, QWidget* parent)
     log_ = s.scale == SliderScale::kLog && min_ > 0;
     value_ = s.def;
 
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto* col = new QVBoxLayout(this);
+    col->setContentsMargins(0, 0, 0, 0);
+    col->setSpacing(2);
+    auto* row = new QHBoxLayout;
     row->setSpacing(6);
+    col->addLayout(row);
+    refused_ = new QLabel(this);
+    refused_->setObjectName(QStringLiteral("refusedValue"));
+    makeMessageLabel(*refused_);
+    refused_->setStyleSheet(QStringLiteral("color: #b03a2e;"));
+    refused_->hide();
+    col->addWidget(refused_);
     const QString tip = toolTipText();
     setToolTip(tip);
 
@@ -61,13 +78,16 @@ ParamControl::ParamControl(P id, QWidget* parent)
         case ParamKind::kInt:
             intBox_ = new QSpinBox(this);
             intBox_->setToolTip(tip);
-            intBox_->setRange(static_cast<int>(std::max(min_, -2.0e9)),
-                              static_cast<int>(std::min(max_, 2.0e9)));
             intBox_->setKeyboardTracking(false);
             if (!unit_.unit.isEmpty()) intBox_->setSuffix(QLatin1Char(' ') + unit_.unit);
+            // as wide as the slider range needs, then open to any typed number
+            intBox_->setRange(static_cast<int>(std::max(min_, -2.0e9)), static_cast<int>(std::min(max_, 2.0e9)));
+            intBox_->setMinimumWidth(intBox_->sizeHint().width());
+            intBox_->setMaximumWidth(intBox_->sizeHint().width());
+            intBox_->setRange(-2000000000, 2000000000);
             row->addWidget(intBox_, 1);
             connect(intBox_, &QSpinBox::valueChanged, this,
-                    [this](int v) { userChanged(static_cast<double>(v)); });
+                    [this](int v) { typed(static_cast<double>(v)); });
             break;
         case ParamKind::kReal: {
             slider_ = new QSlider(Qt::Horizontal, this);
@@ -79,7 +99,6 @@ ParamControl::ParamControl(P id, QWidget* parent)
             spin_->setKeyboardTracking(false);
             spin_->setAccelerated(true);
             configureSpin();
-            spin_->setMinimumWidth(96);
             row->addWidget(slider_, 1);
             row->addWidget(spin_, 0);
             connect(slider_, &QSlider::valueChanged, this, [this](int pos) {
@@ -88,12 +107,8 @@ ParamControl::ParamControl(P id, QWidget* parent)
                 spin_->setValue(unit_.toShown(si));
                 userChanged(si);
             });
-            connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double shown) {
-                const double si = unit_.toSi(shown);
-                const QSignalBlocker block(slider_);
-                slider_->setValue(toSlider(si));
-                userChanged(si);
-            });
+            connect(spin_, &QDoubleSpinBox::valueChanged, this,
+                    [this](double shown) { typed(unit_.toSi(shown)); });
             break;
         }
     }
@@ -111,6 +126,9 @@ void ParamControl::configureSpin() {
     spin_->setSingleStep(
         std::max(std::pow(10.0, std::floor(std::log10(std::max(span, 1e-12))) - 1), std::pow(10.0, -dec)));
     spin_->setSuffix(unit_.unit.isEmpty() ? QString() : QLatin1Char(' ') + unit_.unit);
+    // as wide as the slider range needs, then open to any typed number (typed() refuses or takes it)
+    spin_->setFixedWidth(std::max(96, spin_->sizeHint().width()));
+    spin_->setRange(-kTypedLimit, kTypedLimit);
 }
 
 void ParamControl::applyUnits() {
@@ -152,6 +170,36 @@ QString ParamControl::toolTipText() const {
         .arg(qstr(s.label).toHtmlEscaped(), qstr(s.key), doc, range.trimmed());
 }
 
+QString ParamControl::allowedText() const {
+    const ParamSpec& s = spec();
+    const double a = unit_.toShown(s.min), b = unit_.toShown(s.max);
+    const double lo = std::min(a, b), hi = std::max(a, b);
+    return tr("%1 to %2 %3").arg(number(lo), number(hi), unit_.unit).trimmed();
+}
+
+bool ParamControl::allowed(double si) const {
+    const ParamSpec& s = spec();
+    return si >= std::min(s.min, s.max) && si <= std::max(s.min, s.max);
+}
+
+void ParamControl::typed(double si) {
+    if (!allowed(si)) {
+        refused_->setText(tr("%1 refused: allowed %2")
+                              .arg((number(unit_.toShown(si)) + QLatin1Char(' ') + unit_.unit).trimmed(), allowedText()));
+        refused_->show();
+        showValue(value_);  // the old value stays, nothing is sent
+        return;
+    }
+    refused_->hide();
+    if (slider_ != nullptr) {
+        const QSignalBlocker block(slider_);
+        slider_->setValue(toSlider(si));
+    }
+    userChanged(si);
+}
+
+QString ParamControl::refusedText() const { return refused_->isHidden() ? QString() : refused_->text(); }
+
 int ParamControl::toSlider(double si) const {
     double f = 0;
     if (log_) f = std::log(std::max(si, min_) / min_) / std::log(max_ / min_);
@@ -183,17 +231,14 @@ void ParamControl::showValue(double si) {
     } else if (spin_ != nullptr) {
         const QSignalBlocker b1(spin_);
         const QSignalBlocker b2(slider_);
-        // a scenario may hold a value outside the slider's range: widen the spin box for it
-        const double shown = unit_.toShown(si);
-        if (shown < spin_->minimum()) spin_->setMinimum(shown);
-        if (shown > spin_->maximum()) spin_->setMaximum(shown);
-        spin_->setValue(shown);
+        spin_->setValue(unit_.toShown(si));
         slider_->setValue(toSlider(si));
     }
 }
 
 void ParamControl::setValue(double si) {
     value_ = si;
+    refused_->hide();
     showValue(si);
 }
 

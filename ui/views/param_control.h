@@ -6,6 +6,8 @@
 // window's unit system (display_units.h), redrawn when it changes. edited() carries the SI value:
 // a typed number n is stored as n * UnitScale::siPerUnit (one rounding); setValue() updates the
 // widgets without emitting it, and a change of units never edits.
+// A typed value outside the table's allowed range [min, max] is refused: the control keeps its old
+// value, sends nothing and says the allowed range under the box until the next accepted value.
 // Thread: UI thread only.
 #pragma once
 
@@ -15,6 +17,7 @@
 #include "ui/views/display_units.h"
 
 class QCheckBox;
+class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
@@ -43,6 +46,8 @@ public:
     QSpinBox* intBox() const { return intBox_; }
     QCheckBox* checkBox() const { return check_; }
     QComboBox* comboBox() const { return combo_; }
+    // The refusal shown under the box ("99999 m refused: allowed 50 to 3000 m"), or empty.
+    QString refusedText() const;
 
 signals:
     void edited(heavelab::P id, double si);
@@ -54,6 +59,9 @@ private:
     double fromSlider(int pos) const;
     void showValue(double si);
     void userChanged(double si);
+    void typed(double si);  // from a spin box: refused unless allowed()
+    bool allowed(double si) const;
+    QString allowedText() const;
 
     P id_;
     UnitScale unit_;
@@ -65,6 +73,7 @@ private:
     QSpinBox* intBox_ = nullptr;
     QCheckBox* check_ = nullptr;
     QComboBox* combo_ = nullptr;
+    QLabel* refused_ = nullptr;
 };
 
 }  // namespace heavelab::ui

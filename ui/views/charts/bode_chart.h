@@ -1,7 +1,9 @@
 // BodeChart: one chart of a Bode plot — curves against log frequency (Qt Charts, confined to
 // ui/views/charts/ with ChartWidget). Left and optional right y axis (linear: dB or degrees; or
-// the left one logarithmic: a power spectral density),
-// labelled vertical markers (natural frequencies) and a shaded frequency band (the waves).
+// the left one logarithmic: a power spectral density), labelled vertical markers (natural
+// frequencies, one set per lane in the lane's dash) and a shaded frequency band (the waves). The
+// legend draws each curve's line with its dash, so the lanes (A solid, B dashed, C dotted) are
+// told apart there too.
 // Thread: UI thread only.
 #pragma once
 
@@ -40,7 +42,10 @@ public:
     // The left axis logarithmic (base 10, whole decades around [lo, hi], lo > 0) from now on.
     void setLogYAxis(double lo, double hi, const QString& title);
     QString axisTitle(int axis) const;  // 2 = frequency
-    void setMarkers(const std::vector<std::pair<double, QString>>& markers);  // vertical lines
+    // Vertical lines of one lane (0..2), drawn in that lane's dash; empty labels: lines only.
+    void setMarkers(const std::vector<std::pair<double, QString>>& markers, int lane = 0);
+    std::vector<std::pair<double, QString>> markers(int lane) const;
+    bool legendDrawsLines() const;  // the legend shows each curve's line (dash included)
     void setBand(double f0, double f1, const QString& label);                // f1 <= f0: none
     void setFrequencyLabels(bool visible);
     void renderTo(class QPainter& painter, const QRectF& target);
