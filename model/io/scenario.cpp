@@ -104,6 +104,8 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
     return sc;
 }
 
+void checkScenarioScoring(const Scenario& sc, const std::string& source) { checkScoring(sc, source); }
+
 std::string scenarioToJson(const Scenario& sc) {
     Json j;
     j["schema_version"] =

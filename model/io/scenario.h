@@ -49,7 +49,13 @@ struct Scenario {
 
 // Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.
 Scenario parseScenario(std::string_view json, const std::string& sourceName = "scenario");
+// A file is also checked by checkScenarioScoring.
 Scenario loadScenarioFile(const std::filesystem::path& path);
+// An exercise's "scoring" section against its own events and t_end: some weight > 0 (else every
+// run scores 100), from_s < t_end, each reaction's fault the label of an event or an event
+// index. Throws std::invalid_argument "<source>: \"scoring.reactions[0].fault\" = ...". Not part
+// of parseScenario: a session's scenario (the events of a run so far) may hold fewer events.
+void checkScenarioScoring(const Scenario& scenario, const std::string& sourceName);
 // Every key written (derivable keys as null when computed). Deterministic output.
 std::string scenarioToJson(const Scenario& scenario);
 // Writes with OutputFile (atomic for regular files, symlinks followed, "-" = stdout). Throws

@@ -29,6 +29,7 @@ Scenario loadScenarioFile(const std::filesystem::path& path) {
                                     " MiB, not a scenario file (they are a few kB)");
     if (in.bad()) throw std::invalid_argument(name + ": read error");
     Scenario sc = parseScenario(text, path.string());
+    checkScenarioScoring(sc, path.string());
     if (sc.id.empty()) sc.id = path.stem().string();
     return sc;
 }

@@ -29,6 +29,67 @@ std::string valueText(const Json& v) {
 
 std::string typeName(const Json& v) { return v.type_name(); }
 
+namespace {
+
+// What nlohmann-json names, in a user's words.
+std::string foundText(std::string_view token) {
+    if (token == "end of input") return "the end of the file";
+    if (token == "string literal") return "a string";
+    if (token == "number literal") return "a number";
+    if (token == "literal") return "a value";
+    return std::string(token);  // a quoted character such as '}'
+}
+
+std::string expectedText(std::string_view context, std::string_view token) {
+    if (context == "object" && token == "'}'") return "',' or '}'";
+    if (context == "array" && token == "']'") return "',' or ']'";
+    if (context == "object key") return "a key in double quotes";
+    if (token == "'[', '{', or a literal") return "a value";
+    if (token == "end of input") return "the end of the file";
+    return std::string(token);
+}
+
+}  // namespace
+
+std::string describeParseError(std::string_view what, std::string_view text) {
+    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return "the file is empty";
+    // "[json.exception.parse_error.101] parse error at line 3, column 7: syntax error while
+    //  parsing object - unexpected string literal; expected '}'"
+    std::string where;
+    if (const auto at = what.find(" at line "); at != std::string_view::npos) {
+        const auto colon = what.find(": ", at);
+        where = std::string(what.substr(at + 4, colon - at - 4)) + ": ";
+        what = colon == std::string_view::npos ? std::string_view() : what.substr(colon + 2);
+    } else if (const auto bracket = what.find("] "); bracket != std::string_view::npos) {
+        what = what.substr(bracket + 2);  // e.g. "number overflow parsing '1e999'"
+        return shortenForMessage(what, kMessageFieldChars * 2);
+    }
+    std::string_view context;
+    if (what.starts_with("syntax error while parsing ")) {
+        const auto dash = what.find(" - ");
+        context = what.substr(27, dash - 27);
+        what = dash == std::string_view::npos ? std::string_view() : what.substr(dash + 3);
+    }
+    std::string found, expected, detail;
+    while (!what.empty()) {
+        const auto semi = what.find("; ");
+        const std::string_view part = what.substr(0, semi);
+        what = semi == std::string_view::npos ? std::string_view() : what.substr(semi + 2);
+        if (part.starts_with("unexpected ")) found = foundText(part.substr(11));
+        else if (part.starts_with("expected ")) expected = expectedText(context, part.substr(9));
+        else if (part == "invalid literal") detail = "not a JSON value (a number, a string in double quotes, true, false, null, an object or an array)";
+        else if (part.starts_with("invalid string: ")) detail = "in a string: " + std::string(part.substr(16));
+        else if (part.starts_with("invalid number")) detail = "not a valid number";
+        else if (!part.starts_with("last read")) detail = std::string(part);
+    }
+    if (expected == "the end of the file") return where + "text after the end of the JSON value";
+    std::string out = where;
+    if (!detail.empty()) out += detail;
+    else if (!expected.empty()) out += "expected " + expected + (found.empty() ? "" : ", found " + found);
+    else out += found.empty() ? "malformed JSON" : "unexpected " + found;
+    return shortenForMessage(out, kMessageFieldChars * 2);
+}
+
 Json parseChecked(std::string_view text, const std::string& source) {
     // nlohmann-json's lexer takes a NUL byte for the end of the input, so "{...}\0garbage"
     // would pass as valid; no JSON text contains a raw NUL
@@ -62,7 +123,7 @@ Json parseChecked(std::string_view text, const std::string& source) {
         // strict: the whole text must be one JSON value (trailing text is an error)
         return Json::parse(text.begin(), text.end(), cb, true, false);
     } catch (const nlohmann::json::exception& e) {  // parse errors, number overflow
-        fail(source, "malformed JSON: " + shortenForMessage(e.what()));
+        fail(source, describeParseError(e.what(), text));
     }
 }
 

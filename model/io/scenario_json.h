@@ -24,6 +24,10 @@ std::string q(std::string_view text);
 std::string valueText(const Json& v);
 std::string typeName(const Json& v);
 
+// nlohmann-json's parse error in a user's words: "line 3, column 7: expected ',' or '}',
+// found a string", "the file is empty" (text empty or blank), without the library's tag.
+std::string describeParseError(std::string_view what, std::string_view text);
+
 // Parses one JSON value with nesting and duplicate-key checks (nlohmann-json keeps the last of
 // duplicate keys silently). Throws std::invalid_argument via fail().
 Json parseChecked(std::string_view text, const std::string& source);

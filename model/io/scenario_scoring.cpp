@@ -2,9 +2,11 @@
 // limits, expected reactions to faults, read with every key checked and written back in full.
 #include "model/io/scenario_scoring.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
+#include "model/io/scenario.h"
 #include "model/io/scenario_values.h"
 
 namespace heavelab::scenario_io {
@@ -166,6 +168,40 @@ ScoringConfig readScoring(const Json& j, const std::string& source) {
         }
     }
     return cfg;
+}
+
+void checkScoring(const Scenario& sc, const std::string& source) {
+    if (!sc.scoring) return;
+    const ScoringConfig& cfg = *sc.scoring;
+    double weight = 0;
+    for (const RuleConfig& r : cfg.rules) weight += r.weight;
+    for (const ExpectedReaction& r : cfg.reactions) weight += r.weight;
+    if (!(weight > 0))
+        fail(source, "\"scoring\" weighs nothing (no rule or reaction with a weight > 0), so every run "
+                     "would score 100; give one a weight");
+    const double tEnd = sc.params[P::t_end];
+    if (!(cfg.fromS < tEnd))
+        fail(source, "\"scoring.from_s\" = " + formatValue(cfg.fromS) + " is outside the allowed range [0, t_end = " +
+                         formatValue(tEnd) + ") s: nothing would be scored");
+    std::string labels;
+    for (const ScenarioEvent& e : sc.events)
+        if (!e.label.empty() && labels.find(q(e.label)) == std::string::npos)
+            labels += (labels.empty() ? "" : ", ") + q(e.label);
+    for (std::size_t i = 0; i < cfg.reactions.size(); ++i) {
+        const std::string who = "scoring.reactions[" + std::to_string(i) + "].fault";
+        const auto& fault = cfg.reactions[i].fault;
+        if (const auto* label = std::get_if<std::string>(&fault)) {
+            const bool found = std::any_of(sc.events.begin(), sc.events.end(),
+                                           [&](const ScenarioEvent& e) { return e.label == *label; });
+            if (!found)
+                fail(source, q(who) + " = " + q(*label) + " is the label of no event (" +
+                                 (labels.empty() ? std::string("the events have no labels") : "labels: " + labels) + ")");
+        } else if (const std::size_t n = std::get<std::size_t>(fault); n >= sc.events.size()) {
+            fail(source, q(who) + " = " + std::to_string(n) + " is outside the event indices " +
+                             (sc.events.empty() ? std::string("(there are no events)")
+                                                : "[0, " + std::to_string(sc.events.size() - 1) + "]"));
+        }
+    }
 }
 
 Json scoringToJson(const ScoringConfig& cfg) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "model/io/scenario_json.h"
+#include "model/io/scenario.h"
 #include "model/training/scoring.h"
 
 namespace heavelab::scenario_io {
@@ -15,5 +16,7 @@ namespace heavelab::scenario_io {
 // Unknown keys, rules and out-of-range numbers are refused with the key named.
 ScoringConfig readScoring(const Json& j, const std::string& source);
 Json scoringToJson(const ScoringConfig& cfg);
+// See checkScenarioScoring (scenario.h).
+void checkScoring(const Scenario& sc, const std::string& source);
 
 }  // namespace heavelab::scenario_io

@@ -102,7 +102,7 @@ TEST(HostileScenario, DuplicateKeysAreRefusedByName) {
 TEST(HostileScenario, TextAfterTheJsonValueIsRefused) {
     const std::string base = R"({"schema_version": 1})";
     EXPECT_EQ(parseError(base), "(accepted)");
-    EXPECT_NE(parseError(base + " garbage").find("malformed JSON"), std::string::npos);
+    EXPECT_NE(parseError(base + " garbage").find("text after the end of the JSON value"), std::string::npos);
     // nlohmann-json stops at a NUL byte; we do not
     EXPECT_NE(parseError(base + std::string(1, '\0') + "garbage").find("NUL byte at offset 21"),
               std::string::npos)

@@ -88,10 +88,24 @@ TEST(ScenarioJson, SavedFileReproducesTheRunBitForBit) {
     std::filesystem::remove(path);
 }
 
-TEST(ScenarioJson, MalformedJsonIsReported) {
-    const std::string msg = errorOf("{\"schema_version\": 1, \"model\": {\"k6\": 1e6,}");
-    EXPECT_NE(msg.find("test.json"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("malformed JSON"), std::string::npos) << msg;
+TEST(ScenarioJson, MalformedJsonIsOneLineSayingWhatAndWhereWithoutTheLibraryTag) {
+    // columns counted by hand: the 43rd character of line 1 is the '}' after "1e6,"; a token is
+    // placed at its last character, the end of the file one past the last
+    EXPECT_EQ(errorOf("{\"schema_version\": 1, \"model\": {\"k6\": 1e6,}"),
+              "test.json: line 1, column 43: expected a key in double quotes, found '}'");
+    // a missing comma between two members: line 3 begins with the second key
+    EXPECT_EQ(errorOf("{\"schema_version\": 1,\n  \"t_end\": 10\n  \"id\": \"x\"}"),
+              "test.json: line 3, column 6: expected ',' or '}', found a string");
+    EXPECT_EQ(errorOf("[1, 2"), "test.json: line 1, column 6: expected ',' or ']', found the end of the file");
+    EXPECT_EQ(errorOf(""), "test.json: the file is empty");
+    EXPECT_EQ(errorOf(" \n\t\n"), "test.json: the file is empty");
+    EXPECT_EQ(errorOf("{\"schema_version\": 1} x"), "test.json: line 1, column 23: text after the end of the JSON value");
+    const std::string lit = errorOf("{\"schema_version\": tru}");
+    EXPECT_TRUE(lit.starts_with("test.json: line 1, column 23: not a JSON value")) << lit;
+    for (const std::string& m : {lit, errorOf("{"), errorOf("{\"a\": 1e999}")}) {
+        EXPECT_EQ(m.find("json.exception"), std::string::npos) << m;
+        EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
 }
 
 TEST(ScenarioJson, MissingOrWrongSchemaVersionIsReported) {
