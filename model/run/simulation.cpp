@@ -15,6 +15,15 @@
 namespace heavelab {
 namespace {
 
+// An event this many output steps or less from a sample time is applied at the sample (the
+// tolerance of the output grid's own end test).
+constexpr double kEventSnap = 1e-9;
+
+double snapToSample(double t, double dt) {
+    const double sample = std::round(t / dt) * dt;  // k * dt, as the output grid computes it
+    return std::abs(t - sample) <= kEventSnap * dt ? sample : t;
+}
+
 // Contact-event storm guard: more roots than this per simulated second is chattering.
 constexpr long kMaxRootsPerSecond = 2000;
 
@@ -110,11 +119,12 @@ struct Simulation::Impl : OdeSystem {
         ++run.reinits;
     }
 
-    // Applies every scheduled event with t <= te to the state y at te (events.h). Before
-    // the first sample (k < 0) the run simply starts with the new parameters, as setParams does.
+    // Applies every scheduled event with t <= te (within kEventSnap output steps) to the state
+    // y at te (events.h). Before the first sample (k < 0) the run simply starts with the new
+    // parameters, as setParams does.
     void applyDueEvents(double te, StateArray& y, SampleSink& sink) {
         while (const ScenarioEvent* e = run.schedule.next()) {
-            if (e->t > te) break;
+            if (e->t > te + kEventSnap * run.params[P::dt_out]) break;
             Params np;
             ModelConstants nc;
             try {
@@ -257,10 +267,14 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
             // A pending event is a CVODE stop time from the moment it is next, so no internal
             // step ever passes it; without events the call has no stop time at all.
             const ScenarioEvent* ev = r.schedule.next();
-            const bool evHere = ev != nullptr && ev->t <= tNext;
-            const double target = evHere ? ev->t : tNext;
+            // an event within rounding of a sample time (1.4 s vs 280 * 0.005 s, one ulp
+            // apart) is at that sample, also as the stop time: stepping the ulp between them is
+            // no step for CVODE
+            const double evT = ev == nullptr ? 0.0 : snapToSample(ev->t, dt);
+            const bool evHere = ev != nullptr && evT <= tNext;
+            const double target = evHere ? evT : tNext;
             try {
-                res = ev != nullptr ? m.integ.advance(target, tr, y.data(), ev->t)
+                res = ev != nullptr ? m.integ.advance(target, tr, y.data(), evT)
                                     : m.integ.advance(tNext, tr, y.data());
             } catch (const std::exception& e) {
                 m.fail(std::string("solver failure: ") + e.what(), m.integ.currentTime());
@@ -271,7 +285,7 @@ void Simulation::advanceTo(double tEnd, SampleSink& sink) {
                 continue;
             }
             if (!evHere) break;
-            m.applyDueEvents(ev->t, y, sink);  // events at t apply before the sample at t
+            m.applyDueEvents(evT, y, sink);  // events at t apply before the sample at t
             if (target >= tNext) break;
         }
         if (!std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); }))

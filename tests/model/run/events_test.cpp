@@ -2,7 +2,9 @@
 // event, the new parameters from the event on, the same rules as a live edit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -220,4 +222,44 @@ TEST(EventsJson, BadEventsAreRefusedWithOneLine) {
     const std::string v1 = R"({"schema_version": 1, "events": [{"t": 1, "set": {"ks3": 0.07}}]})";
     EXPECT_NE(errorOf(v1).find("\"events\" needs schema_version 2"), std::string::npos) << errorOf(v1);
     EXPECT_NE(errorOf(R"({"schema_version": 3})").find("unsupported schema_version 3"), std::string::npos);
+}
+
+// An event typed as a decimal time on the output grid ("t": 1.4) is one ulp from the sample
+// time 280 * 0.005: it applies at that sample, exactly as an event at the sample time itself.
+// Before, the solver was asked to step the ulp after the event and the run failed (CV_TOO_CLOSE).
+TEST(Events, EventWithinRoundingOfASampleTimeAppliesAtThatSample) {
+    Params p = presetById("A3").params;
+    p.set(P::t_end, 10.0);
+    const double dt = p[P::dt_out];
+    // the decimal times of the grid 0.005 .. 10 s whose double differs from k * dt
+    std::vector<double> decimal, grid;
+    for (int k = 1; k <= 2000; ++k) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3f", k * 0.005);
+        const double t = std::stod(text);
+        if (t != static_cast<double>(k) * dt) {
+            decimal.push_back(t);
+            grid.push_back(static_cast<double>(k) * dt);
+        }
+    }
+    ASSERT_GT(decimal.size(), 50u);  // 1.4, 0.35, 2.3, 4.725, ...
+    for (double t : {1.4, 0.35, 2.3, 4.725})
+        EXPECT_NE(std::find(decimal.begin(), decimal.end(), t), decimal.end()) << t;
+    // alternately off and on: keys that continue the run
+    auto schedule = [](const std::vector<double>& times) {
+        std::vector<ScenarioEvent> ev;
+        for (std::size_t i = 0; i < times.size(); ++i)
+            ev.push_back({times[i], {{P::active_on, i % 2 == 0 ? 0.0 : 1.0}}, "toggle"});
+        return ev;
+    };
+    Collect atDecimal, atGrid;
+    ASSERT_NO_THROW(atDecimal = run(p, schedule(decimal), 10.0));
+    ASSERT_NO_THROW(atGrid = run(p, schedule(grid), 10.0));
+    ASSERT_EQ(atDecimal.applied.size(), decimal.size());
+    for (std::size_t i = 0; i < decimal.size(); ++i) EXPECT_EQ(atDecimal.applied[i].second, grid[i]) << decimal[i];
+    ASSERT_EQ(atDecimal.samples.size(), atGrid.samples.size());
+    for (std::size_t k = 0; k < atGrid.samples.size(); ++k) {
+        ASSERT_EQ(atDecimal.samples[k].t, atGrid.samples[k].t);
+        ASSERT_EQ(atDecimal.samples[k].x, atGrid.samples[k].x) << "sample " << k;
+    }
 }
