@@ -12,6 +12,7 @@
 #include <iostream>
 #include <random>
 #include <system_error>
+#include <vector>
 
 #include "model/util/text_limits.h"
 
@@ -93,6 +94,66 @@ fs::path createTempNextTo(const fs::path& resolved, mode_t mode, int& slot) {
 
 }  // namespace
 
+// Writes go straight to the descriptor through a 64 kB buffer; the first failing write's errno
+// is kept, so a full disk is reported as such at commit, whichever write hit it.
+class OutputFile::FdBuffer : public std::streambuf {
+  public:
+    explicit FdBuffer(int fd) : fd_(fd), data_(kSize) { setp(data_.data(), data_.data() + kSize); }
+    ~FdBuffer() override { closeFd(); }
+    FdBuffer(const FdBuffer&) = delete;
+    FdBuffer& operator=(const FdBuffer&) = delete;
+
+    int error() const { return error_; }
+    // Flushes and closes; false (error() says why) if a write or the close failed.
+    bool finish() {
+        const bool flushed = drain();
+        const bool closed = closeFd();
+        return flushed && closed && error_ == 0;
+    }
+
+  protected:
+    int_type overflow(int_type c) override {
+        if (!drain()) return traits_type::eof();
+        if (!traits_type::eq_int_type(c, traits_type::eof())) {
+            *pptr() = traits_type::to_char_type(c);
+            pbump(1);
+        }
+        return traits_type::not_eof(c);
+    }
+    int sync() override { return drain() ? 0 : -1; }
+
+  private:
+    static constexpr std::size_t kSize = 1 << 16;
+    bool drain() {
+        const char* p = pbase();
+        while (p < pptr() && error_ == 0) {
+            const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) error_ = errno;
+            else p += n;
+        }
+        setp(data_.data(), data_.data() + kSize);
+        return error_ == 0;
+    }
+    bool closeFd() {
+        if (fd_ < 0) return true;
+        const int rc = ::close(fd_);
+        fd_ = -1;
+        if (rc != 0 && error_ == 0 && errno != EINTR) error_ = errno;
+        return rc == 0;
+    }
+    int fd_;
+    int error_ = 0;
+    std::vector<char> data_;
+};
+
+void OutputFile::open(const fs::path& p) {
+    const int fd = ::open(p.c_str(), O_WRONLY | O_CLOEXEC | (mode_ == Mode::kAtomic ? O_TRUNC : 0));
+    if (fd < 0) return;
+    buffer_ = std::make_unique<FdBuffer>(fd);
+    file_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
 OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
     if (target_ == "-") {
         mode_ = Mode::kStdout;
@@ -108,7 +169,7 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
     if (exists && !S_ISREG(st.st_mode)) {
         // device, FIFO, socket: the name must stay what it is
         mode_ = Mode::kDirect;
-        file_.open(target_, std::ios::binary | std::ios::out);
+        open(target_);
         if (!file_) fail(target_, std::strerror(errno));
         return;
     }
@@ -118,7 +179,7 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
     const mode_t mode = exists ? (st.st_mode & 07777) : 0666;
     temp_ = createTempNextTo(resolved_, mode, slot_);
     if (exists) ::chmod(temp_.c_str(), mode);  // open() applied the umask
-    file_.open(temp_, std::ios::binary | std::ios::out | std::ios::trunc);
+    open(temp_);
     if (!file_) {
         const std::string why = std::strerror(errno);
         std::error_code ec;
@@ -130,14 +191,14 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
 
 OutputFile::~OutputFile() {
     if (mode_ != Mode::kAtomic || committed_) return;
-    file_.close();
+    buffer_.reset();  // closes the descriptor
     ::unlink(temp_.c_str());  // best effort: nothing useful to do on failure
     unregisterTemp(slot_);
 }
 
 std::ostream& OutputFile::stream() {
     if (mode_ == Mode::kStdout) return std::cout;
-    return file_;
+    return *file_;
 }
 
 void OutputFile::commit() {
@@ -148,12 +209,10 @@ void OutputFile::commit() {
         committed_ = true;
         return;
     }
-    errno = 0;
-    file_.flush();
-    const bool ok = file_.good();
-    file_.close();
-    if (!ok || file_.fail())
-        fail(target_, errno != 0 ? std::strerror(errno) : std::string("write error"));
+    file_->flush();
+    if (!buffer_->finish() || !file_->good())
+        fail(target_, buffer_->error() != 0 ? std::strerror(buffer_->error())
+                                            : std::string("the data could not be formatted"));
     if (mode_ == Mode::kAtomic) {
         if (::rename(temp_.c_str(), resolved_.c_str()) != 0) fail(target_, std::strerror(errno));
         unregisterTemp(slot_);

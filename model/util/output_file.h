@@ -15,7 +15,7 @@
 #pragma once
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -23,7 +23,8 @@
 
 namespace heavelab {
 
-// An output could not be opened, written or committed; the message names the path.
+// An output could not be opened, written or committed; the message names the path and the
+// system's reason ("No space left on device", "Read-only file system", ...).
 class OutputError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
@@ -45,12 +46,16 @@ class OutputFile {
     const std::filesystem::path& target() const { return target_; }
     bool isStdout() const { return mode_ == Mode::kStdout; }
 
+    class FdBuffer;  // a stream buffer over a file descriptor that keeps the first write error
+
   private:
     enum class Mode { kStdout, kDirect, kAtomic };
+    void open(const std::filesystem::path& p);
     std::filesystem::path target_;    // as given
     std::filesystem::path resolved_;  // symlinks followed
     std::filesystem::path temp_;
-    std::ofstream file_;
+    std::unique_ptr<FdBuffer> buffer_;
+    std::unique_ptr<std::ostream> file_;
     Mode mode_ = Mode::kAtomic;
     int slot_ = -1;  // temp registry slot
     bool committed_ = false;
