@@ -9,6 +9,7 @@ add_library(heavelab_cli_core STATIC
   cli/info_commands.cpp
   cli/markdown_table.cpp
   cli/merge_command.cpp
+  cli/merge_shard.cpp
   cli/operability_command.cpp
   cli/progress.cpp
   cli/run_command.cpp

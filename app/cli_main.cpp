@@ -45,7 +45,8 @@ int fail(ExitCode code, const std::string& what) {
 
 int main(int argc, char** argv) {
     namespace hc = heavelab::cli;
-    // SIGINT/SIGTERM: remove temporary output files, exit 130/143 (the targets stay untouched)
+    // SIGINT/SIGTERM/SIGHUP/SIGPIPE: remove temporary output files, exit 128 + signal (the
+    // targets stay untouched)
     hc::installInterruptCleanup();
     CLI::App app("HeaveLab: drill string with active heave compensation, headless runs, sweeps, "
                  "modal analysis and frequency response",
@@ -54,8 +55,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.footer("Exit codes: 0 ok, 2 bad input (options, parameters, scenario file, impossible "
                "balance,\nan output naming an input or another output), 3 solver failure (or "
-               "failed sweep cases),\n4 output file not writable, 1 internal error, 130/143 "
-               "interrupted (SIGINT/SIGTERM).\n"
+               "failed sweep cases),\n4 output file not writable, 1 internal error, 128 + signal "
+               "interrupted (130 INT, 143 TERM, 129 HUP, 141 PIPE).\n"
                "Run `heavelab-cli <command> --help` for the options of a command.");
     const std::vector<hc::Command> commands{
         hc::addRunCommand(app),     hc::addSweepCommand(app),   hc::addModesCommand(app),

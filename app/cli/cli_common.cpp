@@ -12,6 +12,7 @@
 
 #include "model/util/output_file.h"
 #include "model/physics/params.h"
+#include "model/run/events.h"
 #include "model/util/text_limits.h"
 
 namespace heavelab::cli {
@@ -89,11 +90,25 @@ Scenario resolveScenario(const ScenarioOptions& opts) {
         }
         applied += " --t-end " + formatNumber(*opts.tEnd);
     }
-    // whole-set checks (dt_out <= t_end, tau_d gap, ...) before any work starts
+    // whole-set checks (dt_out <= t_end, tau_d gap, ...) and the timed events against the
+    // final t_end (a shortened --t-end may cut them off) before any work starts
     try {
         sc.params.validate();
     } catch (const std::invalid_argument& e) {
         throw CliError(ExitCode::kBadInput, e.what());
+    }
+    const std::string name =
+        opts.scenarioFile.empty() ? "preset " + opts.preset : shortenForMessage(opts.scenarioFile);
+    const std::string cut = opts.tEnd ? " (--t-end " + formatNumber(*opts.tEnd) + ")" : "";
+    try {
+        validateEvents(sc.params, sc.events);
+    } catch (const std::invalid_argument& e) {
+        throw CliError(ExitCode::kBadInput, name + ": " + e.what() + cut);
+    }
+    try {
+        if (opts.tEnd) checkScenarioScoring(sc, name);  // a file was checked on loading
+    } catch (const std::invalid_argument& e) {
+        throw CliError(ExitCode::kBadInput, e.what() + cut);
     }
     if (!applied.empty()) {
         sc.description += (sc.description.empty() ? "" : "\n") +
@@ -123,7 +138,8 @@ void checkDistinctPaths(const std::vector<NamedPath>& paths) {
                 throw CliError(ExitCode::kBadInput,
                                std::string(paths[i].option) + " '" +
                                    shortenForMessage(paths[i].path) + "' names the same file as " +
-                                   paths[j].option + (paths[j].output ? "" : " (an input)") +
+                                   paths[j].option +
+                                   (paths[j].output || paths[j].option[0] != '-' ? "" : " (an input)") +
                                    "; give each output its own file");
         }
     }
@@ -143,8 +159,8 @@ void installInterruptCleanup() {
     sa.sa_handler = onInterrupt;
     sigemptyset(&sa.sa_mask);
     sa.sa_flags = 0;
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    // a closed terminal (HUP) or reader (PIPE) ends the run as an interrupt does
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaction(sig, &sa, nullptr);
 #endif
 }
 

@@ -86,7 +86,8 @@ struct NamedPath {
 // after following symlinks, or the same existing file. "-" (stdout) may be used once.
 void checkDistinctPaths(const std::vector<NamedPath>& paths);
 
-// Installs SIGINT/SIGTERM handlers that remove live temporary output files and exit 130/143.
+// Installs SIGINT/SIGTERM/SIGHUP/SIGPIPE handlers that remove live temporary output files and
+// exit 128 + the signal (130, 143, 129, 141).
 void installInterruptCleanup();
 
 // Outputs through the model's one atomic writer (model/output_file.h); I/O errors become

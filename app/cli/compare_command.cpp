@@ -58,10 +58,11 @@ std::string seaText(const Params& p) {
            formatNumber(p[P::heave_T]) + " s";
 }
 
-void runLane(Lane& lane) {
+void runLane(Lane& lane, const std::vector<ScenarioEvent>& events) {
     try {
         const Params& p = lane.scenario.params;
         Simulation sim(p);
+        if (!events.empty()) sim.setEventSchedule(EventSchedule(events));
         MetricsRecorder recorder(p);
         sim.advanceTo(p[P::t_end], recorder);
         lane.metrics = recorder.metrics();
@@ -91,6 +92,8 @@ void execute(const CompareOptions& o) {
     lanes.push_back({"A", resolveScenario(o.source), {}, {}, false});
     // a copy: lanes.push_back below may reallocate and leave a reference to lane A dangling
     const Params a = lanes.front().scenario.params;
+    // lane A's timed events (checked by resolveScenario) apply to every lane, as in the window
+    const std::vector<ScenarioEvent> events = lanes.front().scenario.events;
     for (std::size_t i = 0; i < o.with.size(); ++i) {
         if (i >= 25) throw CliError(ExitCode::kBadInput, "--with: at most 25 lanes besides A");
         Lane lane{std::string(1, static_cast<char>('B' + i)), loadLane(o.with[i]), {}, {}, false};
@@ -106,6 +109,7 @@ void execute(const CompareOptions& o) {
                       << ") are not used\n";
         try {
             p.validate();
+            validateEvents(p, events);
             Simulation probe(p);  // balance and validation errors before any lane runs
         } catch (const std::invalid_argument& e) {
             throw CliError(ExitCode::kBadInput, "--with '" + o.with[i] + "': " + e.what());
@@ -124,7 +128,7 @@ void execute(const CompareOptions& o) {
     std::vector<std::thread> workers;
     for (unsigned w = 0; w < std::min<std::size_t>(cores, lanes.size()); ++w)
         workers.emplace_back([&] {
-            for (std::size_t i = next++; i < lanes.size(); i = next++) runLane(lanes[i]);
+            for (std::size_t i = next++; i < lanes.size(); i = next++) runLane(lanes[i], events);
         });
     for (auto& t : workers) t.join();
     for (const auto& l : lanes)
@@ -221,7 +225,7 @@ Command addCompareCommand(CLI::App& app) {
     sub->add_flag("--json", opts->json, "Machine-readable output");
     sub->footer(
         "--set and --t-end apply to lane A; every lane takes A's heave section, t_end, "
-        "t_win0 and f_hf.\nExample: heavelab-cli compare --preset A3 --with I1 --with L1 "
+        "t_win0 and f_hf, and runs lane A's timed events.\nExample: heavelab-cli compare --preset A3 --with I1 --with L1 "
         "--t-end 120");
     return {sub, [opts] { execute(*opts); }};
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -19,7 +20,7 @@ namespace {
 struct FreqOptions {
     ScenarioOptions source;
     std::string input = "heave";
-    std::string freqs;
+    std::optional<std::string> freqs;  // given (even as ""): parsed, never the default
     bool json = false;
     std::string csvFile;
 };
@@ -133,9 +134,10 @@ void execute(const FreqOptions& o) {
     if (o.input != "heave" && o.input != "seal_force")
         throw CliError(ExitCode::kBadInput,
                        "--input '" + o.input + "' is not an input; allowed: heave, seal_force");
+    checkDistinctPaths({{"--scenario", o.source.scenarioFile, false}, {"--csv", o.csvFile, true}});
     const std::vector<double> f =
-        o.freqs.empty() ? logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount)
-                        : parseFrequencies(o.freqs);
+        o.freqs ? parseFrequencies(*o.freqs)
+                : logFrequencyGrid(kDefaultFreqMinHz, kDefaultFreqMaxHz, kDefaultFreqCount);
     const Scenario sc = resolveScenario(o.source);
     LinearModel m;
     try {
@@ -163,6 +165,7 @@ void execute(const FreqOptions& o) {
 
 std::vector<double> parseFrequencies(const std::string& text) {
     const std::string spec = trim(text);
+    if (spec.empty()) throw badFreq(text, "no frequency given; expected a:b:n, a:b:n:log or f1,f2,... (Hz)");
     if (spec.find(':') != std::string::npos) {
         const auto parts = split(spec, ':');
         long n = 0;

@@ -1,12 +1,13 @@
 #include "merge_command.h"
 
+#include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
+#include <optional>
 
 #include "cell_table.h"
+#include "merge_shard.h"
 #include "model/analysis/metrics.h"
 #include "model/study/study_file.h"
 
@@ -18,91 +19,31 @@ struct MergeOptions {
     std::string outFile;
 };
 
-enum class StudyKind { kOperability, kSweep };
-
-const char* withArticle(StudyKind k) {
-    return k == StudyKind::kSweep ? "a sweep" : "an operability";
-}
-
-// One shard file: its identity lines, column line and rows.
-struct ShardFile {
-    std::string name;
-    StudyKind kind = StudyKind::kOperability;
-    std::vector<std::string> header;  // the comment lines (without the column line)
-    std::string studyId, definition, criterion, columns;
-    std::size_t total = 0;
-    std::vector<std::string> rows;  // verbatim, with '\n'
-};
-
 [[noreturn]] void refuse(const std::string& what) {
     throw CliError(ExitCode::kBadInput, what);
 }
 
-// RFC 4180 fields (the error/status column may be quoted).
-std::vector<std::string> csvFields(const std::string& line) {
-    std::vector<std::string> f(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-        const char c = line[i];
-        if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-                f.back() += '"';
-                ++i;
-            } else if (c == '"') {
-                quoted = false;
-            } else {
-                f.back() += c;
-            }
-        } else if (c == '"') {
-            quoted = true;
-        } else if (c == ',') {
-            f.emplace_back();
-        } else {
-            f.back() += c;
-        }
+// A cell readShard has checked to be a number.
+double number(const std::string& cell) {
+    double v = 0;
+    std::from_chars(cell.data(), cell.data() + cell.size(), v);
+    return v;
+}
+
+// The first case no file holds, when the files' blocks do not cover [0, total); the blocks
+// are checked before any table of `total` entries is made, so a hostile total costs nothing.
+std::optional<std::size_t> firstGap(const std::vector<ShardFile>& files, std::size_t total) {
+    std::vector<study::CaseRange> blocks;
+    for (const auto& f : files) blocks.push_back({f.block.begin, f.block.begin + f.rows.size()});
+    std::sort(blocks.begin(), blocks.end(),
+              [](const study::CaseRange& x, const study::CaseRange& y) { return x.begin < y.begin; });
+    std::size_t covered = 0;
+    for (const auto& b : blocks) {
+        if (b.begin > covered) return covered;
+        covered = std::max(covered, b.end);
     }
-    return f;
-}
-
-std::string after(const std::string& line, const std::string& prefix, const ShardFile& s) {
-    if (line.rfind(prefix, 0) != 0)
-        refuse(s.name + ": not " + withArticle(s.kind) + " CSV (expected a line starting '" +
-               prefix + "', got '" + line.substr(0, 60) + "')");
-    return line.substr(prefix.size());
-}
-
-ShardFile readShard(const std::string& name) {
-    std::ifstream in(name, std::ios::binary);
-    if (!in) refuse(name + ": cannot open the file");
-    ShardFile s;
-    s.name = name;
-    std::string line;
-    std::vector<std::string> lines;
-    while (std::getline(in, line)) lines.push_back(line);
-    if (!lines.empty() && lines[0] == study::kSweepMagic) s.kind = StudyKind::kSweep;
-    // operability: magic, study, definition, criterion, shard; sweep: no criterion line
-    const std::size_t comments = s.kind == StudyKind::kSweep ? 4 : 5;
-    if (lines.size() < comments + 1 ||
-        (lines[0] != study::kOperabilityMagic && lines[0] != study::kSweepMagic))
-        refuse(name + ": not an operability CSV (first line is not '" +
-               std::string(study::kOperabilityMagic) + "') nor a sweep shard (not '" +
-               std::string(study::kSweepMagic) + "')");
-    s.header.assign(lines.begin(), lines.begin() + static_cast<long>(comments));
-    s.studyId = after(lines[1], "# study: ", s);
-    s.definition = after(lines[2], "# definition: ", s);
-    if (s.kind == StudyKind::kOperability) s.criterion = after(lines[3], "# criterion: ", s);
-    const std::string& shardLine = lines[comments - 1];
-    const std::string shard = after(shardLine, "# shard: ", s);
-    s.columns = lines[comments];
-    if (study::fnv1a64Hex(s.definition) != s.studyId)
-        refuse(name + ": study id " + s.studyId + " does not match its definition line (edited?)");
-    const auto of = shard.rfind(" of ");
-    const std::string t = of == std::string::npos ? "" : shard.substr(of + 4);
-    const auto r = std::from_chars(t.data(), t.data() + t.size(), s.total);
-    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-        refuse(name + ": malformed shard line '" + shardLine + "'");
-    for (std::size_t i = comments + 1; i < lines.size(); ++i) s.rows.push_back(lines[i] + "\n");
-    return s;
+    if (covered < total) return covered;
+    return std::nullopt;
 }
 
 // Merged operability study: header as one shard 1/1, and the cell summary.
@@ -118,9 +59,9 @@ void finishOperability(const MergeOptions& o, const std::vector<ShardFile>& file
     text += study::shardLine({1, 1}, {0, first.total}, first.total);
     text += first.columns + "\n";
     for (const auto* row : byCase) text += *row;
-    writeOutput(o.outFile, text);
 
-    // summary of the merged study, from the rows as written
+    // the summary of the merged study, from the rows as written (every number was checked by
+    // readShard), computed before the file is written so a refusal leaves no output
     const std::vector<std::string> metrics(columns.begin() + 4, columns.end() - 1);
     study::Criterion crit;
     try {
@@ -134,13 +75,15 @@ void finishOperability(const MergeOptions& o, const std::vector<ShardFile>& file
     std::vector<study::CaseKpi> kpis;
     for (const auto* row : byCase) {
         const auto f = csvFields(row->substr(0, row->size() - 1));
-        study::CaseKpi k{std::stod(f[1]), std::stod(f[2]), std::nullopt};
-        if (f.back().empty()) k.kpi = std::stod(f[kpiCol]);
+        study::CaseKpi k{number(f[1]), number(f[2]), std::nullopt};
+        if (f.back().empty() && !f[kpiCol].empty()) k.kpi = number(f[kpiCol]);
         kpis.push_back(k);
     }
+    const auto cells = study::summariseCells(kpis, crit);
+    writeOutput(o.outFile, text);
     std::cout << "Merged " << files.size() << " files, " << first.total << " cases of study "
               << first.studyId << " into " << o.outFile << ":\n";
-    printCellSummary(std::cout, study::summariseCells(kpis, crit), crit);
+    printCellSummary(std::cout, cells, crit);
 }
 
 // Merged sweep: the plain table the unsharded sweep writes (column line and rows).
@@ -159,12 +102,13 @@ void finishSweep(const MergeOptions& o, const std::vector<ShardFile>& files,
 }
 
 void execute(const MergeOptions& o) {
+    std::vector<NamedPath> paths;
+    for (const auto& name : o.inputs) paths.push_back({"the input shard", name, false});
+    paths.push_back({"-o", o.outFile, true});
+    checkDistinctPaths(paths);
     std::vector<ShardFile> files;
     for (const auto& name : o.inputs) files.push_back(readShard(name));
     const ShardFile& first = files.front();
-    const std::size_t columnCount = csvFields(first.columns).size();
-    std::vector<const std::string*> byCase(first.total, nullptr);
-    std::vector<const std::string*> fileOf(first.total, nullptr);
     for (const auto& f : files) {
         if (f.kind != first.kind)
             refuse(f.name + ": " + withArticle(f.kind) + " shard, but " + first.name + " is " +
@@ -173,18 +117,19 @@ void execute(const MergeOptions& o) {
             f.columns != first.columns || f.criterion != first.criterion || f.total != first.total)
             refuse(f.name + ": study " + f.studyId + " is not " + first.name + "'s study " +
                    first.studyId + " (mixed studies)");
+    }
+    if (const auto gap = firstGap(files, first.total))
+        refuse("case " + std::to_string(*gap) + " of " + std::to_string(first.total) +
+               " is missing: no input file has it (gap; " + std::to_string(files.size()) +
+               " files read, first " + first.name + ")");
+    // every case is in some file's rows, so these tables are no bigger than the input
+    std::vector<const std::string*> byCase(first.total, nullptr);
+    std::vector<const std::string*> fileOf(first.total, nullptr);
+    for (const auto& f : files) {
         for (const auto& row : f.rows) {
-            const auto fields = csvFields(row.substr(0, row.size() - 1));
             std::size_t k = 0;
-            const std::string& c = fields[0];
-            const auto r = std::from_chars(c.data(), c.data() + c.size(), k);
-            if (c.empty() || r.ec != std::errc() || r.ptr != c.data() + c.size() ||
-                fields.size() != columnCount)
-                refuse(f.name + ": malformed row '" + row.substr(0, row.size() - 1).substr(0, 80) +
-                       "'");
-            if (k >= first.total)
-                refuse(f.name + ": case " + c + " is outside the study (cases 0.." +
-                       std::to_string(first.total - 1) + ")");
+            std::from_chars(row.data(), row.data() + row.size(), k);  // checked by readShard
+            const std::string c = std::to_string(k);
             if (byCase[k] != nullptr)
                 refuse(f.name + ": case " + c + " is a duplicate (also in " + *fileOf[k] + ")");
             byCase[k] = &row;

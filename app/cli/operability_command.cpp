@@ -50,6 +50,7 @@ class StudyProgress {
 };
 
 void execute(const OperabilityOptions& o) {
+    checkDistinctPaths({{"--scenario", o.source.scenarioFile, false}, {"--out", o.outFile, true}});
     Scenario sc = resolveScenario(o.source);
     study::OperabilityStudy st;
     study::Shard shard;

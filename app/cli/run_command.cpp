@@ -97,12 +97,6 @@ void execute(const RunOptions& o) {
     Scenario sc = resolveScenario(o.source);
     const Params& p = sc.params;
 
-    // saved first: a run that fails can still be reproduced from the file
-    if (auto f = openOutput(o.saveScenarioFile)) {
-        f->stream() << scenarioToJson(sc);
-        commitOutput(*f);
-    }
-
     std::unique_ptr<Simulation> sim;
     std::unique_ptr<MetricsRecorder> recorder;
     std::unique_ptr<Scorer> scorer;
@@ -116,6 +110,12 @@ void execute(const RunOptions& o) {
         if (score) scorer = std::make_unique<Scorer>(sc.scoring.value_or(ScoringConfig{}), p, sc.events);
     } catch (const std::invalid_argument& e) {  // includes BalanceError
         throw CliError(ExitCode::kBadInput, e.what());
+    }
+    // saved once everything is checked (a refused scenario never replaces a file) and before
+    // the run, so a run that fails in the solver can still be reproduced from the file
+    if (auto f = openOutput(o.saveScenarioFile)) {
+        f->stream() << scenarioToJson(sc);
+        commitOutput(*f);
     }
     if (recorder->windowEmpty())
         std::fprintf(stderr, "heavelab-cli: warning: %s\n", recorder->emptyWindowWarning().c_str());

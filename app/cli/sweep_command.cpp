@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "model/util/output_file.h"
@@ -59,27 +61,40 @@ void execute(const SweepOptions& o) {
                      shortenForMessage(sc.id, kMessageFieldChars).c_str(), count, total,
                      shard.index, shard.count, jobs);
 
-    // results live in their slot from the job that ran them until the row is written
-    std::vector<std::optional<study::SweepCaseResult>> results(count);
+    // a result lives from the job that ran it until its row is written: only the cases
+    // finished ahead of the next row are held, so memory does not grow with the case count
+    std::mutex pendingMutex;
+    std::map<std::size_t, study::SweepCaseResult> pending;
     std::size_t failed = 0;
     study::RunControl control;
     control.jobs = jobs;
     if (!o.quiet)
         control.progress = [&](const study::Progress& p) {
-            const auto& r = results[p.index]->result;
+            std::string status;
+            double wall = 0;
+            {
+                std::lock_guard lock(pendingMutex);
+                const auto& r = pending.at(p.index).result;
+                status = r.ok() ? "done" : "FAILED: " + shortenForMessage(r.error);
+                wall = r.wallSeconds;
+            }
             std::fprintf(stderr, "[%zu/%zu] %s %s (%.1f s)\n", p.done, p.total,
-                         sweep.label(range.begin + p.index).c_str(),
-                         r.ok() ? "done" : ("FAILED: " + shortenForMessage(r.error)).c_str(),
-                         r.wallSeconds);
+                         sweep.label(range.begin + p.index).c_str(), status.c_str(), wall);
         };
     const auto t0 = Clock::now();
     study::runCases(
         count, control,
-        [&](std::size_t i) { results[i] = study::runSweepCase(sweep, range.begin + i); },
         [&](std::size_t i) {
-            if (!results[i]->result.ok()) ++failed;
-            out << study::sweepCsvRow(sweep, *results[i]);
-            results[i].reset();  // keep memory flat on big sweeps
+            study::SweepCaseResult r = study::runSweepCase(sweep, range.begin + i);
+            std::lock_guard lock(pendingMutex);
+            pending.insert_or_assign(i, std::move(r));
+        },
+        [&](std::size_t i) {
+            std::unique_lock lock(pendingMutex);
+            auto node = pending.extract(i);
+            lock.unlock();
+            if (!node.mapped().result.ok()) ++failed;
+            out << study::sweepCsvRow(sweep, node.mapped());
             out.flush();
         });
     try {
