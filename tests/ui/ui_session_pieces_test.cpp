@@ -9,11 +9,22 @@
 #include <vector>
 
 #include "model/physics/params.h"
+#include "model/io/scenario.h"
 #include "model/run/lanes.h"
 #include "ui/session/console_session.h"
 #include "ui/session/edit_applier.h"
 #include "ui/session/run_clock.h"
+#include "ui/session/session_file.h"
 #include "ui/session/snapshot_store.h"
+#include "ui/views/console/debrief_bounds.h"
+
+#include <sys/stat.h>
+
+#include <QTemporaryDir>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <thread>
 
 using namespace heavelab;
 using namespace heavelab::ui;
@@ -56,6 +67,8 @@ private slots:
     void editPlanCollectsRefusalsAndIgnoresMissingLanes();
     void backtrackLeavesNoSnapshotOfTheDiscardedFuture();
     void consoleStateRoundTrips();
+    void sessionFileRefusesHostileHeadersAndNonRegularFiles();
+    void debriefGroupsCloseEventsAndCutsLongLabels();
 };
 
 void UiSessionPiecesTest::clockPacesBySpeedTimesWallTimeAndKeepsTheRemainder() {
@@ -226,6 +239,119 @@ void UiSessionPiecesTest::consoleStateRoundTrips() {
     QCOMPARE(console.log().edits.size(), std::size_t{1});
     console.restore(saved);
     QCOMPARE(console.log(), then.log);
+}
+
+namespace {
+
+// A two-row session of A3 with one trainee event.
+SessionData smallSession() {
+    SessionData d;
+    d.scenario = presetById("A3");
+    d.scenario.params.set(P::t_end, 0.005);
+    d.scenario.events = {{0.005, {{P::active_on, 0.0}}, "off", EventSource::kTrainee}};
+    d.eventSources = {"trainee"};
+    d.dt = d.scenario.params[P::dt_out];
+    d.rows = 2;
+    d.samples.assign(2 * SessionData::columns(), 1.5);
+    return d;
+}
+
+std::string refusal(const std::string& bytes) {
+    try {
+        sessionFromBytes(bytes, "s.hlsession");
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+// The same bytes with the header replaced (its length field and the checksum follow it).
+std::string withHeader(const std::string& bytes, const std::string& header) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + 24, 8);
+    std::string out = bytes.substr(0, 24);
+    const std::uint64_t m = header.size();
+    out.append(reinterpret_cast<const char*>(&m), 8);
+    out += header;
+    out += bytes.substr(kSessionPreambleBytes + n);
+    return out;
+}
+
+}  // namespace
+
+void UiSessionPiecesTest::sessionFileRefusesHostileHeadersAndNonRegularFiles() {
+    const std::string bytes = sessionToBytes(smallSession());
+    QCOMPARE(refusal(bytes), std::string("(accepted)"));
+    std::uint64_t h = 0;
+    std::memcpy(&h, bytes.data() + 24, 8);
+    const std::string header = bytes.substr(kSessionPreambleBytes, h);
+
+    // a changed digit in the header: the checksum covers it (D_sea 1200 -> 1300)
+    std::string edited = header;
+    const auto at = edited.find("\"D_sea\": 1200");
+    QVERIFY(at != std::string::npos);
+    edited[at + 10] = '3';
+    QVERIFY2(refusal(withHeader(bytes, edited)).find("header or record checksum mismatch") != std::string::npos,
+             refusal(withHeader(bytes, edited)).c_str());
+    // 100 000 nested arrays: refused by the depth limit, no stack overflow
+    const std::string deep = "{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string m1 = refusal(withHeader(bytes, deep));
+    QVERIFY2(m1.find("nested deeper than 32 levels") != std::string::npos, m1.c_str());
+    // a key twice, an unknown event source
+    std::string dup = header;
+    dup.insert(1, "\"format\": \"heavelab-session\",");
+    const std::string m2 = refusal(withHeader(bytes, dup));
+    QVERIFY2(m2.find("duplicate key \"format\"") != std::string::npos, m2.c_str());
+    std::string robot = header;
+    robot.replace(robot.find("\"trainee\"", robot.find("\"event_sources\"")), 9, "\"robot\"");
+    const std::string m3 = refusal(withHeader(bytes, robot));
+    QVERIFY2(m3.find("\"event_sources\" holds \"robot\"; allowed: \"scenario\", \"instructor\", \"trainee\"") !=
+                 std::string::npos,
+             m3.c_str());
+    for (const std::string& m : {m1, m2, m3}) QVERIFY2(m.find('\n') == std::string::npos, m.c_str());
+
+    // a FIFO without a writer is refused at once (opening it would wait); /dev/zero by its kind
+    QTemporaryDir dir;
+    const std::string fifo = dir.filePath(QStringLiteral("pipe.hlsession")).toStdString();
+    QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const std::string& path : {fifo, std::string("/dev/zero")}) {
+        try {
+            loadSessionFile(path);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(std::string(e.what()).find("is not a regular file") != std::string::npos, e.what());
+        }
+    }
+    QVERIFY(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+}
+
+void UiSessionPiecesTest::debriefGroupsCloseEventsAndCutsLongLabels() {
+    // by hand: window 30 s, a group takes the times within 60 s of its first
+    const auto g = groupDebriefEvents({10, 50, 70, 71, 200, 250, 290}, 30.0, 300.0);
+    QCOMPARE(g.size(), std::size_t{4});
+    QCOMPARE(g[0].first, std::size_t{0});
+    QCOMPARE(g[0].last, std::size_t{1});  // 10, 50 (70 > 10 + 60)
+    QCOMPARE(g[0].t0, 0.0);
+    QCOMPARE(g[0].t1, 80.0);
+    QCOMPARE(g[1].first, std::size_t{2});
+    QCOMPARE(g[1].last, std::size_t{3});  // 70, 71
+    QCOMPARE(g[2].last, std::size_t{5});  // 200, 250: 170 .. 280 s
+    QCOMPARE(g[2].t0, 170.0);
+    QCOMPARE(g[2].t1, 280.0);
+    QCOMPARE(g[3].first, std::size_t{6});  // 290 alone, its span clipped at the end
+    QCOMPARE(g[3].t1, 300.0);
+    // 4000 events a quarter second apart: at most the bound of groups
+    std::vector<double> many;
+    for (int i = 0; i < 4000; ++i) many.push_back(i * 0.25);
+    const auto b = groupDebriefEvents(many, 30.0, 1000.0);
+    QCOMPARE(b.size(), kMaxDebriefChartGroups);
+    QCOMPARE(b[0].last, std::size_t{240});  // 0 .. 60 s at 0.25 s
+    // a 3 MB label: cut with an ellipsis
+    const QString label = debriefLabel(QString(3 << 20, QLatin1Char('x')));
+    QCOMPARE(label.size(), kMaxDebriefLabelChars);
+    QCOMPARE(label.back(), QChar(0x2026));
+    QCOMPARE(debriefLabel(QStringLiteral("seal wear")), QStringLiteral("seal wear"));
 }
 
 QTEST_GUILESS_MAIN(UiSessionPiecesTest)

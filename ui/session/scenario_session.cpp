@@ -103,4 +103,11 @@ QStringList ScenarioSession::laneTitles() const {
     return names;
 }
 
+QStringList ScenarioSession::laneFiles() const {
+    QStringList files;
+    for (int l = 0; l < count_; ++l)
+        if (const QString& f = lanes_[static_cast<std::size_t>(l)].filePath(); !f.isEmpty()) files << f;
+    return files;
+}
+
 }  // namespace heavelab::ui

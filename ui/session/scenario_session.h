@@ -54,6 +54,9 @@ class ScenarioSession : public QObject {
     QString saveLane(int lane, const QString& path) const;
     // "A: A3", "B: I1", ...: the lanes' letters and the ids they came from.
     QStringList laneTitles() const;
+    // The scenario files the lanes came from (presets and exercises have none): an output must
+    // not replace any of them.
+    QStringList laneFiles() const;
 
   signals:
     void loaded(int lane);

@@ -2,18 +2,29 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <bit>
+#include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
 
-#include "model/util/output_file.h"
+#include <sys/stat.h>
+
+#include "model/io/scenario_json.h"
 #include "model/physics/signal_table.h"
+#include "model/util/output_file.h"
 
 namespace heavelab::ui {
 namespace {
 
 using nlohmann::json;
+// the reader's type: what the model's checked parser (depth limit, duplicate keys) returns
+using Header = scenario_io::Json;
+
+// Who put an event into the run (the values of "event_sources").
+constexpr std::array<std::string_view, 3> kEventSources{"scenario", "instructor", "trainee"};
 
 static_assert(std::endian::native == std::endian::little, "session files are written little-endian");
 static_assert(sizeof(double) == 8);
@@ -48,13 +59,13 @@ T get(std::string_view in, std::size_t at) {
 std::string bytesText(std::uint64_t n) { return std::to_string(n) + " bytes"; }
 
 // A required header field of the given JSON type.
-const json& field(const json& o, const char* key, json::value_t type, const char* typeName,
-                  const std::string& source, const std::string& where = "header") {
+const Header& field(const Header& o, const char* key, Header::value_t type, const char* typeName,
+                    const std::string& source, const std::string& where = "header") {
     const auto it = o.find(key);
     if (it == o.end()) refuse(source, where + " has no \"" + key + "\"");
     const bool ok = it->type() == type ||
-                    (type == json::value_t::number_float && it->is_number()) ||
-                    (type == json::value_t::number_unsigned && it->is_number_integer() && *it >= 0);
+                    (type == Header::value_t::number_float && it->is_number()) ||
+                    (type == Header::value_t::number_unsigned && it->is_number_integer() && *it >= 0);
     if (!ok) refuse(source, where + " field \"" + key + "\" must be " + typeName);
     return *it;
 }
@@ -95,9 +106,9 @@ std::string sessionToBytes(const SessionData& s) {
     put<std::uint32_t>(out, 0);
     put<std::uint64_t>(out, header.size());
     out.append(header);
-    const std::size_t at = out.size();
     out.append(reinterpret_cast<const char*>(s.samples.data()), dataBytes);
-    put<std::uint64_t>(out, fnv1a64(out.data() + at, dataBytes));
+    // version 2: the checksum covers the header and the record
+    put<std::uint64_t>(out, fnv1a64(out.data() + kSessionPreambleBytes, header.size() + dataBytes));
     return out;
 }
 
@@ -117,44 +128,44 @@ SessionData sessionFromBytes(std::string_view in, const std::string& src) {
     if (headerBytes > in.size() - kSessionPreambleBytes)
         refuse(src, "truncated: the header needs " + bytesText(headerBytes) + ", the file has " +
                         bytesText(in.size() - kSessionPreambleBytes) + " after the preamble");
-    json h;
-    try {
-        h = json::parse(in.substr(kSessionPreambleBytes, headerBytes));
-    } catch (const json::exception& e) {
-        refuse(src, std::string("header is not valid JSON: ") + e.what());
-    }
+    // the model's checked parser: nesting bounded (a dump of a deep header would overflow the
+    // stack), a repeated key refused (nlohmann-json would keep the last one silently)
+    const Header h = scenario_io::parseChecked(in.substr(kSessionPreambleBytes, headerBytes),
+                                               src + ": header is not valid JSON");
     if (!h.is_object()) refuse(src, "header must be a JSON object");
-    if (field(h, "format", json::value_t::string, "a string", src) != "heavelab-session")
+    if (field(h, "format", Header::value_t::string, "a string", src) != "heavelab-session")
         refuse(src, "header field \"format\" must be \"heavelab-session\"");
 
     SessionData s;
     try {
-        s.scenario = parseScenario(field(h, "scenario", json::value_t::object, "an object", src).dump(), src + " scenario");
+        s.scenario = parseScenario(field(h, "scenario", Header::value_t::object, "an object", src).dump(), src + " scenario");
     } catch (const std::invalid_argument& e) {
         refuse(src, std::string("bad scenario: ") + e.what());
     }
-    for (const json& v : field(h, "event_sources", json::value_t::array, "an array", src)) {
-        if (!v.is_string()) refuse(src, "header field \"event_sources\" must hold strings");
+    for (const Header& v : field(h, "event_sources", Header::value_t::array, "an array", src)) {
+        if (!v.is_string() || std::find(kEventSources.begin(), kEventSources.end(), v.get<std::string>()) == kEventSources.end())
+            refuse(src, "header field \"event_sources\" holds " + scenario_io::valueText(v) +
+                            "; allowed: \"scenario\", \"instructor\", \"trainee\"");
         s.eventSources.push_back(v.get<std::string>());
     }
     if (s.eventSources.size() != s.scenario.events.size())
         refuse(src, "\"event_sources\" has " + std::to_string(s.eventSources.size()) + " entries for " +
                         std::to_string(s.scenario.events.size()) + " events");
-    for (const json& a : field(h, "actions", json::value_t::array, "an array", src)) {
+    for (const Header& a : field(h, "actions", Header::value_t::array, "an array", src)) {
         if (!a.is_object()) refuse(src, "each action must be an object");
         SessionAction act;
-        act.t = field(a, "t", json::value_t::number_float, "a number", src, "action").get<double>();
-        act.key = field(a, "key", json::value_t::string, "a string", src, "action").get<std::string>();
-        act.value = field(a, "value", json::value_t::number_float, "a number", src, "action").get<double>();
-        act.label = field(a, "label", json::value_t::string, "a string", src, "action").get<std::string>();
+        act.t = field(a, "t", Header::value_t::number_float, "a number", src, "action").get<double>();
+        act.key = field(a, "key", Header::value_t::string, "a string", src, "action").get<std::string>();
+        act.value = field(a, "value", Header::value_t::number_float, "a number", src, "action").get<double>();
+        act.label = field(a, "label", Header::value_t::string, "a string", src, "action").get<std::string>();
         if (findParam(act.key) == nullptr) refuse(src, "action key \"" + act.key + "\" is not a parameter");
         s.actions.push_back(std::move(act));
     }
-    for (const json& e : field(h, "edits", json::value_t::array, "an array", src)) {
+    for (const Header& e : field(h, "edits", Header::value_t::array, "an array", src)) {
         if (!e.is_object()) refuse(src, "each edit must be an object");
         SessionEdit ed;
-        ed.t = field(e, "t", json::value_t::number_float, "a number", src, "edit").get<double>();
-        for (const json& k : field(e, "keys", json::value_t::array, "an array", src, "edit")) {
+        ed.t = field(e, "t", Header::value_t::number_float, "a number", src, "edit").get<double>();
+        for (const Header& k : field(e, "keys", Header::value_t::array, "an array", src, "edit")) {
             if (!k.is_string()) refuse(src, "edit keys must be strings");
             ed.keys.push_back(k.get<std::string>());
         }
@@ -164,16 +175,16 @@ SessionData sessionFromBytes(std::string_view in, const std::string& src) {
         if (!it->is_object()) refuse(src, "header field \"score\" must be an object or null");
         s.scoreJson = it->dump();
     }
-    const json& rec = field(h, "record", json::value_t::object, "an object", src);
-    s.dt = field(rec, "dt", json::value_t::number_float, "a number", src, "record").get<double>();
+    const Header& rec = field(h, "record", Header::value_t::object, "an object", src);
+    s.dt = field(rec, "dt", Header::value_t::number_float, "a number", src, "record").get<double>();
     if (!(s.dt == s.scenario.params[P::dt_out]))
         refuse(src, "record dt " + formatValue(s.dt) + " s differs from the scenario's dt_out " +
                         formatValue(s.scenario.params[P::dt_out]) + " s");
-    const std::uint64_t rows = field(rec, "rows", json::value_t::number_unsigned, "a non-negative integer", src, "record")
+    const std::uint64_t rows = field(rec, "rows", Header::value_t::number_unsigned, "a non-negative integer", src, "record")
                                    .get<std::uint64_t>();
-    if (field(rec, "encoding", json::value_t::string, "a string", src, "record") != "float64le")
+    if (field(rec, "encoding", Header::value_t::string, "a string", src, "record") != "float64le")
         refuse(src, "record encoding must be \"float64le\"");
-    const json& cols = field(rec, "columns", json::value_t::array, "an array", src, "record");
+    const Header& cols = field(rec, "columns", Header::value_t::array, "an array", src, "record");
     if (cols.size() != kSignalCount)
         refuse(src, "record has " + std::to_string(cols.size()) + " columns, this program's signal table has " +
                         std::to_string(kSignalCount));
@@ -192,8 +203,10 @@ SessionData sessionFromBytes(std::string_view in, const std::string& src) {
                         " (with its checksum), the file has " + bytesText(have));
     if (have > need) refuse(src, bytesText(have - need) + " of unexpected data after the record");
     const std::size_t dataBytes = static_cast<std::size_t>(need - 8);
-    if (get<std::uint64_t>(in, at + dataBytes) != fnv1a64(in.data() + at, dataBytes))
-        refuse(src, "record checksum mismatch: the file is damaged");
+    // version 1 covered the record only; version 2 the header too
+    const std::size_t sumFrom = version == 1 ? at : kSessionPreambleBytes;
+    if (get<std::uint64_t>(in, at + dataBytes) != fnv1a64(in.data() + sumFrom, at + dataBytes - sumFrom))
+        refuse(src, std::string(version == 1 ? "record" : "header or record") + " checksum mismatch: the file is damaged");
     s.rows = static_cast<long>(rows);
     s.samples.resize(static_cast<std::size_t>(rows) * kSignalCount);
     std::memcpy(s.samples.data(), in.data() + at, dataBytes);
@@ -206,12 +219,17 @@ void saveSessionFile(const SessionData& s, const std::filesystem::path& path) {
 
 SessionData loadSessionFile(const std::filesystem::path& path) {
     const std::string src = path.filename().string();
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) refuse(src, "is a directory, not a session file");
+    // stat first: opening a FIFO would wait for a writer, and a device has no size
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) refuse(src, std::string("cannot be opened for reading: ") + std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) refuse(src, "is a directory, not a session file");
+    if (!S_ISREG(st.st_mode)) refuse(src, "is not a regular file (a device, FIFO or socket), not a session file");
     std::ifstream f(path, std::ios::binary);
     if (!f) refuse(src, "cannot be opened for reading");
     f.seekg(0, std::ios::end);
-    const auto size = static_cast<std::uint64_t>(f.tellg());
+    const std::streamoff end = f.tellg();
+    if (end < 0) refuse(src, "cannot be read to its end (not a session file)");
+    const auto size = static_cast<std::uint64_t>(end);
     if (size > kMaxSessionHeaderBytes + kMaxSessionRecordBytes + kSessionPreambleBytes + 8)
         refuse(src, "file of " + bytesText(size) + " exceeds the session size limit");
     f.seekg(0);

@@ -4,18 +4,20 @@
 // final score and the record: every output sample, all signals of the model's signal table, as
 // float64. Qt-free (std + nlohmann-json); written atomically through model/util/output_file.h.
 //
-// Layout (version 1; all integers little-endian):
+// Layout (version 2; all integers little-endian):
 //   offset 0   16 bytes  "HEAVELAB-SESSION"                       magic
-//   offset 16  u32       format version (1)
+//   offset 16  u32       format version (2; version 1 files are read too)
 //   offset 20  u32       0 (reserved)
 //   offset 24  u64       H = length of the JSON header in bytes
 //   offset 32  H bytes   JSON header (UTF-8), see below
 //   then       rows * columns float64 (IEEE 754, little-endian), row-major: row k is t = k * dt
-//   then       u64       FNV-1a 64 of the float64 block (detects damage, not tampering)
+//   then       u64       FNV-1a 64 of the header and the float64 block (version 1: of the block
+//                        only); detects damage, not tampering
 // Header: {"format": "heavelab-session", "version": 1,
 //          "scenario": <scenario file JSON: start parameters, t_end = time of the last row,
 //                       events = every event of the run in time order>,
 //          "event_sources": ["scenario" | "instructor" | "trainee", ...]  (parallel to events),
+//          (read with the scenario files' checks: nesting at most 32 deep, no key twice)
 //          "actions": [{"t": s, "key": "active_on", "value": 0, "label": "..."}, ...],
 //          "edits": [{"t": s, "keys": ["k6"]}, ...]   live parameter-panel edits (not events),
 //          "score": {...} | null  (as `heavelab-cli run --score` prints it),
@@ -26,7 +28,8 @@
 // the file says the re-run is then only close.
 // Loading refuses, with one line naming what is wrong: a short or truncated file, a bad magic,
 // a newer version, a bad header (JSON, a missing or mistyped field, a bad scenario), columns that
-// are not this program's signal table, a record of the wrong length, a checksum mismatch.
+// are not this program's signal table, a record of the wrong length, a checksum mismatch, and
+// anything that is not a regular file (a FIFO, a device).
 #pragma once
 
 #include <cstdint>
@@ -39,7 +42,7 @@
 
 namespace heavelab::ui {
 
-inline constexpr std::uint32_t kSessionFormatVersion = 1;
+inline constexpr std::uint32_t kSessionFormatVersion = 2;
 inline constexpr std::string_view kSessionMagic = "HEAVELAB-SESSION";
 inline constexpr std::size_t kSessionPreambleBytes = 32;
 // Headers larger than this are refused before parsing (a header is a few kB; a scenario file is

@@ -44,6 +44,7 @@ add_library(heavelab_views STATIC
   console/score_panel.h console/score_panel.cpp
   console/console_panel.h console/console_panel.cpp
   console/debrief.h console/debrief.cpp
+  console/debrief_bounds.h console/debrief_bounds.cpp
   report/report_document.h report/report_document.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp

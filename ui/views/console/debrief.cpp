@@ -8,6 +8,7 @@
 
 #include "model/physics/signal_table.h"
 #include "ui/session/session_replay.h"
+#include "ui/views/console/debrief_bounds.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 
@@ -30,12 +31,13 @@ QString setText(const ScenarioEvent& e) {
 ReportDocument buildDebrief(const SessionReplay& r) {
     const SessionData& d = r.data();
     const Scenario& sc = d.scenario;
-    const QString title = QString::fromStdString(sc.title.empty() ? sc.id : sc.title);
+    const QString title = debriefLabel(QString::fromStdString(sc.title.empty() ? sc.id : sc.title));
     ReportDocument doc(QStringLiteral("HeaveLab debrief"));
     doc.setHeader(QStringLiteral("HeaveLab debrief \u2014 %1").arg(title), QString());
     doc.setFooter(QStringLiteral("session %1").arg(QString::fromStdString(sc.id)));
     doc.addHeading(QStringLiteral("Debrief: %1").arg(title), 0);
-    if (!sc.description.empty()) doc.addParagraph(QString::fromStdString(sc.description));
+    if (!sc.description.empty())
+        doc.addParagraph(debriefLabel(QString::fromStdString(sc.description), kMaxDebriefDescriptionChars));
     doc.addKeyValueTable({{QStringLiteral("Scenario"), QString::fromStdString(sc.id)},
                           {QStringLiteral("Length"), QStringLiteral("%1 s (%2 samples, dt %3 s)").arg(num(r.duration(), 1)).arg(d.rows).arg(d.dt)},
                           {QStringLiteral("Events"), QString::number(sc.events.size())},
@@ -62,12 +64,12 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     // the event timeline
     std::vector<TimelineRow> rows;
     for (std::size_t i = 0; i < sc.events.size(); ++i)
-        rows.push_back({sc.events[i].t, QString::fromStdString(d.eventSources[i]), QString::fromStdString(sc.events[i].label),
-                        setText(sc.events[i])});
+        rows.push_back({sc.events[i].t, QString::fromStdString(d.eventSources[i]),
+                        debriefLabel(QString::fromStdString(sc.events[i].label)), debriefLabel(setText(sc.events[i]))});
     for (const SessionEdit& e : d.edits) {
         QStringList k;
         for (const std::string& s : e.keys) k << QString::fromStdString(s);
-        rows.push_back({e.t, QStringLiteral("live edit"), QStringLiteral("parameter edit"), k.join(QStringLiteral(", "))});
+        rows.push_back({e.t, QStringLiteral("live edit"), QStringLiteral("parameter edit"), debriefLabel(k.join(QStringLiteral(", ")))});
     }
     std::stable_sort(rows.begin(), rows.end(), [](const TimelineRow& a, const TimelineRow& b) { return a.t < b.t; });
     doc.addHeading(QStringLiteral("Event timeline"), 1);
@@ -75,7 +77,14 @@ ReportDocument buildDebrief(const SessionReplay& r) {
         doc.addParagraph(QStringLiteral("No events, actions or edits in this session."));
     } else {
         std::vector<QStringList> table;
-        for (const TimelineRow& row : rows) table.push_back({num(row.t, 3), row.source, row.what, row.detail});
+        for (const TimelineRow& row : rows) {
+            if (table.size() == kMaxDebriefTableRows) break;
+            table.push_back({num(row.t, 3), row.source, row.what, row.detail});
+        }
+        if (rows.size() > kMaxDebriefTableRows)
+            doc.addParagraph(QStringLiteral("The table lists the first %1 of %2 entries (the session file holds them all).")
+                                 .arg(kMaxDebriefTableRows)
+                                 .arg(rows.size()));
         doc.addTable({QStringLiteral("t [s]"), QStringLiteral("Source"), QStringLiteral("Event"), QStringLiteral("Set")},
                      std::move(table), QStringLiteral("Events of the run, the trainee's actions and live edits"), {true, false, false, false});
     }
@@ -85,14 +94,26 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     opt.markEdits = true;
     opt.columns = 900;
     const RunStore& store = r.store();
-    for (const TimelineRow& row : rows) {
-        const double t0 = std::max(0.0, row.t - kDebriefWindow), t1 = std::min(r.duration(), row.t + kDebriefWindow);
-        if (!(t1 > t0)) continue;
-        doc.addHeading(QStringLiteral("t = %1 s: %2").arg(num(row.t, 2), row.what), 2);
-        doc.addChart(timeChartOfStore(store, {Sig::bit_load, Sig::hook_load}, t0, t1, opt),
-                     QStringLiteral("Bit load and hook load around \u201c%1\u201d").arg(row.what), 55);
-        doc.addChart(timeChartOfStore(store, {Sig::stroke, Sig::rope_load}, t0, t1, opt),
-                     QStringLiteral("Stroke and rope load around \u201c%1\u201d").arg(row.what), 55);
+    std::vector<double> times;
+    for (const TimelineRow& row : rows) times.push_back(row.t);
+    const std::vector<DebriefGroup> groups = groupDebriefEvents(times, kDebriefWindow, r.duration());
+    if (!groups.empty() && groups.back().last + 1 < rows.size())
+        doc.addParagraph(QStringLiteral("Charts follow for the first %1 groups of events close in time (up to %2 s "
+                                        "apart), through t = %3 s; the %4 later entries are in the table and the "
+                                        "session file only.")
+                             .arg(groups.size())
+                             .arg(num(2 * kDebriefWindow, 0), num(rows[groups.back().last].t, 1))
+                             .arg(rows.size() - groups.back().last - 1));
+    for (const DebriefGroup& g : groups) {
+        const TimelineRow& row = rows[g.first];
+        const std::size_t n = g.last - g.first + 1;
+        const QString what = n == 1 ? row.what : QStringLiteral("%1 and %2 more").arg(row.what).arg(n - 1);
+        const QString when = n == 1 ? num(row.t, 2) : QStringLiteral("%1\u2013%2").arg(num(row.t, 2), num(rows[g.last].t, 2));
+        doc.addHeading(QStringLiteral("t = %1 s: %2").arg(when, what), 2);
+        doc.addChart(timeChartOfStore(store, {Sig::bit_load, Sig::hook_load}, g.t0, g.t1, opt),
+                     QStringLiteral("Bit load and hook load around \u201c%1\u201d").arg(what), 55);
+        doc.addChart(timeChartOfStore(store, {Sig::stroke, Sig::rope_load}, g.t0, g.t1, opt),
+                     QStringLiteral("Stroke and rope load around \u201c%1\u201d").arg(what), 55);
     }
     if (rows.empty() && r.duration() > 0) {
         doc.addHeading(QStringLiteral("The whole session"), 2);
