@@ -17,6 +17,8 @@
 #include <unistd.h>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QTimer>
@@ -25,8 +27,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "model/util/output_file.h"
 #include "ui/views/headless_run.h"
 #include "ui/views/main_window.h"
 #include "ui/views/window/build_version.h"
@@ -116,11 +122,57 @@ void quitOnSignals(QObject* parent) {
     ::sigaction(SIGTERM, &sa, nullptr);
 }
 
+// "--name" or "--name=VALUE"
 bool argPresent(int argc, char** argv, std::initializer_list<const char*> names) {
     for (int i = 1; i < argc; ++i)
-        for (const char* n : names)
-            if (std::strcmp(argv[i], n) == 0) return true;
+        for (const char* n : names) {
+            const std::size_t len = std::strlen(n);
+            if (std::strncmp(argv[i], n, len) == 0 && (argv[i][len] == '\0' || argv[i][len] == '='))
+                return true;
+        }
     return false;
+}
+
+// QApplication takes "-session ID" and "--session ID" for X11 session management before our
+// parser sees them; "--session=FILE" reaches us, so the spaced form is joined into it.
+std::vector<std::string> joinSessionArgument(int argc, char** argv) {
+    std::vector<std::string> args;
+    for (int i = 0; i < argc; ++i) {
+        if (i > 0 && i + 1 < argc && std::strcmp(argv[i], "--session") == 0) {
+            args.push_back(std::string("--session=") + argv[++i]);
+            continue;
+        }
+        args.emplace_back(argv[i]);
+    }
+    return args;
+}
+
+// --run-for and --size: what the window can run and draw (t_end's range; a screen of 8K).
+constexpr double kMaxRunForSeconds = 1e6;
+constexpr int kMaxWidth = 7680;
+constexpr int kMaxHeight = 4320;
+
+// An output (screenshot, report, debrief) must not replace an input or another output.
+QString sameFileError(const QList<QPair<QString, QString>>& outputs, const QList<QPair<QString, QString>>& inputs) {
+    const auto fsPath = [](const QString& p) { return std::filesystem::path(QFile::encodeName(p).toStdString()); };
+    for (int i = 0; i < outputs.size(); ++i) {
+        if (outputs[i].second.isEmpty()) continue;
+        QList<QPair<QString, QString>> others = inputs;
+        for (int j = 0; j < i; ++j) others << outputs[j];
+        for (const auto& [option, path] : others) {
+            if (path.isEmpty()) continue;
+            bool same = false;
+            try {
+                same = heavelab::sameFile(fsPath(outputs[i].second), fsPath(path));
+            } catch (const std::exception&) {
+                continue;  // e.g. a symlink loop: writing the output reports it
+            }
+            if (same)
+                return QStringLiteral("%1 '%2' names the same file as %3 '%4'; give the output its own file")
+                    .arg(outputs[i].first, outputs[i].second, option, path);
+        }
+    }
+    return {};
 }
 
 bool hasDisplay() {
@@ -131,6 +183,11 @@ bool hasDisplay() {
 int fail(const QString& text) {
     std::fprintf(stderr, "heavelab: %s\n", qPrintable(text));
     return 2;
+}
+
+// A refusal the window reported: a window without message boxes has printed it already.
+int windowFailed(const heavelab::ui::MainWindow& window, bool interactive) {
+    return interactive ? fail(window.lastError()) : 2;
 }
 
 }  // namespace
@@ -159,7 +216,12 @@ int main(int argc, char** argv) {
         }
     }
 
-    QApplication app(argc, argv);
+    std::vector<std::string> args = joinSessionArgument(argc, argv);
+    std::vector<char*> argvJoined;
+    for (auto& a : args) argvJoined.push_back(a.data());
+    argvJoined.push_back(nullptr);
+    int argcJoined = static_cast<int>(args.size());
+    QApplication app(argcJoined, argvJoined.data());
     setAppInfo();
     quitOnSignals(&app);
     QCommandLineParser parser;
@@ -181,13 +243,41 @@ int main(int argc, char** argv) {
     if (parser.isSet(cli.runFor)) {
         bool ok = false;
         runFor = parser.value(cli.runFor).toDouble(&ok);
-        if (!ok || !(runFor > 0)) return fail(QStringLiteral("--run-for needs a positive number of seconds"));
+        if (!ok || !(runFor > 0 && runFor <= kMaxRunForSeconds))
+            return fail(QStringLiteral("--run-for '%1': must be a number of seconds in (0, %2] (the range of t_end)")
+                            .arg(parser.value(cli.runFor).left(40))
+                            .arg(kMaxRunForSeconds));
     } else if (parser.isSet(cli.screenshot)) {
         runFor = 60.0;
     }
     const auto sizeMatch = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(cli.size));
-    if (!sizeMatch.hasMatch()) return fail(QStringLiteral("--size must look like 1600x1000"));
-    const QSize size(sizeMatch.captured(1).toInt(), sizeMatch.captured(2).toInt());
+    const QSize size(sizeMatch.hasMatch() ? sizeMatch.captured(1).toInt() : 0,
+                     sizeMatch.hasMatch() ? sizeMatch.captured(2).toInt() : 0);
+    if (!sizeMatch.hasMatch() || size.width() < 1 || size.width() > kMaxWidth || size.height() < 1 ||
+        size.height() > kMaxHeight)
+        return fail(QStringLiteral("--size '%1': must look like 1600x1000, width in [1, %2], height in [1, %3] pixels")
+                        .arg(parser.value(cli.size).left(40))
+                        .arg(kMaxWidth)
+                        .arg(kMaxHeight));
+    // the window cannot be smaller than its contents: say so instead of drawing another size
+    const auto checkSize = [&](const QWidget& window) -> QString {
+        if (!parser.isSet(cli.size) || window.size() == size) return {};
+        return QStringLiteral("--size %1x%2: the window cannot be smaller than %3x%4")
+            .arg(size.width())
+            .arg(size.height())
+            .arg(window.width())
+            .arg(window.height());
+    };
+    QList<QPair<QString, QString>> inputs{{QStringLiteral("--scenario"), parser.value(cli.scenario)},
+                                          {QStringLiteral("--session"), parser.value(cli.session)}};
+    for (const QString& lane : parser.values(cli.compare))
+        if (QFileInfo(lane).isFile()) inputs.append({QStringLiteral("--compare"), lane});
+    if (const QString err = sameFileError({{QStringLiteral("--screenshot"), parser.value(cli.screenshot)},
+                                           {QStringLiteral("--report"), parser.value(cli.report)},
+                                           {QStringLiteral("--debrief"), parser.value(cli.debrief)}},
+                                          inputs);
+        !err.isEmpty())
+        return fail(err);
 
     if (parser.isSet(cli.debrief)) {
         // headless debrief of a saved session: no run, no remembered layout, no message boxes
@@ -197,8 +287,9 @@ int main(int argc, char** argv) {
         o.interactive = false;
         heavelab::ui::MainWindow window(o);
         window.resize(size);
-        if (!window.openSession(parser.value(cli.session))) return fail(window.lastError());
-        if (!window.writeDebrief(parser.value(cli.debrief))) return fail(window.lastError());
+        if (const QString err = checkSize(window); !err.isEmpty()) return fail(err);
+        if (!window.openSession(parser.value(cli.session))) return windowFailed(window, o.interactive);
+        if (!window.writeDebrief(parser.value(cli.debrief))) return windowFailed(window, o.interactive);
         std::printf("debrief written to %s\n", qPrintable(parser.value(cli.debrief)));
         return 0;
     }
@@ -212,15 +303,16 @@ int main(int argc, char** argv) {
     if (headless || parser.isSet(cli.size)) window.resize(size);
 
     if (parser.isSet(cli.preset) && !window.loadPreset(parser.value(cli.preset)))
-        return fail(window.lastError());
+        return windowFailed(window, options.interactive);
     if (parser.isSet(cli.scenario) && !window.openScenario(parser.value(cli.scenario))) {
-        if (headless) return fail(window.lastError());
+        if (headless) return windowFailed(window, options.interactive);
     }
     const QStringList lanes = parser.values(cli.compare);
     if (lanes.size() > 2) return fail(QStringLiteral("--compare: at most two comparison lanes (B and C)"));
     for (const QString& lane : lanes)
-        if (!window.addLane(lane)) return fail(window.lastError());
+        if (!window.addLane(lane)) return windowFailed(window, options.interactive);
     window.show();
+    if (const QString err = checkSize(window); !err.isEmpty()) return fail(err);
 
     if (parser.isSet(cli.report) && !parser.isSet(cli.runFor))
         runFor = window.laneScenario(0).params[heavelab::P::t_end];
@@ -233,7 +325,8 @@ int main(int argc, char** argv) {
         QTimer::singleShot(0, &run, &heavelab::ui::HeadlessRun::begin);
         return app.exec();
     }
-    if (parser.isSet(cli.session) && !window.openSession(parser.value(cli.session))) return fail(window.lastError());
+    if (parser.isSet(cli.session) && !window.openSession(parser.value(cli.session)))
+        return windowFailed(window, options.interactive);
     if (parser.isSet(cli.console)) window.showConsole();
     window.setSpeed(speed);
     if (!std::isinf(runFor)) window.setStopTime(runFor);

@@ -1,10 +1,16 @@
 #include "ui/views/headless_run.h"
 
+#include <QBuffer>
+#include <QFile>
 #include <QPixmap>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <string_view>
 
+#include "model/util/output_file.h"
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
 #include "ui/views/report/report_export.h"
@@ -36,7 +42,25 @@ void HeadlessRun::begin() {
     window_.start();
     wall_.start();
     const double paced = std::isinf(speed_) ? runFor_ / 100.0 : runFor_ / speed_;
-    watchdog_.start(static_cast<int>((kWatchdogSeconds + paced) * 1000.0));
+    // a QTimer takes int milliseconds (24.8 days at most): a longer run has no watchdog
+    const double ms = (kWatchdogSeconds + paced) * 1000.0;
+    if (ms < static_cast<double>(std::numeric_limits<int>::max())) watchdog_.start(static_cast<int>(ms));
+}
+
+QString writeScreenshot(const QPixmap& shot, const QString& path) {
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (shot.isNull() || !shot.save(&buffer, "PNG"))
+        return QStringLiteral("cannot write the screenshot %1: the window could not be encoded as PNG").arg(path);
+    try {
+        // atomic: a full disk leaves the old file (or none), never a partial PNG
+        writeFileAtomically(std::filesystem::path(QFile::encodeName(path).toStdString()),
+                            std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+    } catch (const std::exception& e) {
+        return QString::fromUtf8(e.what());
+    }
+    return {};
 }
 
 void HeadlessRun::capture(int exitCode) {
@@ -50,8 +74,9 @@ void HeadlessRun::capture(int exitCode) {
     if (!path_.isEmpty()) {
         window_.plotPanel()->refreshNow();
         const QPixmap shot = window_.grab();
-        if (!shot.save(path_, "PNG")) {
-            std::fprintf(stderr, "heavelab: cannot write the screenshot %s\n", qPrintable(path_));
+        const QString err = writeScreenshot(shot, path_);
+        if (!err.isEmpty()) {
+            std::fprintf(stderr, "heavelab: %s\n", qPrintable(err));
             exitCode = 2;
         } else {
             std::fprintf(stdout, "heavelab: screenshot %s (%dx%d)\n", qPrintable(path_), shot.width(),

@@ -14,9 +14,15 @@
 #include <QString>
 #include <QTimer>
 
+class QPixmap;
+
 namespace heavelab::ui {
 
 class MainWindow;
+
+// Saves shot as PNG at path through the model's atomic writer (OutputFile): an empty string, or
+// a one-line error naming the path and the system's reason.
+QString writeScreenshot(const QPixmap& shot, const QString& path);
 
 class HeadlessRun : public QObject {
     Q_OBJECT

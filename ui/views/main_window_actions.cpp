@@ -41,8 +41,8 @@ bool MainWindow::openScenario(const QString& path) {
         // the model's reader: the same size cap, depth limit and messages as heavelab-cli
         s = loadScenarioFile(std::filesystem::path(QFile::encodeName(path).toStdString()));
     } catch (const std::exception& e) {
-        showError(tr("Open scenario"),
-                  tr("%1 is not a valid scenario file:\n%2").arg(path, shortMessage(e.what())));
+        // the model's one line already names the file and where in it the fault is
+        showError(tr("Open scenario"), shortMessage(e.what()));
         return false;
     }
     session_->load(0, s, path);

@@ -17,6 +17,7 @@
 #include "model/analysis/modal.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
+#include "ui/session/scenario_session.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
 #include "ui/views/charts/bode_chart.h"
@@ -83,7 +84,7 @@ std::vector<Scenario> reportLanes(const MainWindow& window) {
     return sc;
 }
 
-QStringList reportInputs(const MainWindow& window) { return {window.document().filePath()}; }
+QStringList reportInputs(const MainWindow& window) { return window.session().laneFiles(); }
 
 ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& sc, const std::vector<LaneKpis>& kpis,
                               RunReportTimings* timings) {
