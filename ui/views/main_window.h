@@ -63,7 +63,6 @@ class MainWindow : public QMainWindow {
     const Options& options() const { return options_; }
     SimController& controller() { return *controller_; }
     ScenarioSession& session() { return *session_; }
-    const ScenarioSession& session() const { return *session_; }
     PlotPanel* plotPanel() const { return plot_; }
     ParameterPanel* parameterPanel() const { return params_; }
     KpiPanel* kpiPanel() const { return kpi_; }

@@ -84,7 +84,7 @@ std::vector<Scenario> reportLanes(const MainWindow& window) {
     return sc;
 }
 
-QStringList reportInputs(const MainWindow& window) { return window.session().laneFiles(); }
+QStringList reportInputs(MainWindow& window) { return window.session().laneFiles(); }
 
 ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& sc, const std::vector<LaneKpis>& kpis,
                               RunReportTimings* timings) {

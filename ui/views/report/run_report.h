@@ -36,8 +36,8 @@ struct RunReportTimings {
 
 // The report's lanes: lane A's scenario (its events included) and lanes B, C on its sea.
 std::vector<Scenario> reportLanes(const MainWindow& window);
-// The files the report must never overwrite (lane A's scenario file).
-QStringList reportInputs(const MainWindow& window);
+// The files the report must never overwrite (every lane's scenario file).
+QStringList reportInputs(MainWindow& window);
 
 // The content model of the window's report: lanes as reportLanes() gave them, their KPIs
 // (one entry per lane, from the ReportKpiJob), charts of the window's run stores.
