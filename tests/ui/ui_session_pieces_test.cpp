@@ -243,16 +243,17 @@ void UiSessionPiecesTest::consoleStateRoundTrips() {
 
 namespace {
 
-// A two-row session of A3 with one trainee event.
+// A three-row session of A3 (0 .. 0.01 s) with one trainee event.
 SessionData smallSession() {
     SessionData d;
     d.scenario = presetById("A3");
-    d.scenario.params.set(P::t_end, 0.005);
+    d.scenario.params.set(P::t_end, 0.01);
+    d.scenario.params.set(P::t_win0, 0.0);
     d.scenario.events = {{0.005, {{P::active_on, 0.0}}, "off", EventSource::kTrainee}};
     d.eventSources = {"trainee"};
     d.dt = d.scenario.params[P::dt_out];
-    d.rows = 2;
-    d.samples.assign(2 * SessionData::columns(), 1.5);
+    d.rows = 3;
+    d.samples.assign(3 * SessionData::columns(), 1.5);
     return d;
 }
 
@@ -328,14 +329,14 @@ void UiSessionPiecesTest::sessionFileRefusesHostileHeadersAndNonRegularFiles() {
 
 void UiSessionPiecesTest::debriefGroupsCloseEventsAndCutsLongLabels() {
     // by hand: window 30 s, a group takes the times within 60 s of its first
-    const auto g = groupDebriefEvents({10, 50, 70, 71, 200, 250, 290}, 30.0, 300.0);
+    const auto g = groupDebriefEvents({10, 50, 75, 76, 200, 250, 290}, 30.0, 300.0);
     QCOMPARE(g.size(), std::size_t{4});
     QCOMPARE(g[0].first, std::size_t{0});
-    QCOMPARE(g[0].last, std::size_t{1});  // 10, 50 (70 > 10 + 60)
+    QCOMPARE(g[0].last, std::size_t{1});  // 10, 50 (75 > 10 + 60)
     QCOMPARE(g[0].t0, 0.0);
     QCOMPARE(g[0].t1, 80.0);
     QCOMPARE(g[1].first, std::size_t{2});
-    QCOMPARE(g[1].last, std::size_t{3});  // 70, 71
+    QCOMPARE(g[1].last, std::size_t{3});  // 75, 76
     QCOMPARE(g[2].last, std::size_t{5});  // 200, 250: 170 .. 280 s
     QCOMPARE(g[2].t0, 170.0);
     QCOMPARE(g[2].t1, 280.0);
