@@ -396,7 +396,12 @@ void UiWindowTest::corruptScenarioGivesErrorTextNotCrash() {
     QVERIFY(w->lastError().contains(QStringLiteral("broken.json")));
     QList<QMessageBox*> boxes = openBoxes(*w);
     QCOMPARE(boxes.size(), 1);
-    QVERIFY(boxes.first()->text().contains(QStringLiteral("not a valid scenario")));
+    // one line saying what and where, the file named once, without the JSON library's tag
+    const QString said = boxes.first()->text();
+    QVERIFY2(said.contains(QStringLiteral("broken.json: line 1, column ")), qPrintable(said));
+    QVERIFY2(said.endsWith(QStringLiteral("expected a value, found the end of the file")), qPrintable(said));
+    QCOMPARE(said.count(QStringLiteral("broken.json")), 1);
+    QVERIFY(!said.contains(QLatin1Char('\n')) && !said.contains(QStringLiteral("json.exception")));
     closeBoxes(*w);
 
     const QString range = write("range.json", "{ \"schema_version\": 1, \"model\": { \"D_sea\": 99999 } }");
