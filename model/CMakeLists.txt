@@ -4,6 +4,9 @@ add_library(heavelab_model STATIC
   physics/model_setup.cpp
   physics/feedforward.cpp
   physics/heave.cpp
+  physics/numeric_csv.cpp
+  physics/vessel_rao.cpp
+  physics/heave_record.cpp
   physics/dynamics.cpp
   solver/cvode_integrator.cpp
   solver/serial_vector_ops.cpp

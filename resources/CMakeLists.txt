@@ -41,5 +41,15 @@ add_custom_command(
           -DFUNC=exerciseAnswerFiles -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
   DEPENDS ${HEAVELAB_ANSWER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
   COMMENT "Embedding exercise answers" VERBATIM)
-add_library(heavelab_preset_data STATIC ${_gen} ${_genEx} ${_genAns})
+# The built-in vessels' heave RAO tables (vessels/*.csv, written by tools/vessel_rao_tables.py),
+# read by the same reader as a user's RAO file.
+file(GLOB HEAVELAB_VESSEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vessels/*.csv)
+set(_genVessels ${CMAKE_CURRENT_BINARY_DIR}/vessel_data.cpp)
+add_custom_command(
+  OUTPUT ${_genVessels}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_genVessels} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/vessels
+          -DFUNC=vesselFiles -DEXT=csv -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
+  DEPENDS ${HEAVELAB_VESSEL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenarios.cmake
+  COMMENT "Embedding vessel RAO tables" VERBATIM)
+add_library(heavelab_preset_data STATIC ${_gen} ${_genEx} ${_genAns} ${_genVessels})
 set_target_properties(heavelab_preset_data PROPERTIES POSITION_INDEPENDENT_CODE ON)

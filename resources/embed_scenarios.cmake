@@ -1,8 +1,11 @@
 # Writes OUT: a C++ file defining heavelab::detail::FUNC() (default presetFiles) with the text of
-# each DIR/*.json, in the order of ORDER (comma-separated ids: DIR/<id>.json) when given, else in
-# file-name order.
+# each DIR/*.EXT (default json), in the order of ORDER (comma-separated ids: DIR/<id>.json) when
+# given, else in file-name order.
 if(NOT DEFINED FUNC)
   set(FUNC presetFiles)
+endif()
+if(NOT DEFINED EXT)
+  set(EXT json)
 endif()
 set(_body "")
 if(DEFINED ORDER)
@@ -12,7 +15,7 @@ if(DEFINED ORDER)
     list(APPEND FILES ${DIR}/${_id}.json)
   endforeach()
 else()
-  file(GLOB FILES ${DIR}/*.json)
+  file(GLOB FILES ${DIR}/*.${EXT})
   list(SORT FILES)
 endif()
 foreach(f IN LISTS FILES)
@@ -20,7 +23,7 @@ foreach(f IN LISTS FILES)
   get_filename_component(_name ${f} NAME)
   string(APPEND _body "    {\"${_name}\", R\"hljson(${_txt})hljson\"},\n")
 endforeach()
-file(WRITE ${OUT} "// Generated from ${DIR}/*.json by embed_scenarios.cmake. Do not edit.
+file(WRITE ${OUT} "// Generated from ${DIR}/*.${EXT} by embed_scenarios.cmake. Do not edit.
 #include <string_view>
 #include <utility>
 #include <vector>

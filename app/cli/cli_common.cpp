@@ -11,6 +11,7 @@
 #endif
 
 #include "model/util/output_file.h"
+#include "model/physics/heave.h"
 #include "model/physics/params.h"
 #include "model/util/text_limits.h"
 
@@ -95,6 +96,8 @@ Scenario resolveScenario(const ScenarioOptions& opts) {
     } catch (const std::invalid_argument& e) {
         throw CliError(ExitCode::kBadInput, e.what());
     }
+    if (const std::string w = raoRangeWarning(sc.params); !w.empty())
+        std::fprintf(stderr, "heavelab-cli: warning: %s\n", w.c_str());
     if (!applied.empty()) {
         sc.description += (sc.description.empty() ? "" : "\n") +
                           std::string("Resolved by heavelab-cli from ") +

@@ -22,7 +22,8 @@ constexpr std::array<ParamGroup, 4> kSections{ParamGroup::kModel, ParamGroup::kH
 
 }  // namespace
 
-Scenario parseScenario(std::string_view text, const std::string& source) {
+Scenario parseScenario(std::string_view text, const std::string& source,
+                       const std::filesystem::path& baseDir) {
     const Json j = parseChecked(text, source);
     if (!j.is_object()) fail(source, "the top level must be a JSON object, not " + typeName(j));
     if (!j.contains("schema_version"))
@@ -78,8 +79,19 @@ Scenario parseScenario(std::string_view text, const std::string& source) {
                              "solver, metrics, t_end, events, scoring)");
         if (!value.is_object()) fail(source, q(key) + " must be an object");
         for (const auto& [pk, pv] : value.items()) {
-            const ParamSpec* s = findParam(pk);
             const std::string where = key + "." + pk;
+            if (*sec == ParamGroup::kHeave && findPathParam(pk) != nullptr) {
+                if (!pv.is_string())
+                    fail(source, q(where) + " has type " + typeName(pv) + ", expected a file name");
+                const std::filesystem::path file(pv.get<std::string>());
+                try {
+                    sc.params.setPath(pk, file.empty() || file.is_absolute() ? file : baseDir / file);
+                } catch (const std::invalid_argument& e) {
+                    fail(source, q(where) + ": " + e.what());
+                }
+                continue;
+            }
+            const ParamSpec* s = findParam(pk);
             if (s == nullptr)
                 fail(source, "unknown parameter " + q(where) + " (heavelab-cli params lists them)");
             if (s->group != *sec)
@@ -115,6 +127,9 @@ std::string scenarioToJson(const Scenario& sc) {
         Json sec = Json::object();
         for (const auto& s : paramTable())
             if (s.group == g) sec[std::string(s.key)] = valueToJson(sc.params, s);
+        if (g == ParamGroup::kHeave)
+            for (const auto& f : pathParamTable())
+                if (!sc.params.path(f.key).empty()) sec[std::string(f.key)] = sc.params.path(f.key);
         j[std::string(groupName(g))] = std::move(sec);
     }
     j["t_end"] = sc.params[P::t_end];

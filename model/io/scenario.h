@@ -2,7 +2,9 @@
 //
 //   { "schema_version": 1, "id": "A3", "title": "...", "description": "...",
 //     "model":   { "D_sea": 1200, "k6": 3.6e6, "k3": null, ... },   // SI units
-//     "heave":   { "heave_type": "regular", "heave_amp": 0.6, ... }, // the sea
+//     "heave":   { "heave_type": "regular", "heave_amp": 0.6, ... }, // the sea and the vessel
+//                (files: "vessel_rao": "rao.csv" with "vessel": "file", "heave_file": "mru.csv"
+//                 with "heave_type": "file"; relative to the scenario file's folder)
 //     "solver":  { "rtol": 1e-8, "atol": 1e-9, "max_step": 0.05, "dt_out": 0.005, "v_eps": 1e-3 },
 //     "metrics": { "t_win0": 100, "f_hf": 1.0 },
 //     "t_end": 300 }
@@ -47,8 +49,11 @@ struct Scenario {
     std::optional<ScoringConfig> scoring{};
 };
 
-// Parse JSON text; sourceName is used in error messages. Throws std::invalid_argument.
-Scenario parseScenario(std::string_view json, const std::string& sourceName = "scenario");
+// Parse JSON text; sourceName is used in error messages. A relative path of the heave section's
+// files (vessel_rao, heave_file) is relative to baseDir (empty: the working directory). Throws
+// std::invalid_argument.
+Scenario parseScenario(std::string_view json, const std::string& sourceName = "scenario",
+                       const std::filesystem::path& baseDir = {});
 Scenario loadScenarioFile(const std::filesystem::path& path);
 // Every key written (derivable keys as null when computed). Deterministic output.
 std::string scenarioToJson(const Scenario& scenario);

@@ -28,7 +28,7 @@ Scenario loadScenarioFile(const std::filesystem::path& path) {
                                     std::to_string(kMaxScenarioBytes / (1024 * 1024)) +
                                     " MiB, not a scenario file (they are a few kB)");
     if (in.bad()) throw std::invalid_argument(name + ": read error");
-    Scenario sc = parseScenario(text, path.string());
+    Scenario sc = parseScenario(text, path.string(), path.parent_path());
     if (sc.id.empty()) sc.id = path.stem().string();
     return sc;
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "model/physics/heave.h"
+#include "model/physics/vessel_rao.h"
 
 namespace heavelab {
 
@@ -39,8 +40,11 @@ FeedForwardGains designFeedForwardAt(const Params& p, double omega, double ceq) 
 
 FeedForwardGains designFeedForwardSingle(const Params& p) {
     const double wd = 2.0 * std::numbers::pi / p[P::heave_T];
-    // describing function of the pump's quadratic loss at the design amplitude
-    const double ceq = 8.0 / (3.0 * std::numbers::pi) * p[P::frp] * p[P::heave_amp] * wd;
+    // describing function of the pump's quadratic loss at the design amplitude: the vessel's
+    // heave amplitude |H(omega_d)| heave_amp
+    const VesselRao* rao = p.vesselRao();
+    const double amp = rao != nullptr ? raoAt(*rao, wd).amp * p[P::heave_amp] : p[P::heave_amp];
+    const double ceq = 8.0 / (3.0 * std::numbers::pi) * p[P::frp] * amp * wd;
     return designFeedForwardAt(p, wd, ceq);
 }
 
@@ -50,10 +54,16 @@ SpectrumSamples jonswapSamples(const Params& p, int n) {
     const double dw = (p[P::w_max] - wmin) / n;
     s.omega.reserve(static_cast<std::size_t>(n));
     s.weight.reserve(static_cast<std::size_t>(n));
+    const VesselRao* rao = p.vesselRao();
     for (int i = 0; i < n; ++i) {
         const double w = wmin + (i + 0.5) * dw;
         s.omega.push_back(w);
-        s.weight.push_back(jonswapSpectrum(w, p[P::Hs], p[P::Tp], p[P::gamma]) * dw);
+        double weight = jonswapSpectrum(w, p[P::Hs], p[P::Tp], p[P::gamma]) * dw;
+        if (rao != nullptr) {
+            const double h = raoAt(*rao, w).amp;
+            weight *= h * h;  // the heave spectrum S(omega) |H(omega)|^2
+        }
+        s.weight.push_back(weight);
     }
     return s;
 }

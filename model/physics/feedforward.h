@@ -7,13 +7,15 @@
 //   P(s) = (1 - a s + b s^2)/(1 + a s + b s^2), a = tau_d/2, b = tau_d^2/12 (P = 1 for tau_d = 0).
 // The rod end moves by x1 + x5 = (1 + H) x1; the compensator follows the rod end through k_h.
 //
-// "single", omega_d = 2 pi/heave_T, c_eq = (8/(3 pi)) frp heave_amp omega_d:
+// "single", omega_d = 2 pi/heave_T, c_eq = (8/(3 pi)) frp X omega_d, X = |H_vessel(omega_d)|
+// heave_amp the heave amplitude (X = heave_amp for vessel = none):
 //   ks3 = tan(-arg R)/omega_d,  ks2 = -1/(|R| sqrt(1 + (omega_d ks3)^2)),  i.e. H(j omega_d) = -1.
 //
 // "spectrum" (JONSWAP sea only; docs/model.md, section "Feed-forward for irregular seas"):
 // minimise the rod-end variance
 //   J = int_{w_min}^{w_max} S(omega) |1 + H(j omega)|^2 d omega                      (m^2)
-// with S the JONSWAP heave spectrum of heave.h (Hs, Tp, gamma). 1 + H = 1 + u R + v s R is
+// with S the heave spectrum: the JONSWAP wave spectrum of heave.h (Hs, Tp, gamma) times
+// |H_vessel(omega)|^2 of the vessel's RAO (vessel_rao.h; 1 for vessel = none). 1 + H = 1 + u R + v s R is
 // affine in (u, v) = (ks2, ks2 ks3), so J is a quadratic form in (u, v): a weighted real linear
 // least-squares problem, solved exactly (Eigen QR); then ks2 = u, ks3 = v/u. The pump's quadratic
 // loss frp x6|x6| is replaced by its statistical linearisation for a Gaussian actuator velocity
@@ -48,7 +50,8 @@ FeedForwardGains designFeedForwardSpectrum(const Params& p);
 // R(j omega) of the header: the chain without the ks2 (1 + ks3 s) factor. omega rad/s, ceq 1/s.
 std::complex<double> feedForwardPlant(const Params& p, double omega, double ceq);
 
-// A sampled heave spectrum: bin centres omega_i (rad/s) and weights S(omega_i) d_omega (m^2).
+// A sampled heave spectrum: bin centres omega_i (rad/s) and weights S(omega_i) |H(omega_i)|^2
+// d_omega (m^2).
 struct SpectrumSamples {
     std::vector<double> omega;
     std::vector<double> weight;

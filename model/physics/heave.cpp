@@ -1,8 +1,13 @@
-// Vessel heave input (regular wave, JONSWAP sea, cross-fades); equations in heave.h.
+// Vessel heave input (regular wave, JONSWAP sea, through a vessel RAO, measured heave,
+// cross-fades); equations in heave.h.
 #include "model/physics/heave.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+
+#include "model/physics/heave_record.h"
+#include "model/physics/vessel_rao.h"
 
 namespace heavelab {
 
@@ -40,8 +45,22 @@ double jonswapSpectrum(double omega, double hs, double tp, double gamma) {
     return ag * pm * peak;
 }
 
-std::vector<WaveComponent> buildWaveComponents(const Params& p) {
+namespace {
+
+// a_i <- |H| a_i, phi_i <- phi_i + arg H; without a vessel the components stay bit for bit
+void throughVessel(const Params& p, std::vector<WaveComponent>& comps) {
+    const VesselRao* rao = p.vesselRao();
+    if (rao == nullptr) return;
+    for (auto& c : comps) {
+        const RaoValue h = raoAt(*rao, c.omega);
+        c.amp *= h.amp;
+        c.phase += h.phase;
+    }
+}
+
+std::vector<WaveComponent> waveComponents(const Params& p) {
     std::vector<WaveComponent> comps;
+    if (p.heaveType() == HeaveType::kFile) return comps;
     if (p.heaveType() == HeaveType::kRegular) {
         comps.push_back({p[P::heave_amp], 2.0 * std::numbers::pi / p[P::heave_T], 0.0});
         return comps;
@@ -59,13 +78,54 @@ std::vector<WaveComponent> buildWaveComponents(const Params& p) {
     return comps;
 }
 
-HeaveInput::HeaveInput(const Params& p) : ramp_(p[P::heave_ramp]) {
-    layers_.push_back({buildWaveComponents(p), 0.0, 0.0});
+}  // namespace
+
+std::vector<WaveComponent> buildWaveComponents(const Params& p) {
+    std::vector<WaveComponent> comps = waveComponents(p);
+    throughVessel(p, comps);
+    return comps;
 }
 
-HeaveSample HeaveInput::evalSum(const std::vector<WaveComponent>& comps, double t) {
+double energyOutsideRao(const Params& p) {
+    const VesselRao* rao = p.vesselRao();
+    if (rao == nullptr || p.heaveType() == HeaveType::kFile) return 0.0;
+    const double lo = rao->omega.front(), hi = rao->omega.back();
+    double total = 0.0, outside = 0.0;
+    for (const auto& c : waveComponents(p)) {
+        const double e = c.amp * c.amp;
+        total += e;
+        if (c.omega < lo || c.omega > hi) outside += e;
+    }
+    return total > 0.0 ? outside / total : 0.0;
+}
+
+std::string raoRangeWarning(const Params& p) {
+    const double f = energyOutsideRao(p);
+    if (!(f > 0.01)) return "";
+    const VesselRao& rao = *p.vesselRao();
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%.3g %% of the sea's wave energy lies outside the vessel RAO's periods "
+                  "%.3g-%.3g s; the RAO's end values are held there",
+                  100.0 * f, 2.0 * std::numbers::pi / rao.omega.back(),
+                  2.0 * std::numbers::pi / rao.omega.front());
+    return text;
+}
+
+namespace {
+std::shared_ptr<const HeaveRecord> recordOf(const Params& p) {
+    return p.heaveType() == HeaveType::kFile ? p.heaveRecord() : nullptr;
+}
+}  // namespace
+
+HeaveInput::HeaveInput(const Params& p) : ramp_(p[P::heave_ramp]) {
+    layers_.push_back({buildWaveComponents(p), recordOf(p), 0.0, 0.0});
+}
+
+HeaveSample HeaveInput::evalLayer(const Layer& layer, double t) {
+    if (layer.record) return heaveRecordAt(*layer.record, t);
     HeaveSample s;
-    for (const auto& c : comps) {
+    for (const auto& c : layer.comps) {
         const double arg = c.omega * t + c.phase;
         const double sn = std::sin(arg);
         const double cs = std::cos(arg);
@@ -77,12 +137,12 @@ HeaveSample HeaveInput::evalSum(const std::vector<WaveComponent>& comps, double 
 }
 
 HeaveSample HeaveInput::eval(double t) const {
-    HeaveSample sum = evalSum(layers_.front().comps, t);
+    HeaveSample sum = evalLayer(layers_.front(), t);
     for (std::size_t i = 1; i < layers_.size(); ++i) {
         // cross-fade S = (1 - beta) S_old + beta S_new with a C2 beta(t)
         const HeaveSample b = smootherstep(t - layers_[i].start, layers_[i].duration);
         if (b.z == 0.0 && b.zd == 0.0 && b.zdd == 0.0) continue;
-        const HeaveSample nw = evalSum(layers_[i].comps, t);
+        const HeaveSample nw = evalLayer(layers_[i], t);
         const double dz = nw.z - sum.z, dzd = nw.zd - sum.zd, dzdd = nw.zdd - sum.zdd;
         sum = {sum.z + b.z * dz, sum.zd + b.zd * dz + b.z * dzd,
                sum.zdd + b.zdd * dz + 2.0 * b.zd * dzd + b.z * dzdd};
@@ -99,7 +159,7 @@ void HeaveInput::blendTo(const Params& p, double tStart, double blendTime) {
     for (std::size_t i = 1; i < layers_.size(); ++i)
         if (tStart >= layers_[i].start + layers_[i].duration) firstLive = i;
     layers_.erase(layers_.begin(), layers_.begin() + static_cast<long>(firstLive));
-    layers_.push_back({buildWaveComponents(p), tStart, blendTime});
+    layers_.push_back({buildWaveComponents(p), recordOf(p), tStart, blendTime});
     // the ramp-in belongs to the run's start (set at reset); changing it mid-run would break C2
 }
 

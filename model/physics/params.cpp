@@ -4,6 +4,8 @@
 // 50-3000 m, D_drill 300-6000 m, tau_d 0 or 0.01-0.15 s) are used as stated.
 #include "model/physics/params.h"
 
+#include "model/physics/heave_record.h"
+#include "model/physics/vessel_rao.h"
 #include "model/util/text_limits.h"
 
 #include <charconv>
@@ -99,11 +101,12 @@ constexpr std::array<ParamSpec, kParamCount> kTable{{
     {P::F_pre, "F_pre", "N", "Sub precharge", "Gas precharge force of the sub at mid-stroke (addition D6).", 15000, 0, 1e6, K::kReal, G::kModel, S::kLinear, false, 0.0, 60000, 1},
     {P::linear_seal, "linear_seal", "-", "Linear seal friction", "1 = replace seal Coulomb friction by the energy-equivalent viscous one.", 0, 0, 1, K::kBool},
     // ---- heave input
-    {P::heave_type, "heave_type", "-", "Heave type", "\"regular\" (single sinusoid) or \"jonswap\" (irregular sea).", 0, 0, 1, K::kChoice, G::kHeave},
-    {P::heave_amp, "heave_amp", "m", "Heave amplitude", "Regular-wave heave amplitude (half the double amplitude).", 0.6, 0, 5, K::kReal, G::kHeave, S::kLinear, false, 0.0, 3.0, 3},
+    {P::heave_type, "heave_type", "-", "Heave type", "\"regular\" (single sinusoid), \"jonswap\" (irregular sea) or \"file\" (measured heave from heave_file).", 0, 0, 2, K::kChoice, G::kHeave},
+    {P::vessel, "vessel", "-", "Vessel", "Heave RAO between the waves and the heave: \"none\" (the wave is the heave), the built-in \"semisub\" or \"drillship\", or \"file\" (the table in vessel_rao). Each lane has its own vessel on the shared sea.", 0, 0, 3, K::kChoice, G::kHeave},
+    {P::heave_amp, "heave_amp", "m", "Wave amplitude", "Regular-wave amplitude (half the double amplitude); the heave amplitude itself with vessel = none.", 0.6, 0, 5, K::kReal, G::kHeave, S::kLinear, false, 0.0, 3.0, 3},
     {P::heave_T, "heave_T", "s", "Heave period", "Regular-wave period.", 10, 3, 30, K::kReal, G::kHeave, S::kLinear, false, 3.0, 30.0, 2},
     {P::heave_ramp, "heave_ramp", "s", "Heave ramp-in", "C2 smootherstep ramp-in duration (addition D7).", 30, 0, 600, K::kReal, G::kHeave},
-    {P::Hs, "Hs", "m", "Significant heave", "JONSWAP significant double amplitude of heave (unit RAO).", 1.2, 0, 10, K::kReal, G::kHeave, S::kLinear, false, 0.0, 8.0, 2},
+    {P::Hs, "Hs", "m", "Significant heave", "JONSWAP significant wave height; the significant double amplitude of heave with vessel = none.", 1.2, 0, 10, K::kReal, G::kHeave, S::kLinear, false, 0.0, 8.0, 2},
     {P::Tp, "Tp", "s", "Peak period", "JONSWAP peak period.", 10, 3, 30, K::kReal, G::kHeave, S::kLinear, false, 3.0, 30.0, 2},
     {P::gamma, "gamma", "-", "Peak enhancement", "JONSWAP peak-enhancement factor.", 3.3, 1, 10, K::kReal, G::kHeave, S::kLinear, false, 1.0, 10.0, 2},
     {P::n_comp, "n_comp", "-", "Wave components", "Number of JONSWAP frequency bins.", 200, 1, 5000, K::kInt, G::kHeave},
@@ -129,7 +132,17 @@ constexpr bool tableInOrder() {
 }
 static_assert(tableInOrder(), "kTable must list parameters in P order");
 
-constexpr std::array<std::string_view, 2> kHeaveChoices{"regular", "jonswap"};
+constexpr std::array<std::string_view, 3> kHeaveChoices{"regular", "jonswap", "file"};
+constexpr std::array<std::string_view, 4> kVesselChoices{"none", "semisub", "drillship", "file"};
+
+constexpr std::array<PathParamSpec, 2> kPathTable{{
+    {"vessel_rao", "vessel = file",
+     "CSV heave RAO table: period_s (or frequency_hz, frequency_rad_s), amplitude_m_per_m, "
+     "phase_deg (a phase lead); '#' lines are comments."},
+    {"heave_file", "heave_type = file",
+     "CSV measured heave: t_s, heave_m, optionally velocity_m_s, acceleration_m_s2; run time 0 "
+     "is the first row."},
+}};
 constexpr std::array<std::string_view, 2> kFfDesignChoices{"single", "spectrum"};
 
 }  // namespace
@@ -145,8 +158,17 @@ const ParamSpec* findParam(std::string_view key) {
 
 std::span<const std::string_view> paramChoices(P id) {
     if (id == P::heave_type) return kHeaveChoices;
+    if (id == P::vessel) return kVesselChoices;
     if (id == P::ff_design) return kFfDesignChoices;
     return {};
+}
+
+std::span<const PathParamSpec> pathParamTable() { return kPathTable; }
+
+const PathParamSpec* findPathParam(std::string_view key) {
+    for (const auto& s : kPathTable)
+        if (s.key == key) return &s;
+    return nullptr;
 }
 
 std::string choicesText(P id) {
@@ -230,7 +252,55 @@ void Params::unset(P id) {
     isSet_[idx(id)] = false;
 }
 
+void Params::setPath(std::string_view key, const std::filesystem::path& path) {
+    const bool rao = key == "vessel_rao";
+    if (!rao && key != "heave_file")
+        throw std::invalid_argument("unknown file parameter '" +
+                                    shortenForMessage(key, kMessageFieldChars) + "'");
+    std::string abs;
+    if (!path.empty()) abs = std::filesystem::absolute(path).lexically_normal().string();
+    if (rao) {
+        vesselRao_ = abs.empty() ? nullptr : std::make_shared<const VesselRao>(loadVesselRao(abs));
+        vesselRaoPath_ = abs;
+    } else {
+        heaveRecord_ =
+            abs.empty() ? nullptr : std::make_shared<const HeaveRecord>(loadHeaveRecord(abs));
+        heaveFilePath_ = abs;
+    }
+}
+
+const std::string& Params::path(std::string_view key) const {
+    return key == "vessel_rao" ? vesselRaoPath_ : heaveFilePath_;
+}
+
+const VesselRao* Params::vesselRao() const {
+    switch (vessel()) {
+        case Vessel::kNone: return nullptr;
+        case Vessel::kFile: return vesselRao_.get();
+        default: return &builtInVessel(kVesselChoices[static_cast<std::size_t>(vessel())]);
+    }
+}
+
+void Params::copyHeaveFileOf(const Params& o) {
+    heaveFilePath_ = o.heaveFilePath_;
+    heaveRecord_ = o.heaveRecord_;
+}
+
+namespace {
+template <class T>
+bool sameContent(const std::shared_ptr<const T>& a, const std::shared_ptr<const T>& b) {
+    return a == b || (a && b && *a == *b);
+}
+}  // namespace
+
+bool Params::operator==(const Params& o) const {
+    return values_ == o.values_ && isSet_ == o.isSet_ && vesselRaoPath_ == o.vesselRaoPath_ &&
+           heaveFilePath_ == o.heaveFilePath_ && sameContent(vesselRao_, o.vesselRao_) &&
+           sameContent(heaveRecord_, o.heaveRecord_);
+}
+
 void Params::setFromString(std::string_view key, std::string_view text) {
+    if (findPathParam(key) != nullptr) return setPath(key, std::filesystem::path(std::string(text)));
     const ParamSpec* s = findParam(key);
     if (s == nullptr)
         throw std::invalid_argument("unknown parameter '" +
@@ -283,6 +353,24 @@ void Params::validate() const {
         (*this)[P::di_dc] >= (*this)[P::do_dc])
         throw std::invalid_argument(
             "pipe inner diameters (di_dp, di_hw, di_dc) must be smaller than the outer ones");
+    if (vessel() == Vessel::kFile && !vesselRao_)
+        throw std::invalid_argument(
+            "parameter 'vessel' = file needs 'vessel_rao', the RAO table's CSV file");
+    if (heaveType() == HeaveType::kFile) {
+        if (!heaveRecord_)
+            throw std::invalid_argument(
+                "parameter 'heave_type' = file needs 'heave_file', the measured heave's CSV file");
+        if (vessel() != Vessel::kNone)
+            throw std::invalid_argument(
+                "parameter 'vessel' must be none with heave_type = file: a measured heave is "
+                "already the vessel's motion");
+        if ((*this)[P::t_end] > heaveRecord_->duration())
+            throw std::invalid_argument(
+                "parameter 't_end' = " + formatValue((*this)[P::t_end]) +
+                " s is beyond the heave file's last time, " +
+                formatValue(heaveRecord_->duration()) + " s after its first row (" +
+                shortenForMessage(heaveFilePath_, kMessageFieldChars) + ")");
+    }
 }
 
 }  // namespace heavelab

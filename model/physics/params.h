@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cstddef>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -39,7 +41,7 @@ enum class P : int {
     // formation, bit weight, impedance sub
     k6, c6, W_bit, y_ref_offset, sub_on, k_bs, F_bs, m_bs, F_pre, linear_seal,
     // heave input
-    heave_type, heave_amp, heave_T, heave_ramp, Hs, Tp, gamma, n_comp, w_min, w_max, seed,
+    heave_type, vessel, heave_amp, heave_T, heave_ramp, Hs, Tp, gamma, n_comp, w_min, w_max, seed,
     // numerics and metrics
     v_eps, rtol, atol, max_step, dt_out, t_win0, f_hf, t_end,
     kCount
@@ -71,12 +73,29 @@ std::span<const ParamSpec> paramTable();
 const ParamSpec& paramSpec(P id);
 // Look up a key; nullptr if unknown.
 const ParamSpec* findParam(std::string_view key);
-// Allowed choice names for kChoice keys (heave_type: "regular", "jonswap";
-// ff_design: "single", "spectrum"); the value is the index into this list.
+// Allowed choice names for kChoice keys (heave_type: "regular", "jonswap", "file"; vessel:
+// "none", "semisub", "drillship", "file"; ff_design: "single", "spectrum"); the value is the
+// index into this list.
 std::span<const std::string_view> paramChoices(P id);
 std::string_view groupName(ParamGroup group);
 
-enum class HeaveType : int { kRegular = 0, kJonswap = 1 };
+enum class HeaveType : int { kRegular = 0, kJonswap = 1, kFile = 2 };
+// The vessel between the waves and the heave (vessel_rao.h): none = the wave input is the heave.
+enum class Vessel : int { kNone = 0, kSemisub = 1, kDrillship = 2, kFile = 3 };
+
+// The parameters that name a file rather than a number: scenario key (in the heave section),
+// the choice that needs it, and what it holds. One table, read by the scenario reader and writer,
+// `--set` and the docs.
+struct PathParamSpec {
+    std::string_view key;
+    std::string_view neededBy;  // "vessel = file", "heave_type = file"
+    std::string_view doc;
+};
+std::span<const PathParamSpec> pathParamTable();
+const PathParamSpec* findPathParam(std::string_view key);
+
+struct VesselRao;
+struct HeaveRecord;
 // Feed-forward design rule used by ff_autotune and "Retune" (feedforward.h).
 enum class FeedForwardDesign : int { kSingle = 0, kSpectrum = 1 };
 // "\"a\", \"b\" or \"c\"" for the choices of a kChoice key (messages).
@@ -105,20 +124,40 @@ public:
     }
     bool flag(P id) const { return values_[idx(id)] != 0.0; }
     HeaveType heaveType() const { return static_cast<HeaveType>(static_cast<int>((*this)[P::heave_type])); }
+    Vessel vessel() const { return static_cast<Vessel>(static_cast<int>((*this)[P::vessel])); }
     FeedForwardDesign ffDesign() const {
         return static_cast<FeedForwardDesign>(static_cast<int>((*this)[P::ff_design]));
     }
+
+    // The files of pathParamTable(): read now (a relative path is relative to the working
+    // directory; callers resolve scenario-relative ones first) and kept as the absolute path and
+    // the table read, shared read-only by every copy, so a run reproduces what was checked.
+    // Throws std::invalid_argument with the file's one-line message; "" clears the key.
+    void setPath(std::string_view key, const std::filesystem::path& path);
+    // The absolute path set for a key of pathParamTable(), "" if none.
+    const std::string& path(std::string_view key) const;
+    // The RAO in use: nullptr for vessel = none, the shipped table of a built-in vessel, or the
+    // vessel_rao file's table (nullptr while none is set).
+    const VesselRao* vesselRao() const;
+    // The heave_file's record, empty while none is set (shared: a cross-fade keeps the old one).
+    const std::shared_ptr<const HeaveRecord>& heaveRecord() const { return heaveRecord_; }
+    // Takes o's heave_file (the measured sea is lane A's in a comparison).
+    void copyHeaveFileOf(const Params& o);
 
     // Whole-set checks that no single range can express (tau_d in (0, 0.01), dt_out > t_end, ...).
     // Throws std::invalid_argument.
     void validate() const;
 
-    bool operator==(const Params& o) const = default;
+    // The files compare by path and content.
+    bool operator==(const Params& o) const;
 
 private:
     static std::size_t idx(P id) { return static_cast<std::size_t>(id); }
     std::array<double, kParamCount> values_{};
     std::array<bool, kParamCount> isSet_{};
+    std::string vesselRaoPath_, heaveFilePath_;
+    std::shared_ptr<const VesselRao> vesselRao_;
+    std::shared_ptr<const HeaveRecord> heaveRecord_;
 };
 
 // Range/NaN/type check of one value against its spec; throws std::invalid_argument with

@@ -24,9 +24,11 @@ void engageBumpless(const ModelConstants& c, StateArray& x) {
 }  // namespace
 
 bool anyHeaveKeyChanged(const Params& a, const Params& b) {
-    for (P k : {P::heave_type, P::heave_amp, P::heave_T, P::Hs, P::Tp, P::gamma, P::n_comp,
-                P::w_min, P::w_max, P::seed})
+    for (P k : {P::heave_type, P::vessel, P::heave_amp, P::heave_T, P::Hs, P::Tp, P::gamma,
+                P::n_comp, P::w_min, P::w_max, P::seed})
         if (a[k] != b[k]) return true;
+    for (const auto& f : pathParamTable())
+        if (a.path(f.key) != b.path(f.key)) return true;
     return false;
 }
 

@@ -3,8 +3,9 @@
 namespace heavelab {
 
 bool sharedWithLaneA(const ParamSpec& s) {
-    return s.group == ParamGroup::kHeave || s.group == ParamGroup::kMetrics ||
-           s.group == ParamGroup::kRun || s.id == P::dt_out;
+    // the vessel is the lane's: two vessels on one sea is a comparison worth making
+    return (s.group == ParamGroup::kHeave && s.id != P::vessel) ||
+           s.group == ParamGroup::kMetrics || s.group == ParamGroup::kRun || s.id == P::dt_out;
 }
 
 Params onTheSeaOf(const Params& lane, const Params& laneA) {
@@ -14,6 +15,7 @@ Params onTheSeaOf(const Params& lane, const Params& laneA) {
         if (laneA.isSet(s.id) || !s.derivable) p.setRaw(s.id, laneA[s.id]);
         else p.unset(s.id);
     }
+    p.copyHeaveFileOf(laneA);  // a measured heave is the sea's
     return p;
 }
 

@@ -14,12 +14,15 @@ add_executable(heavelab_model_tests
   run/simulation_test.cpp
   analysis/metrics_test.cpp
   io/scenario_test.cpp
+  io/scenario_heave_files_test.cpp
   io/csv_writer_test.cpp
   analysis/plausibility_test.cpp
   physics/feedforward_spectrum_test.cpp
   io/hostile_input_test.cpp
   run/events_test.cpp
   physics/heave_sensor_test.cpp
+  physics/vessel_rao_test.cpp
+  physics/heave_record_test.cpp
   run/quiet_events_test.cpp
   study/study_test.cpp
   run/snapshot_test.cpp

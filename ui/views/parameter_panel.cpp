@@ -50,8 +50,8 @@ ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* 
         laneBox_ = new QComboBox(laneRow_);
         laneBox_->setObjectName(QStringLiteral("laneBox"));
         laneBox_->setToolTip(tr("The lane whose parameters these controls show and change. The sea "
-                                "(heave keys), t_end, the metric window and dt_out are lane A's for "
-                                "every lane."));
+                                "(heave keys except the vessel), t_end, the metric window and dt_out "
+                                "are lane A's for every lane; each lane has its own vessel."));
         h->addWidget(laneBox_, 1);
         connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
             if (i < 0) return;
@@ -127,6 +127,7 @@ ParameterPanel::ParameterPanel(std::function<Params(int)> modelParams, QWidget* 
     // ---- heave
     col->addWidget(group(tr("Vessel heave"), f, this));
     add(f, P::heave_type);
+    add(f, P::vessel);
     add(f, P::heave_amp);
     add(f, P::heave_T);
     add(f, P::Hs);
@@ -238,9 +239,12 @@ void ParameterPanel::retuneFeedForward() {
 void ParameterPanel::updateEnabled() {
     const bool sub = shownValue(P::sub_on) != 0.0;
     for (P id : {P::k_bs, P::F_pre, P::F_bs, P::m_bs}) control(id)->setEnabled(sub);
-    const bool jonswap = static_cast<int>(shownValue(P::heave_type)) == static_cast<int>(HeaveType::kJonswap);
-    for (P id : {P::heave_amp, P::heave_T}) control(id)->setEnabled(!jonswap);
+    const int heave = static_cast<int>(shownValue(P::heave_type));
+    const bool jonswap = heave == static_cast<int>(HeaveType::kJonswap);
+    const bool regular = heave == static_cast<int>(HeaveType::kRegular);
+    for (P id : {P::heave_amp, P::heave_T}) control(id)->setEnabled(regular);
     for (P id : {P::Hs, P::Tp, P::gamma, P::seed}) control(id)->setEnabled(jonswap);
+    control(P::vessel)->setEnabled(heave != static_cast<int>(HeaveType::kFile));  // measured: no RAO
     const bool active = shownValue(P::active_on) != 0.0;
     delayOn_->setEnabled(active);
     retune_->setEnabled(active);

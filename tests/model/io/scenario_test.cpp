@@ -143,7 +143,7 @@ TEST(ScenarioJson, EachChoiceKeyListsItsOwnChoices) {
     EXPECT_EQ(errorOf(R"({"schema_version": 1, "model": {"ff_design": null}})"),
               R"(test.json: "model.ff_design" is null, but it must be "single" or "spectrum")");
     EXPECT_EQ(errorOf(R"({"schema_version": 1, "heave": {"heave_type": true}})"),
-              R"(test.json: "heave.heave_type" has type boolean, expected "regular" or "jonswap")");
+              R"(test.json: "heave.heave_type" has type boolean, expected "regular", "jonswap" or "file")");
     EXPECT_EQ(errorOf(R"({"schema_version": 2, "events": [{"t": 1, "set": {"ff_design": 0}}]})"),
               R"(test.json: "events[0].set.ff_design" has type number, expected "single" or "spectrum")");
 }
