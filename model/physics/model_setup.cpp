@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/physics/feedforward.h"
+#include "model/physics/vessel_rao.h"
 
 namespace heavelab {
 namespace {
@@ -107,11 +108,14 @@ ModelConstants buildModelConstants(const Params& p) {
     c.c1 = p[P::c1];
     if (p.flag(P::linear_seal)) {
         // equal energy per cycle for a sinusoidal stroke of amplitude X at omega (the linear seal)
+        // X: the vessel's heave amplitude |H(omega)| heave_amp (heave_amp without a vessel)
         const double omega = 2.0 * std::numbers::pi / p[P::heave_T];
-        const double amp = p[P::heave_amp];
+        const VesselRao* rao = p.vesselRao();
+        const double amp = rao != nullptr ? raoAt(*rao, omega).amp * p[P::heave_amp] : p[P::heave_amp];
         if (amp <= 0.0)
             throw std::invalid_argument(
-                "linear_seal = 1 needs heave_amp > 0 (the equivalent damping is 4*F1/(pi*omega*X))");
+                "linear_seal = 1 needs a heave amplitude > 0 (heave_amp, and a vessel RAO above 0 "
+                "at heave_T; the equivalent damping is 4*F1/(pi*omega*X))");
         c.c1 += 4.0 * c.F1 / (std::numbers::pi * omega * amp);
         c.F1 = 0.0;
     }

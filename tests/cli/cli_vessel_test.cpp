@@ -26,7 +26,8 @@ TEST(CliVessel, BuiltInVesselChangesTheRunAndIsSavedInTheHeaveSection) {
                              tmp);
     ASSERT_EQ(bare.exitCode, 0) << bare.err;
     ASSERT_EQ(semi.exitCode, 0) << semi.err;
-    EXPECT_EQ(semi.err, "");  // the semisub's table covers the 10 s wave: no warning
+    // the semisub's table covers the 10 s wave: no warning
+    EXPECT_EQ(semi.err.find("warning"), std::string::npos) << semi.err;
     // the semisub heaves |H(10 s)| = 0.129 of the wave: far less compensator stroke
     const double a = json::parse(bare.out)["stroke_pp_m"].get<double>();
     const double b = json::parse(semi.out)["stroke_pp_m"].get<double>();

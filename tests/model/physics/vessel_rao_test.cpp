@@ -14,6 +14,7 @@
 #include "model/io/scenario.h"
 #include "model/physics/feedforward.h"
 #include "model/physics/heave.h"
+#include "model/physics/model_setup.h"
 #include "model/physics/vessel_rao.h"
 #include "model/run/simulation.h"
 
@@ -257,4 +258,18 @@ TEST(VesselRao, FileVesselNeedsItsTable) {
     }
     EXPECT_THROW(p.setFromString("vessel_rao", ::testing::TempDir() + "no_such.csv"),
                  std::invalid_argument);
+}
+
+TEST(VesselRao, LinearSealDampingUsesTheVesselsHeaveAmplitude) {
+    const std::string flat = writeTemp(
+        "rao_half.csv", "period_s,amplitude_m_per_m,phase_deg\n5,0.5,0\n10,0.5,-30\n20,0.5,-60\n");
+    Params p = presetById("A1").params;
+    p.set(P::linear_seal, 1.0);
+    Params q = p;
+    q.setFromString("vessel", "file");
+    q.setFromString("vessel_rao", flat);
+    Params byHand = p;
+    byHand.set(P::heave_amp, 0.5 * p[P::heave_amp]);
+    EXPECT_DOUBLE_EQ(buildModelConstants(q).c1, buildModelConstants(byHand).c1);
+    EXPECT_GT(buildModelConstants(q).c1, buildModelConstants(p).c1);
 }
