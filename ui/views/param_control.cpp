@@ -49,6 +49,10 @@ ParamControl::ParamControl(P id, QWidget* parent)
                 if (c == "jonswap") text = tr("Irregular sea (JONSWAP)");
                 if (c == "single") text = tr("Single frequency");
                 if (c == "spectrum") text = tr("Over the sea spectrum");
+                if (c == "none") text = tr("None (the wave is the heave)");
+                if (c == "semisub") text = tr("Semisubmersible (built-in RAO)");
+                if (c == "drillship") text = tr("Drillship (built-in RAO)");
+                if (c == "file") text = id == P::heave_type ? tr("Measured (heave_file)") : tr("RAO table (vessel_rao)");
                 combo_->addItem(text);
             }
             row->addWidget(combo_, 1);
