@@ -14,6 +14,7 @@ add_executable(heavelab_model_tests
   run/simulation_test.cpp
   analysis/metrics_test.cpp
   io/scenario_test.cpp
+  io/scenario_heave_files_test.cpp
   io/csv_writer_test.cpp
   analysis/plausibility_test.cpp
   analysis/psd_test.cpp
@@ -23,6 +24,8 @@ add_executable(heavelab_model_tests
   run/events_test.cpp
   run/air_bank_isolation_test.cpp
   physics/heave_sensor_test.cpp
+  physics/vessel_rao_test.cpp
+  physics/heave_record_test.cpp
   run/quiet_events_test.cpp
   study/study_test.cpp
   run/snapshot_test.cpp
