@@ -5,8 +5,9 @@
 #   share/man/man1/heavelab.1.gz, heavelab-cli.1.gz   (help2man, from the programs' --help)
 #   share/doc/heavelab/     README.md, copyright, the manual (docs/*.md and its pictures),
 #                           examples/slurm-study.sh
-#   share/heavelab/         scenarios/*.json (the presets), exercises/ (and their answers)
-# The programs read nothing from here at run time: presets and exercises are compiled in,
+#   share/heavelab/         scenarios/*.json (the presets), exercises/ (and their answers),
+#                           vessels/*.csv (the built-in vessels' heave RAO tables)
+# The programs read nothing from here at run time: presets, exercises and vessels are compiled in,
 # and the window's icon is a Qt resource. These files are for users and the desktop.
 include(GNUInstallDirs)
 set(HEAVELAB_APP_ID org.heavelab.heavelab)
@@ -23,6 +24,8 @@ install(FILES ${_docs} DESTINATION ${HEAVELAB_DOCDIR})
 install(PROGRAMS docs/slurm-study.sh DESTINATION ${HEAVELAB_DOCDIR}/examples)
 install(DIRECTORY ${_res}/scenarios ${_res}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
         FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${_res}/vessels DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
+        FILES_MATCHING PATTERN "*.csv")
 
 # manual pages: help2man turns each program's --help and --version into roff; heavelab-cli's
 # page also holds every subcommand's --help (cmake/man_page.cmake), so they cannot drift
