@@ -49,6 +49,8 @@ class ScenarioSession : public QObject {
     // What lane `lane` runs: lane A the document's scenario (its events included) with the
     // applied parameters; lanes B, C their source scenario with theirs, without events.
     Scenario laneScenario(int lane) const;
+    // The scenario lane `lane` was loaded from, as loaded (lane A: the document's base).
+    const Scenario& laneSource(int lane) const { return lanes_[static_cast<std::size_t>(lane)].base(); }
     // Saves lane B or C as a scenario of its own (a new identity when it differs from its
     // source); returns an empty string or a one-line error.
     QString saveLane(int lane, const QString& path) const;

@@ -5,6 +5,7 @@ add_library(heavelab_views STATIC
   axis_scaler.h axis_scaler.cpp
   decimator.h decimator.cpp
   charts/chart_overlays.h charts/chart_overlays.cpp
+  charts/axis_ticks.h charts/axis_ticks.cpp
   charts/chart_axes.h charts/chart_axes.cpp
   charts/chart_view.h charts/chart_view.cpp
   charts/chart_widget.h charts/chart_widget.cpp
@@ -25,6 +26,7 @@ add_library(heavelab_views STATIC
   wheel_guard.h wheel_guard.cpp
   param_control.h param_control.cpp
   parameter_panel.h parameter_panel.cpp
+  kpi_catalog.h kpi_catalog.cpp
   kpi_panel.h kpi_panel.cpp
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
@@ -47,7 +49,9 @@ add_library(heavelab_views STATIC
   report/report_document.h report/report_document.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp
+  report/report_sections.h report/report_sections.cpp
   report/report_export.h report/report_export.cpp
+  report/report_dialog.h report/report_dialog.cpp
   study/study_job.h study/study_job.cpp
   study/heat_map.h study/heat_map.cpp
   study/sweep_form.h study/sweep_form.cpp

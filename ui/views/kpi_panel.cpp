@@ -10,31 +10,13 @@
 
 #include <cmath>
 
+#include "ui/views/kpi_catalog.h"
+
 namespace heavelab::ui {
 namespace {
 
-struct Row {
-    const char* metric;  // metric name
-    const char* label;
-    const char* unit;
-    double factor;       // metric value -> shown value
-    int decimals;
-    const char* tip;
-};
-
-const Row kRows[] = {
-    {"bit_mean_kN", "Bit load mean", "kN", 1, 3, "Arithmetic mean of the bit load F_c."},
-    {"bit_pp_kN", "Bit load peak-to-peak", "kN", 1, 3, "max(F_c) - min(F_c)."},
-    {"bit_std_kN", "Bit load \u03c3", "kN", 1, 3, "Population standard deviation of F_c."},
-    {"liftoffs", "Bit lift-offs", "", 1, 0, "Sample pairs with F_c > 0 followed by F_c <= 0."},
-    {"off_bottom_frac", "Time off bottom", "%", 100, 2, "Share of samples with F_c <= 0."},
-    {"rope_pp_kN", "Rope load peak-to-peak", "kN", 1, 3, "max - min of the wire-rope load T2."},
-    {"rope_hf_rms_kN", "Rope load HF RMS", "kN", 1, 3,
-     "RMS of the part of T2 at or above f_hf (1 Hz): the spikes and ringing at stroke reversals."},
-    {"bit_hf_rms_kN", "Bit load HF RMS", "kN", 1, 3, "RMS of the part of F_c at or above f_hf."},
-    {"stroke_pp_m", "Stroke peak-to-peak", "m", 1, 4, "max - min of the stroke x7 - x1."},
-    {"act_force_pp_kN", "Actuator force peak-to-peak", "kN", 1, 2, "max - min of F_act."},
-};
+using Row = KpiDef;
+const std::span<const KpiDef> kRows = dockKpis();  // the dock shows these rows, in order
 
 }  // namespace
 
@@ -61,7 +43,7 @@ KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
     window_->setWordWrap(true);
     col->addWidget(window_);
 
-    table_ = new QTableWidget(static_cast<int>(std::size(kRows)), 2, this);
+    table_ = new QTableWidget(static_cast<int>(kRows.size()), 2, this);
     table_->setHorizontalHeaderLabels({tr("KPI"), tr("Value")});
     table_->verticalHeader()->setVisible(false);
     table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
@@ -71,7 +53,7 @@ KpiPanel::KpiPanel(QWidget* parent) : QWidget(parent) {
     table_->setFocusPolicy(Qt::NoFocus);
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
     for (int r = 0; r < table_->rowCount(); ++r) {
-        const Row& row = kRows[r];
+        const Row& row = kRows[static_cast<std::size_t>(r)];
         auto* name = new QTableWidgetItem(tr(row.label));
         name->setToolTip(tr(row.tip) + QStringLiteral(" (%1)").arg(QString::fromLatin1(row.metric)));
         table_->setItem(r, 0, name);
@@ -178,7 +160,7 @@ void KpiPanel::fillColumns() {
         return false;
     };
     for (int row = 0; row < table_->rowCount(); ++row) {
-        const Row& def = kRows[row];
+        const Row& def = kRows[static_cast<std::size_t>(row)];
         const QString unit = def.unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def.unit) : QString();
         double a = 0;
         const bool haveA = valueOf(result_, def.metric, a);
@@ -205,7 +187,7 @@ void KpiPanel::fillColumns() {
 
 QString KpiPanel::shownText(const std::string& name, int column) const {
     for (int row = 0; row < table_->rowCount(); ++row)
-        if (name == kRows[row].metric && column < table_->columnCount()) return table_->item(row, column)->text();
+        if (name == kRows[static_cast<std::size_t>(row)].metric && column < table_->columnCount()) return table_->item(row, column)->text();
     return {};
 }
 

@@ -40,6 +40,7 @@ class LanesMenu;
 class ParameterPanel;
 class PlotPanel;
 class ReportExport;
+struct ReportOptions;
 class RunToolBar;
 class ScenarioSession;
 class SessionReplay;
@@ -113,6 +114,7 @@ class MainWindow : public QMainWindow {
     // threads (progress and Cancel in the status bar), then it is written atomically and
     // reportFinished() follows. False (and lastError()) if refused at once.
     bool exportReport(const QString& path);
+    bool exportReport(const QString& path, const ReportOptions& options);
     void cancelReport();
     ReportExport& reportExport() { return *report_; }
 

@@ -187,8 +187,10 @@ void MainWindow::exportCsv(const QString& path) {
     controller_->exportCsv(path);
 }
 
-bool MainWindow::exportReport(const QString& path) {
-    const QString err = report_->start(path);
+bool MainWindow::exportReport(const QString& path) { return exportReport(path, ReportOptions{}); }
+
+bool MainWindow::exportReport(const QString& path, const ReportOptions& options) {
+    const QString err = report_->start(path, options);
     if (!err.isEmpty()) return finishExport(tr("report"), path, err);
     statusLine_->showReportProgress(0);
     showInfo(tr("Writing the report (re-running each lane to t_end for its KPIs)\u2026"));

@@ -8,6 +8,7 @@
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
 
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QPainter>
@@ -18,6 +19,7 @@
 #include <array>
 #include <cmath>
 
+#include "ui/views/charts/axis_ticks.h"
 #include "ui/views/charts/chart_axes.h"
 #include "ui/views/charts/chart_overlays.h"
 #include "ui/views/charts/chart_view.h"
@@ -86,8 +88,21 @@ struct ChartWidget::Impl {
         if (!exerciseLines) exerciseLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(200, 30, 30), Qt::SolidLine, 92);
         exerciseLines->place(exercise, xOf, area.adjusted(0, 10, 0, 0), t0, t1, true, 2);
     }
+    // the time axis's step for its length now: labels never closer than kLabelGap widths
+    void updateTimeTicks() {
+        if (logX) return;
+        const QFontMetricsF fm(x->labelsFont());
+        const NiceRange nr = charts::ticksForAxis(t0, t1, wantedArea().width(), [&fm](double v, int decimals) {
+            return fm.horizontalAdvance(QString::number(v, 'f', decimals));
+        });
+        if (nr.step == lastStep) return;
+        x->setTickInterval(nr.step);
+        x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsForStep(nr.step)));
+        lastStep = nr.step;
+    }
     void relayout() {
         const QRectF want = wantedArea();
+        updateTimeTicks();
         // Qt Charts lays out background, legend and axes only when its current geometry equals
         // the fixed plot area; a new fixed area set while the chart still has the old one left
         // them at the old size. Back to automatic layout first, then the fixed area again.
@@ -240,13 +255,8 @@ void ChartWidget::setTimeRange(double t0, double t1) {
         d_->placeOverlays();
         return;
     }
-    const NiceRange nr = niceRange(t0, t1, 10, 0.0);
     d_->x->setRange(t0, t1);
-    if (nr.step != d_->lastStep) {
-        d_->x->setTickInterval(nr.step);
-        d_->x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsForStep(nr.step)));
-        d_->lastStep = nr.step;
-    }
+    d_->updateTimeTicks();
     d_->placeOverlays();
 }
 

@@ -25,9 +25,11 @@ class ReportExport : public QObject {
 
     // Starts a report to path: an empty string, or why not (no name, the scenario file, a
     // report already being prepared).
-    QString start(const QString& path);
+    QString start(const QString& path, const ReportOptions& options = {});
     void cancel() { job_.cancel(); }
     bool running() const { return job_.running(); }
+    // Of the last report started (its notes prefill the next one's).
+    const ReportOptions& lastOptions() const { return options_; }
     // Of the last report written.
     const RunReportTimings& timings() const { return timings_; }
 
@@ -42,6 +44,7 @@ class ReportExport : public QObject {
     MainWindow& window_;
     ReportKpiJob job_;
     QString path_;
+    ReportOptions options_;
     std::vector<Scenario> lanes_;
     RunReportTimings timings_;
 };

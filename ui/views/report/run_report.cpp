@@ -13,15 +13,19 @@
 #include <cstdio>
 #include <exception>
 
-#include "model/analysis/metric_text.h"
 #include "model/analysis/modal.h"
+#include "model/run/lanes.h"
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
+#include "ui/session/scenario_session.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/main_window.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/report/report_sections.h"
+#include "ui/views/study/operability_view.h"
+#include "ui/views/study/sweep_view.h"
 #include "ui/views/window/build_version.h"
 
 namespace heavelab::ui {
@@ -51,30 +55,41 @@ void settle() {
 
 }  // namespace
 
-QString paramValueText(const Params& p, const ParamSpec& spec) {
-    if (spec.derivable && !p.isSet(spec.id)) return QStringLiteral("derived");
-    const double v = p[spec.id];
-    if (spec.kind == ParamKind::kChoice) {
-        const auto choices = paramChoices(spec.id);
-        const auto i = static_cast<std::size_t>(v);
-        return i < choices.size() ? qstr(choices[i]) : qstr(formatValue(v));
-    }
-    if (spec.kind == ParamKind::kBool) return v != 0.0 ? QStringLiteral("true") : QStringLiteral("false");
-    return qstr(formatValue(v));
-}
-
 QString paramDefaultText(const ParamSpec& spec) {
     if (spec.derivable) return QStringLiteral("derived");
-    return paramValueText(Params(), spec);
+    return reportParamText(Params(), spec);
 }
 
 std::vector<const ParamSpec*> changedFromDefaults(const Params& p) {
     const Params defaults;
     std::vector<const ParamSpec*> out;
     for (const ParamSpec& s : paramTable())
-        // a derivable key is changed when given (its default is "computed")
-        if (s.derivable ? p.isSet(s.id) : p[s.id] != defaults[s.id]) out.push_back(&s);
+        if (s.derivable ? p.isSet(s.id) : reportParamText(p, s) != reportParamText(defaults, s)) out.push_back(&s);
     return out;
+}
+
+QString reportLaneTitle(MainWindow& window, const std::vector<Scenario>& lanes, int lane) {
+    const Scenario& s = lanes[static_cast<std::size_t>(lane)];
+    const ScenarioSession& session = window.session();
+    const Scenario& source = session.laneSource(lane);
+    // lanes B and C run their source on lane A's sea: that alone is no modification
+    const Params reference = lane == 0 ? source.params : onTheSeaOf(source.params, lanes.front().params);
+    const bool modified = !changedKeys(s.params, reference).empty() || (lane == 0 && window.document().eventsModified());
+    const QString id = qstr(s.id);
+    return modified ? QStringLiteral("%1 (modified)").arg(id) : id;
+}
+
+std::pair<double, double> reportChartRange(MainWindow& window, const Scenario& laneA, const ReportOptions& o) {
+    const RunStore& store = window.controller().runStore(0);
+    if (store.empty()) return {0.0, 0.0};
+    const double first = store.firstTime(), last = store.lastTime();
+    double t0 = o.chartFrom, t1 = o.chartTo;
+    if (std::isnan(t0)) t0 = laneA.params[P::t_win0];
+    if (std::isnan(t1)) t1 = laneA.params[P::t_end];
+    t0 = std::max(t0, first);
+    t1 = std::min(t1, last);
+    if (!(t1 > t0)) return {first, last};
+    return {t0, t1};
 }
 
 std::vector<Scenario> reportLanes(const MainWindow& window) {
@@ -86,47 +101,57 @@ std::vector<Scenario> reportLanes(const MainWindow& window) {
 QStringList reportInputs(const MainWindow& window) { return {window.document().filePath()}; }
 
 ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& sc, const std::vector<LaneKpis>& kpis,
-                              RunReportTimings* timings) {
+                              const ReportOptions& options, RunReportTimings* timings) {
     QElapsedTimer clock;
     clock.start();
     SimController& ctl = window.controller();
     const int lanes = static_cast<int>(sc.size());
     const Scenario& a = sc.front();
-    const QString aName = qstr(a.title.empty() ? a.id : a.title);
+    std::vector<QString> titles;
+    for (int l = 0; l < lanes; ++l) titles.push_back(reportLaneTitle(window, sc, l));
 
-    ReportDocument doc(QStringLiteral("HeaveLab run report \u2014 %1").arg(qstr(a.id)));
-    doc.setCreator(QStringLiteral("HeaveLab %1 (%2)").arg(buildVersion(),
-                                                            gitRevision()));
-    doc.setFooter(QStringLiteral("HeaveLab %1, revision %2").arg(buildVersion(),
-                                                                   gitRevision()));
+    ReportDocument doc(QStringLiteral("HeaveLab run report \u2014 %1").arg(titles.front()));
+    doc.setCreator(QStringLiteral("HeaveLab %1 (%2)").arg(buildVersion(), gitRevision()));
+    doc.setFooter(QStringLiteral("HeaveLab %1, revision %2").arg(buildVersion(), gitRevision()));
     doc.addHeading(doc.title(), 0);
-    doc.addParagraph(aName);
+    if (!a.title.empty()) doc.addParagraph(qstr(a.title));
     const RunStore& storeA = ctl.runStore(0);
-    const double shown = storeA.empty() ? 0.0 : storeA.lastTime();
+    const auto [c0, c1] = reportChartRange(window, a, options);
     const MetricWindow w = metricWindow(a.params);
     const double dt = a.params[P::dt_out];
+    const QString file = window.document().filePath();
     std::vector<std::pair<QString, QString>> about{
         {QStringLiteral("Date"), doc.date().toString(Qt::ISODate)},
         {QStringLiteral("HeaveLab version"), buildVersion()},
         {QStringLiteral("Git revision"), gitRevision()},
-        {QStringLiteral("Scenario"), qstr(a.id)},
-        {QStringLiteral("Scenario file"),
-         window.document().filePath().isEmpty() ? QStringLiteral("(preset)") : window.document().filePath()},
-        {QStringLiteral("Run shown in the charts"), QStringLiteral("0 \u2013 %1 s").arg(qstr(formatValue(shown)))},
+        {QStringLiteral("Scenario"), titles.front()},
+        {QStringLiteral("Scenario file"), file.isEmpty() ? QStringLiteral("none (built in)") : file},
+        {QStringLiteral("Run recorded"),
+         storeA.empty() ? QStringLiteral("nothing yet")
+                        : QStringLiteral("0 \u2013 %1 s").arg(reportNumber(storeA.lastTime()))},
         {QStringLiteral("KPIs"),
          QStringLiteral("each lane run again from t = 0 to t_end = %1 s as heavelab-cli run does; "
-                        "metric window [%2, %3) s")
-             .arg(qstr(formatValue(a.params[P::t_end])), qstr(formatValue(static_cast<double>(w.k0) * dt)),
-                  qstr(formatValue(static_cast<double>(w.k1) * dt)))},
+                        "metric window %2 \u2013 %3 s")
+             .arg(reportNumber(a.params[P::t_end]), reportNumber(static_cast<double>(w.k0) * dt),
+                  reportNumber(static_cast<double>(w.k1) * dt))},
     };
-    for (int l = 0; l < lanes; ++l)
+    for (int l = 0; l < lanes; ++l) {
+        const Scenario& s = sc[static_cast<std::size_t>(l)];
         about.emplace_back(QStringLiteral("Lane %1").arg(laneName(l)),
-                           qstr(sc[static_cast<std::size_t>(l)].title.empty() ? sc[static_cast<std::size_t>(l)].id
-                                                                               : sc[static_cast<std::size_t>(l)].title));
+                           s.title.empty() || qstr(s.title) == titles[static_cast<std::size_t>(l)]
+                               ? titles[static_cast<std::size_t>(l)]
+                               : QStringLiteral("%1: %2").arg(titles[static_cast<std::size_t>(l)], qstr(s.title)));
+    }
     doc.addKeyValueTable(about);
-    if (lanes > 1)
-        doc.addParagraph(QStringLiteral("Lanes B and C run on lane A's sea (heave input, t_end, metric window, "
-                                        "dt_out), without events, as heavelab-cli compare."));
+    if (lanes > 1) {
+        QStringList others;
+        for (int l = 1; l < lanes; ++l) others << laneName(l);
+        doc.addParagraph(QStringLiteral("%1 %2 on lane A's sea (heave input, t_end, metric window, dt_out), without "
+                                        "events, as heavelab-cli compare.")
+                             .arg(lanes == 2 ? QStringLiteral("Lane B") : QStringLiteral("Lanes ") + others.join(QStringLiteral(" and ")),
+                                  lanes == 2 ? QStringLiteral("runs") : QStringLiteral("run")));
+    }
+    addNotes(doc, options.notes);
 
     // what was changed against the defaults, per lane
     doc.addHeading(QStringLiteral("Changed against the defaults"), 1);
@@ -134,19 +159,21 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
         const Scenario& s = sc[static_cast<std::size_t>(l)];
         std::vector<QStringList> rows;
         for (const ParamSpec* spec : changedFromDefaults(s.params))
-            rows.push_back({qstr(spec->key), paramValueText(s.params, *spec), paramDefaultText(*spec), qstr(spec->unit)});
-        const QString cap = QStringLiteral("Lane %1 (%2): %3 keys differ from the defaults")
-                                .arg(laneName(l), qstr(s.id))
-                                .arg(rows.size());
+            rows.push_back({qstr(spec->key), reportParamText(s.params, *spec), paramDefaultText(*spec), qstr(spec->unit)});
+        const QString cap = QStringLiteral("Lane %1 (%2): %3 %4 from the defaults")
+                                .arg(laneName(l), titles[static_cast<std::size_t>(l)])
+                                .arg(rows.size())
+                                .arg(rows.size() == 1 ? QStringLiteral("key differs") : QStringLiteral("keys differ"));
         if (rows.empty()) doc.addParagraph(cap);
         else doc.addTable({QStringLiteral("key"), QStringLiteral("value"), QStringLiteral("default"), QStringLiteral("unit")},
                           std::move(rows), cap, {false, true, true, false});
         if (l == 0 && !s.events.empty())
-            doc.addParagraph(QStringLiteral("Lane A's scenario has %1 timed events (applied in the KPI run).")
-                                 .arg(s.events.size()));
+            doc.addParagraph(s.events.size() == 1 ? QStringLiteral("Lane A's scenario has 1 timed event (applied in the KPI run).")
+                                                  : QStringLiteral("Lane A's scenario has %1 timed events (applied in the KPI run).")
+                                                        .arg(s.events.size()));
     }
 
-    // the four live charts over the whole recorded run
+    // the four live charts over the chosen range
     doc.addHeading(QStringLiteral("Charts"), 1);
     PlotPanel* plot = window.plotPanel();
     if (storeA.empty() || plot == nullptr) {
@@ -155,7 +182,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
         const QSize size = plot->chartsSize();
         const double bodyMm = 210.0 - 2 * ReportDocument::kPageMarginMm;
         const double heightMm = std::min(200.0, size.isEmpty() ? 150.0 : bodyMm * size.height() / size.width());
-        const double t0 = storeA.firstTime(), t1 = storeA.lastTime();
+        const double t0 = c0, t1 = c1;
         doc.addPainting(
             [plot, t0, t1](QPainter& p, const QRectF& target) {
                 // the live view is left as it was: follow mode or its window
@@ -169,25 +196,16 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
                 plot->refreshNow();
             },
             heightMm,
-            QStringLiteral("The live charts, %1 \u2013 %2 s%3").arg(qstr(formatValue(t0)), qstr(formatValue(t1)),
+            QStringLiteral("The live charts, %1 \u2013 %2 s%3").arg(reportNumber(t0), reportNumber(t1),
                                                                     lanes > 1 ? QStringLiteral(" (A solid, B dashed, C dotted)")
                                                                               : QString()));
     }
 
-    // KPIs: the CLI's numbers, computed by the ReportKpiJob
-    doc.addHeading(QStringLiteral("KPIs of each lane"), 1);
-    for (int l = 0; l < lanes; ++l) {
-        const Scenario& s = sc[static_cast<std::size_t>(l)];
-        const QString cap = QStringLiteral("Lane %1 (%2)").arg(laneName(l), qstr(s.id));
-        const LaneKpis& k = kpis[static_cast<std::size_t>(l)];
-        if (!k.error.isEmpty()) {
-            doc.addParagraph(QStringLiteral("%1: no KPIs: %2").arg(cap, k.error));
-            continue;
-        }
-        std::vector<QStringList> rows;
-        for (const auto& [name, value] : k.metrics) rows.push_back({qstr(name), qstr(metricText(value))});
-        doc.addTable({QStringLiteral("metric"), QStringLiteral("value")}, std::move(rows), cap, {false, true});
-    }
+    // KPIs: the CLI's runs, computed by the ReportKpiJob, side by side
+    doc.addHeading(QStringLiteral("KPIs"), 1);
+    addKpiComparison(doc, sc, kpis, titles);
+    addSweepSection(doc, window.findChild<SweepView*>());
+    addOperabilitySection(doc, window.findChild<OperabilityView*>());
 
     // frequency response and modes
     doc.addHeading(QStringLiteral("Frequency response and modes"), 1);
@@ -215,7 +233,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
     for (int l = 0; l < lanes; ++l) {
         const Scenario& s = sc[static_cast<std::size_t>(l)];
         const QString cap = QStringLiteral("Modes of lane %1 (%2); shape = displacement, max |.| = 1")
-                                .arg(laneName(l), qstr(s.id));
+                                .arg(laneName(l), titles[static_cast<std::size_t>(l)]);
         try {
             const ModalResult r = calcModes(s.params);
             QStringList header{QStringLiteral("mode"), QStringLiteral("f_n [Hz]"), QStringLiteral("zeta")};
@@ -223,14 +241,14 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
             std::vector<QStringList> rows;
             for (std::size_t i = 0; i < r.modes.size(); ++i) {
                 const Mode& m = r.modes[i];
-                QStringList row{QString::number(i + 1), fixed(m.freqHz, "%.4f"), fixed(m.damping, "%.4f")};
+                QStringList row{QString::number(i + 1), reportNumber(m.freqHz), fixed(m.damping, "%.4f")};
                 for (double v : m.shape) row << fixed(v, "%+.4f");
                 rows.push_back(row);
             }
             doc.addTable(header, std::move(rows), cap, std::vector<bool>(static_cast<std::size_t>(header.size()), true));
             if (s.params.flag(P::sub_on))
                 doc.addParagraph(QStringLiteral("Impedance sub local frequency, eq. (10): omega_bs = %1 rad/s (%2 Hz)")
-                                     .arg(fixed(r.omegaBs, "%.4f"), fixed(r.omegaBs / (2 * M_PI), "%.4f")));
+                                     .arg(reportNumber(r.omegaBs), reportNumber(r.omegaBs / (2 * M_PI))));
         } catch (const std::exception& e) {
             doc.addParagraph(QStringLiteral("%1: no modes: %2").arg(cap, shortMessage(e.what())));
         }
@@ -245,7 +263,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
     std::vector<QStringList> rows;
     for (const ParamSpec& spec : paramTable()) {
         QStringList row{qstr(spec.key)};
-        for (const Scenario& s : sc) row << paramValueText(s.params, spec);
+        for (const Scenario& s : sc) row << reportParamText(s.params, spec);
         row << qstr(spec.unit) << paramDefaultText(spec);
         rows.push_back(row);
     }
@@ -259,13 +277,13 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
 }
 
 QString writeRunReport(MainWindow& window, const QString& path, const std::vector<Scenario>& lanes,
-                       const std::vector<LaneKpis>& kpis, RunReportTimings* timings) {
+                       const std::vector<LaneKpis>& kpis, const ReportOptions& options, RunReportTimings* timings) {
     RunReportTimings local;
     RunReportTimings& t = timings != nullptr ? *timings : local;
     const QString refused = reportTargetError(path, reportInputs(window));
     if (!refused.isEmpty()) return refused;
     window.plotPanel()->refreshNow();
-    const ReportDocument doc = buildRunReport(window, lanes, kpis, &t);
+    const ReportDocument doc = buildRunReport(window, lanes, kpis, options, &t);
     QElapsedTimer clock;
     clock.start();
     const QString err = writeReportPdf(doc, path, reportInputs(window), &t.pages);
@@ -277,7 +295,7 @@ QString writeRunReport(MainWindow& window, const QString& path, const std::vecto
     return err;
 }
 
-QString writeRunReport(MainWindow& window, const QString& path, RunReportTimings* timings) {
+QString writeRunReport(MainWindow& window, const QString& path, RunReportTimings* timings, const ReportOptions& options) {
     const QString refused = reportTargetError(path, reportInputs(window));
     if (!refused.isEmpty()) return refused;
     const std::vector<Scenario> lanes = reportLanes(window);
@@ -289,7 +307,7 @@ QString writeRunReport(MainWindow& window, const QString& path, RunReportTimings
     RunReportTimings local;
     RunReportTimings& t = timings != nullptr ? *timings : local;
     t.metricsMs = job.elapsedMs();
-    return writeRunReport(window, path, lanes, job.results(), &t);
+    return writeRunReport(window, path, lanes, job.results(), options, &t);
 }
 
 }  // namespace heavelab::ui

@@ -4,17 +4,21 @@
 #include <QImage>
 #include <QObject>
 #include <QPainter>
+#include <QSet>
 #include <QStackedWidget>
 #include <QSvgGenerator>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "ui/session/messages.h"
 #include "ui/views/axis_scaler.h"
 #include "ui/views/chart_export.h"
+#include "ui/views/charts/axis_ticks.h"
 #include "ui/views/charts/chart_widget.h"
+#include "ui/views/kpi_catalog.h"
 #include "ui/views/study/heat_map.h"
 
 namespace heavelab::ui {
@@ -24,11 +28,36 @@ QString axisTitle(const study::SweepAxis& a) { return QStringLiteral("%1 [%2]").
 
 }  // namespace
 
-QString metricUnit(const QString& metric) {
-    const QString last = metric.section(QLatin1Char('_'), -1);
-    if (last == QLatin1String("kN") || last == QLatin1String("m") || last == QLatin1String("mm")) return last;
-    if (last == QLatin1String("frac")) return QStringLiteral("-");
-    return {};
+QStringList axisValueTexts(const study::SweepAxis& axis) {
+    QStringList texts;
+    const bool numeric = axis.spec->kind != ParamKind::kChoice && axis.spec->kind != ParamKind::kBool;
+    std::vector<double> v;
+    for (const std::string& t : axis.values) {
+        char* end = nullptr;
+        const double x = std::strtod(t.c_str(), &end);
+        if (!numeric || end == t.c_str() || *end != '\0') {
+            for (const std::string& u : axis.values) texts << qstr(u);
+            return texts;
+        }
+        v.push_back(x);
+    }
+    for (int digits = 4; digits <= 6; ++digits) {
+        texts.clear();
+        for (double x : v) texts << QString::number(x, 'g', digits);
+        if (static_cast<qsizetype>(QSet<QString>(texts.begin(), texts.end()).size()) == texts.size()) break;
+    }
+    return texts;
+}
+
+QString caseValuesText(const study::Sweep& sweep, std::size_t index) {
+    const std::vector<std::size_t> c = sweep.coordinates(index);
+    QStringList parts;
+    for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+        const study::SweepAxis& a = sweep.axes[k];
+        const QString unit = a.spec->unit.empty() || a.spec->unit == "-" ? QString() : QLatin1Char(' ') + qstr(a.spec->unit);
+        parts << QStringLiteral("%1 = %2%3").arg(qstr(a.spec->key), axisValueTexts(a).value(static_cast<qsizetype>(c[k])), unit);
+    }
+    return parts.join(QStringLiteral(", "));
 }
 
 SweepPlot::SweepPlot(QWidget* owner)
@@ -39,37 +68,40 @@ SweepPlot::SweepPlot(QWidget* owner)
 
 void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi) {
     if (sweep.axes.size() == 2) {
-        QStringList x, y;
-        for (const auto& v : sweep.axes[1].values) x << qstr(v);
-        for (const auto& v : sweep.axes[0].values) y << qstr(v);
-        heat_->setAxes(axisTitle(sweep.axes[1]), x, axisTitle(sweep.axes[0]), y);
+        heat_->setAxes(axisTitle(sweep.axes[1]), axisValueTexts(sweep.axes[1]), axisTitle(sweep.axes[0]),
+                       axisValueTexts(sweep.axes[0]));
         stack_->setCurrentWidget(heat_);
     } else if (!sweep.axes.empty()) {
         line_->setSeries({{kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
                          {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
         const auto& vals = sweep.axes[0].values;
         const double a = std::stod(vals.front()), b = std::stod(vals.back());
-        const double lo = std::min(a, b), hi = std::max(a, b);
-        line_->setTimeAxisLog(logX && lo > 0.0);
-        line_->setTimeRange(lo, hi > lo ? hi : (logX && lo > 0.0 ? 10.0 * lo : lo + 1));
+        double lo = std::min(a, b), hi = std::max(a, b);
+        const bool log = logX && lo > 0.0;
+        // the first and last cases' dots inside the frame
+        charts::padRange(lo, hi, log);
+        line_->setTimeAxisLog(log);
+        line_->setTimeRange(lo, hi);
         line_->setTimeAxisLabels(true, axisTitle(sweep.axes[0]));
         stack_->setCurrentWidget(line_);
     }
 }
 
 void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis, const QString& kpi) {
-    const QString unit = metricUnit(kpi);
-    const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(kpi, unit);
+    const std::string metric = kpi.toStdString();
+    const QString title = kpiTitle(metric);
+    std::vector<double> shown(kpis.size());
+    std::transform(kpis.begin(), kpis.end(), shown.begin(), [&](double k) { return kpiShown(metric, k); });
     if (sweep.axes.size() == 2) {
         heat_->setValueTitle(title);
-        heat_->setValues(kpis);
+        heat_->setValues(shown);
         return;
     }
     if (sweep.axes.empty()) return;
     QList<QPointF> pts;
     double lo = 1e300, hi = -1e300;
-    for (std::size_t i = 0; i < kpis.size(); ++i) {
-        const double k = kpis[i];
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        const double k = shown[i];
         if (!std::isfinite(k)) continue;
         pts.append(QPointF(std::stod(sweep.axes[0].values[i]), k));
         lo = std::min(lo, k);

@@ -1,11 +1,14 @@
 // SweepPlot: the Sweep tab's result picture — a KPI against parameter 1 (a line with the cases
 // as dots, on ChartWidget; a log x axis when parameter 1 is log-spaced) or, for two parameters,
-// a heat map over both with a colour bar. Also the case nearest a hovered x (nearest as the
-// axis shows it) and the picture as PNG (2x) or SVG.
+// a heat map over both with a colour bar. The KPI is shown with its name, unit and display
+// factor from the KPI table (kpi_catalog.h); the x range is padded so the first and last cases'
+// dots are drawn whole. Also the case nearest a hovered x (nearest as the axis shows it) and the
+// picture as PNG (2x) or SVG.
 // Thread: UI thread only.
 #pragma once
 
 #include <QString>
+#include <QStringList>
 
 #include <cstddef>
 #include <optional>
@@ -43,7 +46,11 @@ private:
     HeatMap* heat_;
 };
 
-// The unit text of a metric name: "bit_pp_kN" -> "kN", "liftoffs" -> "".
-QString metricUnit(const QString& metric);
+// The values of a swept axis as the plot, its hover and the report show them: numbers at 4
+// significant digits without trailing zeros ("5792", "1.2e+06"; up to 6 where 4 would make two
+// values look equal), choice and flag values as typed.
+QStringList axisValueTexts(const study::SweepAxis& axis);
+// Case `index` for people: "k6 = 5792 N/m, k_bs = 1e+04 N/m".
+QString caseValuesText(const study::Sweep& sweep, std::size_t index);
 
 }  // namespace heavelab::ui

@@ -23,6 +23,7 @@
 #include "ui/session/messages.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/charts/chart_widget.h"
+#include "ui/views/kpi_catalog.h"
 #include "ui/views/study/heat_map.h"
 #include "ui/views/study/study_job.h"
 #include "ui/views/study/sweep_plot.h"
@@ -39,10 +40,13 @@ SweepView::SweepView(Source source, QWidget* parent)
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel(tr("KPI"), this));
     kpiBox_ = new QComboBox(this);
-    for (const auto& n : metricNames(true)) kpiBox_->addItem(qstr(n));
-    kpiBox_->setCurrentText(kpi_);
-    connect(kpiBox_, &QComboBox::currentTextChanged, this, [this](const QString& k) {
-        kpi_ = k;
+    for (const auto& n : metricNames(true)) {
+        kpiBox_->addItem(kpiTitle(n), qstr(n));
+        kpiBox_->setItemData(kpiBox_->count() - 1, qstr(n), Qt::ToolTipRole);
+    }
+    kpiBox_->setCurrentIndex(kpiBox_->findData(kpi_));
+    connect(kpiBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        kpi_ = kpiBox_->itemData(i).toString();
         updatePlot();
     });
     row->addWidget(kpiBox_);
@@ -116,7 +120,7 @@ ChartWidget* SweepView::lineChart() const { return plot_->line(); }
 
 void SweepView::setAxes(const AxisInput& first, const std::optional<AxisInput>& second) { form_->set(first, second); }
 
-void SweepView::setKpi(const QString& metric) { kpiBox_->setCurrentText(metric); }
+void SweepView::setKpi(const QString& metric) { kpiBox_->setCurrentIndex(kpiBox_->findData(metric)); }
 
 bool SweepView::running() const { return job_->running(); }
 
@@ -205,12 +209,15 @@ std::optional<std::size_t> SweepView::caseOfHover(double x) const {
 
 QString SweepView::caseText(std::size_t index) const {
     if (index >= results_.size()) return {};
-    const QString label = qstr(sweep_.label(index));
+    const QString label = caseValuesText(sweep_, index);
     if (!results_[index]) return tr("case %1: %2 (not run)").arg(index).arg(label);
     if (!results_[index]->result.ok())
         return tr("case %1: %2 failed: %3").arg(index).arg(label, shortMessage(results_[index]->result.error));
-    const QString unit = metricUnit(kpi_);
-    return tr("case %1: %2: %3 = %4 %5").arg(index).arg(label, kpi_, QString::number(kpiOf(index), 'g', 7), unit);
+    const std::string metric = kpi_.toStdString();
+    const KpiDef* def = findKpi(metric);
+    const QString name = def != nullptr ? QString::fromUtf8(def->label) : kpi_;
+    const QString unit = def != nullptr && def->unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def->unit) : QString();
+    return tr("case %1: %2: %3 = %4%5").arg(index).arg(label, name, significantText(kpiShown(metric, kpiOf(index)), 4), unit);
 }
 
 QString SweepView::csvText() const {

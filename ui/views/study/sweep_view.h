@@ -51,6 +51,7 @@ public:
     // Programmatic set-up (the form shows it): axis 0, and axis 1 when `second` is given.
     void setAxes(const AxisInput& first, const std::optional<AxisInput>& second = std::nullopt);
     void setKpi(const QString& metric);
+    const QString& kpi() const { return kpi_; }  // the metric the plot shows
     void setJobs(unsigned jobs) { jobs_ = jobs; }
     // Builds the sweep from the form and starts it; false (lastError()) for a bad range or key.
     bool start();

@@ -7,7 +7,11 @@
 #include <QSettings>
 
 #include "ui/session/messages.h"
+#include "ui/session/run_store.h"
+#include "ui/session/sim_controller.h"
 #include "ui/views/main_window.h"
+#include "ui/views/report/report_dialog.h"
+#include "ui/views/report/report_export.h"
 
 namespace heavelab::ui {
 
@@ -126,7 +130,12 @@ void FileMenu::reportDialog() {
     const QString path = QFileDialog::getSaveFileName(
         &window_, tr("Report"), exportBaseName() + QStringLiteral("-report.pdf"),
         tr("PDF document (*.pdf)"));
-    if (!path.isEmpty()) window_.exportReport(path);
+    if (path.isEmpty()) return;
+    const std::vector<Scenario> lanes = reportLanes(window_);
+    const RunStore& store = window_.controller().runStore(0);
+    ReportOptionsDialog options(&window_, store.empty() ? 0.0 : store.lastTime(),
+                                reportChartRange(window_, lanes.front(), {}), window_.reportExport().lastOptions().notes);
+    if (options.exec() == QDialog::Accepted) window_.exportReport(path, options.options());
 }
 
 }  // namespace heavelab::ui
