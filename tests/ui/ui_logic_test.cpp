@@ -24,6 +24,9 @@
 #include "ui/session/run_record.h"
 #include "ui/session/run_store.h"
 #include "ui/views/axis_scaler.h"
+#include "ui/views/charts/axis_ticks.h"
+#include "ui/views/kpi_catalog.h"
+#include "ui/views/report/table_widths.h"
 #include "ui/views/decimator.h"
 #include "cli_process.h"
 
@@ -85,6 +88,11 @@ class UiLogicTest : public QObject {
 private slots:
     void niceRangesAreRoundAndCover();
     void axisGrowsAtOnceAndShrinksWithHysteresis();
+    void timeTicksKeepTheirLabelsApartForAnySpan();
+    void padRangeKeepsTheEndPointsInside();
+    void significantTextHasFourDigits();
+    void kpiTableNamesEveryMetric();
+    void reportTablesNarrowOnlyTheWideColumns();
     void recordIsCompactExactAndRemoved();
     void recordCapDropsOnlyTheOldestHistory();
     void recipeCsvEqualsTheCliWithAndWithoutEdits();
@@ -110,6 +118,89 @@ void UiLogicTest::niceRangesAreRoundAndCover() {
     QCOMPARE(decimalsForStep(0.25), 2);
     QCOMPARE(decimalsForStep(5.0), 0);
     QCOMPARE(decimalsForStep(0.002), 3);
+}
+
+void UiLogicTest::timeTicksKeepTheirLabelsApartForAnySpan() {
+    // labels of 7 px per character: "1200" is 28 px wide and needs 56 px from its neighbour
+    const auto width = [](double v, int decimals) { return 7.0 * static_cast<double>(QString::number(v, 'f', decimals).size()); };
+    // a 1227-s run on a 300-px chart: 200-s ticks would be 48.9 px apart (< 56), 250 s 61.1 px
+    const NiceRange narrow = charts::ticksForAxis(0, 1227, 300, width);
+    QCOMPARE(narrow.step, 250.0);
+    // the same run on 1600 px: the finest step of at most 10 intervals, 200 s (261 px apart)
+    QCOMPARE(charts::ticksForAxis(0, 1227, 1600, width).step, 200.0);
+    // any span and length: neighbours at least one label width apart, ticks at 1/2/2.5/5 x 10^k
+    for (double span : {0.013, 0.9, 7.0, 60.0, 1227.0, 86400.0})
+        for (double px : {120.0, 300.0, 700.0, 1900.0}) {
+            const double t0 = 3.7 * span;
+            const NiceRange r = charts::ticksForAxis(t0, t0 + span, px, width);
+            const double m = r.step / std::pow(10.0, std::floor(std::log10(r.step) + 1e-12));
+            QVERIFY(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 2.5) < 1e-9 || std::abs(m - 5) < 1e-9);
+            const int dec = decimalsForStep(r.step);
+            const double gap = px * r.step / span - std::max(width(r.lo, dec), width(r.hi, dec));
+            const bool oneInterval = r.step >= span;  // nothing coarser is left to try
+            QVERIFY2(oneInterval || gap >= std::max(width(r.lo, dec), width(r.hi, dec)) * charts::kLabelGap - 1e-9,
+                     qPrintable(QStringLiteral("span %1 on %2 px: step %3").arg(span).arg(px).arg(r.step)));
+        }
+}
+
+void UiLogicTest::padRangeKeepsTheEndPointsInside() {
+    double lo = 10, hi = 20;
+    charts::padRange(lo, hi, false);
+    QCOMPARE(lo, 9.6);
+    QCOMPARE(hi, 20.4);
+    lo = 1e3, hi = 1e6;  // log: 4 % of 3 decades = 0.12 decade each side
+    charts::padRange(lo, hi, true);
+    QVERIFY(std::abs(std::log10(lo) - 2.88) < 1e-12 && std::abs(std::log10(hi) - 6.12) < 1e-12);
+    lo = hi = 5;  // one case
+    charts::padRange(lo, hi, false);
+    QCOMPARE(lo, 4.8);
+    QCOMPARE(hi, 5.2);
+}
+
+void UiLogicTest::significantTextHasFourDigits() {
+    QCOMPARE(significantText(59.99595485892685), QStringLiteral("60.00"));
+    QCOMPARE(significantText(9.99996), QStringLiteral("10.00"));
+    QCOMPARE(significantText(0.0123456), QStringLiteral("0.01235"));
+    QCOMPARE(significantText(-1.5), QStringLiteral("-1.500"));
+    QCOMPARE(significantText(123456.0), QStringLiteral("123500"));
+    QCOMPARE(significantText(5792.09318664975), QStringLiteral("5792"));
+    QCOMPARE(significantText(1.2000000000000002), QStringLiteral("1.200"));
+    QCOMPARE(significantText(1.234e-7), QStringLiteral("1.234e-07"));
+    QCOMPARE(significantText(2.5e6), QStringLiteral("2.500e+06"));
+    QCOMPARE(significantText(0.0), QStringLiteral("0"));
+    QCOMPARE(significantText(std::nan("")), QStringLiteral("\u2013"));
+    QCOMPARE(significantText(1.0 / 3.0, 3), QStringLiteral("0.333"));
+}
+
+void UiLogicTest::kpiTableNamesEveryMetric() {
+    for (const std::string& m : metricNames(true)) {
+        const KpiDef* d = findKpi(m);
+        QVERIFY2(d != nullptr, m.c_str());
+        QVERIFY(!kpiTitle(m).contains(QLatin1Char('_')));  // a name, not the metric key
+    }
+    QCOMPARE(kpiTable().size(), metricNames(true).size());
+    QCOMPARE(kpiTitle("bit_pp_kN"), QStringLiteral("Bit load peak-to-peak [kN]"));
+    QCOMPARE(kpiTitle("liftoffs"), QStringLiteral("Bit lift-offs"));
+    QCOMPARE(kpiShown("off_bottom_frac", 0.25), 25.0);  // shown in %
+    // the KPI dock's rows are the table's first ones
+    QCOMPARE(dockKpis().data(), kpiTable().data());
+}
+
+void UiLogicTest::reportTablesNarrowOnlyTheWideColumns() {
+    std::vector<double> fits{30, 50};
+    fitColumnWidths(fits, 100);  // fits: untouched
+    QCOMPARE(fits, (std::vector<double>{30, 50}));
+    // key 40 + value 300 in 180: the key keeps 40, the value gets the other 140
+    std::vector<double> kv{40, 300};
+    fitColumnWidths(kv, 180);
+    QCOMPARE(kv[0], 40.0);
+    QCOMPARE(kv[1], 140.0);
+    // 20, 60, 100, 300 in 240: an even share is 60, so 20 and 60 stay (share then 80: 100 and
+    // 300 are wide) and 100 : 300 split the remaining 160 as 40 : 120
+    std::vector<double> four{20, 60, 100, 300};
+    fitColumnWidths(four, 240);
+    const double want[] = {20, 60, 40, 120};
+    for (std::size_t i = 0; i < 4; ++i) QCOMPARE(four[i], want[i]);
 }
 
 void UiLogicTest::axisGrowsAtOnceAndShrinksWithHysteresis() {

@@ -1,5 +1,8 @@
-// The one-click report: the PDF of A3 + lane I1 says, for every KPI, exactly
-// the text `heavelab-cli run` (lane A) and `heavelab-cli compare --json` (lane B) print; its
+// The one-click report: the PDF of A3 + lane I1 shows, for every KPI, the number
+// `heavelab-cli run` (lane A) and `heavelab-cli compare --json` (lane B) print at 4 significant
+// digits in the KPI dock's unit, with B - A beside them; it reads as a report for a client (no
+// number of more than 6 significant digits, "modified" lanes, changed keys compared as printed,
+// the chart range, notes); its
 // page count is the footers' "page i of n" and pdfinfo's; its charts are vector (pdfimages
 // lists no image, the axis titles are text); it is written atomically (a failed write leaves
 // the old file; the scenario file is never overwritten); the headless --report run works.
@@ -24,6 +27,7 @@
 #include "model/analysis/metrics.h"
 #include "ui/session/messages.h"
 #include "ui/session/report_kpi_job.h"
+#include "ui/views/kpi_catalog.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 #include "ui/views/report/report_export.h"
@@ -65,6 +69,67 @@ QString between(const QString& text, const QString& from, const QString& to, qsi
     return text.mid(a, b < 0 ? -1 : b - a);
 }
 
+// The cells after a KPI's name on its row of the KPI table (pdftotext -layout): the `lanes`
+// lanes' values (one word each), then the rest (B - A and C - A, words of their own).
+QStringList kpiRow(const QString& table, const std::string& metric, int lanes = 2) {
+    const QRegularExpression row(QStringLiteral("(^|\\n)\\s*%1 +([^\\n]*)").arg(QRegularExpression::escape(kpiTitle(metric))));
+    const auto m = row.match(table);
+    if (!m.hasMatch()) return {};
+    QStringList words = m.captured(2).trimmed().split(QRegularExpression(QStringLiteral("\\s+")));
+    QStringList cells = words.mid(0, lanes);
+    if (words.size() > lanes) cells << words.mid(lanes).join(QLatin1Char(' '));
+    return cells;
+}
+
+// Significant digits of a number's text: "60.00" 4, "0.01235" 4, "1400" 2, "-1.2000000000000002" 17.
+int significantDigits(QString t) {
+    t.remove(QRegularExpression(QStringLiteral("[eE][-+]?[0-9]+$"))).remove(QLatin1Char('-')).remove(QLatin1Char('+'));
+    const bool point = t.contains(QLatin1Char('.'));
+    t.remove(QLatin1Char('.'));
+    while (t.startsWith(QLatin1Char('0'))) t.remove(0, 1);
+    if (!point)
+        while (t.endsWith(QLatin1Char('0'))) t.chop(1);
+    return static_cast<int>(t.size());
+}
+
+// shown is the CLI's value (JSON text) in the KPI's display unit at 4 significant digits (a
+// count: the whole number), or "0" / the dash for zero / no value.
+bool shownAs(const QString& shown, double want, bool count) {
+    if (std::isnan(want)) return shown == QStringLiteral("\u2013");
+    if (want == 0.0) return shown == QStringLiteral("0");
+    bool ok = false;
+    const double got = shown.toDouble(&ok);
+    if (!ok) return false;
+    if (count) return got == std::round(want) && !shown.contains(QLatin1Char('.'));
+    // at most half a unit of the 4th digit off, and 4 digits written (trailing zeros kept)
+    const double unit = std::pow(10.0, std::floor(std::log10(std::abs(want))) - 3);
+    QString digits = shown;
+    digits.remove(QLatin1Char('-')).remove(QLatin1Char('.'));
+    while (digits.startsWith(QLatin1Char('0'))) digits.remove(0, 1);
+    return std::abs(got - want) <= 0.5 * unit * (1 + 1e-9) + 1e-12 && (digits.size() == 4 || std::abs(want) >= 1e4);
+}
+
+double jsonValue(const QString& text) { return text == QStringLiteral("null") ? std::nan("") : text.toDouble(); }
+
+// Every KPI of cli (name, JSON value) is in column `col` of the report's KPI table as shownAs says.
+QString kpisShown(const QString& table, const std::vector<std::pair<QString, QString>>& cli, int col) {
+    for (const auto& [name, value] : cli) {
+        const KpiDef* def = findKpi(name.toStdString());
+        if (def == nullptr) return QStringLiteral("%1 is not in the KPI table").arg(name);
+        const QStringList cells = kpiRow(table, def->metric);
+        const double want = jsonValue(value) * def->factor;
+        if (cells.size() <= col || !shownAs(cells[col], want, def->decimals == 0))
+            return QStringLiteral("%1: the CLI's %2 shown as '%3'").arg(name, value, cells.join(QStringLiteral(" | ")));
+    }
+    return {};
+}
+
+// The report's KPI table: from the "KPIs" heading to the next section.
+QString kpiTable(const QString& text) {
+    const auto m = QRegularExpression(QStringLiteral("\\n\\s*KPIs\\s*\\n")).match(text);
+    return m.hasMatch() ? between(text, m.captured(0), QStringLiteral("Frequency response"), m.capturedStart()) : QString();
+}
+
 bool twoLanes(MainWindow& w) {
     if (!loadAndWait(w, "A3")) return false;
     if (!w.addLane(QStringLiteral("I1"))) return false;
@@ -86,6 +151,7 @@ class UiReportTest : public QObject {
 private slots:
     void initTestCase();
     void kpisEqualTheCliAndChartsAreVector();
+    void reportReadsAsOneForAClient();
     void documentLayoutBreaksPagesAndRepeatsHeaders();
     void laneChartKeepsThePeaksAndIsVector();
     void failedWriteKeepsTheOldFileAndInputsAreRefused();
@@ -129,27 +195,29 @@ void UiReportTest::kpisEqualTheCliAndChartsAreVector() {
     // compare --json: lane A's metrics, then lane B's (then B - A deltas, ignored)
     const auto cmp = jsonNumbers(between(cliCompare, QStringLiteral("\"lane\": \"B\""), QStringLiteral("\"differences\"")));
 
-    const qsizetype kpis = text.indexOf(QStringLiteral("KPIs of each lane"));
-    QVERIFY(kpis > 0);
-    const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"), kpis);
-    const QString laneB = between(text, QStringLiteral("Lane B (I1)"), QStringLiteral("Frequency response"), kpis);
-    QVERIFY(!laneA.isEmpty() && !laneB.isEmpty());
-    int checked = 0;
+    // one table, lanes side by side: lane A = run --preset A3, lane B = compare's lane B
+    const QString table = kpiTable(text);
+    QVERIFY(!table.isEmpty());
+    QVERIFY(table.contains(QStringLiteral("B \u2212 A")));
+    const QString errA = kpisShown(table, a, 0), errB = kpisShown(table, cmp, 1);
+    QVERIFY2(errA.isEmpty(), qPrintable(errA));
+    QVERIFY2(errB.isEmpty(), qPrintable(errB));
+    // B - A: the difference of the CLI's values, in the KPI's unit, or "0" where both print alike
+    int diffs = 0;
     for (const auto& [name, value] : a) {
-        const QRegularExpression row(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)")
-                                         .arg(QRegularExpression::escape(name), QRegularExpression::escape(value)));
-        QVERIFY2(row.match(laneA).hasMatch(), qPrintable(QStringLiteral("lane A: %1 %2 not in the PDF").arg(name, value)));
-        ++checked;
+        const KpiDef* def = findKpi(name.toStdString());
+        const auto b = std::find_if(cmp.begin(), cmp.end(), [&](const auto& kv) { return kv.first == name; });
+        if (b == cmp.end() || value == QStringLiteral("null") || b->second == QStringLiteral("null")) continue;
+        const QStringList cells = kpiRow(table, def->metric);
+        QVERIFY(cells.size() == 3);
+        const double d = (jsonValue(b->second) - jsonValue(value)) * def->factor;
+        const QString first = cells[2].section(QLatin1Char(' '), 0, 0);
+        QVERIFY2(first == QStringLiteral("0") ? std::abs(d) < 1e-3 * std::max(1.0, std::abs(jsonValue(value) * def->factor))
+                                              : shownAs(QString(first).remove(QLatin1Char('+')), d, def->decimals == 0),
+                 qPrintable(QStringLiteral("%1: B - A = %2 shown as '%3'").arg(name).arg(d).arg(cells[2])));
+        ++diffs;
     }
-    int checkedB = 0;
-    for (const auto& [name, value] : cmp) {
-        const QRegularExpression row(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)")
-                                         .arg(QRegularExpression::escape(name), QRegularExpression::escape(value)));
-        QVERIFY2(row.match(laneB).hasMatch(), qPrintable(QStringLiteral("lane B: %1 %2 not in the PDF").arg(name, value)));
-        ++checkedB;
-    }
-    QCOMPARE(static_cast<std::size_t>(checked), metricNames(subA).size());
-    QCOMPARE(static_cast<std::size_t>(checkedB), metricNames(subB).size());
+    QVERIFY(diffs >= 15);
 
     // page count: pdfinfo, the writer and the footers agree
     const QString info = runTool(tool("pdfinfo"), {pdf});
@@ -174,6 +242,73 @@ void UiReportTest::kpisEqualTheCliAndChartsAreVector() {
         QVERIFY2(QRegularExpression(QStringLiteral("(^|\\n)\\s*%1\\s").arg(QRegularExpression::escape(QString::fromLatin1(s.key.data(), static_cast<qsizetype>(s.key.size())))))
                      .match(params).hasMatch(),
                  s.key.data());
+}
+
+void UiReportTest::reportReadsAsOneForAClient() {
+    // A3 with k6 edited and Hs one rounding step off its default (a slider round trip), + I1
+    auto w = makeWindow(QSize(1280, 800), false);
+    QVERIFY(twoLanes(*w));
+    const double hs = std::nextafter(1.2, 2.0);  // 1.2000000000000002
+    QCOMPARE(qstr(formatValue(hs)), QStringLiteral("1.2000000000000002"));
+    w->controller().postEdit(0, P::Hs, hs);
+    w->controller().postEdit(0, P::k6, 3e6);
+    QVERIFY(waitUntil([&] { return w->controller().params(0)[P::k6] == 3e6 && w->controller().params(0)[P::Hs] == hs; }));
+    QVERIFY(runTo(*w, 130.0, 120000));
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("client.pdf"));
+    ReportOptions options;
+    options.notes = QStringLiteral("Rig survey, December.\n\nThe second lane has the impedance sub.");
+    QCOMPARE(writeRunReport(*w, pdf, nullptr, options), QString());
+    int rc = -1;
+    const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")}, &rc);
+    QCOMPARE(rc, 0);
+
+    // no number with more than 6 significant digits (the git revision is hex, not a number)
+    static const QRegularExpression number(QStringLiteral("(?<![\\w.])[-+]?[0-9]+(\\.[0-9]+)?([eE][-+]?[0-9]+)?"));
+    int numbers = 0;
+    for (const QString& line : text.split(QLatin1Char('\n'))) {
+        if (line.contains(QStringLiteral("revision"))) continue;
+        for (auto it = number.globalMatch(line); it.hasNext();) {
+            const QString n = it.next().captured(0);
+            QVERIFY2(significantDigits(n) <= 6, qPrintable(QStringLiteral("'%1' in: %2").arg(n, line.trimmed())));
+            ++numbers;
+        }
+    }
+    QVERIFY(numbers > 300);
+    QVERIFY(!text.contains(QStringLiteral("1.2000000000000002")));
+    // lane A is called modified (k6), in the title and the lanes; two lanes are two lanes
+    QVERIFY(text.contains(QStringLiteral("HeaveLab run report \u2014 A3 (modified)")));
+    QVERIFY(!text.contains(QStringLiteral("(preset)")));
+    QVERIFY(!text.contains(QStringLiteral("Lanes B and C")));
+    QVERIFY(text.contains(QStringLiteral("Lane B runs on lane A's sea")));
+    QVERIFY(!text.contains(QStringLiteral("I1 (modified)")));  // lane B on A's sea is not modified
+    // changed keys compared as printed: k6 listed, Hs (prints as its default 1.2) not
+    const QString changedA = between(text, QStringLiteral("Lane A (A3 (modified))"), QStringLiteral("Lane B (I1)"),
+                                     text.indexOf(QStringLiteral("Changed against the defaults")));
+    QVERIFY(!changedA.isEmpty());
+    QVERIFY(QRegularExpression(QStringLiteral("\\n\\s*k6\\s+3e\\+06\\s+1\\.2e\\+06\\s+N/m")).match(changedA).hasMatch());
+    QVERIFY(!QRegularExpression(QStringLiteral("\\n\\s*Hs\\s")).match(changedA).hasMatch());
+    // the B - A column with its unit and %, KPI names as in the window
+    const QString table = kpiTable(text);
+    QVERIFY(table.contains(QStringLiteral("B \u2212 A")));
+    const QStringList pp = kpiRow(table, "bit_pp_kN");
+    QCOMPARE(pp.size(), 3);
+    QVERIFY2(QRegularExpression(QStringLiteral("^[-+][0-9.]+ kN \\([-+][0-9.]+ %\\)$")).match(pp[2]).hasMatch(), qPrintable(pp[2]));
+    QVERIFY(!table.contains(QStringLiteral("bit_pp_kN")));
+    // the charts: by default the metric window, within what was recorded (t_win0 = 100 s .. 130 s)
+    QVERIFY(text.contains(QStringLiteral("The live charts, 100.0 \u2013 130.0 s")));
+    // the notes block, paragraph by paragraph
+    const qsizetype notes = text.indexOf(QStringLiteral("Notes"));
+    QVERIFY(notes > 0);
+    QVERIFY(text.indexOf(QStringLiteral("Rig survey, December.")) > notes);
+    QVERIFY(text.indexOf(QStringLiteral("The second lane has the impedance sub.")) > notes);
+
+    // a chosen chart range is the range shown
+    options.chartFrom = 20;
+    options.chartTo = 60;
+    QCOMPARE(writeRunReport(*w, pdf, nullptr, options), QString());
+    QVERIFY(runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")})
+                .contains(QStringLiteral("The live charts, 20.00 \u2013 60.00 s")));
 }
 
 void UiReportTest::documentLayoutBreaksPagesAndRepeatsHeaders() {
@@ -290,14 +425,14 @@ void UiReportTest::headlessReportFlag() {
     QVERIFY2(out.contains(QStringLiteral("report ")), qPrintable(out));
     const QString text = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
     QVERIFY(text.contains(QStringLiteral("HeaveLab run report")));
-    QVERIFY(text.contains(QStringLiteral("0 \u2013 20 s")));  // the charts show the run to 20 s
+    // the run stopped before the metric window (t_win0 = 100 s): the charts show the whole run
+    QVERIFY(text.contains(QStringLiteral("The live charts, 0 \u2013 20.00 s")));
     // the KPIs are still those of run --preset A1 (to t_end)
     const auto cli = jsonNumbers(runTool(QStringLiteral(HEAVELAB_CLI_PATH),
                                          {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A1"), QStringLiteral("-q")}));
     QVERIFY(!cli.empty());
-    for (const auto& [name, value] : cli)
-        QVERIFY2(QRegularExpression(QStringLiteral("\\n\\s*%1\\s+%2\\s*\\n").arg(name, QRegularExpression::escape(value))).match(text).hasMatch(),
-                 qPrintable(name));
+    const QString err = kpisShown(kpiTable(text), cli, 0);
+    QVERIFY2(err.isEmpty(), qPrintable(err));
 }
 
 void UiReportTest::kpisAreComputedOffTheUiThread() {
@@ -347,12 +482,8 @@ void UiReportTest::kpisAreComputedOffTheUiThread() {
     const auto cli = jsonNumbers(runTool(QStringLiteral(HEAVELAB_CLI_PATH),
                                          {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("A3"), QStringLiteral("-q")}));
     QVERIFY(!cli.empty());
-    const QString laneA = between(text, QStringLiteral("Lane A (A3)"), QStringLiteral("Lane B (I1)"),
-                                  text.indexOf(QStringLiteral("KPIs of each lane")));
-    for (const auto& [name, value] : cli)
-        QVERIFY2(QRegularExpression(QStringLiteral("(^|\\n)\\s*%1\\s+%2\\s*(\\n|$)").arg(name, QRegularExpression::escape(value)))
-                     .match(laneA).hasMatch(),
-                 qPrintable(name));
+    const QString err = kpisShown(kpiTable(text), cli, 0);
+    QVERIFY2(err.isEmpty(), qPrintable(err));
 
     // the job alone gives the numbers of the same run made here, digit for digit
     ReportKpiJob job;

@@ -26,8 +26,12 @@
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"
 #include "ui/views/study/operability_view.h"
+#include "ui/views/study/sweep_plot.h"
 #include "ui/views/study/sweep_view.h"
 #include "ui/session/messages.h"
+#include "ui/views/axis_scaler.h"
+#include "ui/views/kpi_catalog.h"
+#include "ui/views/report/run_report.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -117,8 +121,22 @@ void UiStudyTest::sweep2x2EqualsTheCli() {
     QCOMPARE(heat->rows(), 2);
     QCOMPARE(heat->columns(), 2);
     for (std::size_t i = 0; i < 4; ++i) QCOMPARE(heat->value(static_cast<int>(i / 2), static_cast<int>(i % 2)), v->kpiOf(i));
-    QVERIFY2(v->caseText(3).contains(qstr(v->sweep().label(3))), qPrintable(v->caseText(3)));
-    QVERIFY(v->caseText(3).contains(QStringLiteral("bit_pp_kN = ")));
+    // the hover: the case's values and the KPI by name, unit and 4 significant digits
+    QCOMPARE(caseValuesText(v->sweep(), 3), QStringLiteral("k6 = 3.6e+06 N/m, k_bs = 3e+04 N/m"));
+    QCOMPARE(v->caseText(3), QStringLiteral("case 3: k6 = 3.6e+06 N/m, k_bs = 3e+04 N/m: Bit load peak-to-peak = %1 kN")
+                                 .arg(significantText(v->kpiOf(3), 4)));
+    // the report lists the sweep: its four cases at display precision
+    const QString report = buildRunReport(*w, reportLanes(*w), {LaneKpis{{}, QStringLiteral("not run here")}}).plainText();
+    const QString section = report.mid(report.indexOf(QStringLiteral("\nSweep\n")));
+    QVERIFY2(section.contains(QStringLiteral("4 of 4 cases ran")),
+             qPrintable(section.left(400)));
+    for (std::size_t i = 0; i < 4; ++i) {
+        const auto c = v->sweep().coordinates(i);
+        const QString row = QStringLiteral("%1\t%2\t%3\t%4").arg(i).arg(c[0] == 0 ? QStringLiteral("1.2e+06") : QStringLiteral("3.6e+06"),
+                                                                c[1] == 0 ? QStringLiteral("1e+04") : QStringLiteral("3e+04"),
+                                                                significantText(v->kpiOf(i), 4));
+        QVERIFY2(section.contains(row), qPrintable(row));
+    }
     // clicking case 3 (k6 3.6e6, k_bs 3e4) adds it as lane B: its parameters on lane A's sea
     const Params want = onTheSeaOf(v->sweep().paramsFor(3), w->controller().params(0));
     QVERIFY(waitUntil([&] { return heat->isVisible() && heat->width() > 100; }));
@@ -148,6 +166,19 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
     // the line plot shows exactly the finished cases, each equal to a lone run of its case
     const QList<QPointF> pts = v->lineChart()->linePoints(0);
     QCOMPARE(static_cast<std::size_t>(pts.size()), n);
+    // the first and last cases' dots (6 px) lie inside the frame, not on its edge
+    {
+        ChartWidget* c = v->lineChart();
+        const double first = std::stod(v->sweep().axes[0].values.front()), last = std::stod(v->sweep().axes[0].values.back());
+        QVERIFY2(c->xOfTime(first) - c->plotArea().left() >= 3.0 && c->plotArea().right() - c->xOfTime(last) >= 3.0,
+                 qPrintable(QStringLiteral("%1 .. %2 in %3 .. %4").arg(c->xOfTime(first)).arg(c->xOfTime(last))
+                                .arg(c->plotArea().left()).arg(c->plotArea().right())));
+        QCOMPARE(c->axisTitle(0), QStringLiteral("Bit load peak-to-peak [kN]"));
+        const NiceRange y = c->yRange(0);  // ticks at round values
+        const double m = y.step / std::pow(10.0, std::floor(std::log10(y.step) + 1e-12));
+        QVERIFY(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 2.5) < 1e-9 || std::abs(m - 5) < 1e-9);
+        QVERIFY(std::abs(y.lo / y.step - std::round(y.lo / y.step)) < 1e-9);
+    }
     for (std::size_t i = 0; i < 12; ++i) {
         if (!v->results()[i]) continue;
         const study::CaseResult lone = study::runCase(v->sweep().paramsFor(i));
@@ -247,6 +278,22 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
     }
     qInfo("cells passing %s: lane A (A3, no sub) %d of %zu, lane B (I1, sub) %d of %zu", crit, passes[0], nHs * nTp,
           passes[1], nHs * nTp);
+    // the report has both lanes' grids: PASS / FAIL and the worst KPI per cell, the pass count
+    {
+        const std::vector<LaneKpis> none(2, LaneKpis{{}, QStringLiteral("not run here")});
+        const QString report = buildRunReport(*w, reportLanes(*w), none).plainText();
+        const QString section = report.mid(report.indexOf(QStringLiteral("\nOperability\n")));
+        QVERIFY(report.contains(QStringLiteral("\nOperability\n")));
+        for (int lane = 0; lane < 2; ++lane) {
+            QVERIFY2(section.contains(QStringLiteral("Lane %1: Bit load peak-to-peak \u2264 10.00 kN, worst of 2 seeds per cell; "
+                                                     "%2 of %3 cells pass")
+                                          .arg(QChar(u'A' + lane)).arg(passes[lane]).arg(nHs * nTp)),
+                     qPrintable(section.left(600)));
+            const study::CellSummary& c = v->cells(lane).front();
+            QVERIFY(section.contains(QStringLiteral("%1 %2").arg(c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"),
+                                                               significantText(*c.worst, 4))));
+        }
+    }
     // double-clicking a cell puts every lane on its sea: lane A takes the cell's parameters
     const study::StudyCase c = v->study(0).at((2 * nTp + 1) * seeds);  // row 2, column 1, seed j = 0
     const Params want = v->study(0).paramsFor(c);

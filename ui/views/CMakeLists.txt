@@ -47,6 +47,7 @@ add_library(heavelab_views STATIC
   console/console_panel.h console/console_panel.cpp
   console/debrief.h console/debrief.cpp
   report/report_document.h report/report_document.cpp
+  report/table_widths.h report/table_widths.cpp
   report/report_charts.h report/report_charts.cpp
   report/run_report.h report/run_report.cpp
   report/report_sections.h report/report_sections.cpp

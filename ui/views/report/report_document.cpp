@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "model/util/output_file.h"
+#include "ui/views/report/table_widths.h"
 
 namespace heavelab::ui {
 namespace {
@@ -138,7 +139,7 @@ private:
         return 0.0;
     }
     static constexpr double kPadMm = 1.2;
-    // natural column widths; shrunk proportionally (cells then wrap) when too wide
+    // natural column widths; the wide ones narrowed (cells then wrap) when too wide
     std::vector<double> columnWidths(const ReportDocument::Table& t) const {
         std::size_t cols = static_cast<std::size_t>(t.header.size());
         for (const auto& r : t.rows) cols = std::max(cols, static_cast<std::size_t>(r.size()));
@@ -151,10 +152,7 @@ private:
         };
         widen(t.header, true);
         for (const auto& r : t.rows) widen(r, t.firstColumnBold);
-        double sum = 0;
-        for (double v : w) sum += v;
-        if (sum > body_.width())
-            for (double& v : w) v *= body_.width() / sum;
+        fitColumnWidths(w, body_.width());
         return w;
     }
     double rowHeight(const QStringList& row, bool bold, const std::vector<double>& w) const {

@@ -74,8 +74,10 @@ void addKpiComparison(ReportDocument& doc, const std::vector<Scenario>& lanes, c
                       const std::vector<QString>& laneLabels) {
     const std::size_t n = lanes.size();
     QStringList header{QStringLiteral("KPI")};
-    for (std::size_t l = 0; l < n; ++l) header << laneLabels[l];
-    for (std::size_t l = 1; l < n; ++l) header << QStringLiteral("%1 \u2212 A").arg(laneName(static_cast<int>(l)));
+    QStringList diffs;
+    for (std::size_t l = 0; l < n; ++l) header << QStringLiteral("%1: %2").arg(laneName(static_cast<int>(l)), laneLabels[l]);
+    for (std::size_t l = 1; l < n; ++l) diffs << QStringLiteral("%1 \u2212 A").arg(laneName(static_cast<int>(l)));
+    header << diffs;
     std::vector<QStringList> rows;
     for (const KpiDef& def : kpiTable()) {
         std::vector<const double*> v(n);
@@ -95,7 +97,8 @@ void addKpiComparison(ReportDocument& doc, const std::vector<Scenario>& lanes, c
     std::vector<bool> right(static_cast<std::size_t>(header.size()), true);
     right.front() = false;
     doc.addTable(header, std::move(rows),
-                 n > 1 ? QStringLiteral("KPIs over the metric window; B \u2212 A and C \u2212 A in the KPI's unit and in % of A")
+                 n > 1 ? QStringLiteral("KPIs over the metric window; %1 in the KPI's unit and in % of A")
+                             .arg(diffs.join(QStringLiteral(" and ")))
                        : QStringLiteral("KPIs over the metric window"),
                  right);
     for (std::size_t l = 0; l < n; ++l)

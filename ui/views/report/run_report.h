@@ -19,6 +19,7 @@
 #include <QStringList>
 
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "model/analysis/metrics.h"
@@ -58,7 +59,7 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& l
                               RunReportTimings* timings = nullptr);
 // The charts' time range of options for the window's recorded run: the range chosen, else the
 // metric window, each clipped to what was recorded (the whole record when that leaves nothing).
-std::pair<double, double> reportChartRange(const MainWindow& window, const Scenario& laneA,
+std::pair<double, double> reportChartRange(MainWindow& window, const Scenario& laneA,
                                            const ReportOptions& options);
 // Builds, renders and writes that report atomically; refuses to overwrite the scenario file.
 // Returns an empty string or a one-line error naming the file.
@@ -77,6 +78,6 @@ QString paramDefaultText(const ParamSpec& spec);
 std::vector<const ParamSpec*> changedFromDefaults(const Params& p);
 // "A3", or "A3 (modified)" when the lane's parameters (or lane A's events) differ from the
 // scenario it was loaded from, compared as the report prints them.
-QString reportLaneTitle(const MainWindow& window, const std::vector<Scenario>& lanes, int lane);
+QString reportLaneTitle(MainWindow& window, const std::vector<Scenario>& lanes, int lane);
 
 }  // namespace heavelab::ui
