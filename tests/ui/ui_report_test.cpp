@@ -303,12 +303,22 @@ void UiReportTest::reportReadsAsOneForAClient() {
     QVERIFY(text.indexOf(QStringLiteral("Rig survey, December.")) > notes);
     QVERIFY(text.indexOf(QStringLiteral("The second lane has the impedance sub.")) > notes);
 
-    // a chosen chart range is the range shown
-    options.chartFrom = 20;
-    options.chartTo = 60;
+    // a chosen chart range is the range shown, its time ticks spaced for it (the live view shows
+    // 60 s): at most 11 labels, at equal round steps, under the last chart
+    options.chartFrom = 0;
+    options.chartTo = 130;
     QCOMPARE(writeRunReport(*w, pdf, nullptr, options), QString());
-    QVERIFY(runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")})
-                .contains(QStringLiteral("The live charts, 20.00 \u2013 60.00 s")));
+    const QString whole = runTool(tool("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(whole.contains(QStringLiteral("The live charts, 0 \u2013 130.0 s")));
+    const QStringList lines = whole.split(QLatin1Char('\n'));
+    const qsizetype axis = lines.indexOf(QRegularExpression(QStringLiteral("^\\s*Simulated time t \\[s\\]\\s*$")));
+    QVERIFY(axis > 0);
+    const QStringList ticks = lines[axis - 1].trimmed().split(QRegularExpression(QStringLiteral("\\s+")));
+    QVERIFY2(ticks.size() >= 3 && ticks.size() <= 11, qPrintable(lines[axis - 1]));
+    const double step = ticks[1].toDouble() - ticks[0].toDouble();
+    for (qsizetype i = 1; i < ticks.size(); ++i)
+        QVERIFY2(ticks[i].toDouble() - ticks[i - 1].toDouble() == step, qPrintable(lines[axis - 1]));
+    QVERIFY2(step >= 13.0, qPrintable(lines[axis - 1]));
 }
 
 void UiReportTest::documentLayoutBreaksPagesAndRepeatsHeaders() {

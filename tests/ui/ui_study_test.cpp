@@ -122,8 +122,8 @@ void UiStudyTest::sweep2x2EqualsTheCli() {
     QCOMPARE(heat->columns(), 2);
     for (std::size_t i = 0; i < 4; ++i) QCOMPARE(heat->value(static_cast<int>(i / 2), static_cast<int>(i % 2)), v->kpiOf(i));
     // the hover: the case's values and the KPI by name, unit and 4 significant digits
-    QCOMPARE(caseValuesText(v->sweep(), 3), QStringLiteral("k6 = 3.6e+06 N/m, k_bs = 3e+04 N/m"));
-    QCOMPARE(v->caseText(3), QStringLiteral("case 3: k6 = 3.6e+06 N/m, k_bs = 3e+04 N/m: Bit load peak-to-peak = %1 kN")
+    QCOMPARE(caseValuesText(v->sweep(), 3), QStringLiteral("k6 = 3.6e+06 N/m, k_bs = 30000 N/m"));
+    QCOMPARE(v->caseText(3), QStringLiteral("case 3: k6 = 3.6e+06 N/m, k_bs = 30000 N/m: Bit load peak-to-peak = %1 kN")
                                  .arg(significantText(v->kpiOf(3), 4)));
     // the report lists the sweep: its four cases at display precision
     const QString report = buildRunReport(*w, reportLanes(*w), {LaneKpis{{}, QStringLiteral("not run here")}}).plainText();
@@ -133,7 +133,7 @@ void UiStudyTest::sweep2x2EqualsTheCli() {
     for (std::size_t i = 0; i < 4; ++i) {
         const auto c = v->sweep().coordinates(i);
         const QString row = QStringLiteral("%1\t%2\t%3\t%4").arg(i).arg(c[0] == 0 ? QStringLiteral("1.2e+06") : QStringLiteral("3.6e+06"),
-                                                                c[1] == 0 ? QStringLiteral("1e+04") : QStringLiteral("3e+04"),
+                                                                c[1] == 0 ? QStringLiteral("10000") : QStringLiteral("30000"),
                                                                 significantText(v->kpiOf(i), 4));
         QVERIFY2(section.contains(row), qPrintable(row));
     }

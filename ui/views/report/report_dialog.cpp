@@ -39,6 +39,7 @@ ReportOptionsDialog::ReportOptionsDialog(QWidget* parent, double recordedEnd, st
         to_->setValue(end);
     });
     span->addWidget(whole);
+    span->addStretch(1);
     form->addRow(tr("Charts from"), span);
     auto* hint = new QLabel(tr("Default: the metric window, the time the KPIs cover (recorded: 0 \u2013 %1 s).")
                                 .arg(end, 0, 'f', 1),

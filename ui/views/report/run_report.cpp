@@ -190,6 +190,9 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
                 const double v0 = plot->viewStart(), v1 = plot->viewEnd();
                 plot->setView(t0, std::max(t1, t0 + PlotPanel::kMinViewSpan));
                 plot->refreshNow();
+                // Qt Charts lays out a new tick interval on its next layout pass, the range at
+                // once: without the pass the chosen range is drawn with the live view's ticks
+                settle();
                 plot->renderCharts(p, fitted(target, QSizeF(plot->chartsSize())));
                 if (follow) plot->setFollowLive(true);
                 else plot->setView(v0, v1);

@@ -43,7 +43,17 @@ QStringList axisValueTexts(const study::SweepAxis& axis) {
     }
     for (int digits = 4; digits <= 6; ++digits) {
         texts.clear();
-        for (double x : v) texts << QString::number(x, 'g', digits);
+        for (double x : v) {
+            // an input value, not a measurement: no trailing zeros ("0.5", "1e+06", "77250")
+            QString t = significantText(x, digits);
+            const qsizetype e = t.indexOf(QLatin1Char('e'));
+            QString mantissa = e < 0 ? t : t.left(e);
+            if (mantissa.contains(QLatin1Char('.'))) {
+                while (mantissa.endsWith(QLatin1Char('0'))) mantissa.chop(1);
+                if (mantissa.endsWith(QLatin1Char('.'))) mantissa.chop(1);
+            }
+            texts << mantissa + (e < 0 ? QString() : t.mid(e));
+        }
         if (static_cast<qsizetype>(QSet<QString>(texts.begin(), texts.end()).size()) == texts.size()) break;
     }
     return texts;
@@ -72,8 +82,7 @@ void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi
                        axisValueTexts(sweep.axes[0]));
         stack_->setCurrentWidget(heat_);
     } else if (!sweep.axes.empty()) {
-        line_->setSeries({{kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
-                         {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
+        nameSeries(kpi);
         const auto& vals = sweep.axes[0].values;
         const double a = std::stod(vals.front()), b = std::stod(vals.back());
         double lo = std::min(a, b), hi = std::max(a, b);
@@ -98,6 +107,7 @@ void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis,
         return;
     }
     if (sweep.axes.empty()) return;
+    if (kpi != seriesKpi_) nameSeries(kpi);
     QList<QPointF> pts;
     double lo = 1e300, hi = -1e300;
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -117,6 +127,13 @@ void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis,
         hi += pad;
     }
     line_->setYAxis(0, niceRange(lo, hi), title);
+}
+
+void SweepPlot::nameSeries(const QString& kpi) {
+    const KpiDef* def = findKpi(kpi.toStdString());
+    line_->setSeries({{def != nullptr ? QString::fromUtf8(def->label) : kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
+                     {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
+    seriesKpi_ = kpi;
 }
 
 std::optional<std::size_t> SweepPlot::caseNear(const study::Sweep& sweep, bool logX, double x) const {

@@ -41,14 +41,17 @@ public:
     QString exportPicture(const QString& path, bool svg);
 
 private:
+    void nameSeries(const QString& kpi);  // the line's legend: the KPI's name
+
+    QString seriesKpi_;  // the KPI the line series is named after
     QStackedWidget* stack_;
     ChartWidget* line_;
     HeatMap* heat_;
 };
 
 // The values of a swept axis as the plot, its hover and the report show them: numbers at 4
-// significant digits without trailing zeros ("5792", "1.2e+06"; up to 6 where 4 would make two
-// values look equal), choice and flag values as typed.
+// significant digits without trailing zeros ("5792", "77250", "1.2e+06" from a million on; up to
+// 6 digits where 4 would make two values look equal), choice and flag values as typed.
 QStringList axisValueTexts(const study::SweepAxis& axis);
 // Case `index` for people: "k6 = 5792 N/m, k_bs = 1e+04 N/m".
 QString caseValuesText(const study::Sweep& sweep, std::size_t index);
