@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QTableWidget>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -80,6 +81,7 @@ class UiStudyTest : public QObject {
     Q_OBJECT
 private slots:
     void sweep2x2EqualsTheCli();
+    void wideLinearSweepDrawsAtOnceWithRoundTicks();
     void cancelStopsAndShowsThePart();
     void operabilityTablesEqualTheCli();
 };
@@ -144,6 +146,29 @@ void UiStudyTest::sweep2x2EqualsTheCli() {
     QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2 && w->controller().params(1) == want; }));
     QCOMPARE(w->controller().params(1)[P::k6], 3.6e6);
     QCOMPARE(w->controller().params(1)[P::k_bs], 3e4);
+}
+
+void UiStudyTest::wideLinearSweepDrawsAtOnceWithRoundTicks() {
+    // k6 = 1e5 ... 1e7 on a linear axis after the chart's first range 0 ... 1: the new range must
+    // not meet the old 0.1 step (ten million tick items, a frozen window)
+    QWidget owner;
+    owner.resize(900, 500);
+    SweepPlot plot(&owner);
+    plot.widget()->resize(900, 500);
+    owner.show();
+    study::Sweep sweep;
+    sweep.axes.push_back(study::rangeAxis(paramSpec(P::k6), 1e5, 1e7, 5, false));
+    QElapsedTimer clock;
+    clock.start();
+    plot.rebuild(sweep, false, QStringLiteral("off_bottom_frac"));
+    plot.show(sweep, {0.0, 0.01, 0.02, 0.03, 0.25}, QStringLiteral("off_bottom_frac"));
+    QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+    ChartWidget* c = plot.line();
+    // the KPI in its display unit (%), named as in the KPI dock
+    QCOMPARE(c->axisTitle(0), QStringLiteral("Time off bottom [%]"));
+    QCOMPARE(c->linePoints(0).back().y(), 25.0);
+    // the end cases inside the frame
+    QVERIFY(c->xOfTime(1e5) - c->plotArea().left() >= 3.0 && c->plotArea().right() - c->xOfTime(1e7) >= 3.0);
 }
 
 void UiStudyTest::cancelStopsAndShowsThePart() {

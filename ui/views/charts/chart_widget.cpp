@@ -88,17 +88,28 @@ struct ChartWidget::Impl {
         if (!exerciseLines) exerciseLines = std::make_unique<charts::VerticalMarkers>(chart, QColor(200, 30, 30), Qt::SolidLine, 92);
         exerciseLines->place(exercise, xOf, area.adjusted(0, 10, 0, 0), t0, t1, true, 2);
     }
-    // the time axis's step for its length now: labels never closer than kLabelGap widths
-    void updateTimeTicks() {
-        if (logX) return;
+    // the time axis's step for [t0, t1] at its length now: labels never closer than kLabelGap widths
+    double timeStep() const {
         const QFontMetricsF fm(x->labelsFont());
-        const NiceRange nr = charts::ticksForAxis(t0, t1, wantedArea().width(), [&fm](double v, int decimals) {
-            return fm.horizontalAdvance(QString::number(v, 'f', decimals));
-        });
-        if (nr.step == lastStep) return;
-        x->setTickInterval(nr.step);
-        x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsForStep(nr.step)));
-        lastStep = nr.step;
+        return charts::ticksForAxis(t0, t1, wantedArea().width(), [&fm](double v, int decimals) {
+                   return fm.horizontalAdvance(QString::number(v, 'f', decimals));
+               }).step;
+    }
+    void setTimeStep(double step) {
+        if (step == lastStep) return;
+        x->setTickInterval(step);
+        x->setLabelFormat(QStringLiteral("%.%1f").arg(decimalsForStep(step)));
+        lastStep = step;
+    }
+    void updateTimeTicks() {
+        if (!logX) setTimeStep(timeStep());
+    }
+    // Qt Charts makes a tick item per interval at once: a wide range never meets a fine step
+    void setLinearRange() {
+        const double step = timeStep();
+        if (step > lastStep) setTimeStep(step);
+        x->setRange(t0, t1);
+        setTimeStep(step);
     }
     void relayout() {
         const QRectF want = wantedArea();
@@ -255,8 +266,7 @@ void ChartWidget::setTimeRange(double t0, double t1) {
         d_->placeOverlays();
         return;
     }
-    d_->x->setRange(t0, t1);
-    d_->updateTimeTicks();
+    d_->setLinearRange();
     d_->placeOverlays();
 }
 
