@@ -4,17 +4,21 @@
 #include <QImage>
 #include <QObject>
 #include <QPainter>
+#include <QSet>
 #include <QStackedWidget>
 #include <QSvgGenerator>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "ui/session/messages.h"
 #include "ui/views/axis_scaler.h"
 #include "ui/views/chart_export.h"
+#include "ui/views/charts/axis_ticks.h"
 #include "ui/views/charts/chart_widget.h"
+#include "ui/views/kpi_catalog.h"
 #include "ui/views/study/heat_map.h"
 #include "ui/views/unit_system.h"
 
@@ -25,14 +29,47 @@ QString axisTitle(const study::SweepAxis& a) { return QStringLiteral("%1 [%2]").
 
 }  // namespace
 
-QString metricUnit(const QString& metric) {
-    const std::string name = metric.toStdString();
-    if (metricUnit(std::string_view(name))) return shownMetric(name, 0).unit;
-    if (metric.section(QLatin1Char('_'), -1) == QLatin1String("frac")) return QStringLiteral("-");
-    return {};
+QStringList axisValueTexts(const study::SweepAxis& axis) {
+    QStringList texts;
+    const bool numeric = axis.spec->kind != ParamKind::kChoice && axis.spec->kind != ParamKind::kBool;
+    std::vector<double> v;
+    for (const std::string& t : axis.values) {
+        char* end = nullptr;
+        const double x = std::strtod(t.c_str(), &end);
+        if (!numeric || end == t.c_str() || *end != '\0') {
+            for (const std::string& u : axis.values) texts << qstr(u);
+            return texts;
+        }
+        v.push_back(x);
+    }
+    for (int digits = 4; digits <= 6; ++digits) {
+        texts.clear();
+        for (double x : v) {
+            // an input value, not a measurement: no trailing zeros ("0.5", "1e+06", "77250")
+            QString t = significantText(x, digits);
+            const qsizetype e = t.indexOf(QLatin1Char('e'));
+            QString mantissa = e < 0 ? t : t.left(e);
+            if (mantissa.contains(QLatin1Char('.'))) {
+                while (mantissa.endsWith(QLatin1Char('0'))) mantissa.chop(1);
+                if (mantissa.endsWith(QLatin1Char('.'))) mantissa.chop(1);
+            }
+            texts << mantissa + (e < 0 ? QString() : t.mid(e));
+        }
+        if (static_cast<qsizetype>(QSet<QString>(texts.begin(), texts.end()).size()) == texts.size()) break;
+    }
+    return texts;
 }
 
-double shownKpi(const QString& metric, double value) { return shownMetric(metric.toStdString(), value).value; }
+QString caseValuesText(const study::Sweep& sweep, std::size_t index) {
+    const std::vector<std::size_t> c = sweep.coordinates(index);
+    QStringList parts;
+    for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+        const study::SweepAxis& a = sweep.axes[k];
+        const QString unit = a.spec->unit.empty() || a.spec->unit == "-" ? QString() : QLatin1Char(' ') + qstr(a.spec->unit);
+        parts << QStringLiteral("%1 = %2%3").arg(qstr(a.spec->key), axisValueTexts(a).value(static_cast<qsizetype>(c[k])), unit);
+    }
+    return parts.join(QStringLiteral(", "));
+}
 
 SweepPlot::SweepPlot(QWidget* owner)
     : stack_(new QStackedWidget(owner)), line_(new ChartWidget(owner)), heat_(new HeatMap(owner)) {
@@ -42,39 +79,36 @@ SweepPlot::SweepPlot(QWidget* owner)
 
 void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi) {
     if (sweep.axes.size() == 2) {
-        QStringList x, y;
-        for (const auto& v : sweep.axes[1].values) x << qstr(v);
-        for (const auto& v : sweep.axes[0].values) y << qstr(v);
-        heat_->setAxes(axisTitle(sweep.axes[1]), x, axisTitle(sweep.axes[0]), y);
+        heat_->setAxes(axisTitle(sweep.axes[1]), axisValueTexts(sweep.axes[1]), axisTitle(sweep.axes[0]),
+                       axisValueTexts(sweep.axes[0]));
         stack_->setCurrentWidget(heat_);
     } else if (!sweep.axes.empty()) {
-        line_->setSeries({{kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
-                         {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
+        nameSeries(kpi);
         const auto& vals = sweep.axes[0].values;
         const double a = std::stod(vals.front()), b = std::stod(vals.back());
-        const double lo = std::min(a, b), hi = std::max(a, b);
-        line_->setTimeAxisLog(logX && lo > 0.0);
-        line_->setTimeRange(lo, hi > lo ? hi : (logX && lo > 0.0 ? 10.0 * lo : lo + 1));
+        double lo = std::min(a, b), hi = std::max(a, b);
+        const bool log = logX && lo > 0.0;
+        // the first and last cases' dots inside the frame
+        charts::padRange(lo, hi, log);
+        line_->setTimeAxisLog(log);
+        line_->setTimeRange(lo, hi);
         line_->setTimeAxisLabels(true, axisTitle(sweep.axes[0]));
         stack_->setCurrentWidget(line_);
     }
 }
 
 void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis, const QString& kpi) {
-    const QString unit = metricUnit(kpi);
-    // a converted KPI drops the unit of its name: "bit_pp [klbf]", not "bit_pp_kN [klbf]"
-    const QString suffix = QLatin1Char('_') + kpi.section(QLatin1Char('_'), -1);
-    const bool renamed = kpi.endsWith(suffix) && suffix.mid(1) != unit && unit != QLatin1String("-");
-    const QString name = renamed ? kpi.chopped(suffix.size()) : kpi;
-    const QString title = unit.isEmpty() ? kpi : QStringLiteral("%1 [%2]").arg(name, unit);
+    const std::string metric = kpi.toStdString();
+    const QString title = kpiTitle(metric);
     std::vector<double> shown(kpis.size());
-    std::transform(kpis.begin(), kpis.end(), shown.begin(), [&kpi](double v) { return shownKpi(kpi, v); });
+    std::transform(kpis.begin(), kpis.end(), shown.begin(), [&](double k) { return kpiShown(metric, k); });
     if (sweep.axes.size() == 2) {
         heat_->setValueTitle(title);
         heat_->setValues(shown);
         return;
     }
     if (sweep.axes.empty()) return;
+    if (kpi != seriesKpi_) nameSeries(kpi);
     QList<QPointF> pts;
     double lo = 1e300, hi = -1e300;
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -94,6 +128,13 @@ void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis,
         hi += pad;
     }
     line_->setYAxis(0, niceRange(lo, hi), title);
+}
+
+void SweepPlot::nameSeries(const QString& kpi) {
+    const KpiDef* def = findKpi(kpi.toStdString());
+    line_->setSeries({{def != nullptr ? QString::fromUtf8(def->label) : kpi, QColor(31, 119, 180), 0, Qt::SolidLine}},
+                     {{QObject::tr("cases"), QColor(31, 119, 180), ChartWidget::Shape::kCircle, 6, 0}});
+    seriesKpi_ = kpi;
 }
 
 std::optional<std::size_t> SweepPlot::caseNear(const study::Sweep& sweep, bool logX, double x) const {
