@@ -10,6 +10,7 @@ add_library(heavelab_cli_core STATIC
   cli/markdown_table.cpp
   cli/merge_command.cpp
   cli/operability_command.cpp
+  cli/operability_output.cpp
   cli/progress.cpp
   cli/run_command.cpp
   cli/sweep_command.cpp

@@ -40,7 +40,9 @@ add_library(heavelab_model STATIC
   study/case_run.cpp
   study/runner.cpp
   study/sweep.cpp
+  study/scatter_diagram.cpp
   study/operability.cpp
+  study/operable_fraction.cpp
   study/study_file.cpp
 )
 target_include_directories(heavelab_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

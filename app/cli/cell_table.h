@@ -1,5 +1,6 @@
 // The per-cell table of an operability study as `heavelab-cli operability` and `merge` print
-// it: Hs, Tp, seeds, KPI mean and worst (%.4g), PASS/FAIL, then a count line.
+// it: Hs, Tp (and Tz, p for a scatter diagram), seeds, KPI mean, worst and spread over the seeds
+// (%.4g), PASS/FAIL with the passing seeds when they disagree, then a count line.
 #pragma once
 
 #include <ostream>
@@ -9,7 +10,8 @@
 
 namespace heavelab::cli {
 
+// scatter: the study when it comes from a scatter diagram (adds its Tz and p columns).
 void printCellSummary(std::ostream& out, const std::vector<study::CellSummary>& cells,
-                      const study::Criterion& c);
+                      const study::Criterion& c, const study::OperabilityStudy* scatter = nullptr);
 
 }  // namespace heavelab::cli

@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 
 #if defined(_WIN32)
@@ -68,6 +69,20 @@ Scenario loadSource(const ScenarioOptions& opts) {
 }
 
 }  // namespace
+
+Scenario loadLaneScenario(const std::string& text) {
+    try {
+        if (std::filesystem::is_regular_file(text)) return loadScenarioFile(text);
+    } catch (const std::exception& e) {
+        throw CliError(ExitCode::kBadInput, "--with '" + text + "': " + e.what());
+    }
+    for (const auto& p : presets())
+        if (p.id == text) return p;
+    std::string ids;
+    for (const auto& p : presets()) ids += (ids.empty() ? "" : ", ") + p.id;
+    throw CliError(ExitCode::kBadInput, "--with '" + text + "': neither a preset id (" + ids +
+                                            ") nor an existing scenario file");
+}
 
 Scenario resolveScenario(const ScenarioOptions& opts) {
     Scenario sc = loadSource(opts);

@@ -63,6 +63,10 @@ void addScenarioOptions(CLI::App& app, ScenarioOptions& opts, bool withTEnd);
 // Throws CliError(kBadInput) naming the offending option.
 Scenario resolveScenario(const ScenarioOptions& opts);
 
+// A lane given as --with TEXT: an existing scenario file, else a preset id; throws
+// CliError(kBadInput) "--with 'TEXT': ..." naming the presets.
+Scenario loadLaneScenario(const std::string& text);
+
 // Splits "key=value" at the first '='; throws CliError(kBadInput) if malformed.
 std::pair<std::string, std::string> splitKeyValue(const std::string& text, const char* option);
 

@@ -36,20 +36,6 @@ struct Lane {
     bool solverFailure = false;
 };
 
-Scenario loadLane(const std::string& text) {
-    try {
-        if (std::filesystem::is_regular_file(text)) return loadScenarioFile(text);
-    } catch (const std::exception& e) {
-        throw CliError(ExitCode::kBadInput, "--with '" + text + "': " + e.what());
-    }
-    for (const auto& p : presets())
-        if (p.id == text) return p;
-    std::string ids;
-    for (const auto& p : presets()) ids += (ids.empty() ? "" : ", ") + p.id;
-    throw CliError(ExitCode::kBadInput, "--with '" + text + "': neither a preset id (" + ids +
-                                            ") nor an existing scenario file");
-}
-
 std::string seaText(const Params& p) {
     if (p.heaveType() == HeaveType::kJonswap)
         return "JONSWAP Hs " + formatNumber(p[P::Hs]) + " m, Tp " + formatNumber(p[P::Tp]) +
@@ -93,7 +79,7 @@ void execute(const CompareOptions& o) {
     const Params a = lanes.front().scenario.params;
     for (std::size_t i = 0; i < o.with.size(); ++i) {
         if (i >= 25) throw CliError(ExitCode::kBadInput, "--with: at most 25 lanes besides A");
-        Lane lane{std::string(1, static_cast<char>('B' + i)), loadLane(o.with[i]), {}, {}, false};
+        Lane lane{std::string(1, static_cast<char>('B' + i)), loadLaneScenario(o.with[i]), {}, {}, false};
         Params& p = lane.scenario.params;
         std::string differing;
         for (const auto& s : paramTable())

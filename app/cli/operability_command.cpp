@@ -1,12 +1,18 @@
 #include "operability_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numbers>
+#include <optional>
 
-#include "cell_table.h"
+#include "model/run/lanes.h"
 #include "model/study/operability.h"
+#include "model/study/operable_fraction.h"
+#include "model/study/scatter_diagram.h"
 #include "model/study/study_file.h"
+#include "operability_output.h"
 
 namespace heavelab::cli {
 namespace {
@@ -21,6 +27,11 @@ struct OperabilityOptions {
     std::string shard = "1/1";
     std::string outFile;
     bool quiet = false;
+    std::string scatterFile;
+    std::vector<std::string> with;
+    double duration = 0;
+    double minProbability = 0;
+    bool json = false;
 };
 
 // Progress of the study on stderr: a redrawn count on a terminal, else a line per quarter.
@@ -49,12 +60,65 @@ class StudyProgress {
     bool quiet_, terminal_;
 };
 
+// One lane's per-case CSV: the path itself for one lane, else "-A", "-B" before the extension.
+std::string lanePath(const std::string& path, const std::string& letter, std::size_t lanes) {
+    if (path.empty() || lanes == 1) return path;
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    const bool ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+    return ext ? path.substr(0, dot) + "-" + letter + path.substr(dot) : path + "-" + letter;
+}
+
+// A sea of n_comp equally spaced frequencies repeats after 2 pi / d_omega: a longer sea state
+// only repeats what the first period held.
+void noteRepeatingSea(const Params& p) {
+    const double period =
+        2.0 * std::numbers::pi * p[P::n_comp] / (p[P::w_max] - p[P::w_min]);
+    const double length = p[P::t_end] - p[P::t_win0];
+    if (length <= period) return;
+    std::cerr << "heavelab-cli: note: the JONSWAP sea (n_comp " << formatNumber(p[P::n_comp])
+              << " on [" << formatNumber(p[P::w_min]) << ", " << formatNumber(p[P::w_max])
+              << "] rad/s) repeats every " << formatNumber(std::round(period)) << " s, shorter than the "
+              << formatNumber(length) << " s sea state; --set n_comp="
+              << formatNumber(std::ceil(length * (p[P::w_max] - p[P::w_min]) / (2 * std::numbers::pi)))
+              << " gives a sea that does not repeat\n";
+}
+
 void execute(const OperabilityOptions& o) {
-    Scenario sc = resolveScenario(o.source);
-    study::OperabilityStudy st;
+    std::vector<OperabilityLane> lanes;
+    lanes.push_back({"A", resolveScenario(o.source), {}, {}, {}});
+    const Params a = lanes.front().scenario.params;
+    for (std::size_t i = 0; i < o.with.size(); ++i) {
+        if (i >= 25) throw CliError(ExitCode::kBadInput, "--with: at most 25 lanes besides A");
+        Scenario sc = loadLaneScenario(o.with[i]);
+        sc.params = onTheSeaOf(sc.params, a);  // lane A's sea, run length and metric window
+        lanes.push_back({std::string(1, static_cast<char>('B' + i)), std::move(sc), {}, {}, {}});
+    }
+    std::optional<study::ScatterDiagram> scatter;
     study::Shard shard;
     try {
-        st = study::makeOperabilityStudy(sc.params, sc.events, {o.hs, o.tp, o.seeds, o.criterion});
+        if (!o.scatterFile.empty()) {
+            if (!o.hs.empty() || !o.tp.empty())
+                throw std::invalid_argument("--scatter takes the Hs and Tp of its diagram; "
+                                            "give either --scatter or --hs and --tp");
+            scatter = study::loadScatterDiagram(o.scatterFile);
+        } else if (o.hs.empty() || o.tp.empty()) {
+            throw std::invalid_argument("--hs and --tp are required (or --scatter FILE)");
+        } else if (o.minProbability != 0) {
+            throw std::invalid_argument("--min-probability needs --scatter");
+        }
+        study::OperabilityRequest rq{o.hs, o.tp, o.seeds, o.criterion};
+        rq.scatter = scatter ? &*scatter : nullptr;
+        rq.minProbability = o.minProbability;
+        rq.duration = o.duration;
+        for (auto& l : lanes) {
+            try {
+                l.study = study::makeOperabilityStudy(l.scenario.params, l.scenario.events, rq);
+            } catch (const std::invalid_argument& e) {
+                if (l.letter == "A") throw;
+                throw std::invalid_argument("--with '" + o.with[static_cast<std::size_t>(l.letter[0] - 'B')] + "': " + e.what());
+            }
+        }
         if (o.jobs < 0 || o.jobs > 1024)
             throw std::invalid_argument("-j " + std::to_string(o.jobs) +
                                         ": must be in [0, 1024] (0 = all cores)");
@@ -62,42 +126,48 @@ void execute(const OperabilityOptions& o) {
     } catch (const std::invalid_argument& e) {
         throw CliError(ExitCode::kBadInput, e.what());
     }
-    const std::size_t total = st.caseCount();
+    if (o.duration > 0) noteRepeatingSea(lanes.front().study.base);
+    const std::size_t total = lanes.front().study.caseCount();
     const study::CaseRange block = study::shardRange(total, shard);
-    // the output is opened before the runs, so an unwritable path fails at once
-    std::unique_ptr<OutputFile> out = openOutput(o.outFile);
+    // the outputs are opened before the runs, so an unwritable path fails at once
+    std::vector<std::unique_ptr<OutputFile>> outs;
+    for (const auto& l : lanes) outs.push_back(openOutput(lanePath(o.outFile, l.letter, lanes.size())));
 
-    StudyProgress progress(block.size(), o.quiet);
-    study::RunControl control;
-    control.jobs = static_cast<unsigned>(o.jobs);
-    control.progress = [&](const study::Progress& p) { progress.caseDone(p.done); };
-    const auto results = study::runOperability(st, control, block);
-
+    StudyProgress progress(block.size() * lanes.size(), o.quiet);
     bool anySolverFailure = false, anyFailure = false;
-    if (out) out->stream() << study::operabilityCsvHeader(st, shard, block);
-    for (const auto& r : results) {
-        if (out) out->stream() << study::operabilityCsvRow(st, r);
-        if (!r.result.ok()) {
-            anyFailure = true;
-            anySolverFailure = anySolverFailure || r.result.solverFailure;
-            std::cerr << "heavelab-cli: case " << r.c.index << " (Hs " << formatNumber(r.c.hs)
-                      << " m, Tp " << formatNumber(r.c.tp) << " s, seed " << r.c.seed
-                      << "): " << r.result.error << '\n';
+    for (std::size_t li = 0; li < lanes.size(); ++li) {
+        auto& l = lanes[li];
+        study::RunControl control;
+        control.jobs = static_cast<unsigned>(o.jobs);
+        const std::size_t before = li * block.size();
+        control.progress = [&](const study::Progress& p) { progress.caseDone(before + p.done); };
+        const auto results = study::runOperability(l.study, control, block);
+        auto& out = outs[li];
+        if (out) out->stream() << study::operabilityCsvHeader(l.study, shard, block);
+        for (const auto& r : results) {
+            if (out) out->stream() << study::operabilityCsvRow(l.study, r);
+            if (!r.result.ok()) {
+                anyFailure = true;
+                anySolverFailure = anySolverFailure || r.result.solverFailure;
+                std::cerr << "heavelab-cli: lane " << l.letter << ", case " << r.c.index << " (Hs "
+                          << formatNumber(r.c.hs) << " m, Tp " << formatNumber(r.c.tp)
+                          << " s, seed " << r.c.seed << "): " << r.result.error << '\n';
+            }
         }
+        if (out) commitOutput(*out);
+        l.cells = study::summariseCells(study::caseKpis(results, l.study.criterion), l.study.criterion);
+        l.fraction = study::operableFraction(l.study, l.cells);
     }
-    if (out) commitOutput(*out);
 
-    std::cout << "Operability of " << sc.id << " (JONSWAP, gamma "
-              << formatNumber(st.base[P::gamma]) << ", seeds " << st.baseSeed() << ".."
-              << st.baseSeed() + static_cast<std::uint64_t>(st.seeds - 1) << ", t_end "
-              << formatNumber(st.base[P::t_end]) << " s), study " << st.id();
+    std::string shardNote;
     if (shard.count > 1)
-        std::cout << ", shard " << shard.index << "/" << shard.count << " (cases [" << block.begin
-                  << ", " << block.end << ") of " << total << ")";
-    std::cout << ":\n";
-    printCellSummary(std::cout,
-                     study::summariseCells(study::caseKpis(results, st.criterion), st.criterion),
-                     st.criterion);
+        shardNote = ", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                    " (cases [" + std::to_string(block.begin) + ", " + std::to_string(block.end) +
+                    ") of " + std::to_string(total) + ")";
+    if (o.json)
+        printOperabilityJson(std::cout, lanes, scatter ? &*scatter : nullptr);
+    else
+        printOperabilityText(std::cout, lanes, scatter ? &*scatter : nullptr, shardNote);
     std::cout << std::flush;
     if (!std::cout) throw CliError(ExitCode::kIo, "cannot write the summary to stdout");
     if (anyFailure)
@@ -114,12 +184,27 @@ Command addOperabilityCommand(CLI::App& app) {
         "JONSWAP runs for every (Hs, Tp, seed): per-case CSV and per-cell KPI mean, worst and "
         "pass/fail");
     addScenarioOptions(*sub, opts->source, true);
-    sub->add_option("--hs", opts->hs, "Significant heave values, m: a:b:n or v1,v2,...")
-        ->required()
+    sub->add_option("--hs", opts->hs,
+                    "Significant heave values, m: a:b:n or v1,v2,... (required without --scatter)")
         ->type_name("A:B:N");
-    sub->add_option("--tp", opts->tp, "Peak periods, s: a:b:n or v1,v2,...")
-        ->required()
+    sub->add_option("--tp", opts->tp, "Peak periods, s: a:b:n or v1,v2,... (required without --scatter)")
         ->type_name("A:B:N");
+    sub->add_option("--scatter", opts->scatterFile,
+                    "Scatter diagram CSV (Hs rows, Tp or Tz columns, occurrences): its cells with "
+                    "p > 0 run, and each lane's operable fraction sum p x pass is printed")
+        ->type_name("FILE");
+    sub->add_option("--with", opts->with,
+                    "Another lane (preset id or scenario file) on lane A's sea, run length and "
+                    "metric window; repeatable")
+        ->type_name("ID|FILE");
+    sub->add_option("--duration", opts->duration,
+                    "Length of each sea state, s: t_end = t_win0 + S (default: the scenario's "
+                    "metric window; 10800 for 3-hour sea states)")
+        ->type_name("S");
+    sub->add_option("--min-probability", opts->minProbability,
+                    "Cells with p below P are not run; the fraction is then a bound [lo, hi] "
+                    "(default 0: every cell with p > 0 runs)")
+        ->type_name("P");
     sub->add_option("--seeds", opts->seeds,
                     "Seeds per cell: s_j = the scenario's seed + j, j = 0..N-1 (default 1)")
         ->type_name("N");
@@ -132,14 +217,21 @@ Command addOperabilityCommand(CLI::App& app) {
     sub->add_option("--shard", opts->shard,
                     "Run only block i of N contiguous blocks of the case list (default 1/1)")
         ->type_name("I/N");
-    sub->add_option("--out", opts->outFile, "Per-case CSV (study header, one row per case)")
+    sub->add_option("--out", opts->outFile,
+                    "Per-case CSV (study header, one row per case); with --with one file per "
+                    "lane, -A, -B before the extension")
         ->type_name("FILE");
     sub->add_flag("-q,--quiet", opts->quiet, "No progress on stderr");
+    sub->add_flag("--json", opts->json,
+                  "Standard output is one JSON object: the scatter diagram, criterion and per "
+                  "lane its operable fraction and cells");
     sub->footer(
         "Cases: Hs outer, Tp, seed inner; heave_type is set to jonswap. Seed j = 0 is the "
         "scenario's own sea, so --preset J1 --hs 1.2 --tp 10 reproduces `run --preset J1`.\n"
         "Example: heavelab-cli operability --preset J1 --hs 0.5:2.5:5 --tp 6:14:5 --seeds 3 "
-        "--t-end 120 --out op.csv");
+        "--t-end 120 --out op.csv\n"
+        "Scatter: heavelab-cli operability --preset A3 --with I1 --scatter "
+        "northern-north-sea.csv --seeds 3 --duration 10800");
     return {sub, [opts] { execute(*opts); }};
 }
 

@@ -3,12 +3,16 @@
 //
 // Cases are numbered row-major, Hs outer, Tp middle, seed inner:
 //   case k = (i_hs * n_tp + i_tp) * N + j,   seed s_j = base seed of the scenario + j, j = 0..N-1
+// From a scatter diagram (scatter_diagram.h) the grid is the diagram's and only the cells run
+// (p > 0 and p >= the minimum probability) are numbered, in the same order: case k is seed j of
+// the (k / N)-th cell run.
 // so seed j = 0 is the scenario's own sea: the cell (Hs 1.2 m, Tp 10 s) of a J1 study with
 // j = 0 is exactly `heavelab-cli run --preset J1`.
 // Cell summary over the N seeds of a cell (failed runs excluded from mean and worst):
 //   mean = (1/n_ok) sum KPI_j,  worst = max_j KPI_j for KPI <= value (min_j for KPI >= value),
 //   pass = every run ok and worst passes,  margin = value - worst (<=) or worst - value (>=),
-//   in the KPI's unit: > 0 passes with room, < 0 fails by that much.
+//   in the KPI's unit: > 0 passes with room, < 0 fails by that much,
+//   spread = max_j KPI_j - min_j KPI_j, passing seeds = #{j : run ok and KPI_j passes}.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +26,7 @@
 #include "model/physics/params.h"
 #include "model/study/case_run.h"
 #include "model/study/runner.h"
+#include "model/study/scatter_diagram.h"
 #include "model/study/shard.h"
 
 namespace heavelab::study {
@@ -55,11 +60,20 @@ struct OperabilityStudy {
     std::vector<double> hs, tp;         // m, s
     long seeds = 1;
     Criterion criterion;
+    // From a scatter diagram: p per grid cell (row-major hs x tp), the grid cells run
+    // (ascending), the diagram's period row when it states Tz, and where it came from.
+    std::vector<double> probability;
+    std::vector<std::size_t> runCells;
+    std::vector<double> tz;  // s, empty for a Tp diagram
+    std::string scatterName;
+    double minProbability = 0;
 
-    std::size_t caseCount() const {
-        return hs.size() * tp.size() * static_cast<std::size_t>(seeds);
-    }
-    std::size_t cellCount() const { return hs.size() * tp.size(); }
+    bool fromScatter() const { return !probability.empty(); }
+    std::size_t gridCells() const { return hs.size() * tp.size(); }
+    std::size_t cellCount() const { return fromScatter() ? runCells.size() : gridCells(); }
+    std::size_t caseCount() const { return cellCount() * static_cast<std::size_t>(seeds); }
+    // p of the cell (hs, tp) of the grid (1 / grid cells without a scatter diagram).
+    double cellProbability(double hs, double tp) const;
     std::uint64_t baseSeed() const { return static_cast<std::uint64_t>(base[P::seed]); }
     StudyCase at(std::size_t index) const;
     Params paramsFor(const StudyCase& c) const;
@@ -74,10 +88,16 @@ struct OperabilityRequest {
     std::string tp;  // the same (s)
     long seeds = 1;  // [1, kMaxSeeds], and seed + seeds - 1 within the seed range
     std::string criterion = "bit_pp_kN<=10";
+    // A scatter diagram replaces hs and tp (they must then be empty): its grid, its cells with
+    // p > 0 and p >= minProbability run.
+    const ScatterDiagram* scatter = nullptr;
+    double minProbability = 0;  // [0, 1)
+    double duration = 0;        // s; > 0 sets t_end = t_win0 + duration, 0 keeps t_end
 };
 // Field names used in messages (the CLI's flags by default; a GUI passes its labels).
 struct OperabilityFields {
     std::string hs = "--hs", tp = "--tp", seeds = "--seeds", criterion = "--criterion";
+    std::string minProbability = "--min-probability", duration = "--duration";
 };
 // Builds and checks a study over `base` (heave_type set to jonswap): axes in the ranges of Hs
 // and Tp, seeds, criterion, at most kMaxStudyCases cases, every cell's parameter set valid and
@@ -112,8 +132,10 @@ struct CellSummary {
     double hs = 0, tp = 0;       // m, s
     std::size_t seeds = 0;       // cases of the cell (runs that failed included)
     std::size_t failedRuns = 0;  // cases without a KPI
+    std::size_t passingSeeds = 0;  // runs that worked and pass the criterion
     std::optional<double> mean;  // over the runs that worked; absent if none did
     std::optional<double> worst;
+    std::optional<double> spread;  // max - min over the runs that worked
     bool pass = false;             // no failed run and worst passes
     std::optional<double> margin;  // criterion.margin(worst); absent if no run worked
 };

@@ -22,6 +22,7 @@ add_executable(heavelab_model_tests
   physics/heave_sensor_test.cpp
   run/quiet_events_test.cpp
   study/study_test.cpp
+  study/scatter_test.cpp
   run/snapshot_test.cpp
   training/faults_test.cpp
   training/rig_instruments_test.cpp
@@ -35,6 +36,8 @@ target_link_libraries(heavelab_model_tests PRIVATE heavelab_model GTest::gtest_m
 # only the registry test reads the shipped files (a target-wide define would rebuild every test)
 set_source_files_properties(io/scenario_test.cpp PROPERTIES
   COMPILE_DEFINITIONS HEAVELAB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+set_source_files_properties(study/scatter_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS HEAVELAB_SCATTER_DIR="${PROJECT_SOURCE_DIR}/resources/scatter")
 heavelab_warnings(heavelab_model_tests)
 # NO_PRETTY_VALUES: parameter cases are named by their generator, not by their bytes
 gtest_discover_tests(heavelab_model_tests NO_PRETTY_VALUES PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
