@@ -4,7 +4,7 @@ include(GoogleTest)
 
 add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_test.cpp cli_sweep_shard_test.cpp
                cli_info_test.cpp cli_freq_test.cpp cli_compare_test.cpp
-               cli_operability_test.cpp cli_hostile_test.cpp cli_score_test.cpp)
+               cli_operability_test.cpp cli_scatter_test.cpp cli_hostile_test.cpp cli_score_test.cpp)
 target_link_libraries(heavelab_cli_tests PRIVATE heavelab_cli_core heavelab_model
                       nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(heavelab_cli_tests PRIVATE
