@@ -13,7 +13,9 @@
 #include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QPainter>
 #include <QSpinBox>
+#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -25,6 +27,8 @@
 
 #include "model/analysis/metrics.h"
 #include "model/util/output_file.h"
+#include "model/study/operable_fraction.h"
+#include "model/study/scatter_diagram.h"
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
@@ -44,6 +48,28 @@ QColor mix(const QColor& a, const QColor& b, double f) {
 }
 
 const QColor kGreen(46, 160, 67), kYellow(240, 220, 90), kRed(215, 48, 39), kGrey(215, 215, 215);
+
+// Paints a cell in its own colour also when selected, with a dark frame for the selection, so
+// the pass/fail colour stays readable (on screen and in the PNG export).
+class FrameSelectionDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+    void paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        QStyleOptionViewItem o(option);
+        const bool selected = o.state.testFlag(QStyle::State_Selected);
+        o.state &= ~(QStyle::State_Selected | QStyle::State_HasFocus);
+        QStyledItemDelegate::paint(p, o, index);
+        if (!selected) return;
+        p->save();
+        p->setPen(QPen(QColor(20, 20, 20), 3));
+        p->setBrush(Qt::NoBrush);
+        p->drawRect(QRectF(option.rect).adjusted(1.5, 1.5, -1.5, -1.5));
+        p->restore();
+    }
+};
+
+// Hs and Tp as read: 4 significant digits (a:b:n spacing gives 1.2000000000000002).
+QString g4(double v) { return QString::number(v, 'g', 4); }
 
 }  // namespace
 
@@ -67,11 +93,28 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     criterion_ = new QLineEdit(QStringLiteral("bit_pp_kN<=10"), this);
     tEnd_ = new QLineEdit(this);
     tEnd_->setPlaceholderText(tr("scenario's"));
+    scatter_ = new QLineEdit(this);
+    scatter_->setPlaceholderText(tr("none: the Hs x Tp grid"));
     field(tr("Hs [m]"), hs_, tr("Significant wave heights: a:b:n (n values, linear) or v1,v2,..."));
     field(tr("Tp [s]"), tp_, tr("Peak periods: a:b:n or v1,v2,..."));
     field(tr("Seeds"), seeds_, tr("Random seas per cell: seed j = the scenario's seed + j (j = 0 is its own sea)"));
     field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, KPI one of the run metrics (the KPI list, e.g. bit_pp_kN)"));
     field(tr("t_end [s]"), tEnd_, tr("Run length of every case (empty: the scenario's t_end)"));
+    field(tr("Scatter"), scatter_,
+          tr("A site's scatter diagram (CSV: Hs rows, Tp or Tz columns, occurrences). Its cells with p > 0 run instead "
+             "of the Hs x Tp grid, and each lane shows its operable fraction, the share of the year it can drill"));
+    auto* browse = new QPushButton(tr("\u2026"), this);
+    browse->setToolTip(tr("Choose a scatter diagram file"));
+    browse->setMaximumWidth(32);
+    form->addWidget(browse);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Scatter diagram"), scatter_->text(), tr("CSV table (*.csv)"));
+        if (!p.isEmpty()) setScatterFile(p);
+    });
+    connect(scatter_, &QLineEdit::textChanged, this, [this](const QString& t) {
+        hs_->setEnabled(t.trimmed().isEmpty());
+        tp_->setEnabled(t.trimmed().isEmpty());
+    });
     runButton_ = new QPushButton(tr("Run study"), this);
     cancelButton_ = new QPushButton(tr("Cancel"), this);
     cancelButton_->setEnabled(false);
@@ -94,12 +137,13 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     auto* bottom = new QHBoxLayout;
     auto* legend = new QLabel(this);
     legend->setTextFormat(Qt::RichText);
-    legend->setText(tr("Cells: KPI mean / worst over the seeds. "
+    legend->setText(tr("Cells: PASS or FAIL, then the KPI mean / worst over the seeds; the worst seed decides. "
                        "<span style='background:%1'>&nbsp;passes with room&nbsp;</span> "
                        "<span style='background:%2'>&nbsp;at the limit&nbsp;</span> "
                        "<span style='background:%3;color:white'>&nbsp;fails&nbsp;</span> "
                        "<span style='background:%4'>&nbsp;not run&nbsp;</span> "
-                       "(green at a margin of 50 % of the limit or more). Double-click a cell to load it as a lane.")
+                       "(green at a margin of 50 % of the limit or more). Double-click a cell to put every lane on "
+                       "that sea (its Hs and Tp, the scenario's own seed).")
                         .arg(kGreen.name(), kYellow.name(), kRed.name(), kGrey.name()));
     legend->setWordWrap(true);
     bottom->addWidget(legend, 1);
@@ -172,7 +216,14 @@ bool OperabilityView::start() {
         req.tp = tp_->text().trimmed().toStdString();
         req.seeds = seeds_->value();
         req.criterion = criterion_->text().trimmed().toStdString();
-        const study::OperabilityFields fields{"Hs", "Tp", "Seeds", "Criterion"};
+        const study::OperabilityFields fields{"Hs", "Tp", "Seeds", "Criterion", "Minimum probability", "Duration"};
+        std::optional<study::ScatterDiagram> scatter;
+        if (!scatter_->text().trimmed().isEmpty()) {
+            scatter = study::loadScatterDiagram(scatter_->text().trimmed().toStdString());
+            req.scatter = &*scatter;
+            req.hs.clear();
+            req.tp.clear();
+        }
         for (int l = 0; l < n; ++l) {
             Lane lane;
             lane.scenario = source_.laneScenario ? source_.laneScenario(l) : Scenario{};
@@ -259,15 +310,33 @@ QColor OperabilityView::marginColor(const study::CellSummary& cell, const study:
 }
 
 QString OperabilityView::cellText(const study::CellSummary& cell) {
-    if (!cell.mean || !cell.worst) return cell.failedRuns > 0 ? tr("%1 failed").arg(cell.failedRuns) : QStringLiteral("\u2013");
+    if (!cell.mean || !cell.worst) return cell.failedRuns > 0 ? tr("FAIL: %1 failed").arg(cell.failedRuns) : QStringLiteral("\u2013");
     // %.4g, as the table of heavelab-cli operability
     char mean[32], worst[32];
     std::snprintf(mean, sizeof mean, "%.4g", *cell.mean);
     std::snprintf(worst, sizeof worst, "%.4g", *cell.worst);
-    QString t = QStringLiteral("%1 / %2").arg(QLatin1String(mean), QLatin1String(worst));
+    QString t = QStringLiteral("%1 %2 / %3").arg(cell.pass ? tr("PASS") : tr("FAIL"), QLatin1String(mean), QLatin1String(worst));
     if (cell.failedRuns > 0) t += tr(" (%1 failed)").arg(cell.failedRuns);
     return t;
 }
+
+study::OperableFraction OperabilityView::fraction(int lane) const {
+    return study::operableFraction(study(lane), cells(lane));
+}
+
+QString OperabilityView::fractionText(int lane) const {
+    const study::OperabilityStudy& st = study(lane);
+    if (!st.fromScatter()) return {};
+    const study::OperableFraction f = fraction(lane);
+    const auto pct = [](double v) { return QString::number(100.0 * v, 'f', 1); };
+    const auto days = [](double v) { return QString::number(v * study::kDaysPerYear, 'f', 1); };
+    if (f.exact()) return tr("Operable %1 % of the time: %2 days a year").arg(pct(f.fraction), days(f.fraction));
+    return tr("Operable %1 to %2 % of the time: %3 to %4 days a year (cells not run or not finished: p = %5)")
+        .arg(pct(f.fraction), pct(f.upper()), days(f.fraction), days(f.upper()))
+        .arg(f.notRun + f.undecided, 0, 'f', 3);
+}
+
+void OperabilityView::setScatterFile(const QString& path) { scatter_->setText(path); }
 
 void OperabilityView::rebuildTables() {
     for (QWidget* w : tables_->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) delete w;
@@ -285,12 +354,19 @@ void OperabilityView::rebuildTables() {
         l.title->setTextFormat(Qt::RichText);
         l.title->setWordWrap(true);
         v->addWidget(l.title);
+        l.fraction = new QLabel(box);
+        l.fraction->setWordWrap(true);
+        l.fraction->setVisible(l.study.fromScatter());
+        v->addWidget(l.fraction);
         l.table = new QTableWidget(static_cast<int>(l.study.hs.size()), static_cast<int>(l.study.tp.size()), box);
         l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        l.table->setItemDelegate(new FrameSelectionDelegate(l.table));
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
-        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(h, 0, 'g', 6);
-        for (double t : l.study.tp) cols << tr("Tp %1 s").arg(t, 0, 'g', 6);
+        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(g4(h));
+        for (std::size_t k = 0; k < l.study.tp.size(); ++k)
+            cols << (l.study.tz.empty() ? tr("Tp %1 s").arg(g4(l.study.tp[k]))
+                                        : tr("Tz %1 s").arg(g4(l.study.tz[k])));
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
         l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -300,6 +376,10 @@ void OperabilityView::rebuildTables() {
                 auto* item = new QTableWidgetItem(QStringLiteral("\u2013"));
                 item->setTextAlignment(Qt::AlignCenter);
                 item->setBackground(kGrey);
+                if (l.study.fromScatter()) {
+                    const double p = l.study.probability[static_cast<std::size_t>(r) * l.study.tp.size() + static_cast<std::size_t>(c)];
+                    item->setText(p > 0 ? tr("p %1").arg(g4(p)) : tr("p 0, not run"));
+                }
                 l.table->setItem(r, c, item);
             }
         const int lane = static_cast<int>(i);
@@ -323,15 +403,18 @@ void OperabilityView::updateTable(int lane) {
         item->setBackground(bg);
         item->setForeground(bg.lightnessF() < 0.45 ? Qt::white : Qt::black);
         const QString unit = qstr(l.study.criterion.kpi).section(QLatin1Char('_'), -1);
-        item->setToolTip(tr("Hs %1 m, Tp %2 s: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10")
-                             .arg(qstr(formatValue(cell.hs)), qstr(formatValue(cell.tp)), qstr(l.study.criterion.kpi))
+        const QString p = l.study.fromScatter() ? tr(", p %1").arg(g4(l.study.cellProbability(cell.hs, cell.tp))) : QString();
+        item->setToolTip(tr("Hs %1 m, Tp %2 s%11: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10, spread %12")
+                             .arg(g4(cell.hs), g4(cell.tp), qstr(l.study.criterion.kpi))
                              .arg(cell.seeds)
                              .arg(cell.mean ? QString::number(*cell.mean, 'g', 6) : QStringLiteral("-"),
                                   cell.worst ? QString::number(*cell.worst, 'g', 6) : QStringLiteral("-"),
                                   cell.pass ? tr("pass") : tr("fail"),
                                   cell.margin ? QString::number(*cell.margin, 'g', 4) : QStringLiteral("-"), unit,
-                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString()));
+                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString(), p,
+                                  cell.spread ? QString::number(*cell.spread, 'g', 4) : QStringLiteral("-")));
     }
+    if (l.fraction != nullptr) l.fraction->setText(fractionText(lane));
 }
 
 QString OperabilityView::csvText(int lane) const {
@@ -373,13 +456,10 @@ bool OperabilityView::loadCell(int lane, int row, int col) {
     if (row < 0 || col < 0 || row >= static_cast<int>(l.study.hs.size()) || col >= static_cast<int>(l.study.tp.size()))
         return false;
     // the cell's first case: seed j = 0, the scenario's own seed
-    const std::size_t index = (static_cast<std::size_t>(row) * l.study.tp.size() + static_cast<std::size_t>(col)) *
-                              static_cast<std::size_t>(l.study.seeds);
-    const study::StudyCase c = l.study.at(index);
+    const study::StudyCase c{0, l.study.hs[static_cast<std::size_t>(row)], l.study.tp[static_cast<std::size_t>(col)],
+                             l.study.baseSeed()};
     source_.loadIntoLaneA(l.study.paramsFor(c));
-    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3")
-                  .arg(qstr(formatValue(c.hs)), qstr(formatValue(c.tp)))
-                  .arg(c.seed));
+    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3").arg(g4(c.hs), g4(c.tp)).arg(c.seed));
     return true;
 }
 

@@ -4,7 +4,9 @@
 // the background (StudyJob, max(1, cores - 1) jobs) with progress and Cancel. One classic table
 // per lane, side by side: rows Hs, columns Tp, each cell "mean / worst" of the KPI over the seeds,
 // coloured by the margin to the criterion (green: passes with room, yellow: at the limit, red:
-// fails; grey: not run). Double-clicking a cell puts every lane on that cell's sea (seed j = 0):
+// fails; grey: not run) and headed PASS or FAIL; a selected cell keeps its colour inside a frame.
+// With a scatter diagram the grid is the diagram's, only its cells with p > 0 run, and each lane
+// shows its operable fraction (model/study/operable_fraction.h) above its table. Double-clicking a cell puts every lane on that cell's sea (seed j = 0):
 // lane A takes its study's parameters of that cell, and lanes B, C take lane A's sea as always.
 // Exports: CSV per lane (the rows of `heavelab-cli operability --out`, via the model's writer)
 // and PNG of the tables.
@@ -21,6 +23,7 @@
 
 #include "model/io/scenario.h"
 #include "model/study/operability.h"
+#include "model/study/operable_fraction.h"
 
 class QLabel;
 class QLineEdit;
@@ -49,6 +52,8 @@ public:
     // The form: Hs and Tp as "a:b:n" or "v1,v2,...", seeds, "KPI<=VALUE"; tEnd <= 0 keeps the
     // scenario's t_end (like the CLI's --t-end).
     void setRequest(const QString& hs, const QString& tp, int seeds, const QString& criterion, double tEnd = 0);
+    // A scatter diagram CSV replaces the Hs and Tp fields; "" returns to the grid.
+    void setScatterFile(const QString& path);
     void setJobs(unsigned jobs) { jobs_ = jobs; }
     bool start();  // false (lastError()) for a bad field
     void cancel();
@@ -63,7 +68,11 @@ public:
     QWidget* tablesWidget() const { return tables_; }
     // Colour of a cell (tests, legend): by margin / |criterion value|.
     static QColor marginColor(const study::CellSummary& cell, const study::Criterion& c);
-    static QString cellText(const study::CellSummary& cell);
+    static QString cellText(const study::CellSummary& cell);  // "PASS 8.75 / 9.1"
+    // From a scatter diagram: the lane's operable fraction over the cells finished so far, and
+    // its line above the table ("" without a scatter diagram).
+    study::OperableFraction fraction(int lane) const;
+    QString fractionText(int lane) const;
 
     QString csvText(int lane) const;
     // One lane: path; several: "-A", "-B" before the extension. "" or a one-line error.
@@ -86,6 +95,7 @@ private:
         std::vector<std::optional<study::OperabilityCaseResult>> results;
         QTableWidget* table = nullptr;
         QLabel* title = nullptr;
+        QLabel* fraction = nullptr;
     };
     void rebuildTables();
     void updateTable(int lane);
@@ -102,6 +112,7 @@ private:
     QSpinBox* seeds_ = nullptr;
     QLineEdit* criterion_ = nullptr;
     QLineEdit* tEnd_ = nullptr;
+    QLineEdit* scatter_ = nullptr;
     QPushButton* runButton_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
     QProgressBar* progress_ = nullptr;
