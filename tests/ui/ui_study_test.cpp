@@ -14,6 +14,9 @@
 #include <QTableWidget>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QLabel>
+#include <QFontMetricsF>
+#include <QImage>
 #include <QTest>
 
 #include <cmath>
@@ -23,6 +26,7 @@
 #include "model/run/lanes.h"
 #include "model/analysis/metrics.h"
 #include "model/study/case_run.h"
+#include "model/io/scenario.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"
 #include "ui/views/study/operability_view.h"
@@ -78,6 +82,9 @@ private slots:
     void sweep2x2EqualsTheCli();
     void cancelStopsAndShowsThePart();
     void operabilityTablesEqualTheCli();
+    void operabilityCellsShowVerdictAndKeepTheirColourWhenSelected();
+    void operabilityScatterShowsEachLanesFraction();
+    void heatMapLabelsAreRoundAndNeverTouch();
 };
 
 void UiStudyTest::sweep2x2EqualsTheCli() {
@@ -218,9 +225,9 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
         QVERIFY2(cli.code == 0, qPrintable(cli.out));
         // CSV: the same study identity and rows
         QCOMPARE(v->csvText(lane), QString::fromUtf8(readAll(csv)));
-        // the per-cell table: Hs, Tp, seeds, mean, worst, PASS/FAIL
+        // the per-cell table: Hs, Tp, seeds, mean, worst, spread, PASS/FAIL
         static const QRegularExpression row(
-            QStringLiteral("^\\s*([0-9.]+)\\s+([0-9.]+)\\s+(\\d+)\\s+(\\S+)\\s+(\\S+)\\s+(PASS|FAIL)"), QRegularExpression::MultilineOption);
+            QStringLiteral("^\\s*([0-9.]+)\\s+([0-9.]+)\\s+(\\d+)\\s+(\\S+)\\s+(\\S+)\\s+\\S+\\s+(PASS|FAIL)"), QRegularExpression::MultilineOption);
         const auto cells = v->cells(lane);
         QCOMPARE(cells.size(), nHs * nTp);
         std::size_t k = 0;
@@ -235,10 +242,11 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
             QCOMPARE(m.captured(5), g4(*c.worst));
             QCOMPARE(m.captured(6) == QLatin1String("PASS"), c.pass);
             passes[lane] += c.pass ? 1 : 0;
-            // the table cell: rows Hs, columns Tp, "mean / worst", green when it passes
+            // the table cell: rows Hs, columns Tp, "PASS mean / worst", green when it passes
             const int r = static_cast<int>(k / nTp), col = static_cast<int>(k % nTp);
             const QTableWidgetItem* item = v->table(lane)->item(r, col);
-            QCOMPARE(item->text(), QStringLiteral("%1 / %2").arg(g4(*c.mean), g4(*c.worst)));
+            QCOMPARE(item->text(), QStringLiteral("%1 %2 / %3").arg(c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"),
+                                                                    g4(*c.mean), g4(*c.worst)));
             const QColor bg = item->background().color();
             QVERIFY2(c.pass ? bg.green() > bg.red() || bg.red() > 200 : bg.red() > bg.green(), qPrintable(bg.name()));
             QCOMPARE(bg, OperabilityView::marginColor(c, v->study(lane).criterion));
@@ -259,6 +267,118 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
     QCOMPARE(w->controller().params(0)[P::Tp], c.tp);
     QVERIFY(waitUntil([&] { return w->controller().params(1)[P::Hs] == c.hs && w->controller().params(1)[P::Tp] == c.tp; }));
     QCOMPARE(w->controller().params(1)[P::sub_on], 1.0);  // lane B is still the sub
+}
+
+namespace {
+
+// A standalone view on J1 with short runs (20 s judged after 20 s).
+std::unique_ptr<OperabilityView> shortJ1View() {
+    OperabilityView::Source src;
+    src.laneCount = [] { return 1; };
+    src.laneScenario = [](int) {
+        Scenario sc = presetById("J1");
+        sc.params.set(P::t_win0, 20);
+        sc.params.set(P::t_end, 40);
+        return sc;
+    };
+    auto v = std::make_unique<OperabilityView>(src);
+    v->setJobs(2);
+    v->resize(1000, 600);
+    v->show();
+    return v;
+}
+
+}  // namespace
+
+void UiStudyTest::operabilityCellsShowVerdictAndKeepTheirColourWhenSelected() {
+    auto v = shortJ1View();
+    // 0.4 + 2 x 0.4 = 1.2000000000000002: shown as 1.2
+    v->setRequest(QStringLiteral("0.4:1.2:3"), QStringLiteral("10"), 1, QStringLiteral("bit_pp_kN<=10"));
+    QVERIFY(v->start());
+    QVERIFY(waitUntil([&] { return !v->running(); }, 120000));
+    QTableWidget* t = v->table(0);
+    QCOMPARE(t->verticalHeaderItem(2)->text(), QStringLiteral("Hs 1.2 m"));
+    const auto cells = v->cells(0);
+    QCOMPARE(cells.size(), std::size_t{3});
+    for (int r = 0; r < 3; ++r) {
+        const QTableWidgetItem* item = t->item(r, 0);
+        QVERIFY2(item->text().startsWith(cells[static_cast<std::size_t>(r)].pass ? QStringLiteral("PASS ") : QStringLiteral("FAIL ")),
+                 qPrintable(item->text()));
+        QVERIFY2(!item->toolTip().contains(QStringLiteral("0000")), qPrintable(item->toolTip()));
+    }
+    QVERIFY(t->item(2, 0)->toolTip().startsWith(QStringLiteral("Hs 1.2 m, Tp 10 s")));
+    // the selected cell keeps its colour (a frame marks it), on screen and in the PNG export
+    t->setCurrentCell(1, 0);
+    QVERIFY(t->item(1, 0)->isSelected());
+    QTest::qWait(50);
+    const QColor want = OperabilityView::marginColor(cells[1], v->study(0).criterion);
+    const QRect rect = t->visualItemRect(t->item(1, 0));
+    const QImage shot = t->viewport()->grab().toImage();
+    const QPoint inside(rect.left() + 8, rect.top() + 5);  // inside the frame, off the centred text
+    QCOMPARE(shot.pixelColor(inside).name(), want.name());
+    const QColor frame = shot.pixelColor(rect.left() + 1, rect.center().y());
+    QVERIFY2(frame.lightness() < 60, qPrintable(frame.name()));
+    // the legend says what a double-click does
+    bool legend = false;
+    for (const QLabel* l : v->findChildren<QLabel*>())
+        legend = legend || l->text().contains(QStringLiteral("Double-click a cell to put every lane on that sea"));
+    QVERIFY(legend);
+}
+
+void UiStudyTest::operabilityScatterShowsEachLanesFraction() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("site.csv"));
+    {
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("# two sea states, 1 in 4 and 3 in 4\nHs\\Tp,8,10\n0.4,1,0\n1.6,0,3\n");
+    }
+    auto v = shortJ1View();
+    v->setRequest(QString(), QString(), 1, QStringLiteral("bit_pp_kN<=10"));
+    v->setScatterFile(file);
+    QVERIFY2(v->start(), qPrintable(v->lastError()));
+    QVERIFY(waitUntil([&] { return !v->running(); }, 120000));
+    const auto cells = v->cells(0);
+    QCOMPARE(cells.size(), std::size_t{2});  // the cells of p = 0 do not run
+    QCOMPARE(cells[0].hs, 0.4);
+    QCOMPARE(cells[1].tp, 10.0);
+    const double f = (cells[0].pass ? 0.25 : 0.0) + (cells[1].pass ? 0.75 : 0.0);
+    QCOMPARE(v->fraction(0).fraction, f);
+    QVERIFY(v->fraction(0).exact());
+    const QString text = QStringLiteral("Operable %1 % of the time: %2 days a year")
+                             .arg(QString::number(100 * f, 'f', 1), QString::number(f * 365.25, 'f', 1));
+    QCOMPARE(v->fractionText(0), text);
+    bool shown = false;
+    for (const QLabel* l : v->findChildren<QLabel*>()) shown = shown || (l->isVisible() && l->text() == text);
+    QVERIFY(shown);
+    QCOMPARE(v->table(0)->item(0, 1)->text(), QStringLiteral("p 0, not run"));
+}
+
+void UiStudyTest::heatMapLabelsAreRoundAndNeverTouch() {
+    HeatMap hm;
+    hm.resize(420, 300);
+    QStringList x, y{QStringLiteral("0.4"), QStringLiteral("0.8"), QStringLiteral("1.2000000000000002")};
+    for (int i = 0; i < 30; ++i) x << QString::number(1e6 * std::pow(4.0, i / 29.0), 'g', 17);
+    hm.setAxes(QStringLiteral("k6 [N/m]"), x, QStringLiteral("Hs [m]"), y);
+    std::vector<double> values;
+    for (int i = 0; i < 90; ++i) values.push_back(12.3456789 + i);
+    hm.setValues(values);
+    QCOMPARE(HeatMap::displayLabel(QStringLiteral("5792.09318664975")), QStringLiteral("5792"));
+    QCOMPARE(HeatMap::displayLabel(x[0]), QStringLiteral("1e6"));
+    QCOMPARE(HeatMap::displayLabel(x[1]), QStringLiteral("1.049e6"));
+    // the labels shown never overlap: a step of columns is wider than the widest label
+    QFont f = hm.font();
+    f.setPointSizeF(8);
+    const QFontMetricsF fm(f);
+    double widest = 0;
+    for (const QString& l : x) widest = std::max(widest, fm.horizontalAdvance(HeatMap::displayLabel(l)));
+    const double cell = hm.cellRect(0, 1).left() - hm.cellRect(0, 0).left();
+    QVERIFY2(hm.xLabelStep() * cell >= widest, qPrintable(QStringLiteral("%1 x %2 < %3").arg(hm.xLabelStep()).arg(cell).arg(widest)));
+    QVERIFY(hm.xLabelStep() > 1);
+    // the y labels fit left of the grid, right of the y title
+    QVERIFY(hm.cellRect(0, 0).left() >= 20 + fm.horizontalAdvance(QStringLiteral("1.2")));
+    // hover at display precision
+    QCOMPARE(hm.hoverText(2, 0), QStringLiteral("Hs [m] = 1.2\nk6 [N/m] = 1e6\n = 72.35"));
 }
 
 QTEST_MAIN(UiStudyTest)

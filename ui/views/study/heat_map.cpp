@@ -1,5 +1,6 @@
 #include "ui/views/study/heat_map.h"
 
+#include <QFontMetricsF>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QToolTip>
@@ -13,7 +14,10 @@
 namespace heavelab::ui {
 namespace {
 
-constexpr double kLeft = 90, kRight = 110, kTop = 16, kBottom = 56;  // px around the grid
+constexpr double kTop = 16;     // px above the grid
+constexpr double kTitle = 20;   // px for a rotated or horizontal axis title
+constexpr double kGap = 6;      // px between a tick label and its neighbour or the grid
+constexpr double kBar = 14;     // px, the colour bar's width
 
 // viridis, 9 stops (matplotlib's table sampled evenly): perceptually uniform, colour-blind safe
 constexpr std::array<std::array<int, 3>, 9> kViridis{{{68, 1, 84},
@@ -37,7 +41,68 @@ QColor viridis(double u) {
     return {mix(0), mix(1), mix(2)};
 }
 
+QFont labelFont(QFont f) {
+    f.setPointSizeF(8);
+    return f;
+}
+
 }  // namespace
+
+QString HeatMap::displayLabel(const QString& text) {
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v)) return text;
+    QString t = QString::number(v, 'g', 4);  // "5792.09318664975" -> "5792", 1219013.5 -> "1.219e+06"
+    t.replace(QLatin1String("e+0"), QLatin1String("e")).replace(QLatin1String("e+"), QLatin1String("e"));
+    t.replace(QLatin1String("e-0"), QLatin1String("e-"));
+    return t;
+}
+
+HeatMap::Margins HeatMap::margins() const {
+    const QFontMetricsF fm(labelFont(font()));
+    double yw = 0, bar = 0;
+    for (const QString& l : yLabels_) yw = std::max(yw, fm.horizontalAdvance(displayLabel(l)));
+    for (const QString& t : barTicks()) bar = std::max(bar, fm.horizontalAdvance(t));
+    Margins m;
+    m.left = kTitle + yw + kGap;
+    m.right = 14 + kBar + 4 + kGap + bar + kGap + kTitle;
+    m.bottom = 2 + fm.height() + kGap + fm.height() + kGap;
+    return m;
+}
+
+int HeatMap::xLabelStep() const {
+    if (columns() == 0) return 1;
+    const QFontMetricsF fm(labelFont(font()));
+    double w = 0;
+    for (const QString& l : xLabels_) w = std::max(w, fm.horizontalAdvance(displayLabel(l)));
+    const double cell = gridRect(QSizeF(size())).width() / columns();
+    return std::max(1, static_cast<int>(std::ceil((w + kGap) / std::max(cell, 1.0))));
+}
+
+int HeatMap::yLabelStep() const {
+    if (rows() == 0) return 1;
+    const QFontMetricsF fm(labelFont(font()));
+    const double cell = gridRect(QSizeF(size())).height() / rows();
+    return std::max(1, static_cast<int>(std::ceil((fm.height() + 2) / std::max(cell, 1.0))));
+}
+
+QStringList HeatMap::barTicks() const {
+    QStringList out;
+    const NiceRange nr = niceRange(lo_, hi_, 6, 0.0);
+    const int dec = decimalsForStep(nr.step);
+    for (double t = nr.lo; t <= nr.hi + 1e-9 * nr.step; t += nr.step) {
+        if (t < lo_ - 1e-12 * std::max(1.0, std::abs(lo_)) || t > hi_ + 1e-12 * std::max(1.0, std::abs(hi_))) continue;
+        out << QString::number(std::abs(t) < 1e-12 * nr.step ? 0.0 : t, 'f', dec);
+    }
+    return out;
+}
+
+QString HeatMap::hoverText(int r, int c) const {
+    const double v = value(r, c);
+    return QStringLiteral("%1 = %2\n%3 = %4\n%5 = %6")
+        .arg(yTitle_, displayLabel(yLabels_[r]), xTitle_, displayLabel(xLabels_[c]), valueTitle_,
+             std::isfinite(v) ? QString::number(v, 'g', 4) : tr("no value"));
+}
 
 HeatMap::HeatMap(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
@@ -100,7 +165,8 @@ QColor HeatMap::colorOf(double v) const {
 }
 
 QRectF HeatMap::gridRect(const QSizeF& size) const {
-    return {kLeft, kTop, std::max(10.0, size.width() - kLeft - kRight), std::max(10.0, size.height() - kTop - kBottom)};
+    const Margins m = margins();
+    return {m.left, kTop, std::max(10.0, size.width() - m.left - m.right), std::max(10.0, size.height() - kTop - m.bottom)};
 }
 
 QRectF HeatMap::cellRect(int row, int col) const {
@@ -125,9 +191,7 @@ void HeatMap::paintInto(QPainter& p, const QSizeF& size) const {
     const QRectF g = gridRect(size);
     const int nx = std::max(1, columns()), ny = std::max(1, rows());
     const double w = g.width() / nx, h = g.height() / ny;
-    QFont f = p.font();
-    f.setPointSizeF(8);
-    p.setFont(f);
+    p.setFont(labelFont(font()));
     for (int r = 0; r < rows(); ++r)
         for (int c = 0; c < columns(); ++c) {
             const QRectF cell(g.left() + c * w, g.bottom() - (r + 1) * h, w, h);
@@ -137,20 +201,29 @@ void HeatMap::paintInto(QPainter& p, const QSizeF& size) const {
             p.drawRect(cell);
         }
     p.setPen(Qt::black);
-    // tick labels: at most ~12 per axis
-    const int sx = std::max(1, columns() / 12), sy = std::max(1, rows() / 12);
-    for (int c = 0; c < columns(); c += sx)
-        p.drawText(QRectF(g.left() + c * w, g.bottom() + 2, w, 16), Qt::AlignHCenter | Qt::AlignTop, xLabels_[c]);
-    for (int r = 0; r < rows(); r += sy)
-        p.drawText(QRectF(0, g.bottom() - (r + 1) * h, kLeft - 6, h), Qt::AlignRight | Qt::AlignVCenter, yLabels_[r]);
-    p.drawText(QRectF(g.left(), g.bottom() + 20, g.width(), 18), Qt::AlignHCenter | Qt::AlignTop, xTitle_);
+    // tick labels at 4 significant digits, thinned so that neighbours never touch
+    const QFontMetricsF fm(p.font());
+    const double lh = fm.height();
+    const int sx = xLabelStep(), sy = yLabelStep();
+    for (int c = 0; c < columns(); c += sx) {
+        const double cx = g.left() + (c + 0.5) * w;
+        p.drawText(QRectF(cx - sx * w / 2, g.bottom() + 2, sx * w, lh), Qt::AlignHCenter | Qt::AlignTop,
+                   displayLabel(xLabels_[c]));
+    }
+    for (int r = 0; r < rows(); r += sy) {
+        const double cy = g.bottom() - (r + 0.5) * h;
+        p.drawText(QRectF(kTitle, cy - lh / 2, g.left() - kTitle - kGap, lh), Qt::AlignRight | Qt::AlignVCenter,
+                   displayLabel(yLabels_[r]));
+    }
+    // the x title below its tick labels, the y title left of its tick labels
+    p.drawText(QRectF(g.left(), g.bottom() + 2 + lh + kGap, g.width(), lh + 2), Qt::AlignHCenter | Qt::AlignTop, xTitle_);
     p.save();
-    p.translate(12, g.center().y());
+    p.translate(kTitle / 2 + 2, g.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-g.height() / 2, -8, g.height(), 18), Qt::AlignCenter, yTitle_);
+    p.drawText(QRectF(-g.height() / 2, -lh / 2 - 1, g.height(), lh + 2), Qt::AlignCenter, yTitle_);
     p.restore();
     // colour bar with nice ticks, in the value's unit
-    const QRectF bar(g.right() + 14, g.top(), 14, g.height());
+    const QRectF bar(g.right() + 14, g.top(), kBar, g.height());
     constexpr int kSteps = 64;
     for (int i = 0; i < kSteps; ++i) {
         const double u0 = static_cast<double>(i) / kSteps;
@@ -160,19 +233,16 @@ void HeatMap::paintInto(QPainter& p, const QSizeF& size) const {
     }
     p.setPen(Qt::black);
     p.drawRect(bar);
-    const NiceRange nr = niceRange(lo_, hi_, 6, 0.0);
-    const int dec = decimalsForStep(nr.step);
-    for (double t = nr.lo; t <= nr.hi + 1e-9 * nr.step; t += nr.step) {
-        if (t < lo_ - 1e-12 || t > hi_ + 1e-12) continue;
-        const double y = bar.bottom() - (t - lo_) / (hi_ - lo_) * bar.height();
+    for (const QString& t : barTicks()) {
+        const double y = bar.bottom() - (t.toDouble() - lo_) / (hi_ - lo_) * bar.height();
         p.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 4, y));
-        p.drawText(QRectF(bar.right() + 6, y - 8, kRight - 40, 16), Qt::AlignLeft | Qt::AlignVCenter,
-                   QString::number(std::abs(t) < 1e-12 * nr.step ? 0.0 : t, 'f', dec));
+        p.drawText(QRectF(bar.right() + 4 + kGap, y - lh / 2, size.width() - bar.right() - 4 - kGap - kTitle, lh),
+                   Qt::AlignLeft | Qt::AlignVCenter, t);
     }
     p.save();
-    p.translate(size.width() - 8, g.center().y());
+    p.translate(size.width() - kTitle / 2 - 2, g.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-g.height() / 2, -14, g.height(), 18), Qt::AlignCenter, valueTitle_);
+    p.drawText(QRectF(-g.height() / 2, -lh / 2 - 1, g.height(), lh + 2), Qt::AlignCenter, valueTitle_);
     p.restore();
 }
 
@@ -197,12 +267,7 @@ void HeatMap::mouseMoveEvent(QMouseEvent* e) {
         emit hovered(-1, -1);
         return;
     }
-    const double v = value(r, c);
-    QToolTip::showText(e->globalPosition().toPoint(),
-                       QStringLiteral("%1 = %2\n%3 = %4\n%5 = %6")
-                           .arg(yTitle_, yLabels_[r], xTitle_, xLabels_[c], valueTitle_,
-                                std::isfinite(v) ? QString::number(v, 'g', 6) : tr("no value")),
-                       this);
+    QToolTip::showText(e->globalPosition().toPoint(), hoverText(r, c), this);
     emit hovered(r, c);
 }
 

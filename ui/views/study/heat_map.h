@@ -1,6 +1,8 @@
 // HeatMap: a two-parameter sweep's result — an nx x ny grid of cells coloured by a value (a
 // perceptual blue-to-yellow scale, "viridis"), with a colour bar labelled in the value's unit,
-// the two axes' names and units and the swept values as tick labels. Cells without a value (not
+// the two axes' names and units and the swept values as tick labels (4 significant digits,
+// thinned so that neighbours never touch; the margins follow the widest label, so no label is
+// cut and none runs under an axis title). Cells without a value (not
 // run yet, failed) are grey. Hovering a cell shows its values (tooltip, hovered()), clicking one
 // emits clicked(). Painted with QPainter only, so render() also draws it into SVG/PDF/PNG.
 // Thread: UI thread only.
@@ -40,6 +42,14 @@ public:
 
     void render(QPainter& painter, const QRectF& target);
 
+    // A swept value as a tick label and in the tooltip: 4 significant digits ("5792", "1.219e6").
+    static QString displayLabel(const QString& text);
+    // Every n-th column (row) is labelled, n the smallest that keeps the labels apart.
+    int xLabelStep() const;
+    int yLabelStep() const;
+    QStringList barTicks() const;         // the colour bar's tick labels
+    QString hoverText(int row, int col) const;  // the tooltip of a cell
+
 signals:
     void hovered(int row, int col);  // -1, -1 when leaving the grid
     void clicked(int row, int col);
@@ -51,6 +61,10 @@ protected:
     void leaveEvent(QEvent* e) override;
 
 private:
+    struct Margins {
+        double left = 0, right = 0, bottom = 0;
+    };
+    Margins margins() const;  // from the widest tick labels of the current font
     void updateRange();
     QRectF gridRect(const QSizeF& size) const;
     void paintInto(QPainter& p, const QSizeF& size) const;
