@@ -245,7 +245,7 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
             // the table cell: rows Hs, columns Tp, "PASS mean / worst", green when it passes
             const int r = static_cast<int>(k / nTp), col = static_cast<int>(k % nTp);
             const QTableWidgetItem* item = v->table(lane)->item(r, col);
-            QCOMPARE(item->text(), QStringLiteral("%1 %2 / %3").arg(c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"),
+            QCOMPARE(item->text(), QStringLiteral("%1\n%2 / %3").arg(c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"),
                                                                     g4(*c.mean), g4(*c.worst)));
             const QColor bg = item->background().color();
             QVERIFY2(c.pass ? bg.green() > bg.red() || bg.red() > 200 : bg.red() > bg.green(), qPrintable(bg.name()));
@@ -297,12 +297,12 @@ void UiStudyTest::operabilityCellsShowVerdictAndKeepTheirColourWhenSelected() {
     QVERIFY(v->start());
     QVERIFY(waitUntil([&] { return !v->running(); }, 120000));
     QTableWidget* t = v->table(0);
-    QCOMPARE(t->verticalHeaderItem(2)->text(), QStringLiteral("Hs 1.2 m"));
+    QCOMPARE(t->verticalHeaderItem(2)->text(), QStringLiteral("1.2"));
     const auto cells = v->cells(0);
     QCOMPARE(cells.size(), std::size_t{3});
     for (int r = 0; r < 3; ++r) {
         const QTableWidgetItem* item = t->item(r, 0);
-        QVERIFY2(item->text().startsWith(cells[static_cast<std::size_t>(r)].pass ? QStringLiteral("PASS ") : QStringLiteral("FAIL ")),
+        QVERIFY2(item->text().startsWith(cells[static_cast<std::size_t>(r)].pass ? QStringLiteral("PASS\n") : QStringLiteral("FAIL\n")),
                  qPrintable(item->text()));
         QVERIFY2(!item->toolTip().contains(QStringLiteral("0000")), qPrintable(item->toolTip()));
     }
@@ -351,7 +351,7 @@ void UiStudyTest::operabilityScatterShowsEachLanesFraction() {
     bool shown = false;
     for (const QLabel* l : v->findChildren<QLabel*>()) shown = shown || (l->isVisible() && l->text() == text);
     QVERIFY(shown);
-    QCOMPARE(v->table(0)->item(0, 1)->text(), QStringLiteral("p 0, not run"));
+    QCOMPARE(v->table(0)->item(0, 1)->text(), QStringLiteral("p 0\nnot run"));
 }
 
 void UiStudyTest::heatMapLabelsAreRoundAndNeverTouch() {

@@ -94,19 +94,24 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     tEnd_ = new QLineEdit(this);
     tEnd_->setPlaceholderText(tr("scenario's"));
     scatter_ = new QLineEdit(this);
-    scatter_->setPlaceholderText(tr("none: the Hs x Tp grid"));
+    scatter_->setPlaceholderText(tr("none: the Hs x Tp grid above (a CSV file gives each lane's operable fraction)"));
     field(tr("Hs [m]"), hs_, tr("Significant wave heights: a:b:n (n values, linear) or v1,v2,..."));
     field(tr("Tp [s]"), tp_, tr("Peak periods: a:b:n or v1,v2,..."));
     field(tr("Seeds"), seeds_, tr("Random seas per cell: seed j = the scenario's seed + j (j = 0 is its own sea)"));
     field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, KPI one of the run metrics (the KPI list, e.g. bit_pp_kN)"));
     field(tr("t_end [s]"), tEnd_, tr("Run length of every case (empty: the scenario's t_end)"));
-    field(tr("Scatter"), scatter_,
+    // the scatter diagram on a row of its own: the form row is full at 1024 px
+    auto* scatterRow = new QHBoxLayout;
+    auto* scatterLabel = new QLabel(tr("Scatter diagram"), this);
+    scatterLabel->setBuddy(scatter_);
+    scatterRow->addWidget(scatterLabel);
+    scatterRow->addWidget(scatter_, 1);
+    scatter_->setToolTip(
           tr("A site's scatter diagram (CSV: Hs rows, Tp or Tz columns, occurrences). Its cells with p > 0 run instead "
              "of the Hs x Tp grid, and each lane shows its operable fraction, the share of the year it can drill"));
-    auto* browse = new QPushButton(tr("\u2026"), this);
+    auto* browse = new QPushButton(tr("Choose\u2026"), this);
     browse->setToolTip(tr("Choose a scatter diagram file"));
-    browse->setMaximumWidth(32);
-    form->addWidget(browse);
+    scatterRow->addWidget(browse);
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString p = QFileDialog::getOpenFileName(this, tr("Scatter diagram"), scatter_->text(), tr("CSV table (*.csv)"));
         if (!p.isEmpty()) setScatterFile(p);
@@ -121,6 +126,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     form->addWidget(runButton_);
     form->addWidget(cancelButton_);
     col->addLayout(form);
+    col->addLayout(scatterRow);
     auto* row = new QHBoxLayout;
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
@@ -315,7 +321,7 @@ QString OperabilityView::cellText(const study::CellSummary& cell) {
     char mean[32], worst[32];
     std::snprintf(mean, sizeof mean, "%.4g", *cell.mean);
     std::snprintf(worst, sizeof worst, "%.4g", *cell.worst);
-    QString t = QStringLiteral("%1 %2 / %3").arg(cell.pass ? tr("PASS") : tr("FAIL"), QLatin1String(mean), QLatin1String(worst));
+    QString t = QStringLiteral("%1\n%2 / %3").arg(cell.pass ? tr("PASS") : tr("FAIL"), QLatin1String(mean), QLatin1String(worst));
     if (cell.failedRuns > 0) t += tr(" (%1 failed)").arg(cell.failedRuns);
     return t;
 }
@@ -345,11 +351,12 @@ void OperabilityView::rebuildTables() {
         auto* box = new QWidget(tables_);
         auto* v = new QVBoxLayout(box);
         v->setContentsMargins(0, 0, 0, 0);
-        l.title = new QLabel(tr("<b>Lane %1</b>: %2<br>%3, mean / worst over %4 seeds")
+        l.title = new QLabel(tr("<b>Lane %1</b>: %2<br>%3, mean / worst over %4 seeds; rows Hs [m], columns %5 [s]")
                                  .arg(laneName(static_cast<int>(i)),
                                       qstr(l.scenario.title.empty() ? l.scenario.id : l.scenario.title).toHtmlEscaped(),
                                       qstr(l.study.criterion.text()).toHtmlEscaped())
-                                 .arg(l.study.seeds),
+                                 .arg(l.study.seeds)
+                                 .arg(l.study.tz.empty() ? QStringLiteral("Tp") : QStringLiteral("Tz")),
                              box);
         l.title->setTextFormat(Qt::RichText);
         l.title->setWordWrap(true);
@@ -363,10 +370,9 @@ void OperabilityView::rebuildTables() {
         l.table->setItemDelegate(new FrameSelectionDelegate(l.table));
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
-        for (double h : l.study.hs) rows << tr("Hs %1 m").arg(g4(h));
-        for (std::size_t k = 0; k < l.study.tp.size(); ++k)
-            cols << (l.study.tz.empty() ? tr("Tp %1 s").arg(g4(l.study.tp[k]))
-                                        : tr("Tz %1 s").arg(g4(l.study.tz[k])));
+        // the numbers only, so ten columns fit side by side; the title names the axes
+        for (double h : l.study.hs) rows << g4(h);
+        for (std::size_t k = 0; k < l.study.tp.size(); ++k) cols << g4(l.study.tz.empty() ? l.study.tp[k] : l.study.tz[k]);
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
         l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -378,7 +384,9 @@ void OperabilityView::rebuildTables() {
                 item->setBackground(kGrey);
                 if (l.study.fromScatter()) {
                     const double p = l.study.probability[static_cast<std::size_t>(r) * l.study.tp.size() + static_cast<std::size_t>(c)];
-                    item->setText(p > 0 ? tr("p %1").arg(g4(p)) : tr("p 0, not run"));
+                    item->setText(p > 0 ? tr("p\n%1").arg(QString::number(p, 'g', 2)) : tr("p 0\nnot run"));
+                    item->setToolTip(tr("Hs %1 m, Tp %2 s, p %3").arg(g4(l.study.hs[static_cast<std::size_t>(r)]),
+                                                                   g4(l.study.tp[static_cast<std::size_t>(c)]), g4(p)));
                 }
                 l.table->setItem(r, c, item);
             }

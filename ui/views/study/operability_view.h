@@ -68,7 +68,7 @@ public:
     QWidget* tablesWidget() const { return tables_; }
     // Colour of a cell (tests, legend): by margin / |criterion value|.
     static QColor marginColor(const study::CellSummary& cell, const study::Criterion& c);
-    static QString cellText(const study::CellSummary& cell);  // "PASS 8.75 / 9.1"
+    static QString cellText(const study::CellSummary& cell);  // "PASS\n8.75 / 9.1"
     // From a scatter diagram: the lane's operable fraction over the cells finished so far, and
     // its line above the table ("" without a scatter diagram).
     study::OperableFraction fraction(int lane) const;
