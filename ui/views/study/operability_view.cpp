@@ -368,6 +368,11 @@ void OperabilityView::rebuildTables() {
         l.table = new QTableWidget(static_cast<int>(l.study.hs.size()), static_cast<int>(l.study.tp.size()), box);
         l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
         l.table->setItemDelegate(new FrameSelectionDelegate(l.table));
+        if (l.study.tp.size() > 6) {  // a scatter diagram's ten columns: smaller text, so PASS/FAIL fits at 1024 px
+            QFont small = l.table->font();
+            small.setPointSizeF(std::max(6.5, small.pointSizeF() - 2));
+            l.table->setFont(small);
+        }
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
         // the numbers only, so ten columns fit side by side; the title names the axes
