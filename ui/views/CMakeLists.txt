@@ -54,6 +54,7 @@ add_library(heavelab_views STATIC
   study/sweep_plot.h study/sweep_plot.cpp
   study/sweep_view.h study/sweep_view.cpp
   study/operability_view.h study/operability_view.cpp
+  study/operability_cells.h study/operability_cells.cpp
   study/study_tabs.h study/study_tabs.cpp
 )
 # Qt Charts stays behind the adapter folder: configuring fails when another source includes it.

@@ -13,9 +13,7 @@
 #include <QPixmap>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QPainter>
 #include <QSpinBox>
-#include <QStyledItemDelegate>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -27,49 +25,18 @@
 
 #include "model/analysis/metrics.h"
 #include "model/util/output_file.h"
-#include "model/study/operable_fraction.h"
 #include "model/study/scatter_diagram.h"
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
 #include "ui/views/chart_export.h"
+#include "ui/views/study/operability_cells.h"
 #include "ui/views/study/study_job.h"
 
 namespace heavelab::ui {
 namespace {
 
 QString writeBytes(const QByteArray& bytes, const QString& path) { return writeExportBytes(bytes, path); }
-
-QColor mix(const QColor& a, const QColor& b, double f) {
-    f = std::clamp(f, 0.0, 1.0);
-    return QColor::fromRgbF(static_cast<float>(a.redF() * (1 - f) + b.redF() * f),
-                            static_cast<float>(a.greenF() * (1 - f) + b.greenF() * f),
-                            static_cast<float>(a.blueF() * (1 - f) + b.blueF() * f));
-}
-
-const QColor kGreen(46, 160, 67), kYellow(240, 220, 90), kRed(215, 48, 39), kGrey(215, 215, 215);
-
-// Paints a cell in its own colour also when selected, with a dark frame for the selection, so
-// the pass/fail colour stays readable (on screen and in the PNG export).
-class FrameSelectionDelegate : public QStyledItemDelegate {
-public:
-    using QStyledItemDelegate::QStyledItemDelegate;
-    void paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const override {
-        QStyleOptionViewItem o(option);
-        const bool selected = o.state.testFlag(QStyle::State_Selected);
-        o.state &= ~(QStyle::State_Selected | QStyle::State_HasFocus);
-        QStyledItemDelegate::paint(p, o, index);
-        if (!selected) return;
-        p->save();
-        p->setPen(QPen(QColor(20, 20, 20), 3));
-        p->setBrush(Qt::NoBrush);
-        p->drawRect(QRectF(option.rect).adjusted(1.5, 1.5, -1.5, -1.5));
-        p->restore();
-    }
-};
-
-// Hs and Tp as read: 4 significant digits (a:b:n spacing gives 1.2000000000000002).
-QString g4(double v) { return QString::number(v, 'g', 4); }
 
 }  // namespace
 
@@ -150,7 +117,7 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
                        "<span style='background:%4'>&nbsp;not run&nbsp;</span> "
                        "(green at a margin of 50 % of the limit or more). Double-click a cell to put every lane on "
                        "that sea (its Hs and Tp, the scenario's own seed).")
-                        .arg(kGreen.name(), kYellow.name(), kRed.name(), kGrey.name()));
+                        .arg(kPassColor.name(), kLimitColor.name(), kFailColor.name(), kNotRunColor.name()));
     legend->setWordWrap(true);
     bottom->addWidget(legend, 1);
     auto* csv = new QPushButton(tr("Export CSV\u2026"), this);
@@ -307,41 +274,6 @@ std::size_t OperabilityView::finishedCases(int lane) const {
 
 QTableWidget* OperabilityView::table(int lane) const { return lanes_[static_cast<std::size_t>(lane)].table; }
 
-QColor OperabilityView::marginColor(const study::CellSummary& cell, const study::Criterion& c) {
-    if (!cell.margin) return kGrey;
-    const double scale = std::max(std::abs(c.value), 1e-9);
-    const double m = *cell.margin / scale;  // fraction of the limit
-    if (!cell.pass) return mix(mix(kYellow, kRed, 0.6), kRed, -m / 0.5);
-    return mix(kYellow, kGreen, m / 0.5);
-}
-
-QString OperabilityView::cellText(const study::CellSummary& cell) {
-    if (!cell.mean || !cell.worst) return cell.failedRuns > 0 ? tr("FAIL: %1 failed").arg(cell.failedRuns) : QStringLiteral("\u2013");
-    // %.4g, as the table of heavelab-cli operability
-    char mean[32], worst[32];
-    std::snprintf(mean, sizeof mean, "%.4g", *cell.mean);
-    std::snprintf(worst, sizeof worst, "%.4g", *cell.worst);
-    QString t = QStringLiteral("%1\n%2 / %3").arg(cell.pass ? tr("PASS") : tr("FAIL"), QLatin1String(mean), QLatin1String(worst));
-    if (cell.failedRuns > 0) t += tr(" (%1 failed)").arg(cell.failedRuns);
-    return t;
-}
-
-study::OperableFraction OperabilityView::fraction(int lane) const {
-    return study::operableFraction(study(lane), cells(lane));
-}
-
-QString OperabilityView::fractionText(int lane) const {
-    const study::OperabilityStudy& st = study(lane);
-    if (!st.fromScatter()) return {};
-    const study::OperableFraction f = fraction(lane);
-    const auto pct = [](double v) { return QString::number(100.0 * v, 'f', 1); };
-    const auto days = [](double v) { return QString::number(v * study::kDaysPerYear, 'f', 1); };
-    if (f.exact()) return tr("Operable %1 % of the time: %2 days a year").arg(pct(f.fraction), days(f.fraction));
-    return tr("Operable %1 to %2 % of the time: %3 to %4 days a year (cells not run or not finished: p = %5)")
-        .arg(pct(f.fraction), pct(f.upper()), days(f.fraction), days(f.upper()))
-        .arg(f.notRun + f.undecided, 0, 'f', 3);
-}
-
 void OperabilityView::setScatterFile(const QString& path) { scatter_->setText(path); }
 
 void OperabilityView::rebuildTables() {
@@ -376,8 +308,8 @@ void OperabilityView::rebuildTables() {
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
         // the numbers only, so ten columns fit side by side; the title names the axes
-        for (double h : l.study.hs) rows << g4(h);
-        for (std::size_t k = 0; k < l.study.tp.size(); ++k) cols << g4(l.study.tz.empty() ? l.study.tp[k] : l.study.tz[k]);
+        for (double h : l.study.hs) rows << studyG4(h);
+        for (std::size_t k = 0; k < l.study.tp.size(); ++k) cols << studyG4(l.study.tz.empty() ? l.study.tp[k] : l.study.tz[k]);
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
         l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -386,12 +318,12 @@ void OperabilityView::rebuildTables() {
             for (int c = 0; c < l.table->columnCount(); ++c) {
                 auto* item = new QTableWidgetItem(QStringLiteral("\u2013"));
                 item->setTextAlignment(Qt::AlignCenter);
-                item->setBackground(kGrey);
+                item->setBackground(kNotRunColor);
                 if (l.study.fromScatter()) {
                     const double p = l.study.probability[static_cast<std::size_t>(r) * l.study.tp.size() + static_cast<std::size_t>(c)];
                     item->setText(p > 0 ? tr("p\n%1").arg(QString::number(p, 'g', 2)) : tr("p 0\nnot run"));
-                    item->setToolTip(tr("Hs %1 m, Tp %2 s, p %3").arg(g4(l.study.hs[static_cast<std::size_t>(r)]),
-                                                                   g4(l.study.tp[static_cast<std::size_t>(c)]), g4(p)));
+                    item->setToolTip(tr("Hs %1 m, Tp %2 s, p %3").arg(studyG4(l.study.hs[static_cast<std::size_t>(r)]),
+                                                                   studyG4(l.study.tp[static_cast<std::size_t>(c)]), studyG4(p)));
                 }
                 l.table->setItem(r, c, item);
             }
@@ -416,9 +348,9 @@ void OperabilityView::updateTable(int lane) {
         item->setBackground(bg);
         item->setForeground(bg.lightnessF() < 0.45 ? Qt::white : Qt::black);
         const QString unit = qstr(l.study.criterion.kpi).section(QLatin1Char('_'), -1);
-        const QString p = l.study.fromScatter() ? tr(", p %1").arg(g4(l.study.cellProbability(cell.hs, cell.tp))) : QString();
+        const QString p = l.study.fromScatter() ? tr(", p %1").arg(studyG4(l.study.cellProbability(cell.hs, cell.tp))) : QString();
         item->setToolTip(tr("Hs %1 m, Tp %2 s%11: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10, spread %12")
-                             .arg(g4(cell.hs), g4(cell.tp), qstr(l.study.criterion.kpi))
+                             .arg(studyG4(cell.hs), studyG4(cell.tp), qstr(l.study.criterion.kpi))
                              .arg(cell.seeds)
                              .arg(cell.mean ? QString::number(*cell.mean, 'g', 6) : QStringLiteral("-"),
                                   cell.worst ? QString::number(*cell.worst, 'g', 6) : QStringLiteral("-"),
@@ -472,7 +404,7 @@ bool OperabilityView::loadCell(int lane, int row, int col) {
     const study::StudyCase c{0, l.study.hs[static_cast<std::size_t>(row)], l.study.tp[static_cast<std::size_t>(col)],
                              l.study.baseSeed()};
     source_.loadIntoLaneA(l.study.paramsFor(c));
-    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3").arg(g4(c.hs), g4(c.tp)).arg(c.seed));
+    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3").arg(studyG4(c.hs), studyG4(c.tp)).arg(c.seed));
     return true;
 }
 
