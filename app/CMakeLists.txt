@@ -11,6 +11,7 @@ add_library(heavelab_cli_core STATIC
   cli/merge_command.cpp
   cli/merge_shard.cpp
   cli/operability_command.cpp
+  cli/operability_output.cpp
   cli/progress.cpp
   cli/run_command.cpp
   cli/shard_options.cpp

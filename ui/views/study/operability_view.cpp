@@ -25,11 +25,13 @@
 
 #include "model/analysis/metrics.h"
 #include "model/util/output_file.h"
+#include "model/study/scatter_diagram.h"
 #include "model/study/study_file.h"
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
 #include "ui/views/chart_export.h"
 #include "ui/views/message_label.h"
+#include "ui/views/study/operability_cells.h"
 #include "ui/views/study/study_job.h"
 #include "ui/views/unit_choice.h"
 
@@ -37,15 +39,6 @@ namespace heavelab::ui {
 namespace {
 
 QString writeBytes(const QByteArray& bytes, const QString& path) { return writeExportBytes(bytes, path); }
-
-QColor mix(const QColor& a, const QColor& b, double f) {
-    f = std::clamp(f, 0.0, 1.0);
-    return QColor::fromRgbF(static_cast<float>(a.redF() * (1 - f) + b.redF() * f),
-                            static_cast<float>(a.greenF() * (1 - f) + b.greenF() * f),
-                            static_cast<float>(a.blueF() * (1 - f) + b.blueF() * f));
-}
-
-const QColor kGreen(46, 160, 67), kYellow(240, 220, 90), kRed(215, 48, 39), kGrey(215, 215, 215);
 
 }  // namespace
 
@@ -69,17 +62,40 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     criterion_ = new QLineEdit(QStringLiteral("bit_pp_kN<=10"), this);
     tEnd_ = new QLineEdit(this);
     tEnd_->setPlaceholderText(tr("scenario's"));
+    scatter_ = new QLineEdit(this);
+    scatter_->setPlaceholderText(tr("none: the Hs x Tp grid above (a CSV file gives each lane's operable fraction)"));
     field(tr("Hs [m]"), hs_, tr("Significant wave heights: a:b:n (n values, linear) or v1,v2,..."));
     field(tr("Tp [s]"), tp_, tr("Peak periods: a:b:n or v1,v2,..."));
     field(tr("Seeds"), seeds_, tr("Random seas per cell: seed j = the scenario's seed + j (j = 0 is its own sea)"));
     field(tr("Criterion"), criterion_, tr("KPI<=VALUE or KPI>=VALUE, KPI one of the run metrics (the KPI list, e.g. bit_pp_kN)"));
     field(tr("t_end [s]"), tEnd_, tr("Run length of every case (empty: the scenario's t_end)"));
+    // the scatter diagram on a row of its own: the form row is full at 1024 px
+    auto* scatterRow = new QHBoxLayout;
+    auto* scatterLabel = new QLabel(tr("Scatter diagram"), this);
+    scatterLabel->setBuddy(scatter_);
+    scatterRow->addWidget(scatterLabel);
+    scatterRow->addWidget(scatter_, 1);
+    scatter_->setToolTip(
+          tr("A site's scatter diagram (CSV: Hs rows, Tp or Tz columns, occurrences). Its cells with p > 0 run instead "
+             "of the Hs x Tp grid, and each lane shows its operable fraction, the share of the year it can drill"));
+    auto* browse = new QPushButton(tr("Choose\u2026"), this);
+    browse->setToolTip(tr("Choose a scatter diagram file"));
+    scatterRow->addWidget(browse);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString p = QFileDialog::getOpenFileName(this, tr("Scatter diagram"), scatter_->text(), tr("CSV table (*.csv)"));
+        if (!p.isEmpty()) setScatterFile(p);
+    });
+    connect(scatter_, &QLineEdit::textChanged, this, [this](const QString& t) {
+        hs_->setEnabled(t.trimmed().isEmpty());
+        tp_->setEnabled(t.trimmed().isEmpty());
+    });
     runButton_ = new QPushButton(tr("Run study"), this);
     cancelButton_ = new QPushButton(tr("Cancel"), this);
     cancelButton_->setEnabled(false);
     form->addWidget(runButton_);
     form->addWidget(cancelButton_);
     col->addLayout(form);
+    col->addLayout(scatterRow);
     auto* row = new QHBoxLayout;
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
@@ -97,13 +113,14 @@ OperabilityView::OperabilityView(Source source, QWidget* parent)
     auto* bottom = new QHBoxLayout;
     auto* legend = new QLabel(this);
     legend->setTextFormat(Qt::RichText);
-    legend->setText(tr("Cells: KPI mean / worst over the seeds. "
+    legend->setText(tr("Cells: PASS or FAIL, then the KPI mean / worst over the seeds; the worst seed decides. "
                        "<span style='background:%1'>&nbsp;passes with room&nbsp;</span> "
                        "<span style='background:%2'>&nbsp;at the limit&nbsp;</span> "
                        "<span style='background:%3;color:white'>&nbsp;fails&nbsp;</span> "
                        "<span style='background:%4'>&nbsp;not run&nbsp;</span> "
-                       "(green at a margin of 50 % of the limit or more). Double-click a cell to load it as a lane.")
-                        .arg(kGreen.name(), kYellow.name(), kRed.name(), kGrey.name()));
+                       "(green at a margin of 50 % of the limit or more). Double-click a cell to put every lane on "
+                       "that sea (its Hs and Tp, the scenario's own seed).")
+                        .arg(kPassColor.name(), kLimitColor.name(), kFailColor.name(), kNotRunColor.name()));
     legend->setWordWrap(true);
     bottom->addWidget(legend, 1);
     auto* csv = new QPushButton(tr("Export CSV\u2026"), this);
@@ -179,7 +196,14 @@ bool OperabilityView::start() {
         req.tp = tp_->text().trimmed().toStdString();
         req.seeds = seeds_->value();
         req.criterion = criterion_->text().trimmed().toStdString();
-        const study::OperabilityFields fields{"Hs", "Tp", "Seeds", "Criterion"};
+        const study::OperabilityFields fields{"Hs", "Tp", "Seeds", "Criterion", "Minimum probability", "Duration"};
+        std::optional<study::ScatterDiagram> scatter;
+        if (!scatter_->text().trimmed().isEmpty()) {
+            scatter = study::loadScatterDiagram(scatter_->text().trimmed().toStdString());
+            req.scatter = &*scatter;
+            req.hs.clear();
+            req.tp.clear();
+        }
         for (int l = 0; l < n; ++l) {
             Lane lane;
             lane.scenario = source_.laneScenario ? source_.laneScenario(l) : Scenario{};
@@ -257,24 +281,7 @@ std::size_t OperabilityView::finishedCases(int lane) const {
 
 QTableWidget* OperabilityView::table(int lane) const { return lanes_[static_cast<std::size_t>(lane)].table; }
 
-QColor OperabilityView::marginColor(const study::CellSummary& cell, const study::Criterion& c) {
-    if (!cell.margin) return kGrey;
-    const double scale = std::max(std::abs(c.value), 1e-9);
-    const double m = *cell.margin / scale;  // fraction of the limit
-    if (!cell.pass) return mix(mix(kYellow, kRed, 0.6), kRed, -m / 0.5);
-    return mix(kYellow, kGreen, m / 0.5);
-}
-
-QString OperabilityView::cellText(const study::CellSummary& cell) {
-    if (!cell.mean || !cell.worst) return cell.failedRuns > 0 ? tr("%1 failed").arg(cell.failedRuns) : QStringLiteral("\u2013");
-    // %.4g, as the table of heavelab-cli operability
-    char mean[32], worst[32];
-    std::snprintf(mean, sizeof mean, "%.4g", *cell.mean);
-    std::snprintf(worst, sizeof worst, "%.4g", *cell.worst);
-    QString t = QStringLiteral("%1 / %2").arg(QLatin1String(mean), QLatin1String(worst));
-    if (cell.failedRuns > 0) t += tr(" (%1 failed)").arg(cell.failedRuns);
-    return t;
-}
+void OperabilityView::setScatterFile(const QString& path) { scatter_->setText(path); }
 
 void OperabilityView::rebuildTables() {
     for (QWidget* w : tables_->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) delete w;
@@ -283,22 +290,34 @@ void OperabilityView::rebuildTables() {
         auto* box = new QWidget(tables_);
         auto* v = new QVBoxLayout(box);
         v->setContentsMargins(0, 0, 0, 0);
-        l.title = new QLabel(tr("<b>Lane %1</b>: %2<br>%3, mean / worst over %4 seeds")
+        l.title = new QLabel(tr("<b>Lane %1</b>: %2<br>%3, mean / worst over %4 seeds; rows Hs [m], columns %5 [s]")
                                  .arg(laneName(static_cast<int>(i)),
                                       qstr(l.scenario.title.empty() ? l.scenario.id : l.scenario.title).toHtmlEscaped(),
                                       qstr(l.study.criterion.text()).toHtmlEscaped())
-                                 .arg(l.study.seeds),
+                                 .arg(l.study.seeds)
+                                 .arg(l.study.tz.empty() ? QStringLiteral("Tp") : QStringLiteral("Tz")),
                              box);
         l.title->setTextFormat(Qt::RichText);
         l.title->setWordWrap(true);
         v->addWidget(l.title);
+        l.fraction = new QLabel(box);
+        l.fraction->setWordWrap(true);
+        l.fraction->setVisible(l.study.fromScatter());
+        v->addWidget(l.fraction);
         l.table = new QTableWidget(static_cast<int>(l.study.hs.size()), static_cast<int>(l.study.tp.size()), box);
         l.table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+        l.table->setItemDelegate(new FrameSelectionDelegate(l.table));
+        if (l.study.tp.size() > 6) {  // a scatter diagram's ten columns: smaller text, so PASS/FAIL fits at 1024 px
+            QFont small = l.table->font();
+            small.setPointSizeF(std::max(6.5, small.pointSizeF() - 2));
+            l.table->setFont(small);
+        }
         QStringList rows, cols;
         // 6 digits: a:b:n spacing gives 1.2000000000000002 (exact in the CSV, not in a header)
+        // the numbers only, so ten columns fit side by side; the title names the axes
         const UnitScale len = shownScale(Quantity::kLength);
-        for (double h : l.study.hs) rows << tr("Hs %1 %2").arg(len.toShown(h), 0, 'g', 6).arg(len.unit);
-        for (double t : l.study.tp) cols << tr("Tp %1 s").arg(t, 0, 'g', 6);
+        for (double h : l.study.hs) rows << studyG4(len.toShown(h));
+        for (std::size_t k = 0; k < l.study.tp.size(); ++k) cols << studyG4(l.study.tz.empty() ? l.study.tp[k] : l.study.tz[k]);
         l.table->setVerticalHeaderLabels(rows);
         l.table->setHorizontalHeaderLabels(cols);
         l.table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -307,7 +326,13 @@ void OperabilityView::rebuildTables() {
             for (int c = 0; c < l.table->columnCount(); ++c) {
                 auto* item = new QTableWidgetItem(QStringLiteral("\u2013"));
                 item->setTextAlignment(Qt::AlignCenter);
-                item->setBackground(kGrey);
+                item->setBackground(kNotRunColor);
+                if (l.study.fromScatter()) {
+                    const double p = l.study.probability[static_cast<std::size_t>(r) * l.study.tp.size() + static_cast<std::size_t>(c)];
+                    item->setText(p > 0 ? tr("p\n%1").arg(QString::number(p, 'g', 2)) : tr("p 0\nnot run"));
+                    item->setToolTip(tr("Hs %1 m, Tp %2 s, p %3").arg(studyG4(l.study.hs[static_cast<std::size_t>(r)]),
+                                                                   studyG4(l.study.tp[static_cast<std::size_t>(c)]), studyG4(p)));
+                }
                 l.table->setItem(r, c, item);
             }
         const int lane = static_cast<int>(i);
@@ -330,6 +355,7 @@ void OperabilityView::updateTable(int lane) {
         cell.mean = shown(si.mean);
         cell.worst = shown(si.worst);
         cell.margin = shown(si.margin);
+        cell.spread = shown(si.spread);
         const auto r = std::find(l.study.hs.begin(), l.study.hs.end(), cell.hs) - l.study.hs.begin();
         const auto c = std::find(l.study.tp.begin(), l.study.tp.end(), cell.tp) - l.study.tp.begin();
         QTableWidgetItem* item = l.table->item(static_cast<int>(r), static_cast<int>(c));
@@ -339,16 +365,18 @@ void OperabilityView::updateTable(int lane) {
         const QColor bg = marginColor(si, l.study.criterion);
         item->setBackground(bg);
         item->setForeground(bg.lightnessF() < 0.45 ? Qt::white : Qt::black);
-        item->setToolTip(tr("Hs %1 %11, Tp %2 s: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10")
-                             .arg(len.siPerUnit == 1.0 ? qstr(formatValue(cell.hs)) : QString::number(len.toShown(cell.hs), 'g', 6),
-                                  qstr(formatValue(cell.tp)), qstr(kpi))
+        const QString p = l.study.fromScatter() ? tr(", p %1").arg(studyG4(l.study.cellProbability(cell.hs, cell.tp))) : QString();
+        item->setToolTip(tr("Hs %1 %13, Tp %2 s%11: %3 over %4 seeds, mean %5, worst %6 (%7), margin %8 %9%10, spread %12")
+                             .arg(studyG4(len.toShown(cell.hs)), studyG4(cell.tp), qstr(kpi))
                              .arg(cell.seeds)
                              .arg(cell.mean ? QString::number(*cell.mean, 'g', 6) : QStringLiteral("-"),
                                   cell.worst ? QString::number(*cell.worst, 'g', 6) : QStringLiteral("-"),
                                   cell.pass ? tr("pass") : tr("fail"),
                                   cell.margin ? QString::number(*cell.margin, 'g', 4) : QStringLiteral("-"), unit,
-                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString(), len.unit));
+                                  cell.failedRuns > 0 ? tr(", %1 runs failed").arg(cell.failedRuns) : QString(), p,
+                                  cell.spread ? QString::number(*cell.spread, 'g', 4) : QStringLiteral("-"), len.unit));
     }
+    if (l.fraction != nullptr) l.fraction->setText(fractionText(lane));
 }
 
 QString OperabilityView::csvText(int lane) const {
@@ -390,13 +418,10 @@ bool OperabilityView::loadCell(int lane, int row, int col) {
     if (row < 0 || col < 0 || row >= static_cast<int>(l.study.hs.size()) || col >= static_cast<int>(l.study.tp.size()))
         return false;
     // the cell's first case: seed j = 0, the scenario's own seed
-    const std::size_t index = (static_cast<std::size_t>(row) * l.study.tp.size() + static_cast<std::size_t>(col)) *
-                              static_cast<std::size_t>(l.study.seeds);
-    const study::StudyCase c = l.study.at(index);
+    const study::StudyCase c{0, l.study.hs[static_cast<std::size_t>(row)], l.study.tp[static_cast<std::size_t>(col)],
+                             l.study.baseSeed()};
     source_.loadIntoLaneA(l.study.paramsFor(c));
-    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3")
-                  .arg(qstr(formatValue(c.hs)), qstr(formatValue(c.tp)))
-                  .arg(c.seed));
+    setStatus(tr("Every lane now runs on Hs %1 m, Tp %2 s, seed %3").arg(studyG4(c.hs), studyG4(c.tp)).arg(c.seed));
     return true;
 }
 
