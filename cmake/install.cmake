@@ -6,7 +6,8 @@
 #   share/doc/heavelab/     README.md, copyright, the manual (docs/*.md and its pictures),
 #                           examples/slurm-study.sh
 #   share/heavelab/         scenarios/*.json (the presets), exercises/ (and their answers),
-#                           vessels/*.csv (the built-in vessels' heave RAO tables)
+#                           vessels/*.csv (the built-in vessels' heave RAO tables),
+#                           scatter/*.csv (a site's scatter diagram for operability --scatter)
 # The programs read nothing from here at run time: presets, exercises and vessels are compiled in,
 # and the window's icon is a Qt resource. These files are for users and the desktop.
 include(GNUInstallDirs)
@@ -24,7 +25,7 @@ install(FILES ${_docs} DESTINATION ${HEAVELAB_DOCDIR})
 install(PROGRAMS docs/slurm-study.sh DESTINATION ${HEAVELAB_DOCDIR}/examples)
 install(DIRECTORY ${_res}/scenarios ${_res}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
         FILES_MATCHING PATTERN "*.json")
-install(DIRECTORY ${_res}/vessels DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
+install(DIRECTORY ${_res}/vessels ${_res}/scatter DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
         FILES_MATCHING PATTERN "*.csv")
 
 # manual pages: help2man turns each program's --help and --version into roff; heavelab-cli's

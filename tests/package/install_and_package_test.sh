@@ -25,7 +25,7 @@ for f in bin/heavelab bin/heavelab-cli share/applications/$id.desktop share/meta
          share/man/man1/heavelab-cli.1.gz share/doc/heavelab/copyright share/doc/heavelab/README.md \
          share/doc/heavelab/model.md share/doc/heavelab/examples/slurm-study.sh \
          share/heavelab/scenarios/A3.json share/heavelab/exercises/EX1.json \
-         share/heavelab/vessels/semisub.csv; do
+         share/heavelab/vessels/semisub.csv share/heavelab/scatter/northern-north-sea.csv; do
   [ -s "$stage/usr/$f" ] || fail "not installed: $f"
 done
 echo "installed $(find "$stage" -type f | wc -l) files into a staging /usr"
