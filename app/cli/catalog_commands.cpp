@@ -61,10 +61,10 @@ std::string sizeText(const FaultSpec& f) {
 
 void listFaults(bool markdown) {
     if (markdown) {
-        MarkdownTable t({"key", "name", "effect", "size", "description"});
+        MarkdownTable t({"key", "name", "effect", "size", "repair", "description"});
         for (const FaultSpec& f : faultTable())
             t.addRow({markdownCode(f.key), std::string(f.name), markdownCode(f.effect), sizeText(f),
-                      std::string(f.description)});
+                      f.repair.empty() ? std::string("none") : std::string(f.repair), std::string(f.description)});
         t.print(std::cout);
         return;
     }

@@ -21,37 +21,41 @@ constexpr auto kFaults = std::to_array<FaultSpec>({
     {F::kActuatorFailure, "actuator_failure", "actuator failure",
      "The active heave compensator trips: the actuator is bypassed and the compensator works "
      "passively (air spring only).", "", "", 0, 0, 0, false, true,
-     "active_on = 0",
+     "active_on = 0", "the compensator is reset: active_on back to its start value",
      [](const Params&, double, Set& set) { set.emplace_back(P::active_on, 0.0); }},
     {F::kSealWear, "seal_wear", "seal wear",
      "The compensator seals wear: their Coulomb friction F1 is multiplied by the size.",
      "factor on F1", "-", 2.0, 1.0, 10.0, true, true,
-     "F1 <- F1 * size",
+     "F1 <- F1 * size", "",
      [](const Params& now, double size, Set& set) { set.emplace_back(P::F1, now[P::F1] * size); }},
     {F::kAirBankIsolation, "air_bank_isolation", "air-bank isolation",
      "The air bank is valved off: only the cylinders' gas is left, V0 is multiplied by the size "
      "and the air spring stiffens.", "factor on V0", "-", 0.2, 0.05, 1.0, true, true,
      "V0 <- V0 * size (cylinder gas only: k_air = kappa p0 A1^2/V0 rises)",
+     "the air-bank valve is reopened: V0 back to its start value (p0 re-referenced, the air force "
+     "continuous)",
      [](const Params& now, double size, Set& set) { set.emplace_back(P::V0, now[P::V0] * size); }},
     {F::kSensorGainError, "sensor_gain_error", "heave-sensor gain error",
      "The motion sensor feeding the feed-forward reads the heave rate and acceleration times the "
      "size (the vessel still heaves).", "sensor gain", "-", 0.8, 0.0, 2.0, true, true,
-     "sensor_gain <- size",
+     "sensor_gain <- size", "the sensor is recalibrated: sensor_gain back to its start value",
      [](const Params&, double size, Set& set) { set.emplace_back(P::sensor_gain, size); }},
     {F::kSensorBias, "sensor_bias", "heave-sensor bias",
      "The measured heave rate gets an offset (m/s); the swash integrator and the actuator drift "
      "until the washout balances it.", "rate bias", "m/s", 0.005, -0.5, 0.5, true, true,
      "sensor_bias <- size (measured heave rate)",
+     "the sensor is recalibrated: sensor_bias back to its start value",
      [](const Params&, double size, Set& set) { set.emplace_back(P::sensor_bias, size); }},
     {F::kSensorDropout, "sensor_dropout", "heave-sensor dropout",
      "The motion sensor holds its last value: the feed-forward sees no heave.", "", "", 0, 0, 0,
      false, true,
      "sensor_hold = 1 (the measurement holds)",
+     "the sensor is reconnected: sensor_hold back to its start value",
      [](const Params&, double, Set& set) { set.emplace_back(P::sensor_hold, 1.0); }},
     {F::kTransportDelay, "transport_delay", "transport delay increase",
      "The hydraulic transport delay tau_d grows by the size; the feed-forward is not retuned.",
      "added delay", "s", 0.05, 0.0, 0.15, true, true,
-     "tau_d <- tau_d + size (from tau_d = 0, the delay switched off: size, at least 0.01 s)",
+     "tau_d <- tau_d + size (from tau_d = 0, the delay switched off: size, at least 0.01 s)", "",
      [](const Params& now, double size, Set& set) {
          const double tau = now[P::tau_d];
          set.emplace_back(P::tau_d, tau > 0.0 ? tau + size : std::max(size, 0.01));
@@ -61,6 +65,7 @@ constexpr auto kFaults = std::to_array<FaultSpec>({
      "fades in over one wave period.", "factor on the sea", "-", 2.0, 0.0, 10.0, true, true,
      "heave_amp <- heave_amp * size (regular) or Hs <- Hs * size (JONSWAP); cross-fade over one "
      "period",
+     "",
      [](const Params& now, double size, Set& set) {
          if (now.heaveType() == HeaveType::kRegular)
              set.emplace_back(P::heave_amp, now[P::heave_amp] * size);
@@ -70,13 +75,13 @@ constexpr auto kFaults = std::to_array<FaultSpec>({
     {F::kHardStringer, "hard_stringer", "hard stringer",
      "The bit meets harder rock: the formation stiffness k6 is multiplied by the size (same bit "
      "weight).", "factor on k6", "-", 3.0, 0.01, 100.0, true, true,
-     "k6 <- k6 * size (y_ref re-balanced for the same W)",
+     "k6 <- k6 * size (y_ref re-balanced for the same W)", "",
      [](const Params& now, double size, Set& set) { set.emplace_back(P::k6, now[P::k6] * size); }},
     {F::kWobSetpoint, "wob_setpoint", "WOB setpoint change",
      "The static bit load is changed by the size (N): drill line slacked off (+) or picked up "
      "(-), i.e. the formation trim y_ref_offset.", "change of WOB", "N", 20000, -500000, 500000,
      true, true,
-     "y_ref_offset <- trimForWob(now, setpoint + size): the static bit load moves by size",
+     "y_ref_offset <- trimForWob(now, setpoint + size): the static bit load moves by size", "",
      [](const Params& now, double size, Set& set) {
          const ModelConstants c = buildModelConstants(now);
          set.emplace_back(P::y_ref_offset, trimForWob(now, c, wobSetpoint(now, c) + size));
@@ -108,6 +113,19 @@ const FaultSpec* findFault(std::string_view key) {
     for (const auto& f : kFaults)
         if (f.key == key || f.name == key) return &f;
     return nullptr;
+}
+
+ScenarioEvent makeRepairEvent(FaultId id, const Params& now, const Params& start, double t) {
+    const FaultSpec& f = faultSpec(id);
+    if (f.repair.empty())
+        throw std::invalid_argument("fault \"" + std::string(f.name) + "\" has no repair");
+    // the keys the fault changes (its maker at the default size), with the start values
+    ScenarioEvent e;
+    e.t = t;
+    e.label = "repair: " + std::string(f.name);
+    f.make(now, f.defaultSize, e.set);
+    for (auto& [key, value] : e.set) value = start[key];
+    return e;
 }
 
 ScenarioEvent makeFaultEvent(FaultId id, const Params& now, double t) {

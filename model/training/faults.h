@@ -7,6 +7,11 @@
 // All of them continue the run (no re-balance), so every one is allowed as an event and can be
 // triggered live (FaultSpec::live). Values leaving a parameter's allowed range are refused by
 // makeFaultEvent (std::invalid_argument naming the fault, the key and the range).
+//
+// A fault with a physical repair (a sensor recalibrated or reconnected, the compensator reset, a
+// valve reopened) says so in FaultSpec::repair; its repair event sets the keys the fault changes
+// back to the scenario's start values (makeRepairEvent). Worn seals, harder rock, a rising sea, a
+// longer hydraulic line and a changed setpoint have none.
 #pragma once
 
 #include <span>
@@ -47,6 +52,7 @@ struct FaultSpec {
     bool hasSize;
     bool live;                     // may be triggered mid-run (all continue the run)
     std::string_view effect;       // what it changes, as a formula: "F1 <- F1 * size"
+    std::string_view repair;       // the physical repair, "" when there is none
     FaultMaker make;
 };
 
@@ -59,5 +65,10 @@ const FaultSpec* findFault(std::string_view key);  // by key or by name; nullptr
 // range or the result leaves a parameter's allowed range.
 ScenarioEvent makeFaultEvent(FaultId id, const Params& now, double t, double size);
 ScenarioEvent makeFaultEvent(FaultId id, const Params& now, double t);  // default size
+
+// The repair of the fault at time t (s): the keys the fault changes, back to their values in
+// start (the scenario's start parameters). label = "repair: " + the fault's name, by =
+// kInstructor. Throws std::invalid_argument naming the fault if it has no physical repair.
+ScenarioEvent makeRepairEvent(FaultId id, const Params& now, const Params& start, double t);
 
 }  // namespace heavelab

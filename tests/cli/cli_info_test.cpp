@@ -161,7 +161,7 @@ TEST(CliFaults, TextAndMarkdownListEveryFault) {
     const auto md = splitLines(r.out);
     ASSERT_EQ(md.size(), table.size() + 2);
     EXPECT_EQ(md[2 + static_cast<std::size_t>(FaultId::kSealWear)],
-              "| `seal_wear` | seal wear | `F1 <- F1 * size` | factor on F1: default 2, [1, 10] | "
+              "| `seal_wear` | seal wear | `F1 <- F1 * size` | factor on F1: default 2, [1, 10] | none | "
               "The compensator seals wear: their Coulomb friction F1 is multiplied by the size. |");
 }
 

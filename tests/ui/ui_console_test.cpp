@@ -8,11 +8,15 @@
 //  * save -> open: the replayed samples equal the originals bit for bit (float64 in the file, the
 //    live float32 record on the charts), the replay console equals the live one at the end;
 //  * damaged session files are refused with one line naming what is wrong;
+//  * a session carries its trainee and instructor (a session without them still loads), the
+//    debrief prints them, Compare sessions puts two sessions of one exercise side by side and
+//    refuses two of different exercises;
 //  * an exercise pauses at its t_end with the score final, in the window and with
 //    `heavelab --scenario X --run-for T --quit`; a plain scenario runs on past its t_end;
 //  * the console window at 1024x700: every control and gauge inside the window, none overlapping,
 //    no button text clipped.
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QFile>
 #include <QLabel>
@@ -29,6 +33,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 
@@ -39,13 +44,17 @@
 #include "model/run/simulation.h"
 #include "ui/session/alarm_latch.h"
 #include "ui/session/console_feed.h"
+#include "ui/session/session_compare.h"
 #include "ui/session/session_file.h"
 #include "ui/session/session_replay.h"
 #include "ui/views/console/alarm_lamp.h"
 #include "ui/views/console/bar_gauge.h"
 #include "ui/views/console/console_panel.h"
+#include "ui/views/console/debrief.h"
 #include "ui/views/console/score_panel.h"
 #include "ui/views/plot_panel.h"
+#include "ui/views/trace_catalog.h"
+#include "ui/views/window/training_station.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -103,6 +112,7 @@ class UiConsoleTest : public QObject {
 private slots:
     void alarmLatchSequence();
     void sessionFileRoundTripAndRefusals();
+    void sessionCarriesWhoAndComparesSideBySide();
     void consoleShowsTheModelsInstruments();
     void liveScoreSessionReplayAndRerun();
     void consoleLayoutAt1024x700();
@@ -194,6 +204,160 @@ void UiConsoleTest::sessionFileRoundTripAndRefusals() {
     QVERIFY(w->replay() == nullptr);
 }
 
+// The header's JSON replaced by edit(header): the preamble's length follows, the record and its
+// checksum are kept.
+std::string withHeader(const std::string& bytes, const std::function<void(nlohmann::json&)>& edit) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, bytes.data() + 24, 8);
+    auto h = nlohmann::json::parse(bytes.substr(kSessionPreambleBytes, n));
+    edit(h);
+    const std::string text = h.dump();
+    std::string out = bytes.substr(0, 24);
+    const std::uint64_t len = text.size();
+    out.append(reinterpret_cast<const char*>(&len), 8);
+    return out + text + bytes.substr(kSessionPreambleBytes + n);
+}
+
+void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
+    // A: the trainee slacks off at 1.0 s; B: at 1.5 s and again at 1.8 s
+    SessionData a;
+    a.scenario = exercise();
+    a.scenario.params.set(P::t_end, 2.0);
+    a.dt = a.scenario.params[P::dt_out];
+    a.scoreJson = R"({"score": 61.5, "rules": [{"name": "wob_band", "value": 0.5, "unit": "-", "points": 20.0, "max_points": 40},
+        {"name": "reaction: actuator failure", "value": 4.25, "unit": "s", "points": 17.2, "max_points": 20}]})";
+    a.edits = {{0.5, {std::string(kSessionEditSnapshot)}}, {0.8, {"k6"}}};
+    a.trainee = "T. Rainee 042";
+    a.instructor = "I. Structor";
+    SessionData b = a;
+    const ScenarioEvent slack{1.0, {{P::y_ref_offset, 5e3}}, "slack off", EventSource::kTrainee};
+    a.scenario.events = {slack};
+    b.scenario.events = {slack, slack};
+    b.scenario.events[0].t = 1.5;
+    b.scenario.events[1].t = 1.8;
+    b.scoreJson = R"({"score": 40.0, "rules": [{"name": "wob_band", "value": 0.3, "unit": "-", "points": 12.0, "max_points": 40},
+        {"name": "reaction: actuator failure", "value": null, "unit": "s", "points": 0, "max_points": 20}]})";
+    b.trainee = "Second Trainee";
+    b.instructor.clear();
+    b.edits.clear();
+    for (SessionData* s : {&a, &b}) {
+        s->eventSources.assign(s->scenario.events.size(), "trainee");
+        Rows r;
+        runToEnd(s->scenario.params, s->scenario.events, r);
+        s->rows = static_cast<long>(r.samples.size());
+        s->samples = r.v;
+    }
+
+    // the names go through the file
+    const std::string bytes = sessionToBytes(a);
+    const SessionData back = sessionFromBytes(bytes, "a.hlsession");
+    QCOMPARE(back.trainee, a.trainee);
+    QCOMPARE(back.instructor, a.instructor);
+    // a session recorded without them loads, with them empty
+    const SessionData old = sessionFromBytes(
+        withHeader(bytes, [](nlohmann::json& h) { h.erase("trainee");
+            h.erase("instructor"); }), "old.hlsession");
+    QVERIFY(old.trainee.empty() && old.instructor.empty());
+    QCOMPARE(old.rows, a.rows);
+    try {
+        sessionFromBytes(withHeader(bytes, [](nlohmann::json& h) { h["trainee"] = 42; }), "bad.hlsession");
+        QFAIL("a numeric trainee was accepted");
+    } catch (const std::invalid_argument& e) {
+        QCOMPARE(std::string(e.what()), std::string("bad.hlsession: header field \"trainee\" must be a string"));
+    }
+
+    // side by side: rules (points), events matched by label and occurrence, reaction times
+    const SessionComparison c = compareSessions(a, b);
+    QCOMPARE(c.scoreA.value(), 61.5);
+    QCOMPARE(c.scoreB.value(), 40.0);
+    QCOMPARE(c.rules.size(), std::size_t{1});
+    QCOMPARE(c.rules[0].name, std::string("wob_band"));
+    QCOMPARE(c.rules[0].a.value(), 20.0);
+    QCOMPARE(c.rules[0].b.value(), 12.0);
+    QCOMPARE(c.events.size(), std::size_t{2});
+    QCOMPARE(c.events[0].name, std::string("slack off"));
+    QCOMPARE(c.events[0].a.value(), 1.0);
+    QCOMPARE(c.events[0].b.value(), 1.5);
+    QCOMPARE(c.events[1].name, std::string("slack off (2)"));
+    QVERIFY(!c.events[1].a.has_value());
+    QCOMPARE(c.events[1].b.value(), 1.8);
+    QCOMPARE(c.reactions.size(), std::size_t{1});
+    QCOMPARE(c.reactions[0].name, std::string("actuator failure"));
+    QCOMPARE(c.reactions[0].a.value(), 4.25);
+    QVERIFY(!c.reactions[0].b.has_value());  // never answered
+    SessionData other = b;
+    other.scenario.id = "EX2";
+    try {
+        compareSessions(a, other);
+        QFAIL("sessions of different exercises were compared");
+    } catch (const std::invalid_argument& e) {
+        QVERIFY2(std::string(e.what()).find("different exercises (\"console-test\" and \"EX2\")") != std::string::npos, e.what());
+    }
+
+    // through the window: File -> Compare sessions' dialog, and its refusal in one line
+    QTemporaryDir dir;
+    const QString pa = dir.filePath(QStringLiteral("a.hlsession")), pb = dir.filePath(QStringLiteral("b.hlsession")),
+                  po = dir.filePath(QStringLiteral("other.hlsession"));
+    saveSessionFile(a, fsPath(pa));
+    saveSessionFile(b, fsPath(pb));
+    saveSessionFile(other, fsPath(po));
+    auto w = makeWindow(QSize(1200, 800), true);  // interactive, but offscreen: loading an exercise asks nobody
+    QVERIFY(w->loadExercise(QStringLiteral("EX1")));
+    QVERIFY(w->training()->sessionPeople().trainee.empty());
+    QVERIFY(w->training()->compareSessions(pa, pb));
+    auto* dlg = w->findChild<QDialog*>(QStringLiteral("compareSessionsDialog"));
+    QVERIFY(dlg != nullptr && dlg->isVisible());
+    auto* score = dlg->findChild<QTableWidget*>(QStringLiteral("compareScore"));
+    auto* events = dlg->findChild<QTableWidget*>(QStringLiteral("compareEvents"));
+    auto* reactions = dlg->findChild<QTableWidget*>(QStringLiteral("compareReactions"));
+    QVERIFY(score && events && reactions);
+    QCOMPARE(score->rowCount(), 2);
+    QCOMPARE(score->item(0, 1)->text(), QStringLiteral("61.5"));
+    QCOMPARE(score->item(0, 2)->text(), QStringLiteral("40.0"));
+    QCOMPARE(score->item(1, 0)->text(), QStringLiteral("wob_band"));
+    QCOMPARE(events->item(1, 1)->text(), QStringLiteral("\u2014"));
+    QCOMPARE(events->item(1, 2)->text(), QStringLiteral("1.80"));
+    QCOMPARE(reactions->item(0, 1)->text(), QStringLiteral("4.25"));
+    bool named = false;
+    for (const QLabel* l : dlg->findChildren<QLabel*>())
+        named = named || (l->text().contains(QStringLiteral("T. Rainee 042, instructor I. Structor")) &&
+                          l->text().contains(QStringLiteral("Second Trainee")));
+    QVERIFY(named);
+    dlg->close();
+    QVERIFY(!w->training()->compareSessions(pa, po));
+    QVERIFY2(w->lastError().contains(QStringLiteral("different exercises")), qPrintable(w->lastError()));
+    QVERIFY(!w->lastError().contains(QLatin1Char('\n')));
+
+    // the debrief of a replayed session names them
+    QVERIFY(w->openSession(pa));
+    const QString text = debriefPlainText(*w->replay());
+    if (!text.isEmpty()) {
+        QVERIFY2(text.contains(QStringLiteral("T. Rainee 042")), qPrintable(text.left(400)));
+        QVERIFY(text.contains(QStringLiteral("I. Structor")));
+        // a snapshot is listed as what it is and gets no charts of its own; an edit does
+        QVERIFY(text.contains(QStringLiteral("snapshot taken")));
+        QVERIFY(!text.contains(QStringLiteral("(snapshot)")));
+        QVERIFY(!text.contains(QStringLiteral("t = 0.50 s: snapshot taken")));
+        QVERIFY(text.contains(QStringLiteral("t = 0.80 s: parameter edit")));
+    }
+    // bit load and hook load on their own axes, each fitted to its own data
+    const TimeChartSpec load = debriefLoadChart(w->replay()->store(), 0.0, 2.0);
+    QCOMPARE(static_cast<int>(load.lines.size()), 2);
+    QCOMPARE(load.lines[0].axis, 0);
+    QCOMPARE(load.lines[1].axis, 1);
+    QVERIFY2(load.yTitle[0].startsWith(traceInfo(Sig::bit_load).label), qPrintable(load.yTitle[0]));
+    QVERIFY2(load.yTitle[1].startsWith(traceInfo(Sig::hook_load).label), qPrintable(load.yTitle[1]));
+    for (int axis = 0; axis < 2; ++axis) {
+        double lo = 1e300, hi = -1e300;
+        for (const QPointF& p : load.points[static_cast<std::size_t>(axis)]) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+        // the axis spans its own signal: no more than a few times the signal's own swing
+        QVERIFY(load.y[axis].lo <= lo && load.y[axis].hi >= hi);
+        QVERIFY2(load.y[axis].hi - load.y[axis].lo < 4.0 * (hi - lo) + 1.0,
+                 qPrintable(QStringLiteral("axis %1: [%2, %3] for data [%4, %5]").arg(axis).arg(load.y[axis].lo).arg(load.y[axis].hi).arg(lo).arg(hi)));
+    }
+    w->leaveReplay();
+}
+
 void UiConsoleTest::consoleShowsTheModelsInstruments() {
     auto w = makeWindow(QSize(1200, 800), false);
     QVERIFY(loadAndWait(*w, "A3"));
@@ -281,11 +445,14 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     // save the session
     const QString sessionPath = dir.filePath(QStringLiteral("run.hlsession"));
     QSignalSpy saved(w.get(), &MainWindow::sessionSaveFinished);
+    w->training()->setSessionPeople({"Trainee 7", "Instructor 3"});
     w->saveSession(sessionPath);
     QVERIFY(saved.wait(30000));
     QVERIFY2(saved.front().at(0).toBool(), qPrintable(saved.front().at(1).toString()));
     const SessionData s = loadSessionFile(fsPath(sessionPath));
     QCOMPARE(s.rows, 30001L);
+    QCOMPARE(s.trainee, std::string("Trainee 7"));
+    QCOMPARE(s.instructor, std::string("Instructor 3"));
     QVERIFY(s.exactRerun());
     QCOMPARE(static_cast<int>(s.scenario.events.size()), 4);  // 3 trainee actions + the failure
     QCOMPARE(static_cast<int>(s.actions.size()), 3);

@@ -1,7 +1,8 @@
 // The instructor station: the live worker applies a scenario's events at exactly their
 // times (the live record equals the model's run with the same events, sample for sample, and the
 // CSV export equals heavelab-cli's byte for byte); a fault triggered now is logged and marked at
-// the sample time with its keys; timeline edits round-trip through a saved v2 file; a backtrack
+// the sample time with its keys; a repaired fault's keys return to the start values, the fault
+// list's hot keys select, trigger and repair; timeline edits round-trip through a saved v2 file; a backtrack
 // to a snapshot continues bit for bit as the first pass did; events are marked on all charts.
 #include <QFile>
 #include <QLineEdit>
@@ -108,6 +109,7 @@ class UiInstructorTest : public QObject {
 private slots:
     void eventsApplyLiveAtExactTimes();
     void triggerNowLogsAMarkerAtTheSampleTime();
+    void repairAndHotKeysOfTheFaultList();
     void timelineEditsRoundTripThroughSave();
     void backtrackContinuesBitForBit();
     void exercisesMenuLoadsTheExamples();
@@ -214,6 +216,40 @@ void UiInstructorTest::triggerNowLogsAMarkerAtTheSampleTime() {
     // Reset: the fault is undone (it was not part of the exercise), the edit stays
     w->reset();
     QVERIFY(waitUntil([&] { return w->controller().params()[P::F1] == f1 && w->eventLog()->rowCount() == 0; }));
+}
+
+void UiInstructorTest::repairAndHotKeysOfTheFaultList() {
+    auto w = makeWindow();
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(runTo(*w, 1.0));
+    w->activateWindow();
+    InstructorPanel* ip = w->instructorPanel();
+    // Ctrl+6 selects the 6th fault (the sensor dropout), Ctrl+Return triggers it
+    QCOMPARE(faultTable()[5].id, FaultId::kSensorDropout);
+    QTest::keyClick(w.get(), Qt::Key_6, Qt::ControlModifier);
+    QCOMPARE(ip->selectedFault(), FaultId::kSensorDropout);
+    QVERIFY(ip->repairButton()->isEnabled());
+    QTest::keyClick(w.get(), Qt::Key_Return, Qt::ControlModifier);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::sensor_hold] == 1.0; }));
+    QVERIFY(runTo(*w, 1.5));
+    // Ctrl+Shift+Return repairs it: the sensor reconnected at the sample time, logged as the repair
+    QTest::keyClick(w.get(), Qt::Key_Return, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::sensor_hold] == 0.0 && w->eventLog()->rowCount() == 2; }));
+    QCOMPARE(w->eventLog()->rowTime(1), 1.5);
+    QCOMPARE(w->eventLog()->rowText(1, 3), QStringLiteral("repair: heave-sensor dropout"));
+    QCOMPARE(w->eventLog()->rowText(1, 4), QStringLiteral("sensor_hold=0"));
+    // the air-bank valve reopened: V0 back to the scenario's start value
+    const double v0 = w->document().params()[P::V0];
+    QVERIFY(w->triggerFault(FaultId::kAirBankIsolation, 0.2));
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::V0] != v0; }));
+    ip->selectFault(FaultId::kAirBankIsolation);
+    QTest::mouseClick(ip->repairButton(), Qt::LeftButton);
+    QVERIFY(waitUntil([&] { return w->controller().params()[P::V0] == v0; }));
+    // a fault without a physical repair: the button is off, Ctrl+0 selects the 10th fault
+    QTest::keyClick(w.get(), Qt::Key_0, Qt::ControlModifier);
+    QCOMPARE(ip->selectedFault(), faultTable()[9].id);
+    ip->selectFault(FaultId::kSealWear);
+    QVERIFY(!ip->repairButton()->isEnabled());
 }
 
 void UiInstructorTest::timelineEditsRoundTripThroughSave() {

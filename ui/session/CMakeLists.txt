@@ -26,6 +26,7 @@ add_library(heavelab_session STATIC
   console_types.h
   alarm_latch.h alarm_latch.cpp
   session_file.h session_file.cpp
+  session_compare.h session_compare.cpp
   console_feed.h console_feed.cpp
   session_replay.h session_replay.cpp
   scenario_session.h scenario_session.cpp

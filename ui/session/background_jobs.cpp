@@ -54,9 +54,9 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
                 se.keys = log.edits[i].keys;
             }
         if (se.keys.empty())
-            se.keys = {re.reschedule ? "(timeline re-scheduled)"
-                       : re.snapshot  ? "(snapshot)"
-                                      : "(instructor: triggered now)"};
+            se.keys = {std::string(re.reschedule ? kSessionEditReschedule
+                                   : re.snapshot  ? kSessionEditSnapshot
+                                                  : kSessionEditTriggerNow)};
         data.edits.push_back(std::move(se));
     }
     data.scoreJson = std::move(scoreJson);
@@ -65,12 +65,14 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
     return data;
 }
 
-void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const Scenario& meta, QString path,
-                      JobDone done) {
+void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const Scenario& meta,
+                      const SessionPeople& people, QString path, JobDone done) {
     const Lane& a = lanes.a();
     auto data = std::make_shared<SessionData>(assembleSession(meta, console.scenario().scoring, a.recipe,
                                                               a.params[P::dt_out], a.samples, console.log(),
                                                               console.scoreJson()));
+    data->trainee = people.trainee;
+    data->instructor = people.instructor;
     RunRecipe recipe = a.recipe;
     QThreadPool::globalInstance()->start([data = std::move(data), recipe = std::move(recipe), path = std::move(path),
                                           done = std::move(done)] {

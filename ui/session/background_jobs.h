@@ -42,7 +42,8 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
 
 // Lane A's run as a session file: the header assembled now, the record recomputed from the
 // recipe on the pool thread (float64, bit for bit the live run).
-void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const Scenario& meta, QString path,
+void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const Scenario& meta,
+                      const SessionPeople& people, QString path,
                       JobDone done);
 
 }  // namespace heavelab::ui

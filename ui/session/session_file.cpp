@@ -82,6 +82,8 @@ std::string sessionToBytes(const SessionData& s) {
     for (const SessionEdit& e : s.edits) edits.push_back({{"t", e.t}, {"keys", e.keys}});
     h["edits"] = edits;
     h["score"] = s.scoreJson.empty() ? json(nullptr) : json::parse(s.scoreJson);
+    h["trainee"] = s.trainee;
+    h["instructor"] = s.instructor;
     json cols = json::array();
     for (const SignalSpec& sp : signalTable()) cols.push_back(std::string(sp.key));
     h["record"] = {{"dt", s.dt}, {"rows", s.rows}, {"columns", cols}, {"encoding", "float64le"}};
@@ -164,6 +166,9 @@ SessionData sessionFromBytes(std::string_view in, const std::string& src) {
         if (!it->is_object()) refuse(src, "header field \"score\" must be an object or null");
         s.scoreJson = it->dump();
     }
+    // who: optional, so that sessions recorded without names still load
+    for (auto [key, out] : {std::pair{"trainee", &s.trainee}, std::pair{"instructor", &s.instructor}})
+        if (h.contains(key)) *out = field(h, key, json::value_t::string, "a string", src).get<std::string>();
     const json& rec = field(h, "record", json::value_t::object, "an object", src);
     s.dt = field(rec, "dt", json::value_t::number_float, "a number", src, "record").get<double>();
     if (!(s.dt == s.scenario.params[P::dt_out]))

@@ -19,6 +19,7 @@
 //          "actions": [{"t": s, "key": "active_on", "value": 0, "label": "..."}, ...],
 //          "edits": [{"t": s, "keys": ["k6"]}, ...]   live parameter-panel edits (not events),
 //          "score": {...} | null  (as `heavelab-cli run --score` prints it),
+//          "trainee": "name or ID", "instructor": "name"  (optional; absent = not recorded),
 //          "record": {"dt": s, "rows": N, "columns": ["heave", ...], "encoding": "float64le"}}
 // A session with no "edits" re-runs exactly: `heavelab-cli run` of its scenario reproduces the
 // record bit for bit (the trainee's actions are events of the run, Simulation::addEvent). Live
@@ -54,10 +55,21 @@ struct SessionAction {
     bool operator==(const SessionAction&) const = default;
 };
 
+// The "keys" of an edit that changed no parameter: what the instructor did between samples.
+inline constexpr std::string_view kSessionEditSnapshot = "(snapshot)";
+inline constexpr std::string_view kSessionEditReschedule = "(timeline re-scheduled)";
+inline constexpr std::string_view kSessionEditTriggerNow = "(instructor: triggered now)";
+
 struct SessionEdit {
     double t = 0;
     std::vector<std::string> keys;
     bool operator==(const SessionEdit&) const = default;
+};
+
+// Who ran the exercise: asked at its start, written into the session's header.
+struct SessionPeople {
+    std::string trainee;     // name or ID
+    std::string instructor;
 };
 
 struct SessionData {
@@ -66,6 +78,8 @@ struct SessionData {
     std::vector<SessionAction> actions;
     std::vector<SessionEdit> edits;
     std::string scoreJson;                   // "" = no score
+    std::string trainee;                     // name or ID; "" = not recorded
+    std::string instructor;                  // "" = not recorded
     double dt = 0.005;
     long rows = 0;
     std::vector<double> samples;             // rows * columns(), row-major, signal-table order

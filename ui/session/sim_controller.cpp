@@ -101,8 +101,8 @@ void SimController::setConsoleScenario(const Scenario& scenario) {
     post([w = worker_, scenario] { w->setConsoleScenario(scenario); });
 }
 
-void SimController::saveSession(const QString& path, const Scenario& meta) {
-    post([w = worker_, path, meta] { w->saveSession(path, meta); });
+void SimController::saveSession(const QString& path, const Scenario& meta, const SessionPeople& people) {
+    post([w = worker_, path, meta, people] { w->saveSession(path, meta, people); });
 }
 
 void SimController::postEdit(int lane, P id, double value) {

@@ -27,6 +27,7 @@
 #include "ui/session/console_types.h"
 #include "ui/session/record_directory.h"
 #include "ui/session/run_store.h"
+#include "ui/session/session_file.h"
 #include "ui/session/session_types.h"
 
 namespace heavelab::ui {
@@ -79,7 +80,7 @@ public:
     void postConsoleAction(const ConsoleAction& action);
     void setConsoleScenario(const Scenario& scenario);  // what the scorer judges (t_end, scoring)
     // Asynchronous: sessionSaved() when the file is written (the record is recomputed).
-    void saveSession(const QString& path, const Scenario& meta);
+    void saveSession(const QString& path, const Scenario& meta, const SessionPeople& people);
     const ConsoleReport& lastConsole() const { return console_; }
 
     const RunStatus& status() const { return status_; }

@@ -59,6 +59,7 @@
 #include "ui/session/lane_set.h"
 #include "ui/session/run_clock.h"
 #include "ui/session/sample_fanout.h"
+#include "ui/session/session_file.h"
 #include "ui/session/session_types.h"
 #include "ui/session/snapshot_store.h"
 
@@ -133,8 +134,8 @@ public:
     void setConsoleScenario(const Scenario& scenario);
     // Saves the current run of lane A as a session file (session_file.h): the header is taken
     // here, the record is recomputed from the recipe on a pool thread (float64, bit for bit the
-    // live run). meta: id, title, description of the scenario.
-    void saveSession(const QString& path, const Scenario& meta);
+    // live run). meta: id, title, description of the scenario; people: who ran it.
+    void saveSession(const QString& path, const Scenario& meta, const SessionPeople& people);
 
 private:
     // Worker -> UI: a queued call of the controller's deliver...() on the UI thread. The report

@@ -12,13 +12,13 @@
 
 namespace heavelab::ui {
 
-void SimWorker::saveSession(const QString& path, const Scenario& meta) {
+void SimWorker::saveSession(const QString& path, const Scenario& meta, const SessionPeople& people) {
     if (!ready() || lanes_.a().samples < 2) {
         toUi(&SimController::deliverSessionSaved, path, false,
              QStringLiteral("nothing recorded yet: run the exercise first"));
         return;
     }
-    startSessionSave(lanes_, console_, meta, path, [c = ui_](const QString& p, bool ok, const QString& m) {
+    startSessionSave(lanes_, console_, meta, people, path, [c = ui_](const QString& p, bool ok, const QString& m) {
         post(c, &SimController::deliverSessionSaved, p, ok, m);
     });
 }

@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QShortcut>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -60,7 +61,12 @@ InstructorPanel::InstructorPanel(QWidget* parent) : QWidget(parent) {
     faults_->setObjectName(QStringLiteral("faultList"));
     for (const FaultSpec& f : faultTable()) {
         auto* item = new QListWidgetItem(qstr(f.name), faults_);
-        item->setToolTip(qstr(f.description));
+        const int row = faults_->count() - 1;
+        const QKeySequence key(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_0 + (row + 1) % kFaultHotKeys));
+        QString tip = qstr(f.description);
+        if (!f.repair.empty()) tip += tr("\nRepair: %1.").arg(qstr(f.repair));
+        if (row < kFaultHotKeys) item->setText(tr("%1 (%2)").arg(qstr(f.name), key.toString(QKeySequence::NativeText)));
+        item->setToolTip(tip);
         item->setData(Qt::UserRole, static_cast<int>(f.id));
     }
     faults_->setMinimumHeight(90);
@@ -77,8 +83,14 @@ InstructorPanel::InstructorPanel(QWidget* parent) : QWidget(parent) {
     trigger_ = new QPushButton(tr("Trigger now"), fbox);
     trigger_->setObjectName(QStringLiteral("triggerNow"));
     trigger_->setToolTip(tr("Apply the fault at the current sample time, to every lane; logged and marked "
-                            "on the charts. Reset undoes it."));
-    fl->addWidget(trigger_);
+                            "on the charts. Reset undoes it. (Ctrl+Return)"));
+    repair_ = new QPushButton(tr("Repair now"), fbox);
+    repair_->setObjectName(QStringLiteral("repairNow"));
+    auto* actRow = new QHBoxLayout;
+    actRow->addWidget(trigger_, 1);
+    actRow->addWidget(repair_, 1);
+    fl->addLayout(actRow);
+
     auto* addRow = new QHBoxLayout;
     add_ = new QPushButton(tr("Add to exercise at t ="), fbox);
     add_->setObjectName(QStringLiteral("addToExercise"));
@@ -95,6 +107,7 @@ InstructorPanel::InstructorPanel(QWidget* parent) : QWidget(parent) {
     lay->addWidget(fbox, 3);
     connect(faults_, &QListWidget::currentRowChanged, this, [this] { onFaultSelected(); });
     connect(trigger_, &QPushButton::clicked, this, [this] { emit triggerRequested(selectedFault(), faultSize()); });
+    connect(repair_, &QPushButton::clicked, this, [this] { emit repairRequested(selectedFault()); });
     connect(add_, &QPushButton::clicked, this, [this] { emit addRequested(selectedFault(), faultSize(), addAt_->value()); });
     connect(addAt_, &QDoubleSpinBox::valueChanged, this, [this] { addAtEdited_ = true; });
 
@@ -165,6 +178,22 @@ InstructorPanel::InstructorPanel(QWidget* parent) : QWidget(parent) {
     setSnapshots({});
 }
 
+void InstructorPanel::installHotKeys(QWidget* window) {
+    const auto hotKey = [window](const QKeySequence& key, auto&& then) {
+        auto* hot = new QShortcut(key, window);
+        hot->setContext(Qt::WindowShortcut);
+        QObject::connect(hot, &QShortcut::activated, window, then);
+    };
+    for (int row = 0; row < std::min(faults_->count(), kFaultHotKeys); ++row)
+        hotKey(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_0 + (row + 1) % kFaultHotKeys)),
+               [this, row] { faults_->setCurrentRow(row); });
+    for (QPushButton* button : {trigger_, repair_})
+        hotKey(button == trigger_ ? QKeySequence(Qt::CTRL | Qt::Key_Return) : QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Return),
+               [button] {
+                   if (button->isEnabled()) button->click();
+               });
+}
+
 FaultId InstructorPanel::selectedFault() const {
     const QListWidgetItem* item = faults_->currentItem();
     return item != nullptr ? static_cast<FaultId>(item->data(Qt::UserRole).toInt()) : faultTable().front().id;
@@ -197,6 +226,10 @@ void InstructorPanel::onFaultSelected() {
     }
     sizeUnit_->setText(f.hasSize ? qstr(f.sizeUnit) : QString());
     trigger_->setEnabled(f.live);
+    repair_->setEnabled(!f.repair.empty());
+    repair_->setToolTip(f.repair.empty()
+                            ? tr("This fault has no physical repair; Reset undoes it")
+                            : tr("Repair at the current sample time: %1 (Ctrl+Shift+Return)").arg(qstr(f.repair)));
 }
 
 void InstructorPanel::setEvents(const std::vector<ScenarioEvent>& events) {

@@ -1,5 +1,7 @@
 // InstructorPanel: the instructor station — freeze/resume; the named faults of
-// training/faults.h with their default sizes, "Trigger now" and "Add to exercise at t = ..."; the
+// training/faults.h with their default sizes, "Trigger now", "Repair now" (for a fault with a
+// physical repair) and "Add to exercise at t = ..."; hot keys Ctrl+1 ... Ctrl+0 select the n-th
+// fault, Ctrl+Return triggers it, Ctrl+Shift+Return repairs it; the
 // exercise timeline (the document's events: edit a time or label in place to move or rename an
 // event, delete); snapshots (take, list, backtrack). It holds no state of its own beyond what
 // it shows: MainWindow turns its requests into document and controller calls, and feeds it the
@@ -28,6 +30,9 @@ class InstructorPanel : public QWidget {
     Q_OBJECT
 public:
     explicit InstructorPanel(QWidget* parent = nullptr);
+    // The hot keys act in `window` whichever dock tab is in front.
+    static constexpr int kFaultHotKeys = 10;  // Ctrl+1 ... Ctrl+9, Ctrl+0
+    void installHotKeys(QWidget* window);
 
     void setEvents(const std::vector<ScenarioEvent>& events);  // the document's timeline
     void setSnapshots(const std::vector<SnapshotInfo>& snapshots);
@@ -45,6 +50,7 @@ public:
     QDoubleSpinBox* sizeBox() const { return size_; }
     QDoubleSpinBox* addTimeBox() const { return addAt_; }
     QPushButton* triggerButton() const { return trigger_; }
+    QPushButton* repairButton() const { return repair_; }
     QPushButton* addButton() const { return add_; }
     QPushButton* freezeButton() const { return freeze_; }
     QTableWidget* timelineTable() const { return timeline_; }
@@ -57,6 +63,7 @@ public:
 signals:
     void freezeRequested(bool freeze);
     void triggerRequested(heavelab::FaultId fault, double size);
+    void repairRequested(heavelab::FaultId fault);
     void addRequested(heavelab::FaultId fault, double size, double t);
     void timelineEdited(const std::vector<heavelab::ScenarioEvent>& events);
     void snapshotRequested(const QString& name);
@@ -72,6 +79,7 @@ private:
     QDoubleSpinBox* size_ = nullptr;
     QLabel* sizeUnit_ = nullptr;
     QPushButton* trigger_ = nullptr;
+    QPushButton* repair_ = nullptr;
     QDoubleSpinBox* addAt_ = nullptr;
     QPushButton* add_ = nullptr;
     QTableWidget* timeline_ = nullptr;

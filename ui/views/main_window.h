@@ -131,6 +131,7 @@ class MainWindow : public QMainWindow {
     void leaveReplay();                     // back to the live run
     SessionReplay* replay() const;
     bool writeDebrief(const QString& path);  // of the replayed session; false + lastError()
+    TrainingStation* training() const { return training_; }
 
     QString lastError() const { return lastError_; }
     QStringList recentFiles() const;

@@ -212,7 +212,9 @@ EventLogPanel* MainWindow::eventLog() const {
     return instructor_->eventLog();
 }
 bool MainWindow::loadExercise(const QString& id) {
-    return instructor_->loadExercise(id);
+    if (!instructor_->loadExercise(id)) return false;
+    training_->askSessionPeople(id);
+    return true;
 }
 bool MainWindow::triggerFault(FaultId fault, double size) {
     return instructor_->triggerFault(fault, size);

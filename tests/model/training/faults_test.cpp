@@ -213,3 +213,38 @@ TEST(Faults, EachFaultAppliedLiveContinuesTheRunAndHasItsPhysicalEffect) {
         }
     }
 }
+
+TEST(Faults, ARepairSetsTheFaultsKeysBackToTheStartValuesAndOnlyPhysicalOnesHaveOne) {
+    const std::set<FaultId> repairable = {FaultId::kActuatorFailure, FaultId::kAirBankIsolation,
+                                          FaultId::kSensorGainError, FaultId::kSensorBias,
+                                          FaultId::kSensorDropout};
+    for (const Scenario& sc : presets()) {
+        const Params& start = sc.params;
+        for (const FaultSpec& f : faultTable()) {
+            SCOPED_TRACE(sc.id + " / " + std::string(f.key));
+            EXPECT_EQ(!f.repair.empty(), repairable.count(f.id) == 1);
+            const ScenarioEvent fault = makeFaultEvent(f.id, start, 40.0);
+            const Params broken = applyEvent(start, fault);
+            if (f.repair.empty()) {
+                EXPECT_THROW(makeRepairEvent(f.id, broken, start, 60.0), std::invalid_argument);
+                continue;
+            }
+            const ScenarioEvent repair = makeRepairEvent(f.id, broken, start, 60.0);
+            EXPECT_EQ(repair.t, 60.0);
+            EXPECT_EQ(repair.label, "repair: " + std::string(f.name));
+            EXPECT_EQ(repair.by, EventSource::kInstructor);
+            ASSERT_EQ(repair.set.size(), fault.set.size());
+            const Params fixed = applyEvent(broken, repair);
+            for (const auto& [key, v] : fault.set) EXPECT_EQ(fixed[key], start[key]) << paramSpec(key).key;
+            EXPECT_NO_THROW(validateEvents(start, {fault, repair}));
+        }
+    }
+    // by hand: the dropout's repair reconnects the sensor, the air bank's restores V0
+    const Params a3 = presetById("A3").params;
+    const Params held = applyEvent(a3, makeFaultEvent(FaultId::kSensorDropout, a3, 1.0));
+    EXPECT_EQ(held[P::sensor_hold], 1.0);
+    EXPECT_EQ(valueOf(makeRepairEvent(FaultId::kSensorDropout, held, a3, 2.0), P::sensor_hold), 0.0);
+    const Params closed = applyEvent(a3, makeFaultEvent(FaultId::kAirBankIsolation, a3, 1.0));
+    EXPECT_DOUBLE_EQ(closed[P::V0], 0.2 * a3[P::V0]);
+    EXPECT_EQ(valueOf(makeRepairEvent(FaultId::kAirBankIsolation, closed, a3, 2.0), P::V0), a3[P::V0]);
+}

@@ -35,6 +35,7 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
     id->setWidget(scroll);
     window_.addDockWidget(Qt::RightDockWidgetArea, id);
     WheelGuard::protect(panel_, nullptr);
+    panel_->installHotKeys(&window_);
 
     eventLog_ = new EventLogPanel;
     auto* ld = new QDockWidget(tr("Event log"), &window_);
@@ -62,7 +63,7 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
         a->setStatusTip(qstr(s.description));
         const QString sid = qstr(s.id);
         connect(a, &QAction::triggered, this, [this, sid] {
-            if (window_.mayDiscardEdits(tr("load exercise %1").arg(sid))) loadExercise(sid);
+            if (window_.mayDiscardEdits(tr("load exercise %1").arg(sid))) window_.loadExercise(sid);
         });
     }
     if (before != nullptr)
@@ -73,6 +74,7 @@ InstructorStation::InstructorStation(MainWindow& window, QMenu& view, QMenu* bef
     connect(panel_, &InstructorPanel::freezeRequested, this, &InstructorStation::freeze);
     connect(panel_, &InstructorPanel::triggerRequested, this,
             [this](FaultId f, double size) { triggerFault(f, size); });
+    connect(panel_, &InstructorPanel::repairRequested, this, [this](FaultId f) { repairFault(f); });
     connect(panel_, &InstructorPanel::addRequested, this,
             [this](FaultId f, double size, double t) { addFaultToExercise(f, size, t); });
     connect(panel_, &InstructorPanel::timelineEdited, this,
@@ -119,6 +121,21 @@ bool InstructorStation::triggerFault(FaultId fault, double size) {
         return false;
     }
     ctl.triggerNow(e);
+    window_.plotPanel()->drawPromptly();
+    return true;
+}
+
+bool InstructorStation::repairFault(FaultId fault) {
+    SimController& ctl = window_.controller();
+    ScenarioEvent e;
+    try {
+        e = makeRepairEvent(fault, ctl.params(0), window_.document().params(), ctl.status().simTime);
+    } catch (const std::exception& ex) {
+        window_.showError(tr("Repair"), shortMessage(ex.what()));
+        return false;
+    }
+    ctl.triggerNow(e);
+    window_.showInfo(tr("%1 at t = %2 s").arg(qstr(e.label)).arg(ctl.status().simTime, 0, 'f', 2));
     window_.plotPanel()->drawPromptly();
     return true;
 }

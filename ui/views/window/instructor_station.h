@@ -38,6 +38,8 @@ class InstructorStation : public QObject {
     // Each returns false (and reports the error through the window) if refused.
     bool loadExercise(const QString& id);  // resources/exercises
     bool triggerFault(FaultId fault, double size);
+    // The fault's repair now: its keys back to the scenario's start values (faults.h).
+    bool repairFault(FaultId fault);
     bool addFaultToExercise(FaultId fault, double size, double t);
     // A new timeline for the document (marks it modified) and the run (future events follow).
     bool setTimeline(const std::vector<ScenarioEvent>& events);

@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMenu>
 #include <QSignalBlocker>
@@ -20,6 +21,7 @@
 #include <filesystem>
 
 #include "ui/session/scenario_session.h"
+#include "ui/session/session_compare.h"
 #include "ui/session/session_replay.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/console/console_panel.h"
@@ -28,6 +30,7 @@
 #include "ui/views/plot_panel.h"
 #include "ui/views/window/file_menu.h"
 #include "ui/views/window/run_tool_bar.h"
+#include "ui/views/window/session_dialogs.h"
 #include "ui/views/window/status_line.h"
 
 namespace heavelab::ui {
@@ -91,9 +94,15 @@ TrainingStation::TrainingStation(MainWindow& window, FileMenu& file, QMenu& view
     debrief->setStatusTip(
         tr("Debrief PDF of the replayed session: score, event timeline, charts around each event"));
     connect(debrief, &QAction::triggered, this, &TrainingStation::debriefDialog);
+    auto* compare = new QAction(tr("Co&mpare sessions\u2026"), &file_);
+    compare->setStatusTip(
+        tr("Two saved sessions of one exercise side by side: score by rule, event and reaction "
+           "times"));
+    connect(compare, &QAction::triggered, this, &TrainingStation::compareSessionsDialog);
     auto* sep = new QAction(&file_);
     sep->setSeparator(true);
-    for (QAction* a : {sep, saveS, openS, debrief}) file_.insertAction(file_.sessionPlace(), a);
+    for (QAction* a : {sep, saveS, openS, compare, debrief})
+        file_.insertAction(file_.sessionPlace(), a);
     QAction* show = view.addAction(tr("&Driller's console"), this, &TrainingStation::showConsole);
     show->setShortcut(Qt::Key_F9);
     show->setStatusTip(
@@ -176,7 +185,7 @@ void TrainingStation::saveSession(const QString& path) {
         return;
     }
     window_.showInfo(tr("Saving the session to %1 \u2026").arg(path));
-    window_.controller().saveSession(path, window_.document().base());
+    window_.controller().saveSession(path, window_.document().base(), people_);
 }
 
 bool TrainingStation::openSession(const QString& path) {
@@ -306,6 +315,40 @@ void TrainingStation::debriefDialog() {
     const QString path = QFileDialog::getSaveFileName(
         &window_, tr("Debrief"), base + QStringLiteral("-debrief.pdf"), tr("PDF document (*.pdf)"));
     if (!path.isEmpty()) writeDebrief(path);
+}
+
+void TrainingStation::askSessionPeople(const QString& exercise) {
+    const QString platform = QGuiApplication::platformName();
+    if (!window_.options().interactive || platform == QLatin1String("offscreen") ||
+        platform == QLatin1String("minimal"))
+        return;
+    heavelab::ui::askSessionPeople(&window_, exercise, people_);
+}
+
+bool TrainingStation::compareSessions(const QString& pathA, const QString& pathB) {
+    try {
+        const SessionData a =
+            loadSessionFile(std::filesystem::path(QFile::encodeName(pathA).toStdString()));
+        const SessionData b =
+            loadSessionFile(std::filesystem::path(QFile::encodeName(pathB).toStdString()));
+        showSessionComparison(&window_, heavelab::ui::compareSessions(a, b),
+                              QFileInfo(pathA).fileName(), QFileInfo(pathB).fileName());
+    } catch (const std::exception& e) {
+        window_.showError(tr("Compare sessions"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    file_.rememberDirOf(pathB);
+    return true;
+}
+
+void TrainingStation::compareSessionsDialog() {
+    const QString filter = tr("HeaveLab sessions (*.hlsession);;All files (*)");
+    const QString a = QFileDialog::getOpenFileName(&window_, tr("Compare sessions: session A"),
+                                                   file_.dialogDir(), filter);
+    if (a.isEmpty()) return;
+    const QString b = QFileDialog::getOpenFileName(&window_, tr("Compare sessions: session B"),
+                                                   QFileInfo(a).absolutePath(), filter);
+    if (!b.isEmpty()) compareSessions(a, b);
 }
 
 }  // namespace heavelab::ui

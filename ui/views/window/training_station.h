@@ -1,5 +1,7 @@
 // TrainingStation: the driller's console window (View -> Driller's console), File -> Save
-// session / Open session (replay mode with a scrub bar and playback speed) and File -> Debrief.
+// session / Open session (replay mode with a scrub bar and playback speed), File -> Compare
+// sessions and File -> Debrief. Who runs the exercise (trainee, instructor) is asked when an
+// exercise is loaded in an interactive window and goes into every session saved.
 // While a session is replayed the charts and the console show the replay; the live run goes on
 // untouched and is back on screen with "Back to live".
 // Thread: UI thread only.
@@ -9,6 +11,8 @@
 #include <QString>
 
 #include <memory>
+
+#include "ui/session/session_file.h"
 
 class QAction;
 class QComboBox;
@@ -44,12 +48,22 @@ class TrainingStation : public QObject {
     bool writeDebrief(
         const QString& path);  // of the replayed session; false + the window's lastError()
 
+    // Who runs the exercise, written into the sessions saved from the live run.
+    const SessionPeople& sessionPeople() const { return people_; }
+    void setSessionPeople(const SessionPeople& people) { people_ = people; }
+    // The who dialog, only in an interactive window on a real display (never offscreen).
+    void askSessionPeople(const QString& exercise);
+    // Two saved sessions of one exercise side by side (a non-modal dialog); false + the
+    // window's lastError() if either does not load or they are of different exercises.
+    bool compareSessions(const QString& pathA, const QString& pathB);
+
   private:
     void buildReplayBar();
     void updateReplayBar(double t);
     void saveSessionDialog();
     void openSessionDialog();
     void debriefDialog();
+    void compareSessionsDialog();
 
     MainWindow& window_;
     FileMenu& file_;
@@ -57,6 +71,7 @@ class TrainingStation : public QObject {
     QWidget* consoleWindow_ = nullptr;
     std::unique_ptr<SessionReplay> replay_;
     QString replayPath_;
+    SessionPeople people_;
     int replayCount_ = 0;
     QToolBar* replayBar_ = nullptr;
     QSlider* replaySlider_ = nullptr;
