@@ -116,6 +116,7 @@ private slots:
     void consoleShowsTheModelsInstruments();
     void liveScoreSessionReplayAndRerun();
     void consoleLayoutAt1024x700();
+    void consoleLayoutAt1024x700_data();
     void exerciseEndsAtItsEndTime();
     void scoreTableShowsADashForARuleWithoutData();
 };
@@ -230,7 +231,7 @@ void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
     a.trainee = "T. Rainee 042";
     a.instructor = "I. Structor";
     SessionData b = a;
-    const ScenarioEvent slack{1.0, {{P::y_ref_offset, 5e3}}, "slack off", EventSource::kTrainee};
+    const ScenarioEvent slack{1.0, {{P::y_ref_offset, 0.001}}, "slack off", EventSource::kTrainee};
     a.scenario.events = {slack};
     b.scenario.events = {slack, slack};
     b.scenario.events[0].t = 1.5;
@@ -567,8 +568,16 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
 }
 
 void UiConsoleTest::consoleLayoutAt1024x700() {
+    QFETCH(bool, exercise);
     auto w = makeWindow(QSize(1024, 700), false);
-    QVERIFY(loadAndWait(*w, "A3"));
+    if (exercise) {
+        // EX1: the briefing on top, six rules in the score table
+        const auto before = w->controller().status().runId;
+        QVERIFY(w->loadExercise(QStringLiteral("EX1")));
+        QVERIFY(waitUntil([&] { return w->controller().status().runId > before; }));
+    } else {
+        QVERIFY(loadAndWait(*w, "A3"));
+    }
     QVERIFY(runTo(*w, 5.0));
     QVERIFY(waitConsoleAt(*w, 5.0));
     w->showConsole();
@@ -605,6 +614,28 @@ void UiConsoleTest::consoleLayoutAt1024x700() {
     // the big gauges are big: at least 20 px digits
     QVERIFY(c->hookGauge()->height() >= 200);
     QVERIFY(c->strokeGauge()->height() >= 96);
+    QCOMPARE(c->briefingLabel()->isVisible(), exercise);
+    if (!exercise) return;
+    // the briefing: objective, what is scored, the time left (EX1 ends at 300 s)
+    const QString brief = c->briefingLabel()->text();
+    QVERIFY2(brief.contains(QString::fromStdString(exerciseById("EX1").description).toHtmlEscaped()), qPrintable(brief));
+    QVERIFY2(brief.contains(QStringLiteral("Watch:</b> bit load within \u00b1")), qPrintable(brief));
+    QVERIFY2(brief.contains(QStringLiteral("react to the actuator failure within")), qPrintable(brief));
+    QVERIFY2(brief.contains(QStringLiteral("Time left:</b> 295 s")), qPrintable(brief));
+    const QRect bg(c->briefingLabel()->mapTo(win, QPoint(0, 0)), c->briefingLabel()->size());
+    QVERIFY(area.contains(bg));
+    QVERIFY(c->briefingLabel()->height() >= c->briefingLabel()->heightForWidth(c->briefingLabel()->width()));
+    // every rule of the score table in view, none scrolled away
+    QTableWidget* t = c->scorePanel()->table();
+    QCOMPARE(t->rowCount(), 6);
+    for (int r = 0; r < t->rowCount(); ++r)
+        QVERIFY2(t->viewport()->rect().contains(t->visualItemRect(t->item(r, 0))), qPrintable(t->item(r, 0)->text()));
+}
+
+void UiConsoleTest::consoleLayoutAt1024x700_data() {
+    QTest::addColumn<bool>("exercise");
+    QTest::newRow("scenario A3") << false;
+    QTest::newRow("exercise EX1") << true;
 }
 
 

@@ -213,7 +213,7 @@ EventLogPanel* MainWindow::eventLog() const {
 }
 bool MainWindow::loadExercise(const QString& id) {
     if (!instructor_->loadExercise(id)) return false;
-    training_->askSessionPeople(id);
+    training_->askSessionPeople(document().base());
     return true;
 }
 bool MainWindow::triggerFault(FaultId fault, double size) {

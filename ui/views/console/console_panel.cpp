@@ -74,6 +74,12 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     difference_->setStyleSheet(QStringLiteral("color: #e8ecf0;"));
     difference_->setToolTip(tr("WOB indicator minus the true bit load: what the rig's reading gets wrong"));
 
+    briefing_ = new QLabel(this);
+    briefing_->setObjectName(QStringLiteral("briefingLabel"));
+    briefing_->setWordWrap(true);
+    briefing_->setStyleSheet(QStringLiteral("color: #e8ecf0; background: #1f2630; padding: 3px 6px;"));
+    briefing_->hide();
+
     auto* gauges = new QHBoxLayout;
     gauges->setSpacing(6);
     for (BarGauge* g : {hook_, wob_, bit_, sensor_}) gauges->addWidget(g, 1);
@@ -156,6 +162,7 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     auto* head = new QHBoxLayout;
     head->addWidget(difference_, 1);
     head->addWidget(badge_);
+    v->addWidget(briefing_);
     v->addLayout(head);
     v->addLayout(gauges, 5);
     v->addWidget(stroke_, 2);
@@ -185,6 +192,7 @@ void ConsolePanel::clear() {
     difference_->clear();
     updateLamps();
     updateControls();
+    updateBriefing();
 }
 
 void ConsolePanel::setReplay(bool replay) {
@@ -192,6 +200,22 @@ void ConsolePanel::setReplay(bool replay) {
     badge_->setText(tr("REPLAY"));
     badge_->setVisible(replay);
     updateControls();
+}
+
+void ConsolePanel::setBriefing(const QString& objective, const QString& watch, double tEnd) {
+    objective_ = objective;
+    watch_ = watch;
+    tEnd_ = tEnd;
+    briefing_->setVisible(!objective.isEmpty() || !watch.isEmpty());
+    updateBriefing();
+}
+
+void ConsolePanel::updateBriefing() {
+    if (objective_.isEmpty() && watch_.isEmpty()) return;
+    const double left = std::max(0.0, tEnd_ - last_.now.t);
+    briefing_->setText(tr("<b>Objective:</b> %1 &nbsp; <b>Watch:</b> %2 &nbsp; <b>Time left:</b> %3 s")
+                           .arg(objective_.toHtmlEscaped(), watch_.toHtmlEscaped())
+                           .arg(left, 0, 'f', 0));
 }
 
 void ConsolePanel::acknowledge() {
@@ -237,6 +261,7 @@ void ConsolePanel::setReport(const ConsoleReport& r) {
     updateLamps();
     score_->setScore(r.score);
     updateControls();
+    updateBriefing();
 }
 
 void ConsolePanel::updateLamps() {

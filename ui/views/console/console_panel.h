@@ -8,7 +8,8 @@
 //   * alarm lamps (stroke limit, bit off bottom, rope overload), latching until acknowledged;
 //   * the trainee's controls: WOB setpoint (slack off / pick up by a step), active compensation
 //     on/off, retune the feed-forward;
-//   * the live score and its breakdown.
+//   * the live score and its breakdown;
+//   * the exercise's briefing on top: objective, what is scored, the time left.
 // Every number comes from a ConsoleReport (worker, ~10 Hz, or a replay); the panel computes no
 // physics. Controls emit actionRequested(); in replay they are disabled. Readable at 1024x700.
 // Thread: UI thread only.
@@ -41,6 +42,9 @@ public:
     void setReport(const ConsoleReport& r);
     void clear();                    // a new run: lamps off, score cleared
     void setReplay(bool replay);     // controls disabled, a REPLAY badge
+    // The briefing line (hidden when both texts are empty); tEnd (s) gives the time left.
+    void setBriefing(const QString& objective, const QString& watch, double tEnd);
+    QLabel* briefingLabel() const { return briefing_; }
     bool isReplay() const { return replay_; }
     const ConsoleReport& report() const { return last_; }
     double stepSize() const;         // N, slack-off / pick-up step
@@ -70,6 +74,7 @@ signals:
 private:
     void updateLamps();
     void updateControls();
+    void updateBriefing();
 
     ConsoleReport last_;
     AlarmLatch latch_;
@@ -88,6 +93,9 @@ private:
     QPushButton* active_ = nullptr;
     QPushButton* retune_ = nullptr;
     QComboBox* step_ = nullptr;
+    QLabel* briefing_ = nullptr;
+    QString objective_, watch_;
+    double tEnd_ = 0;
     QLabel* setpoint_ = nullptr;
     QLabel* badge_ = nullptr;
     QLabel* difference_ = nullptr;

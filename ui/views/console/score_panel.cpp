@@ -44,6 +44,10 @@ ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
     f.setPixelSize(13);
     table_->setFont(f);
     table_->verticalHeader()->setDefaultSectionSize(20);
+    // the five rules and one reaction in view without scrolling
+    constexpr int kRowsInView = 6;
+    table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() + kRowsInView * 20 +
+                             2 * table_->frameWidth());
     v->addWidget(table_, 1);
     clear();
 }

@@ -9,6 +9,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "model/training/scoring.h"
+
 namespace heavelab::ui {
 namespace {
 
@@ -52,12 +54,45 @@ QTableWidget* table(const char* name, const QString& what, const QString& a, con
     return t;
 }
 
+QString kN(double n) { return QString::number(n * 1e-3, 'g', 3); }
+
+QString ruleText(const RuleConfig& r) {
+    switch (r.kind) {
+        case RuleKind::kWobBand:
+            return QObject::tr("bit load within \u00b1%1 kN of the setpoint").arg(kN(r.limit));
+        case RuleKind::kLiftOffs:
+            return QObject::tr("fewer than %1 lift-offs").arg(r.limit);
+        case RuleKind::kOffBottom:
+            return QObject::tr("bit off bottom under %1 s").arg(r.limit);
+        case RuleKind::kStrokeHits:
+            return QObject::tr("fewer than %1 stroke-limit hits").arg(r.limit);
+        case RuleKind::kRopePeaks:
+            return QObject::tr("fewer than %1 rope-load peaks").arg(r.limit);
+    }
+    return {};
+}
+
 }  // namespace
 
-bool askSessionPeople(QWidget* parent, const QString& exercise, SessionPeople& people) {
+Briefing exerciseBriefing(const Scenario& s) {
+    if (!s.scoring) return {};
+    QStringList watch;
+    for (const RuleConfig& r : s.scoring->rules)
+        if (r.weight > 0) watch << ruleText(r);
+    for (const ExpectedReaction& r : s.scoring->reactions) {
+        const QString fault = std::holds_alternative<std::string>(r.fault)
+                                  ? q(std::get<std::string>(r.fault))
+                                  : QObject::tr("event %1").arg(std::get<std::size_t>(r.fault) + 1);
+        watch << QObject::tr("react to the %1 within %2 s").arg(fault).arg(r.withinS);
+    }
+    return {q(s.description), watch.join(QStringLiteral("; "))};
+}
+
+bool askSessionPeople(QWidget* parent, const Scenario& exercise, SessionPeople& people) {
     QDialog d(parent);
     d.setObjectName(QStringLiteral("sessionPeopleDialog"));
-    d.setWindowTitle(QObject::tr("Who runs %1").arg(exercise));
+    const QString title = q(exercise.title.empty() ? exercise.id : exercise.title);
+    d.setWindowTitle(QObject::tr("Exercise %1").arg(title));
     auto* form = new QFormLayout;
     auto* trainee = new QLineEdit(q(people.trainee), &d);
     trainee->setPlaceholderText(QObject::tr("name or ID"));
@@ -68,7 +103,17 @@ bool askSessionPeople(QWidget* parent, const QString& exercise, SessionPeople& p
     QObject::connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
     QObject::connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
     auto* l = new QVBoxLayout(&d);
-    auto* note = new QLabel(QObject::tr("Saved in the session file and printed on the debrief."), &d);
+    const Briefing b = exerciseBriefing(exercise);
+    auto* brief = new QLabel(
+        QObject::tr("<b>Objective:</b> %1<br><b>Watch:</b> %2<br><b>Length:</b> %3 s")
+            .arg(b.objective.toHtmlEscaped(), b.watch.toHtmlEscaped())
+            .arg(exercise.params[P::t_end], 0, 'f', 0),
+        &d);
+    brief->setObjectName(QStringLiteral("briefingText"));
+    brief->setWordWrap(true);
+    brief->setMinimumWidth(420);
+    l->addWidget(brief);
+    auto* note = new QLabel(QObject::tr("Who runs it (saved in the session file, printed on the debrief):"), &d);
     note->setWordWrap(true);
     l->addWidget(note);
     l->addLayout(form);

@@ -78,6 +78,16 @@ TrainingStation::TrainingStation(MainWindow& window, FileMenu& file, QMenu& view
                 emit window_.sessionSaveFinished(ok, msg);
             });
     ctl.setConsoleScenario(window_.document().base());
+    // the briefing follows the scenario of lane A
+    const auto brief = [this] {
+        const Scenario& s = window_.document().base();
+        const Briefing b = exerciseBriefing(s);
+        console_->setBriefing(b.objective, b.watch, window_.document().params()[P::t_end]);
+    };
+    connect(&window_.session(), &ScenarioSession::loaded, this, [brief](int lane) {
+        if (lane == 0) brief();
+    });
+    brief();
 
     // File: the session entries above Quit; View: the console
     auto* saveS = new QAction(tr("Save sess&ion\u2026"), &file_);
@@ -317,7 +327,7 @@ void TrainingStation::debriefDialog() {
     if (!path.isEmpty()) writeDebrief(path);
 }
 
-void TrainingStation::askSessionPeople(const QString& exercise) {
+void TrainingStation::askSessionPeople(const Scenario& exercise) {
     const QString platform = QGuiApplication::platformName();
     if (!window_.options().interactive || platform == QLatin1String("offscreen") ||
         platform == QLatin1String("minimal"))

@@ -52,7 +52,7 @@ class TrainingStation : public QObject {
     const SessionPeople& sessionPeople() const { return people_; }
     void setSessionPeople(const SessionPeople& people) { people_ = people; }
     // The who dialog, only in an interactive window on a real display (never offscreen).
-    void askSessionPeople(const QString& exercise);
+    void askSessionPeople(const Scenario& exercise);
     // Two saved sessions of one exercise side by side (a non-modal dialog); false + the
     // window's lastError() if either does not load or they are of different exercises.
     bool compareSessions(const QString& pathA, const QString& pathB);
