@@ -587,7 +587,8 @@ void UiWindowTest::fileMenuHoldsTheSessionEntriesAboveQuit() {
     QStringList texts;
     for (QAction* a : file->actions()) texts << (a->isSeparator() ? QStringLiteral("|") : a->text());
     const QStringList tail{QStringLiteral("&Report\u2026"), QStringLiteral("|"), QStringLiteral("Save sess&ion\u2026"),
-                           QStringLiteral("Open sessio&n\u2026"), QStringLiteral("&Debrief\u2026"), QStringLiteral("|"),
+                           QStringLiteral("Open sessio&n\u2026"), QStringLiteral("Co&mpare sessions\u2026"),
+                           QStringLiteral("&Debrief\u2026"), QStringLiteral("|"),
                            QStringLiteral("&Quit")};
     QCOMPARE(texts.mid(texts.size() - tail.size()), tail);
     // each entry exactly once, with its shortcut
