@@ -331,6 +331,9 @@ void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
 
     // the debrief of a replayed session names them
     QVERIFY(w->openSession(pa));
+    // the console's briefing is the replayed session's: it ends at 2 s, replayed to its end
+    const QString brief = w->consolePanel()->briefingLabel()->text();
+    QVERIFY2(brief.contains(QStringLiteral("Time left:</b> 0 s")), qPrintable(brief));
     const QString text = debriefPlainText(*w->replay());
     if (!text.isEmpty()) {
         QVERIFY2(text.contains(QStringLiteral("T. Rainee 042")), qPrintable(text.left(400)));
@@ -356,7 +359,10 @@ void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
         QVERIFY2(load.y[axis].hi - load.y[axis].lo < 4.0 * (hi - lo) + 1.0,
                  qPrintable(QStringLiteral("axis %1: [%2, %3] for data [%4, %5]").arg(axis).arg(load.y[axis].lo).arg(load.y[axis].hi).arg(lo).arg(hi)));
     }
+    // back to live: the loaded exercise's briefing again (EX1, 300 s)
     w->leaveReplay();
+    QVERIFY2(w->consolePanel()->briefingLabel()->text().contains(QStringLiteral("Time left:</b> 300 s")),
+             qPrintable(w->consolePanel()->briefingLabel()->text()));
 }
 
 void UiConsoleTest::consoleShowsTheModelsInstruments() {

@@ -79,15 +79,10 @@ TrainingStation::TrainingStation(MainWindow& window, FileMenu& file, QMenu& view
             });
     ctl.setConsoleScenario(window_.document().base());
     // the briefing follows the scenario of lane A
-    const auto brief = [this] {
-        const Scenario& s = window_.document().base();
-        const Briefing b = exerciseBriefing(s);
-        console_->setBriefing(b.objective, b.watch, window_.document().params()[P::t_end]);
-    };
-    connect(&window_.session(), &ScenarioSession::loaded, this, [brief](int lane) {
-        if (lane == 0) brief();
+    connect(&window_.session(), &ScenarioSession::loaded, this, [this](int lane) {
+        if (lane == 0 && !replay_) showBriefing(window_.document().base());
     });
-    brief();
+    showBriefing(window_.document().base());
 
     // File: the session entries above Quit; View: the console
     auto* saveS = new QAction(tr("Save sess&ion\u2026"), &file_);
@@ -171,6 +166,11 @@ void TrainingStation::buildReplayBar() {
     replayBar_->hide();
 }
 
+void TrainingStation::showBriefing(const Scenario& s) {
+    const Briefing b = exerciseBriefing(s);
+    console_->setBriefing(b.objective, b.watch, s.params[P::t_end]);
+}
+
 void TrainingStation::showConsole() {
     consoleWindow_->show();
     consoleWindow_->raise();
@@ -233,6 +233,7 @@ bool TrainingStation::openSession(const QString& path) {
     r->setSpeed(kReplaySpeeds[std::max(0, replaySpeed_->currentIndex())].factor);
     console_->clear();
     console_->setReplay(true);
+    showBriefing(r->data().scenario);
     replayBar_->show();
     window_.runToolBar()->setReplay(true);
     r->seek(r->duration());  // the whole session on screen first; scrub or play from there
@@ -263,6 +264,7 @@ void TrainingStation::leaveReplay() {
         .removeRecursively();
     console_->setReplay(false);
     console_->clear();
+    showBriefing(window_.document().base());
     console_->setReport(window_.controller().lastConsole());
     replayBar_->hide();
     window_.statusLine()->endReplay();

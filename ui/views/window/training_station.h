@@ -59,6 +59,7 @@ class TrainingStation : public QObject {
 
   private:
     void buildReplayBar();
+    void showBriefing(const Scenario& s);  // on the console: the live exercise's or the replay's
     void updateReplayBar(double t);
     void saveSessionDialog();
     void openSessionDialog();
