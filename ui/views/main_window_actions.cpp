@@ -278,7 +278,9 @@ EventLogPanel* MainWindow::eventLog() const {
     return instructor_->eventLog();
 }
 bool MainWindow::loadExercise(const QString& id) {
-    return instructor_->loadExercise(id);
+    if (!instructor_->loadExercise(id)) return false;
+    training_->askSessionPeople(document().base());
+    return true;
 }
 bool MainWindow::triggerFault(FaultId fault, double size) {
     return instructor_->triggerFault(fault, size);

@@ -20,7 +20,44 @@ QString num(double v, int decimals) { return QString::number(v, 'f', decimals); 
 struct TimelineRow {
     double t;
     QString source, what, detail;
+    bool charts = true;  // a snapshot or a re-scheduled timeline changes nothing to look at
 };
+
+// An edit as what it was: a snapshot, a re-scheduled timeline, a fault triggered now, or the
+// parameter panel's edit of its keys.
+TimelineRow editRow(const SessionEdit& e) {
+    const std::string one = e.keys.size() == 1 ? e.keys.front() : std::string();
+    if (one == kSessionEditSnapshot) return {e.t, QStringLiteral("instructor"), QStringLiteral("snapshot taken"), {}, false};
+    if (one == kSessionEditReschedule)
+        return {e.t, QStringLiteral("instructor"), QStringLiteral("timeline re-scheduled"), {}, false};
+    if (one == kSessionEditTriggerNow) return {e.t, QStringLiteral("instructor"), QStringLiteral("fault triggered now"), {}};
+    QStringList k;
+    for (const std::string& s : e.keys) k << QString::fromStdString(s);
+    return {e.t, QStringLiteral("live edit"), QStringLiteral("parameter edit"), k.join(QStringLiteral(", "))};
+}
+
+}  // namespace
+
+TimeChartSpec debriefLoadChart(const RunStore& store, double t0, double t1, const ReportChartOptions& opt) {
+    TimeChartSpec spec = timeChartOfStore(store, {Sig::bit_load}, t0, t1, opt);
+    TimeChartSpec hook = timeChartOfStore(store, {Sig::hook_load}, t0, t1, opt);
+    const auto named = [](const TimeChartSpec& s) {
+        const QString title = s.yTitle[0];
+        const qsizetype unit = title.lastIndexOf(QLatin1Char('['));
+        return s.lines.empty() ? title : s.lines.front().name + QLatin1Char(' ') + title.mid(unit);
+    };
+    spec.yTitle[0] = named(spec);
+    spec.yTitle[1] = named(hook);
+    for (std::size_t i = 0; i < hook.lines.size(); ++i) {
+        hook.lines[i].axis = 1;
+        spec.lines.push_back(hook.lines[i]);
+        spec.points.push_back(std::move(hook.points[i]));
+    }
+    fitTimeChartAxes(spec);
+    return spec;
+}
+
+namespace {
 
 QString setText(const ScenarioEvent& e) {
     QStringList parts;
@@ -38,12 +75,15 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     doc.addHeading(QStringLiteral("Debrief: %1").arg(title), 0);
     if (!sc.description.empty())
         doc.addParagraph(debriefLabel(QString::fromStdString(sc.description), kMaxDebriefDescriptionChars));
+    const auto person = [](const std::string& s) { return s.empty() ? QStringLiteral("not recorded") : QString::fromStdString(s); };
     doc.addKeyValueTable({{QStringLiteral("Scenario"), QString::fromStdString(sc.id)},
+                          {QStringLiteral("Trainee"), person(d.trainee)},
+                          {QStringLiteral("Instructor"), person(d.instructor)},
                           {QStringLiteral("Length"), QStringLiteral("%1 s (%2 samples, dt %3 s)").arg(num(r.duration(), 1)).arg(d.rows).arg(d.dt)},
                           {QStringLiteral("Events"), QString::number(sc.events.size())},
                           {QStringLiteral("Trainee actions"), QString::number(d.actions.size())},
                           {QStringLiteral("Re-run"), d.exactRerun() ? QStringLiteral("exact (heavelab-cli run of the session's scenario reproduces the record bit for bit)")
-                                                                    : QStringLiteral("close, not exact: %1 live parameter edit(s) were applied between samples").arg(d.edits.size())}});
+                                                                    : QStringLiteral("close, not exact: %1 change(s) were applied between samples (live edits, snapshots, faults triggered now)").arg(d.edits.size())}});
 
     // score: the scorer over the whole record (the replay's last console report)
     doc.addHeading(QStringLiteral("Score"), 1);
@@ -67,9 +107,9 @@ ReportDocument buildDebrief(const SessionReplay& r) {
         rows.push_back({sc.events[i].t, QString::fromStdString(d.eventSources[i]),
                         debriefLabel(QString::fromStdString(sc.events[i].label)), debriefLabel(setText(sc.events[i]))});
     for (const SessionEdit& e : d.edits) {
-        QStringList k;
-        for (const std::string& s : e.keys) k << QString::fromStdString(s);
-        rows.push_back({e.t, QStringLiteral("live edit"), QStringLiteral("parameter edit"), debriefLabel(k.join(QStringLiteral(", ")))});
+        TimelineRow row = editRow(e);
+        row.detail = debriefLabel(row.detail);
+        rows.push_back(row);
     }
     std::stable_sort(rows.begin(), rows.end(), [](const TimelineRow& a, const TimelineRow& b) { return a.t < b.t; });
     doc.addHeading(QStringLiteral("Event timeline"), 1);
@@ -94,30 +134,34 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     opt.markEdits = true;
     opt.columns = 900;
     const RunStore& store = r.store();
+    // only what changed the run gets charts (a snapshot or a re-scheduled timeline does not)
+    std::vector<TimelineRow> charted;
+    for (const TimelineRow& row : rows)
+        if (row.charts) charted.push_back(row);
     std::vector<double> times;
-    for (const TimelineRow& row : rows) times.push_back(row.t);
+    for (const TimelineRow& row : charted) times.push_back(row.t);
     const std::vector<DebriefGroup> groups = groupDebriefEvents(times, kDebriefWindow, r.duration());
-    if (!groups.empty() && groups.back().last + 1 < rows.size())
+    if (!groups.empty() && groups.back().last + 1 < charted.size())
         doc.addParagraph(QStringLiteral("Charts follow for the first %1 groups of events close in time (up to %2 s "
                                         "apart), through t = %3 s; the %4 later entries are in the table and the "
                                         "session file only.")
                              .arg(groups.size())
-                             .arg(num(2 * kDebriefWindow, 0), num(rows[groups.back().last].t, 1))
-                             .arg(rows.size() - groups.back().last - 1));
+                             .arg(num(2 * kDebriefWindow, 0), num(charted[groups.back().last].t, 1))
+                             .arg(charted.size() - groups.back().last - 1));
     for (const DebriefGroup& g : groups) {
-        const TimelineRow& row = rows[g.first];
+        const TimelineRow& row = charted[g.first];
         const std::size_t n = g.last - g.first + 1;
         const QString what = n == 1 ? row.what : QStringLiteral("%1 and %2 more").arg(row.what).arg(n - 1);
-        const QString when = n == 1 ? num(row.t, 2) : QStringLiteral("%1\u2013%2").arg(num(row.t, 2), num(rows[g.last].t, 2));
+        const QString when = n == 1 ? num(row.t, 2) : QStringLiteral("%1\u2013%2").arg(num(row.t, 2), num(charted[g.last].t, 2));
         doc.addHeading(QStringLiteral("t = %1 s: %2").arg(when, what), 2);
-        doc.addChart(timeChartOfStore(store, {Sig::bit_load, Sig::hook_load}, g.t0, g.t1, opt),
+        doc.addChart(debriefLoadChart(store, g.t0, g.t1, opt),
                      QStringLiteral("Bit load and hook load around \u201c%1\u201d").arg(what), 55);
         doc.addChart(timeChartOfStore(store, {Sig::stroke, Sig::rope_load}, g.t0, g.t1, opt),
                      QStringLiteral("Stroke and rope load around \u201c%1\u201d").arg(what), 55);
     }
     if (rows.empty() && r.duration() > 0) {
         doc.addHeading(QStringLiteral("The whole session"), 2);
-        doc.addChart(timeChartOfStore(store, {Sig::bit_load, Sig::hook_load}, 0, r.duration(), opt), QStringLiteral("Bit load and hook load"), 60);
+        doc.addChart(debriefLoadChart(store, 0, r.duration(), opt), QStringLiteral("Bit load and hook load"), 60);
     }
     return doc;
 }
