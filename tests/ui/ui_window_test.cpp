@@ -635,7 +635,7 @@ void UiWindowTest::typedValuesOutOfRangeAreRefusedWithTheRange() {
         QTest::keyClick(box, Qt::Key_Return);
         QCOMPARE(edited.count(), 0);
         QCOMPARE(pc->value(), before);
-        QCOMPARE(box->value(), before * displayUnit(c.id).factor);  // the box shows the old value again
+        QCOMPARE(box->value(), displayUnit(c.id).toShown(before));  // the box shows the old value again
         QVERIFY2(pc->refusedText().contains(QString::fromLatin1(c.refused)) &&
                      pc->refusedText().contains(QString::fromLatin1(c.allowed)),
                  qPrintable(pc->refusedText()));
