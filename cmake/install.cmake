@@ -7,7 +7,8 @@
 #                           examples/slurm-study.sh
 #   share/heavelab/         scenarios/*.json (the presets), exercises/ (and their answers),
 #                           vessels/*.csv (the built-in vessels' heave RAO tables),
-#                           scatter/*.csv (a site's scatter diagram for operability --scatter)
+#                           scatter/*.csv (a site's scatter diagram for operability --scatter),
+#                           examples/*.json (the README's worked example)
 # The programs read nothing from here at run time: presets, exercises and vessels are compiled in,
 # and the window's icon is a Qt resource. These files are for users and the desktop.
 include(GNUInstallDirs)
@@ -24,6 +25,8 @@ file(GLOB _docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOUR
 install(FILES ${_docs} DESTINATION ${HEAVELAB_DOCDIR})
 install(PROGRAMS docs/slurm-study.sh DESTINATION ${HEAVELAB_DOCDIR}/examples)
 install(DIRECTORY ${_res}/scenarios ${_res}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
+        FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY ${_res}/examples DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
         FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${_res}/vessels ${_res}/scatter DESTINATION ${CMAKE_INSTALL_DATADIR}/heavelab
         FILES_MATCHING PATTERN "*.csv")
