@@ -216,7 +216,16 @@ std::string withHeader(const std::string& bytes, const std::function<void(nlohma
     std::string out = bytes.substr(0, 24);
     const std::uint64_t len = text.size();
     out.append(reinterpret_cast<const char*>(&len), 8);
-    return out + text + bytes.substr(kSessionPreambleBytes + n);
+    out += text + bytes.substr(kSessionPreambleBytes + n);
+    // the format's checksum over header and record (the last 8 bytes), recomputed for the new
+    // header: FNV-1a, 64-bit, offset basis 1469598103934665603 as the files have always used
+    std::uint64_t sum = 1469598103934665603ull;
+    for (std::size_t i = kSessionPreambleBytes; i + 8 < out.size(); ++i) {
+        sum ^= static_cast<unsigned char>(out[i]);
+        sum *= 1099511628211ull;
+    }
+    std::memcpy(out.data() + out.size() - 8, &sum, 8);
+    return out;
 }
 
 void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
