@@ -25,6 +25,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -351,7 +352,8 @@ void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {
         QVERIFY(text.contains(QStringLiteral("snapshot taken")));
         QVERIFY(!text.contains(QStringLiteral("(snapshot)")));
         QVERIFY(!text.contains(QStringLiteral("t = 0.50 s: snapshot taken")));
-        QVERIFY(text.contains(QStringLiteral("t = 0.80 s: parameter edit")));
+        // the edit's chart group (events close in time share one) starts at it
+        QVERIFY2(text.contains(QRegularExpression(QStringLiteral("t = 0\\.80[^:\\n]*: parameter edit"))), qPrintable(text.left(1200)));
     }
     // bit load and hook load on their own axes, each fitted to its own data
     const TimeChartSpec load = debriefLoadChart(w->replay()->store(), 0.0, 2.0);
@@ -660,6 +662,7 @@ void UiConsoleTest::exerciseEndsAtItsEndTime() {
     ex.params.set(P::t_end, 20.0);
     ex.events.clear();  // its fault comes later than the end
     ex.scoring->reactions.clear();
+    ex.scoring->fromS = 5.0;  // scoring must start before the end (a file is checked for that)
     const QString exPath = dir.filePath(QStringLiteral("short-exercise.json"));
     saveScenarioFile(ex, fsPath(exPath));
     auto w = makeWindow(QSize(1200, 800), false);
