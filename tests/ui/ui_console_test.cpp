@@ -47,6 +47,7 @@
 #include "ui/session/console_feed.h"
 #include "ui/session/session_compare.h"
 #include "ui/session/session_file.h"
+#include "ui/views/report/run_report.h"
 #include "ui/session/session_replay.h"
 #include "ui/views/console/alarm_lamp.h"
 #include "ui/views/console/bar_gauge.h"
@@ -119,6 +120,7 @@ private slots:
     void consoleLayoutAt1024x700();
     void consoleLayoutAt1024x700_data();
     void exerciseEndsAtItsEndTime();
+    void reportRerunsAnExerciseFromItsStart();
     void scoreTableShowsADashForARuleWithoutData();
 };
 
@@ -729,6 +731,32 @@ void UiConsoleTest::scoreTableShowsADashForARuleWithoutData() {
     QCOMPARE(p.table()->item(0, 1)->text(), QStringLiteral("\u2013"));  // not "nan"
     QCOMPARE(p.table()->item(1, 1)->text(), QStringLiteral("3"));
     QCOMPARE(p.table()->item(1, 2)->text(), QStringLiteral("7.0 / 10"));
+}
+
+// After an exercise's timed event (EX1's actuator failure at 120 s) the model runs on without
+// the actuator; the report's KPI re-run starts from the scenario's start values and applies the
+// event again at its time, on every lane, and no lane is "modified" by the event.
+void UiConsoleTest::reportRerunsAnExerciseFromItsStart() {
+    QTemporaryDir dir;
+    Scenario ex = exercise();
+    ex.params.set(P::t_end, 130.0);
+    const QString exPath = dir.filePath(QStringLiteral("ex1-short.json"));
+    saveScenarioFile(ex, fsPath(exPath));
+    auto w = makeWindow(QSize(1200, 800), false);
+    QVERIFY(w->openScenario(exPath));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    w->setSpeed(kAsFastAsPossible);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().status().simTime > 125.0; }, 60000));
+    QCOMPARE(w->controller().params(0)[P::active_on], 0.0);  // the event has acted
+    const std::vector<Scenario> lanes = reportLanes(*w);
+    QCOMPARE(static_cast<int>(lanes.size()), 2);
+    for (const Scenario& l : lanes) {
+        QCOMPARE(l.params[P::active_on], 1.0);
+        QCOMPARE(l.events.size(), ex.events.size());
+        QCOMPARE(l.events.front().t, 120.0);
+    }
+    QCOMPARE(lanes[0].params, ex.params);
 }
 
 QTEST_MAIN(UiConsoleTest)

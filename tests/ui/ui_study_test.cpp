@@ -36,6 +36,8 @@
 #include "ui/session/messages.h"
 #include "ui/views/axis_scaler.h"
 #include "ui/views/kpi_catalog.h"
+#include "ui/views/report/report_document.h"
+#include "ui/views/report/report_sections.h"
 #include "ui/views/report/run_report.h"
 #include "ui_test_util.h"
 
@@ -431,6 +433,24 @@ void UiStudyTest::operabilityScatterShowsEachLanesFraction() {
     for (const QLabel* l : v->findChildren<QLabel*>()) shown = shown || (l->isVisible() && l->text() == text);
     QVERIFY(shown);
     QCOMPARE(v->table(0)->item(0, 1)->text(), QStringLiteral("p 0\nnot run"));
+    // the report's grid puts each cell where its (Hs, Tp) is, the cells not run as a dash, and
+    // states the fraction
+    ReportDocument doc(QStringLiteral("t"));
+    addOperabilitySection(doc, v.get());
+    const QStringList lines = doc.plainText().split(QLatin1Char('\n'));
+    const auto rowOf = [&](const QString& hs) {
+        for (const QString& l : lines)
+            if (l.startsWith(hs + QLatin1Char('\t'))) return l.split(QLatin1Char('\t'));
+        return QStringList();
+    };
+    const auto verdict = [](const study::CellSummary& c) { return c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"); };
+    const QStringList low = rowOf(QStringLiteral("0.4000")), high = rowOf(QStringLiteral("1.600"));
+    QCOMPARE(low.size(), 3);
+    QCOMPARE(high.size(), 3);
+    QVERIFY2(low[1].startsWith(verdict(cells[0])) && low[2] == QStringLiteral("\u2013"), qPrintable(low.join(QLatin1Char('|'))));
+    QVERIFY2(high[1] == QStringLiteral("\u2013") && high[2].startsWith(verdict(cells[1])), qPrintable(high.join(QLatin1Char('|'))));
+    QVERIFY2(doc.plainText().contains(QStringLiteral("Lane A: operable fraction %1 (").arg(significantText(f, 4))),
+             qPrintable(doc.plainText()));
 }
 
 void UiStudyTest::heatMapLabelsAreRoundAndNeverTouch() {

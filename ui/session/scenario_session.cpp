@@ -1,5 +1,7 @@
 #include "ui/session/scenario_session.h"
 
+#include "model/run/lanes.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -78,14 +80,23 @@ void ScenarioSession::removeLane(int lane) {
 }
 
 Scenario ScenarioSession::laneScenario(int lane) const {
+    // what each lane starts from: its start parameters plus the live edits, without what the
+    // exercise's timed events changed since (a re-run applies them again, at their times)
     if (lane <= 0 || lane >= running()) {
         Scenario s = document().base();
-        s.params = controller_.params(0);
+        s.params = document().params();
+        s.events = document().events();
         return s;
     }
     Scenario s = lanes_[static_cast<std::size_t>(lane)].base();
-    s.params = controller_.params(lane);
-    s.events.clear();
+    Params p = controller_.params(lane);
+    // the window runs lane A's events on every lane: the keys they set go back to the lane's own
+    // start values (on lane A's sea), and the re-run gets the same events
+    const Params start = onTheSeaOf(s.params, document().params());
+    for (const ScenarioEvent& e : document().events())
+        for (const auto& [key, value] : e.set) p.set(key, start[key]);
+    s.params = p;
+    s.events = document().events();
     return s;
 }
 

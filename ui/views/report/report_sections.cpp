@@ -1,5 +1,7 @@
 #include "ui/views/report/report_sections.h"
 
+#include "model/study/operable_fraction.h"
+
 #include <QPainter>
 #include <QWidget>
 
@@ -166,21 +168,30 @@ void addOperabilitySection(ReportDocument& doc, const OperabilityView* operabili
         const study::OperabilityStudy& st = operability->study(l);
         const std::string metric = st.criterion.kpi;
         const KpiDef* def = findKpi(metric);
-        const QString unit = def != nullptr && def->unit[0] != '\0' ? QLatin1Char(' ') + QString::fromUtf8(def->unit) : QString();
+        const QString u = kpiUnit(metric);
+        const QString unit = u.isEmpty() ? QString() : QLatin1Char(' ') + u;
         const std::vector<study::CellSummary> cells = operability->cells(l);
         std::size_t pass = 0, done = 0;
         std::vector<QStringList> rows;
         QStringList header{QStringLiteral("Hs [m] \\ Tp [s]")};
         for (double tp : st.tp) header << significantText(tp, 4);
+        // each cell where its (Hs, Tp) is: a scatter diagram runs only the cells that occur
+        std::vector<const study::CellSummary*> at(st.hs.size() * st.tp.size(), nullptr);
+        for (const study::CellSummary& c : cells) {
+            const auto h = std::find(st.hs.begin(), st.hs.end(), c.hs) - st.hs.begin();
+            const auto t = std::find(st.tp.begin(), st.tp.end(), c.tp) - st.tp.begin();
+            if (h < static_cast<std::ptrdiff_t>(st.hs.size()) && t < static_cast<std::ptrdiff_t>(st.tp.size()))
+                at[static_cast<std::size_t>(h) * st.tp.size() + static_cast<std::size_t>(t)] = &c;
+        }
         for (std::size_t h = 0; h < st.hs.size(); ++h) {
             QStringList row{significantText(st.hs[h], 4)};
             for (std::size_t t = 0; t < st.tp.size(); ++t) {
-                const std::size_t i = h * st.tp.size() + t;
-                if (i >= cells.size() || (!cells[i].worst && cells[i].failedRuns == 0)) {
+                const study::CellSummary* cell = at[h * st.tp.size() + t];
+                if (cell == nullptr || (!cell->worst && cell->failedRuns == 0)) {
                     row << QStringLiteral("\u2013");
                     continue;
                 }
-                const study::CellSummary& c = cells[i];
+                const study::CellSummary& c = *cell;
                 ++done;
                 pass += c.pass ? 1 : 0;
                 row << (c.worst ? QStringLiteral("%1 %2").arg(c.pass ? QStringLiteral("PASS") : QStringLiteral("FAIL"),
@@ -198,6 +209,15 @@ void addOperabilitySection(ReportDocument& doc, const OperabilityView* operabili
                          .arg(pass)
                          .arg(done),
                      std::vector<bool>(static_cast<std::size_t>(header.size()), true));
+        if (st.fromScatter()) {
+            const study::OperableFraction f = study::operableFraction(st, cells);
+            QString text = QStringLiteral("Lane %1: operable fraction %2 (%3 days a year) of the scatter diagram's sea states")
+                               .arg(laneName(l), significantText(f.fraction, 4), significantText(f.fraction * study::kDaysPerYear, 4));
+            if (!f.exact())
+                text += QStringLiteral("; at most %1 (%2 days a year) with the sea states not run or not decided")
+                            .arg(significantText(f.upper(), 4), significantText(f.upper() * study::kDaysPerYear, 4));
+            doc.addParagraph(text + QLatin1Char('.'));
+        }
     }
 }
 

@@ -147,8 +147,8 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
     if (lanes > 1) {
         QStringList others;
         for (int l = 1; l < lanes; ++l) others << laneName(l);
-        doc.addParagraph(QStringLiteral("%1 %2 on lane A's sea (heave input, t_end, metric window, dt_out), without "
-                                        "events, as heavelab-cli compare.")
+        doc.addParagraph(QStringLiteral("%1 %2 on lane A's sea (heave input, t_end, metric window, dt_out), with "
+                                        "lane A's timed events, as heavelab-cli compare.")
                              .arg(lanes == 2 ? QStringLiteral("Lane B") : QStringLiteral("Lanes ") + others.join(QStringLiteral(" and ")),
                                   lanes == 2 ? QStringLiteral("runs") : QStringLiteral("run")));
     }
