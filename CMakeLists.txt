@@ -66,7 +66,9 @@ if(HEAVELAB_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
-include(cmake/install.cmake)
+if(NOT HEAVELAB_FUZZ)  # the instrumented build is for testing only: nothing to install
+  include(cmake/install.cmake)
+endif()
 
 if(HEAVELAB_BUILD_GUI)
   heavelab_precompile_headers(heavelab_session qt_core)

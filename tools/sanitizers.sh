@@ -24,6 +24,8 @@ fuzzSmoke() {
   rm -rf "$corpus"
 }
 cmake --preset sanitize >/dev/null
-timed "sanitize build" cmake --build --preset sanitize -j "$jobs"
+# only what runs here: the model and CLI tests, the CLI they call, the fuzz targets
+timed "sanitize build" cmake --build --preset sanitize -j "$jobs" --target heavelab_model_tests \
+  heavelab_cli_tests heavelab-cli fuzz_scenario fuzz_set
 timed "sanitize tests" ctest --preset sanitize -j "$jobs"
 timed "fuzz smoke" fuzzSmoke

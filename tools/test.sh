@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI (.ci/run): fresh Debian 12 -> test dependencies installed, then two builds, each stage timed:
 #   release (gcc): everything but the benchmarks and performance probes; every ctest label
-#     (unit, behaviour, cli, ui, slow)
+#     (unit, behaviour, cli, ui, slow; cluster and package beside the sanitizer build)
 #   sanitize (clang, ASan + UBSan + libFuzzer instrumentation, no GUI): tools/sanitizers.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,5 +16,16 @@ timed "dependencies" bash tools/install-deps.sh --test
 cmake --preset release -DHEAVELAB_BUILD_BENCHMARKS=OFF >/dev/null
 timed "release build" cmake --build --preset release -j "$jobs"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
-timed "release tests" ctest --preset release -j "$jobs"
+timed "release tests" ctest --preset release -j "$jobs" -LE 'cluster|package'
+# the Slurm cluster and package tests wait on daemons, dpkg and apt more than they compute: they
+# run beside the sanitizer build
+side="$(mktemp -d)"
+( t0=$SECONDS
+  ctest --preset release -L 'cluster|package' >"$side/log" 2>&1
+  echo "$? $((SECONDS - t0))" >"$side/rc" ) &
 bash tools/sanitizers.sh
+wait
+cat "$side/log"
+read -r rc secs <"$side/rc"
+[ "$rc" -eq 0 ] || { echo "heavelab: cluster and package tests failed" >&2; exit 1; }
+echo "heavelab: cluster and package tests passed in $secs s (beside the sanitizer stages)" >&2
