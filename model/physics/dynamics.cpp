@@ -35,14 +35,15 @@ int calcRhs(const ModelConstants& c, const HeaveSample& heave, const double* x, 
 
     double fAct = 0.0;
     if (c.active) {
-        // swash-plate loop: integrator with washout, x3 ~ ks2 (x1 + ks3 x2)
+        // swash-plate loop: integrator with washout, x3 ~ ks2 (x1 + ks3 x2); the washout
+        // returns x3 to x3Hold (0 unless the active system holds a stroke, wob_setpoint.h)
         xd[kX3Swash] = x[kX4SwashRate];
         // the feed-forward sees the *measured* heave (docs/model.md, section "Heave-sensor
         // faults"): rate g z_h' + b, accel. g z_h''
         const double ffIn = c.sensorFault
                                 ? c.sensorGain * (c.ks3 * ah + x[kX2HeaveVel]) + c.sensorBias
                                 : c.ks3 * ah + x[kX2HeaveVel];
-        xd[kX4SwashRate] = (c.ks1 * (c.ks2 * ffIn - c.ks4 * x[kX3Swash]) -
+        xd[kX4SwashRate] = (c.ks1 * (c.ks2 * ffIn - c.ks4 * (x[kX3Swash] - c.x3Hold)) -
                             c.frs * x[kX4SwashRate]) / c.ms;
         // hydraulic-line delay, Pade(2,2); u_p = x3 - tau z2
         double up = x[kX3Swash];

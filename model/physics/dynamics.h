@@ -3,7 +3,8 @@
 // "Additions to the paper").
 //
 //   heave            x1' = x2, x2' = a_h(t)
-//   swash            x3' = x4, x4' = [ks1 (ks2 (ks3 a_h + x2) - ks4 x3) - frs x4]/ms
+//   swash            x3' = x4, x4' = [ks1 (ks2 (ks3 a_h + x2) - ks4 (x3 - x3h)) - frs x4]/ms
+//                    x3h = (kp2/kp1) stroke_hold: the stroke the washout returns to       (D9)
 //                    with a faulty heave sensor: (ks3 a_h + x2) -> g (ks3 a_h + x2) + b
 //                    (g = sensor_gain, b = sensor_bias in m/s; hold: g = b = 0)
 //   Pade             z1' = z2, z2' = (x3 - z1 - a z2)/b, u_p = x3 - tau z2   (a = tau/2, b = tau^2/12)

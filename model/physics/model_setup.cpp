@@ -141,6 +141,7 @@ ModelConstants buildModelConstants(const Params& p) {
     c.mp = p[P::mp];
     c.kp1 = p[P::kp1];
     c.kp2 = p[P::kp2];
+    c.x3Hold = c.kp2 / c.kp1 * p[P::stroke_hold];
     c.frp = p[P::frp];
     c.padeA = c.tau / 2.0;
     c.padeB = c.tau * c.tau / 12.0;

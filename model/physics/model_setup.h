@@ -55,6 +55,8 @@ struct ModelConstants {
     double A1 = 0, V0 = 0, kappa = 0, p0 = 0, m1 = 0, F1 = 0, c1 = 0;
     double k2 = 0, c2 = 0, m2 = 0, F3 = 0;
     double kh = 0, ms = 0, frs = 0, ks1 = 0, ks2 = 0, ks3 = 0, ks4 = 0;
+    // m: the swash signal the washout returns to, (kp2/kp1) stroke_hold, so that x5 -> stroke_hold
+    double x3Hold = 0;
     // heave sensor of the feed-forward: measured rate = sensorGain z_h' + sensorBias,
     // measured acceleration = sensorGain z_h''; a dropout (hold) is gain 0 and bias 0. Only
     // when sensorFault is set does the RHS use them, so a healthy sensor is the old arithmetic.

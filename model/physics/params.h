@@ -35,7 +35,7 @@ enum class P : int {
     // compensator, rope, block
     A1, V0, kappa, m1, F1, c1, stroke_max, capacity, k2, c2, m2, F3, p0,
     // active subsystem
-    active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design,
+    active_on, kh, ms, frs, ks1, ks2, ks3, ks4, mp, kp1, kp2, frp, tau_d, ff_autotune, ff_design, stroke_hold,
     // heave-sensor faults of the feed-forward
     sensor_gain, sensor_bias, sensor_hold,
     // formation, bit weight, impedance sub

@@ -26,10 +26,22 @@ ScenarioEvent consoleActionEvent(const Params& p, const ConsoleAction& action, d
             // kN with one decimal
             e.label = "trainee: WOB setpoint " + formatValue(std::round(action.value * 10e-3) / 10.0) + " kN";
             break;
-        case ConsoleActionKind::kSetActive:
-            e.set = {{P::active_on, action.value != 0.0 ? 1.0 : 0.0}};
-            e.label = action.value != 0.0 ? "trainee: active compensation on" : "trainee: active compensation off";
+        case ConsoleActionKind::kSetActive: {
+            const bool on = action.value != 0.0;
+            const ModelConstants c = buildModelConstants(p);
+            e.set = {{P::active_on, on ? 1.0 : 0.0}};
+            // the switch keeps the static stroke and bit load (wob_setpoint.h)
+            if (on && !c.active) {
+                const double hold = heldStrokeOnEngage(p, c);
+                if (hold != p[P::stroke_hold]) e.set.emplace_back(P::stroke_hold, hold);
+            }
+            if (!on && c.active) {
+                const double p0 = takeOverPressure(p, c);
+                if (p0 != c.p0) e.set.emplace_back(P::p0, p0);
+            }
+            e.label = on ? "trainee: active compensation on" : "trainee: active compensation off";
             break;
+        }
         case ConsoleActionKind::kRetune: {
             const FeedForwardGains g = designFeedForward(p);
             e.set = {{P::ks2, g.ks2}, {P::ks3, g.ks3}};

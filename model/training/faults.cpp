@@ -125,6 +125,12 @@ ScenarioEvent makeRepairEvent(FaultId id, const Params& now, const Params& start
     e.label = "repair: " + std::string(f.name);
     f.make(now, f.defaultSize, e.set);
     for (auto& [key, value] : e.set) value = start[key];
+    // the active system back on holds the stroke it finds, as the console's switch does
+    const ModelConstants c = buildModelConstants(now);
+    if (!c.active && applyEvent(now, e).flag(P::active_on)) {
+        const double hold = heldStrokeOnEngage(now, c);
+        if (hold != now[P::stroke_hold]) e.set.emplace_back(P::stroke_hold, hold);
+    }
     return e;
 }
 

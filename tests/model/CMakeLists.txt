@@ -35,6 +35,7 @@ add_executable(heavelab_model_tests
   training/scoring_test.cpp
   training/exercises_test.cpp
   training/console_actions_test.cpp
+  training/mode_switch_setpoint_test.cpp
   solver/solver_kernels_test.cpp
   solver/cvode_integrator_test.cpp
 )

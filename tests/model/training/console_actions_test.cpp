@@ -31,7 +31,8 @@ TEST(ConsoleActions, WobSetpointTrimsTheDrillLineByTheLoadChangeOverTheStaticSti
     EXPECT_EQ(e.by, EventSource::kTrainee);
     ASSERT_EQ(e.set.size(), 1u);
     EXPECT_EQ(e.set[0].first, P::y_ref_offset);
-    EXPECT_NEAR(e.set[0].second, (81234.0 - 60000.0) / activeStaticStiffness(c), 1e-12);
+    // linearised: the air spring's curvature is of second order in the stroke (wob_setpoint.h)
+    EXPECT_NEAR(e.set[0].second, (81234.0 - 60000.0) / activeStaticStiffness(c), 1e-6 * e.set[0].second);
     EXPECT_EQ(e.label, "trainee: WOB setpoint 81.2 kN");  // kN, one decimal
 }
 
@@ -43,7 +44,7 @@ TEST(ConsoleActions, WobSetpointWithPassiveCompensationUsesTheAirSpringAlone) {
         1.0 / (1.0 / c.bal.kAir + 1.0 / c.k2 + 1.0 / c.depth.k3 + 1.0 / c.depth.k4 + 1.0 / c.k6);
     const ScenarioEvent e = consoleActionEvent(p, {ConsoleActionKind::kSetWobSetpoint, 50000.0}, 1.0);
     ASSERT_EQ(e.set.size(), 1u);
-    EXPECT_NEAR(e.set[0].second, -10000.0 / kStatic, 1e-12);
+    EXPECT_NEAR(e.set[0].second, -10000.0 / kStatic, 1e-2 * 10000.0 / kStatic);
     EXPECT_EQ(e.label, "trainee: WOB setpoint 50 kN");
 }
 

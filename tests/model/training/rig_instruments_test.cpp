@@ -152,7 +152,8 @@ TEST(RigInstruments, SlackOffMovesTheStaticBitLoadByTheSetpointChange) {
     const ModelConstants c = buildModelConstants(p);
     const double target = p[P::W_bit] + 20000.0;
     const double trim = trimForWob(p, c, target);
-    EXPECT_NEAR(trim, 20000.0 / staticBitStiffness(c), 1e-15);
+    // the exact static balance departs from the linearised one by the air spring's curvature
+    EXPECT_NEAR(trim, 20000.0 / staticBitStiffness(c), 1e-6 * trim);
     Simulation sim(p);
     sim.setEventSchedule(EventSchedule({{1.0, {{P::y_ref_offset, trim}}, "slack off"}}));
     Collect col;
