@@ -123,6 +123,7 @@ private slots:
     void everySignalParameterAndMetricHasItsUnit();
     void oilfieldSpinBoxRoundTripStoresTheSameSi();
     void axesReadoutsAndKpisCarryTheChosenUnit();
+    void spectrumFollowsTheUnitSystemWhilePaused();
 };
 
 // Defect 1: a one-step resize (maximise/restore, xdotool windowsize) must end exactly like a
@@ -738,6 +739,47 @@ void UiLayoutTest::axesReadoutsAndKpisCarryTheChosenUnit() {
     UnitChoice::instance().restore(s);
     QCOMPARE(currentUnitSystem(), UnitSystem::kOilfield);
     s.remove(QStringLiteral("units"));
+}
+
+// The spectrum of a paused run follows View -> Units: the axis names the load unit squared per
+// hertz and the density scales by the square of the unit factor (a kN is 1000 / 4448.22 klbf
+// and 1 / 9.80665 t); the peak statistics read in the same unit.
+void UiLayoutTest::spectrumFollowsTheUnitSystemWhilePaused() {
+    struct Restore {
+        ~Restore() { UnitChoice::instance().set(UnitSystem::kSi); }
+    } restore;
+    auto w = makeWindow(QSize(1280, 800));
+    QVERIFY(loadAndWait(*w, "A1"));
+    QVERIFY(runTo(*w, 30.0));
+    SpectrumPanel* sp = w->spectrumPanel();
+    QSignalSpy spy(sp, &SpectrumPanel::computed);
+    w->centralTabs()->setCurrentWidget(sp);
+    QVERIFY(waitUntil([&] { return !spy.isEmpty() && !sp->busy(); }));
+    QCOMPARE(sp->chart()->axisTitle(0), QStringLiteral("PSD [kN\u00b2/Hz]"));
+    const QList<QPointF> si = sp->chart()->curvePoints(0);
+    QVERIFY(!si.isEmpty());
+    const struct {
+        UnitSystem u;
+        const char* title;
+        const char* unit;
+        double kNPerUnit;
+    } systems[] = {{UnitSystem::kOilfield, "PSD [klbf\u00b2/Hz]", " klbf", 4.4482216152605},
+                   {UnitSystem::kMetric, "PSD [t\u00b2/Hz]", " t", 9.80665}};
+    for (const auto& s : systems) {
+        const qsizetype before = spy.size();
+        UnitChoice::instance().set(s.u);
+        QVERIFY(waitUntil([&] { return spy.size() > before && !sp->busy(); }));
+        QCOMPARE(sp->chart()->axisTitle(0), QString::fromUtf8(s.title));
+        const QList<QPointF> pts = sp->chart()->curvePoints(0);
+        QCOMPARE(pts.size(), si.size());
+        for (qsizetype k = 0; k < pts.size(); k += 7) {
+            QCOMPARE(pts[k].x(), si[k].x());
+            const double want = si[k].y() / (s.kNPerUnit * s.kNPerUnit);
+            QVERIFY2(std::abs(pts[k].y() - want) <= 1e-9 * want, qPrintable(QString::number(pts[k].y())));
+        }
+        QVERIFY2(sp->peaks().contains(QStringLiteral("largest")) && sp->peaks().contains(QString::fromUtf8(s.unit) + QStringLiteral(",")),
+                 qPrintable(sp->peaks()));
+    }
 }
 
 QTEST_MAIN(UiLayoutTest)

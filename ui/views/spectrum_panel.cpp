@@ -20,6 +20,7 @@
 #include "ui/session/run_store.h"
 #include "ui/views/charts/bode_chart.h"
 #include "ui/views/trace_catalog.h"
+#include "ui/views/unit_choice.h"
 
 namespace heavelab::ui {
 namespace {
@@ -108,6 +109,8 @@ SpectrumPanel::SpectrumPanel(QWidget* parent) : QWidget(parent) {
     });
     timer_->start();
     connect(update, &QPushButton::clicked, this, &SpectrumPanel::refresh);
+    // the density and the peak statistics are drawn in the window's units (a paused run too)
+    connect(&UnitChoice::instance(), &UnitChoice::changed, this, &SpectrumPanel::refresh);
     connect(signal_, &QComboBox::currentIndexChanged, this, [this] {
         rebuildCurves();
         refresh();
