@@ -35,6 +35,7 @@ add_library(heavelab_views STATIC
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
   main_window_actions.cpp
+  main_window_reports.cpp
   window/build_version.h window/build_version.cpp
   window/run_tool_bar.h window/run_tool_bar.cpp
   window/status_line.h window/status_line.cpp
