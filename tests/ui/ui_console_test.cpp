@@ -26,7 +26,9 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTest>
 
 #include <nlohmann/json.hpp>
@@ -54,8 +56,10 @@
 #include "ui/views/console/console_panel.h"
 #include "ui/views/console/debrief.h"
 #include "ui/views/console/score_panel.h"
+#include "ui/views/kpi_panel.h"
 #include "ui/views/plot_panel.h"
 #include "ui/views/trace_catalog.h"
+#include "ui/views/window/screen_fit.h"
 #include "ui/views/window/training_station.h"
 #include "ui_test_util.h"
 
@@ -122,6 +126,9 @@ private slots:
     void exerciseEndsAtItsEndTime();
     void reportRerunsAnExerciseFromItsStart();
     void scoreTableShowsADashForARuleWithoutData();
+    void briefingDialogHoldsTheRunUntilItCloses();
+    void kpiHeadingsNameTheLoadedExercise();
+    void consoleWindowFitsTheWorkArea();
 };
 
 void UiConsoleTest::alarmLatchSequence() {
@@ -757,6 +764,68 @@ void UiConsoleTest::reportRerunsAnExerciseFromItsStart() {
         QCOMPARE(l.events.front().t, 120.0);
     }
     QCOMPARE(lanes[0].params, ex.params);
+}
+
+// The who dialog with the exercise's briefing is modal: the trainee has not started, so the run
+// does not advance while it is open, and goes on where it stood once it closes.
+void UiConsoleTest::briefingDialogHoldsTheRunUntilItCloses() {
+    auto w = makeWindow(QSize(1200, 800), true);
+    w->training()->setAsksOffscreen(true);
+    w->setSpeed(1.0);
+    w->start();
+    QVERIFY(waitUntil([&] { return w->controller().isRunning() && w->controller().status().simTime > 0.2; }));
+    double t0 = -1, t1 = -1;
+    bool paused = false, seen = false;
+    QTimer::singleShot(400, [&] { t0 = w->controller().status().simTime; });
+    QTimer::singleShot(1400, [&] {
+        t1 = w->controller().status().simTime;
+        paused = w->controller().status().state == RunState::kPaused;
+        if (auto* d = w->findChild<QDialog*>(QStringLiteral("sessionPeopleDialog")); d != nullptr && d->isVisible()) {
+            seen = true;
+            d->reject();
+        }
+    });
+    QVERIFY(w->loadExercise(QStringLiteral("EX1")));  // returns once the dialog is closed
+    QVERIFY(seen);
+    QVERIFY(paused);
+    QVERIFY2(t0 >= 0 && t1 == t0, qPrintable(QStringLiteral("t = %1 s, then %2 s with the dialog open").arg(t0).arg(t1)));
+    QVERIFY(waitUntil([&] { return w->controller().isRunning() && w->controller().status().simTime > t1 + 0.2; }));
+}
+
+// The KPI dock's columns are headed by the scenario each lane runs: loading an exercise after a
+// preset renames lane A's column.
+void UiConsoleTest::kpiHeadingsNameTheLoadedExercise() {
+    auto w = makeWindow(QSize(1200, 800), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QTableWidget* t = w->kpiPanel()->table();
+    QCOMPARE(t->horizontalHeaderItem(1)->text(), QStringLiteral("A: A3"));
+    const auto before = w->controller().status().runId;
+    QVERIFY(w->loadExercise(QStringLiteral("EX1")));
+    QVERIFY(waitUntil([&] { return w->controller().status().runId > before; }));
+    QCOMPARE(t->horizontalHeaderItem(1)->text(), QStringLiteral("A: EX1"));
+}
+
+// The console window (1024 x 700 and a title bar) is kept on the screen's work area: where it
+// fits it stays; crossing the bottom it moves up by the overlap; on a smaller work area it
+// shrinks to it; a panel on top pushes it down.
+void UiConsoleTest::consoleWindowFitsTheWorkArea() {
+    const QMargins frame{4, 28, 4, 4};
+    const QRect screen(0, 0, 1280, 800);
+    QCOMPARE(fittedClientGeometry(QRect(128, 73, 1024, 700), frame, screen), QRect(128, 73, 1024, 700));
+    // the frame from y = 87 to 87 + 28 + 700 + 4 = 819: 19 px over, moved up by 19
+    QCOMPARE(fittedClientGeometry(QRect(128, 115, 1024, 700), frame, screen), QRect(128, 96, 1024, 700));
+    QCOMPARE(fittedClientGeometry(QRect(400, 50, 1024, 700), frame, screen), QRect(252, 50, 1024, 700));
+    QCOMPARE(fittedClientGeometry(QRect(10, 10, 1024, 700), frame, QRect(0, 0, 1024, 600)), QRect(4, 28, 1016, 568));
+    QCOMPARE(fittedClientGeometry(QRect(128, 0, 1024, 700), frame, QRect(0, 30, 1280, 770)), QRect(128, 58, 1024, 700));
+    // the window's own: shown inside the work area of its screen (offscreen: 800 x 600)
+    auto w = makeWindow(QSize(1200, 800), false);
+    w->showConsole();
+    QWidget* win = w->consoleWindow();
+    QVERIFY(QTest::qWaitForWindowExposed(win));
+    const QRect avail = win->screen()->availableGeometry();
+    QVERIFY2(avail.contains(win->geometry().marginsAdded(kTypicalFrame)),
+             qPrintable(QStringLiteral("%1,%2 %3x%4 on %5x%6").arg(win->x()).arg(win->y()).arg(win->width())
+                            .arg(win->height()).arg(avail.width()).arg(avail.height())));
 }
 
 QTEST_MAIN(UiConsoleTest)

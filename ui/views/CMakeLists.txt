@@ -44,6 +44,7 @@ add_library(heavelab_views STATIC
   window/instructor_station.h window/instructor_station.cpp
   window/training_station.h window/training_station.cpp
   window/session_dialogs.h window/session_dialogs.cpp
+  window/screen_fit.h window/screen_fit.cpp
   event_log_panel.h event_log_panel.cpp
   instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp

@@ -30,6 +30,7 @@
 #include "ui/views/plot_panel.h"
 #include "ui/views/window/file_menu.h"
 #include "ui/views/window/run_tool_bar.h"
+#include "ui/views/window/screen_fit.h"
 #include "ui/views/window/session_dialogs.h"
 #include "ui/views/window/status_line.h"
 
@@ -172,6 +173,9 @@ void TrainingStation::showBriefing(const Scenario& s) {
 }
 
 void TrainingStation::showConsole() {
+    // sized for 1024x700: on a smaller screen, or where its title bar on top of its 700 px
+    // would hang off the screen, it is moved and if need be shrunk to the work area
+    fitToAvailableGeometry(*consoleWindow_);
     consoleWindow_->show();
     consoleWindow_->raise();
     consoleWindow_->activateWindow();
@@ -331,10 +335,14 @@ void TrainingStation::debriefDialog() {
 
 void TrainingStation::askSessionPeople(const Scenario& exercise) {
     const QString platform = QGuiApplication::platformName();
-    if (!window_.options().interactive || platform == QLatin1String("offscreen") ||
-        platform == QLatin1String("minimal"))
+    if (!window_.options().interactive ||
+        (!asksOffscreen_ && (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))))
         return;
+    SimController& ctl = window_.controller();
+    const bool wasRunning = ctl.isRunning();
+    if (wasRunning) ctl.pause();
     heavelab::ui::askSessionPeople(&window_, exercise, people_);
+    if (wasRunning) ctl.start();
 }
 
 bool TrainingStation::compareSessions(const QString& pathA, const QString& pathB) {

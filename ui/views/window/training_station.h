@@ -51,8 +51,11 @@ class TrainingStation : public QObject {
     // Who runs the exercise, written into the sessions saved from the live run.
     const SessionPeople& sessionPeople() const { return people_; }
     void setSessionPeople(const SessionPeople& people) { people_ = people; }
-    // The who dialog, only in an interactive window on a real display (never offscreen).
+    // The who dialog with the exercise's briefing, only in an interactive window on a real
+    // display (offscreen only when a test asks for it). The run holds while it is open, since
+    // the trainee has not started; it goes on when the dialog closes if it was running.
     void askSessionPeople(const Scenario& exercise);
+    void setAsksOffscreen(bool asks) { asksOffscreen_ = asks; }
     // Two saved sessions of one exercise side by side (a non-modal dialog); false + the
     // window's lastError() if either does not load or they are of different exercises.
     bool compareSessions(const QString& pathA, const QString& pathB);
@@ -74,6 +77,7 @@ class TrainingStation : public QObject {
     QString replayPath_;
     SessionPeople people_;
     int replayCount_ = 0;
+    bool asksOffscreen_ = false;
     QToolBar* replayBar_ = nullptr;
     QSlider* replaySlider_ = nullptr;
     QLabel* replayTime_ = nullptr;
