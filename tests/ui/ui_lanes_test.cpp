@@ -79,6 +79,7 @@ private slots:
     void lanesAskedForAtOnceKeepTheirScenarios();
     void aRefusedLaneGivesItsPlaceBack();
     void aDuplicateLaneShowsNoChange();
+    void threeLanesFitA1024x700Window();
 };
 
 void UiLanesTest::lanesShareTheSeaAndEqualSingleRunsExactly() {
@@ -300,6 +301,40 @@ void UiLanesTest::aDuplicateLaneShowsNoChange() {
         return true;
     }));
     for (const char* n : names) QCOMPARE(kpi->shownText(n, 3), QStringLiteral("0"));
+}
+
+// At 1024 x 700 with three lanes every KPI column shows without scrolling (the dock takes at
+// most 40 % of the window: the units move to the KPI names, the change's % under it), and no
+// chart's legend runs onto its plot.
+void UiLanesTest::threeLanesFitA1024x700Window() {
+    auto w = heavelab::ui::test::makeWindow(QSize(1024, 700), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(w->addLane(QStringLiteral("A1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 3; }));
+    QVERIFY(runTo(*w, 30.0));
+    KpiPanel* kpi = w->kpiPanel();
+    QVERIFY(waitUntil([&] { return kpi->shownText("bit_pp_kN", 5) != QStringLiteral("\u2013"); }));
+    QVERIFY(kpi->compact());
+    QCOMPARE(kpi->table()->item(1, 0)->text(), QStringLiteral("Bit load peak-to-peak [kN]"));
+    QVERIFY2(kpi->shownText("bit_pp_kN", 3).contains(QLatin1Char('\n')), qPrintable(kpi->shownText("bit_pp_kN", 3)));
+    QTableWidget* table = kpi->table();
+    const int last = table->columnCount() - 1;
+    QCOMPARE(last, 5);
+    QVERIFY2(waitUntil([&] {
+                 return table->horizontalScrollBar()->maximum() == 0 &&
+                        table->columnViewportPosition(last) + table->columnWidth(last) <= table->viewport()->width();
+             }, 3000),
+             qPrintable(QStringLiteral("table %1 px in a %2 px viewport")
+                            .arg(table->columnViewportPosition(last) + table->columnWidth(last))
+                            .arg(table->viewport()->width())));
+    PlotPanel* plot = w->plotPanel();
+    plot->refreshNow();
+    for (int i = 0; i < plot->chartCount(); ++i) {
+        const ChartWidget* c = plot->chart(i);
+        QVERIFY2(c->legendBottom() <= c->plotArea().top(),
+                 qPrintable(QStringLiteral("chart %1: legend to y = %2, plot from y = %3").arg(i).arg(c->legendBottom()).arg(c->plotArea().top())));
+    }
 }
 
 QTEST_MAIN(UiLanesTest)

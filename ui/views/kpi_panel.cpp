@@ -35,23 +35,33 @@ QString unitSuffix(const ShownMetric& one) {
     return one.unit.isEmpty() ? QString() : QLatin1Char(' ') + one.unit;
 }
 
-QString valueText(const Row& def, double v) {
+// Compact (three lanes): the unit goes to the KPI's name, the share in % under the change, so
+// that KPI, A, B, B - A, C, C - A fit a dock of 40 % of a 1024 px window.
+QString nameText(const Row& def, bool compact) {
+    const QString name = KpiPanel::tr(def.label);
     const ShownMetric one = shownRow(def);
-    return QString::number(v * one.value, 'f', one.decimals) + unitSuffix(one);
+    return compact && !one.unit.isEmpty() ? QStringLiteral("%1 [%2]").arg(name, one.unit) : name;
+}
+
+QString valueText(const Row& def, double v, bool compact) {
+    const ShownMetric one = shownRow(def);
+    return QString::number(v * one.value, 'f', one.decimals) + (compact ? QString() : unitSuffix(one));
 }
 
 // "+1.234 kN (+2.1 %)"; "0" when the change rounds to nothing at the shown precision (never
 // "+0.000" or "-0 %"); the share in % with two significant digits below 10 %.
-QString changeText(const Row& def, double a, double v) {
+QString changeText(const Row& def, double a, double v, bool compact) {
     const ShownMetric one = shownRow(def);
     const double d = (v - a) * one.value;
     const QString shown = QString::number(std::abs(d), 'f', one.decimals);
     if (shown.toDouble() == 0.0) return QStringLiteral("0");
-    QString text = (d > 0 ? QStringLiteral("+") : QStringLiteral("-")) + shown + unitSuffix(one);
+    QString text = (d > 0 ? QStringLiteral("+") : QStringLiteral("-")) + shown + (compact ? QString() : unitSuffix(one));
     if (a != 0 && def.unit != std::string_view("%")) {
         const double pct = 100.0 * (v - a) / std::abs(a);
         const QString p = QString::number(std::abs(pct), 'f', std::abs(pct) < 10 ? 1 : 0);
-        if (p.toDouble() != 0.0) text += QStringLiteral(" (%1%2 %)").arg(pct > 0 ? QStringLiteral("+") : QStringLiteral("-"), p);
+        if (p.toDouble() != 0.0)
+            text += QStringLiteral("%1(%2%3 %)").arg(compact ? QStringLiteral("\n") : QStringLiteral(" "),
+                                                     pct > 0 ? QStringLiteral("+") : QStringLiteral("-"), p);
     }
     return text;
 }
@@ -176,9 +186,13 @@ void KpiPanel::setLanes(const QStringList& names) {
     }
     table_->setColumnCount(static_cast<int>(headers.size()));
     table_->setHorizontalHeaderLabels(headers);
-    // with lanes the table is wider than the dock: the KPI names keep their width, it scrolls
+    // with two lanes the KPI names keep their width and the dock widens (up to 40 % of the
+    // window); with three the names wrap in what the numbers leave, the rows take two lines
+    const bool compact = this->compact();
     table_->horizontalHeader()->setSectionResizeMode(
-        0, lanes_ > 1 ? QHeaderView::ResizeToContents : QHeaderView::Stretch);
+        0, lanes_ == 2 ? QHeaderView::ResizeToContents : QHeaderView::Stretch);
+    table_->setWordWrap(compact);
+    table_->verticalHeader()->setSectionResizeMode(compact ? QHeaderView::ResizeToContents : QHeaderView::Fixed);
     for (int c = 1; c < table_->columnCount(); ++c) {
         table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
         for (int row = 0; row < table_->rowCount(); ++row)
@@ -202,8 +216,10 @@ void KpiPanel::fillColumns() {
             }
         return false;
     };
+    const bool compact = this->compact();
     for (int row = 0; row < table_->rowCount(); ++row) {
         const Row& def = kRows[static_cast<std::size_t>(row)];
+        table_->item(row, 0)->setText(nameText(def, compact));
         double a = 0;
         const bool haveA = valueOf(result_, def.metric, a);
         int col = 1;
@@ -211,9 +227,9 @@ void KpiPanel::fillColumns() {
             const KpiResult& r = l == 0 ? result_ : results_[static_cast<std::size_t>(l)];
             double v = 0;
             const bool have = valueOf(r, def.metric, v) && r.runId == result_.runId;
-            table_->item(row, col++)->setText(have ? valueText(def, v) : QStringLiteral("\u2013"));
+            table_->item(row, col++)->setText(have ? valueText(def, v, compact) : QStringLiteral("\u2013"));
             if (l == 0) continue;
-            table_->item(row, col++)->setText(have && haveA ? changeText(def, a, v) : QStringLiteral("\u2013"));
+            table_->item(row, col++)->setText(have && haveA ? changeText(def, a, v, compact) : QStringLiteral("\u2013"));
         }
     }
     // the dock grows (once per width) until every column shows without scrolling
@@ -230,8 +246,11 @@ QSize KpiPanel::sizeHint() const {
     for (int c = 0; c < table_->columnCount(); ++c) {
         int col = table_->horizontalHeader()->sectionSizeHint(c);
         for (int r = 0; r < table_->rowCount(); ++r)
-            if (const QTableWidgetItem* it = table_->item(r, c)) col = std::max(col, fm.horizontalAdvance(it->text()) + pad);
-        w += col;
+            if (const QTableWidgetItem* it = table_->item(r, c))
+                for (const QString& line : it->text().split(QLatin1Char('\n')))
+                    col = std::max(col, fm.horizontalAdvance(line) + pad);
+        // compact: the names wrap, a third of the longest is enough
+        w += compact() && c == 0 ? col / 3 : col;
     }
     const QMargins m = layout()->contentsMargins();
     return {std::max(QWidget::sizeHint().width(), w + m.left() + m.right()), QWidget::sizeHint().height()};

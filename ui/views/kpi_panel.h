@@ -30,7 +30,8 @@ public:
 
     void setResult(const KpiResult& r);       // lane A
     void setLaneResult(const KpiResult& r);   // any lane (r.lane)
-    // Columns: one per lane (names: "A: A3", ...) plus the change of B, C against A.
+    // Columns: one per lane (names: "A: A3", ...) plus the change of B, C against A. With three
+    // lanes the table is compact: units in the KPI names, the change's % on a second line.
     void clear();  // a new run: nothing shown until its first result
     KpiMode mode() const;
     void setMode(KpiMode m);
@@ -43,6 +44,7 @@ public:
     QString shownText(const std::string& name, int column = 1) const;
     void setLanes(const QStringList& names);
     int lanes() const { return lanes_; }
+    bool compact() const { return lanes_ >= 3; }
     QTableWidget* table() const { return table_; }
     // Wide enough for every column (KPI, each lane, each change against A) without scrolling.
     QSize sizeHint() const override;

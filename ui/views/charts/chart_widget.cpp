@@ -16,7 +16,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
+#include <vector>
 #include <cmath>
 
 #include "ui/views/charts/axis_ticks.h"
@@ -65,12 +67,29 @@ struct ChartWidget::Impl {
     double t0 = 0, t1 = 1;
     double lastStep = -1;
 
+    double legendExtra = 0;  // the legend's rows below its first: the plot area moves down by them
     QRectF wantedArea() const {
         const QSizeF s = view->size();
         const double bottom = timeLabels ? kBottomMarginAxis : kBottomMargin;
-        return {static_cast<double>(kLeftMargin), static_cast<double>(kTopMargin),
-                std::max(10.0, s.width() - kLeftMargin - kRightMargin),
-                std::max(10.0, s.height() - kTopMargin - bottom)};
+        const double top = kTopMargin + legendExtra;
+        return {static_cast<double>(kLeftMargin), top, std::max(10.0, s.width() - kLeftMargin - kRightMargin),
+                std::max(10.0, s.height() - top - bottom)};
+    }
+    // The bottom of what the legend draws (its markers as laid out), in chart coordinates.
+    double legendContentBottom() const {
+        QLegend* legend = chart->legend();
+        double bottom = 0;
+        std::vector<QGraphicsItem*> todo{legend};
+        while (!todo.empty()) {
+            QGraphicsItem* it = todo.back();
+            todo.pop_back();
+            if (!it->isVisible()) continue;
+            const QList<QGraphicsItem*> children = it->childItems();
+            if (children.isEmpty() && !it->boundingRect().isEmpty())
+                bottom = std::max(bottom, it->mapRectToItem(legend, it->boundingRect()).bottom() + legend->geometry().top());
+            todo.insert(todo.end(), children.begin(), children.end());
+        }
+        return bottom;
     }
     void placeOverlays() {
         const QRectF area = chart->plotArea();
@@ -112,6 +131,17 @@ struct ChartWidget::Impl {
         setTimeStep(step);
     }
     void relayout() {
+        // the legend first: the rows Qt Charts wraps its markers into at this width push the
+        // plot area down, so that they never run onto the plot
+        if (corner != nullptr) corner->adjustSize();
+        const double cornerW = corner != nullptr ? corner->width() + 4 : 0.0;
+        const double legendW = view->width() - cornerW - 8;
+        QLegend* legend = chart->legend();
+        legend->setGeometry(QRectF(4, 0, legendW, 4.0 * kTopMargin));  // room for the rows, none clipped
+        if (QGraphicsLayout* l = legend->layout()) l->activate();
+        const double rowsBottom = std::ceil(legendContentBottom());
+        legendExtra = std::max(0.0, rowsBottom + 4 - kTopMargin);
+        const double legendH = std::max(kTopMargin - 10.0, rowsBottom + 2);
         const QRectF want = wantedArea();
         updateTimeTicks();
         // Qt Charts lays out background, legend and axes only when its current geometry equals
@@ -119,11 +149,9 @@ struct ChartWidget::Impl {
         // them at the old size. Back to automatic layout first, then the fixed area again.
         charts::setFixedPlotArea(chart, view->size(), want);
         // the legend is detached and placed here: the fixed layout does not move it reliably
-        if (corner != nullptr) corner->adjustSize();
-        const double cornerW = corner != nullptr ? corner->width() + 4 : 0.0;
-        chart->legend()->setGeometry(QRectF(4, 0, view->width() - cornerW - 8, kTopMargin - 10));
+        legend->setGeometry(QRectF(4, 0, legendW, legendH));
         if (corner != nullptr) corner->move(view->width() - corner->width() - 2, 1);
-        chart->legend()->update();
+        legend->update();
         placeOverlays();
     }
 };
@@ -234,6 +262,7 @@ void ChartWidget::setSeries(const std::vector<Line>& lines, const std::vector<Sc
         s->attachAxis(d_->y[st.axis == 1 ? 1 : 0]);
         d_->scatters.push_back(s);
     }
+    d_->relayout();  // the legend's rows follow its markers
 }
 
 void ChartWidget::setLinePoints(int line, const QList<QPointF>& points) {
@@ -336,6 +365,8 @@ QString ChartWidget::axisTitle(int axis) const {
 QRectF ChartWidget::plotArea() const {
     return d_->chart->plotArea().translated(d_->view->pos());
 }
+
+double ChartWidget::legendBottom() const { return d_->legendContentBottom() + d_->view->pos().y(); }
 
 double ChartWidget::timeAtX(double x) const {
     const QPointF scene = d_->view->mapToScene(QPoint(static_cast<int>(x - d_->view->pos().x()), 0));

@@ -74,6 +74,8 @@ public:
     QString axisTitle(int axis) const;  // 0 left, 1 right, 2 time
 
     QRectF plotArea() const;
+    // The bottom of what the legend draws (its markers as laid out), in widget coordinates.
+    double legendBottom() const;
     double timeAtX(double x) const;  // widget x -> time
     double xOfTime(double t) const;
     // Vertical labelled lines (edits, events) at these times.
