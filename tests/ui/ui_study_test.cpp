@@ -16,10 +16,13 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QLabel>
+#include <QFontMetrics>
 #include <QFontMetricsF>
 #include <QImage>
 #include <QTest>
+#include <QThread>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -30,6 +33,7 @@
 #include "model/io/scenario.h"
 #include "ui/views/charts/chart_widget.h"
 #include "ui/views/study/heat_map.h"
+#include "ui/views/study/operability_cells.h"
 #include "ui/views/study/operability_view.h"
 #include "ui/views/study/sweep_plot.h"
 #include "ui/views/study/sweep_view.h"
@@ -93,6 +97,8 @@ private slots:
     void operabilityCellsShowVerdictAndKeepTheirColourWhenSelected();
     void operabilityScatterShowsEachLanesFraction();
     void heatMapLabelsAreRoundAndNeverTouch();
+    void reportLeavesOutStudiesOfAnEarlierScenario();
+    void operabilityTablesReadWholeAt1280x800();
 };
 
 void UiStudyTest::sweep2x2EqualsTheCli() {
@@ -269,6 +275,10 @@ void UiStudyTest::operabilityTablesEqualTheCli() {
     qInfo("operability %zu x %zu x %d seeds x 2 lanes, t_end %g s: %.2f s in the GUI", nHs, nTp, seeds, tEnd,
           static_cast<double>(clock.nsecsElapsed()) * 1e-9);
     QCOMPARE(v->studyCount(), 2);
+    // on every core, as the CLI's default -j 0
+    const int cores = std::max(1, QThread::idealThreadCount());
+    QVERIFY2(v->statusText().endsWith(QStringLiteral(" on %1 %2.").arg(cores).arg(cores == 1 ? "job" : "jobs")),
+             qPrintable(v->statusText()));
     if (docs) {  // the README's picture only (the CLI comparison runs in the normal test)
         w->resize(1500, 640);
         QTest::qWait(200);
@@ -436,7 +446,7 @@ void UiStudyTest::operabilityScatterShowsEachLanesFraction() {
     // the report's grid puts each cell where its (Hs, Tp) is, the cells not run as a dash, and
     // states the fraction
     ReportDocument doc(QStringLiteral("t"));
-    addOperabilitySection(doc, v.get());
+    addOperabilitySection(doc, v.get(), {v->scenario(0)});
     const QStringList lines = doc.plainText().split(QLatin1Char('\n'));
     const auto rowOf = [&](const QString& hs) {
         for (const QString& l : lines)
@@ -478,6 +488,81 @@ void UiStudyTest::heatMapLabelsAreRoundAndNeverTouch() {
     QVERIFY(hm.cellRect(0, 0).left() >= 20 + fm.horizontalAdvance(QStringLiteral("1.2")));
     // hover at display precision
     QCOMPARE(hm.hoverText(2, 0), QStringLiteral("Hs [m] = 1.2\nk6 [N/m] = 1e6\n = 72.35"));
+}
+
+// The report has study results only for what the lanes run now: once another preset is loaded,
+// the sweep and the operability grid of the earlier one are left out, and the report says what
+// they were run on and why they are not shown.
+void UiStudyTest::reportLeavesOutStudiesOfAnEarlierScenario() {
+    auto w = makeWindow(QSize(1600, 1000), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    OperabilityView* op = operabilityOf(*w);
+    SweepView* sw = sweepOf(*w);
+    QVERIFY(op != nullptr && sw != nullptr);
+    op->setRequest(QStringLiteral("1"), QStringLiteral("8"), 1, QStringLiteral("bit_pp_kN<=10"), 30);
+    QVERIFY(op->start());
+    QVERIFY(waitUntil([&] { return !op->running(); }, 120000));
+    sw->setAxes({QStringLiteral("k6"), 1.2e6, 2.4e6, 2, false});
+    QVERIFY(sw->start());
+    QVERIFY(waitUntil([&] { return !sw->running(); }, 120000));
+    const std::vector<LaneKpis> none(1, LaneKpis{{}, QStringLiteral("not run here")});
+    const QString grid = QStringLiteral("Lane A: Bit load peak-to-peak \u2264 10.00 kN, worst of 1 seed per cell");
+    const QString sweepLine = QStringLiteral("On lane A's scenario: k6 [N/m], 2 values");
+    QString report = buildRunReport(*w, reportLanes(*w), none).plainText();
+    QVERIFY2(report.contains(grid) && report.contains(sweepLine), qPrintable(report));
+    QVERIFY(!report.contains(QStringLiteral("Not shown")));
+
+    QVERIFY(loadAndWait(*w, "A1"));
+    report = buildRunReport(*w, reportLanes(*w), none).plainText();
+    const QString a3 = QStringLiteral("A3 (%1)").arg(QString::fromStdString(presetById("A3").title));
+    const QString a1 = QStringLiteral("A1 (%1)").arg(QString::fromStdString(presetById("A1").title));
+    QVERIFY2(!report.contains(grid) && !report.contains(sweepLine), qPrintable(report));
+    for (const QString& what : {QStringLiteral("operability study of lane A"), QStringLiteral("sweep (on lane A)")})
+        QVERIFY2(report.contains(QStringLiteral("Not shown: the %1 in the window was run on %2, and it now runs %3. Run it "
+                                                "again to have it in the report.")
+                                     .arg(what, a3, a1)),
+                 qPrintable(report));
+}
+
+// At 1280 x 800 with two lanes side by side every operability cell shows its lines whole (the
+// text steps down to what the cell leaves), the legend names every colour of the scale, and one
+// seed reads "1 seed".
+void UiStudyTest::operabilityTablesReadWholeAt1280x800() {
+    auto w = makeWindow(QSize(1280, 800), false);
+    QVERIFY(loadAndWait(*w, "A3"));
+    QVERIFY(w->addLane(QStringLiteral("I1")));
+    QVERIFY(waitUntil([&] { return w->controller().laneCount() == 2; }));
+    OperabilityView* v = operabilityOf(*w);
+    w->centralTabs()->setCurrentWidget(v);
+    v->setRequest(QStringLiteral("0.5:3:6"), QStringLiteral("6:14:5"), 1, QStringLiteral("bit_pp_kN<=10"), 20);
+    QVERIFY(v->start());
+    QVERIFY(waitUntil([&] { return !v->running(); }, 300000));
+    QTest::qWait(100);  // the fit after the last cell's text
+    QCOMPARE(v->table(0)->font(), v->table(1)->font());  // one text size side by side
+    for (int lane = 0; lane < 2; ++lane) {
+        const QTableWidget* t = v->table(lane);
+        const QFontMetrics fm(t->font());
+        for (int r = 0; r < t->rowCount(); ++r)
+            for (int c = 0; c < t->columnCount(); ++c) {
+                const QTableWidgetItem* item = t->item(r, c);
+                const QRect cell = t->visualItemRect(item);
+                const QStringList lines = item->text().split(QLatin1Char('\n'));
+                QCOMPARE(lines.size(), 2);  // verdict, mean / worst
+                for (const QString& line : lines)
+                    QVERIFY2(fm.horizontalAdvance(line) < cell.width() && 2 * fm.height() <= cell.height(),
+                             qPrintable(QStringLiteral("lane %1 cell %2,%3: \"%4\" in %5 x %6 px at %7 pt")
+                                            .arg(lane).arg(r).arg(c).arg(line).arg(cell.width()).arg(cell.height())
+                                            .arg(t->font().pointSizeF())));
+            }
+    }
+    bool seed = false, legend = false;
+    for (const QLabel* l : v->findChildren<QLabel*>()) {
+        seed = seed || l->text().contains(QStringLiteral("mean / worst over 1 seed;"));
+        legend = legend || (l->text().contains(QStringLiteral("just&nbsp;fails")) && l->text().contains(kJustFailsColor.name()));
+        QVERIFY2(!l->text().contains(QStringLiteral("1 seeds")), qPrintable(l->text()));
+    }
+    QVERIFY(seed);
+    QVERIFY(legend);
 }
 
 QTEST_MAIN(UiStudyTest)

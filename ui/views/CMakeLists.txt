@@ -67,6 +67,7 @@ add_library(heavelab_views STATIC
   study/sweep_plot.h study/sweep_plot.cpp
   study/sweep_view.h study/sweep_view.cpp
   study/operability_view.h study/operability_view.cpp
+  study/operability_tables.cpp
   study/operability_cells.h study/operability_cells.cpp
   study/study_tabs.h study/study_tabs.cpp
 )

@@ -24,6 +24,25 @@ namespace {
 
 constexpr std::size_t kMaxSweepRows = 200;  // a longer sweep: its CSV export has every case
 
+// A study's results stand for a lane only if the lane still runs what the study ran: the same
+// parameters and events (titles and file names aside).
+bool sameRunInputs(const Scenario& ran, const Scenario& now) { return ran.params == now.params && ran.events == now.events; }
+
+QString runName(const Scenario& s) {
+    const QString id = s.id.empty() ? QStringLiteral("an unnamed scenario") : qstr(s.id);
+    return s.title.empty() || s.title == s.id ? id : QStringLiteral("%1 (%2)").arg(id, qstr(s.title));
+}
+
+// Why a study of `what` is left out: the scenario it ran on, and what the lane runs now.
+QString notShownText(const QString& what, const Scenario& ran, const Scenario* now) {
+    QString why;
+    if (now == nullptr) why = QStringLiteral("that lane is closed");
+    else if (now->id == ran.id) why = QStringLiteral("its parameters or events have changed since");
+    else why = QStringLiteral("it now runs %1").arg(runName(*now));
+    return QStringLiteral("Not shown: the %1 in the window was run on %2, and %3. Run it again to have it in the report.")
+        .arg(what, runName(ran), why);
+}
+
 const double* metricValue(const MetricList& m, const char* name) {
     for (const auto& [k, v] : m)
         if (k == name) return &v;
@@ -109,11 +128,16 @@ void addKpiComparison(ReportDocument& doc, const std::vector<Scenario>& lanes, c
             doc.addParagraph(QStringLiteral("Lane %1: no KPIs: %2").arg(laneName(static_cast<int>(l)), kpis[l].error));
 }
 
-void addSweepSection(ReportDocument& doc, SweepView* sweep) {
+void addSweepSection(ReportDocument& doc, SweepView* sweep, const std::vector<Scenario>& lanes) {
     if (sweep == nullptr || sweep->finishedCount() == 0) return;
     const study::Sweep& s = sweep->sweep();
     const std::string metric = sweep->kpi().toStdString();
     doc.addHeading(QStringLiteral("Sweep"), 1);
+    if (lanes.empty() || !sameRunInputs(sweep->baseScenario(), lanes.front())) {
+        doc.addParagraph(notShownText(QStringLiteral("sweep (on lane A)"), sweep->baseScenario(),
+                                      lanes.empty() ? nullptr : &lanes.front()));
+        return;
+    }
     QStringList axes;
     for (const study::SweepAxis& a : s.axes)
         axes << QStringLiteral("%1 [%2], %3 values").arg(qstr(a.spec->key), qstr(a.spec->unit)).arg(a.values.size());
@@ -158,13 +182,20 @@ void addSweepSection(ReportDocument& doc, SweepView* sweep) {
                  std::vector<bool>(static_cast<std::size_t>(header.size()), true));
 }
 
-void addOperabilitySection(ReportDocument& doc, const OperabilityView* operability) {
+void addOperabilitySection(ReportDocument& doc, const OperabilityView* operability, const std::vector<Scenario>& lanes) {
     if (operability == nullptr) return;
     bool headed = false;
     for (int l = 0; l < operability->studyCount(); ++l) {
         if (operability->finishedCases(l) == 0) continue;
         if (!headed) doc.addHeading(QStringLiteral("Operability"), 1);
         headed = true;
+        const Scenario& ran = operability->scenario(l);
+        const auto lane = static_cast<std::size_t>(l);
+        if (lane >= lanes.size() || !sameRunInputs(ran, lanes[lane])) {
+            doc.addParagraph(notShownText(QStringLiteral("operability study of lane %1").arg(laneName(l)), ran,
+                                          lane < lanes.size() ? &lanes[lane] : nullptr));
+            continue;
+        }
         const study::OperabilityStudy& st = operability->study(l);
         const std::string metric = st.criterion.kpi;
         const KpiDef* def = findKpi(metric);

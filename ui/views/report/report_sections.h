@@ -31,10 +31,13 @@ std::vector<const ParamSpec*> changedKeys(const Params& p, const Params& referen
 // C - A (absolute, and % of |A|).
 void addKpiComparison(ReportDocument& doc, const std::vector<Scenario>& lanes, const std::vector<LaneKpis>& kpis,
                       const std::vector<QString>& laneLabels);
+// The study sections report results of the lanes as they are now (`lanes`, the report's
+// scenarios): a study run on other parameters or events (an earlier scenario, or the lane before
+// an edit) is left out, and a paragraph names the scenario it was run on and why it is not shown.
 // The sweep's picture and its cases' KPI; nothing when no sweep case has run.
-void addSweepSection(ReportDocument& doc, SweepView* sweep);
+void addSweepSection(ReportDocument& doc, SweepView* sweep, const std::vector<Scenario>& lanes);
 // Each lane's operability grid (pass/fail and the worst KPI per cell); nothing when none ran.
-void addOperabilitySection(ReportDocument& doc, const OperabilityView* operability);
+void addOperabilitySection(ReportDocument& doc, const OperabilityView* operability, const std::vector<Scenario>& lanes);
 // The user's notes, paragraph by paragraph; nothing when empty.
 void addNotes(ReportDocument& doc, const QString& notes);
 

@@ -208,8 +208,8 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
     // KPIs: the CLI's runs, computed by the ReportKpiJob, side by side
     doc.addHeading(QStringLiteral("KPIs"), 1);
     addKpiComparison(doc, sc, kpis, titles);
-    addSweepSection(doc, window.findChild<SweepView*>());
-    addOperabilitySection(doc, window.findChild<OperabilityView*>());
+    addSweepSection(doc, window.findChild<SweepView*>(), sc);
+    addOperabilitySection(doc, window.findChild<OperabilityView*>(), sc);
 
     // frequency response and modes
     doc.addHeading(QStringLiteral("Frequency response and modes"), 1);

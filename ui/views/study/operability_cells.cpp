@@ -2,7 +2,12 @@
 // operable fraction line (formulas in model/study/operable_fraction.h).
 #include "ui/views/study/operability_cells.h"
 
+#include <QEvent>
+#include <QFontMetrics>
+#include <QHeaderView>
 #include <QPainter>
+#include <QTableWidget>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +29,72 @@ QColor mix(const QColor& a, const QColor& b, double f) {
 
 QString studyG4(double v) { return QString::number(v, 'g', 4); }
 
+namespace {
+
+constexpr int kCellPadX = 8, kCellPadY = 4;  // the item view's margins around the text
+
+// The width and height the cell's text needs in font f: its widest line, its line count.
+QSize textSize(const QString& text, const QFont& f) {
+    const QFontMetrics fm(f);
+    int w = 0;
+    const QStringList lines = text.split(QLatin1Char('\n'));
+    for (const QString& line : lines) w = std::max(w, fm.horizontalAdvance(line));
+    return {w + kCellPadX, static_cast<int>(lines.size()) * fm.lineSpacing() + kCellPadY};
+}
+
+}  // namespace
+
+void CellTextFitter::setTables(const std::vector<QTableWidget*>& tables) {
+    tables_.assign(tables.begin(), tables.end());
+    if (!tables.empty()) largest_ = tables.front()->font();
+    for (QTableWidget* t : tables) t->viewport()->installEventFilter(this);
+}
+
+bool CellTextFitter::eventFilter(QObject* watched, QEvent* event) {
+    // after the header has stretched its sections to the new size
+    if (event->type() == QEvent::Resize && !pending_) {
+        pending_ = true;
+        QTimer::singleShot(0, this, [this] {
+            pending_ = false;
+            fit();
+        });
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+bool CellTextFitter::fits(const QTableWidget& table, const QFont& font) {
+    const int w = table.viewport()->width() / std::max(1, table.columnCount());
+    const int h = table.viewport()->height() / std::max(1, table.rowCount());
+    for (int r = 0; r < table.rowCount(); ++r)
+        for (int c = 0; c < table.columnCount(); ++c)
+            if (const QTableWidgetItem* it = table.item(r, c)) {
+                const QSize need = textSize(it->text(), font);
+                if (need.width() > w || need.height() > h) return false;
+            }
+    return true;
+}
+
+void CellTextFitter::fit() {
+    std::vector<QTableWidget*> tables;
+    for (const QPointer<QTableWidget>& t : tables_)
+        if (t) tables.push_back(t);
+    const auto fitsAll = [&tables](const QFont& f) {
+        return std::all_of(tables.begin(), tables.end(), [&f](const QTableWidget* t) { return fits(*t, f); });
+    };
+    QFont f = largest_;
+    while (!fitsAll(f) && f.pointSizeF() - 0.5 >= kMinPointSize) f.setPointSizeF(f.pointSizeF() - 0.5);
+    for (QTableWidget* t : tables) {
+        if (f != t->font()) t->setFont(f);
+        // too large even at the smallest size: the sections keep the text's size, the table scrolls
+        QSize need(0, 0);
+        for (int r = 0; r < t->rowCount(); ++r)
+            for (int c = 0; c < t->columnCount(); ++c)
+                if (const QTableWidgetItem* it = t->item(r, c)) need = need.expandedTo(textSize(it->text(), f));
+        t->horizontalHeader()->setMinimumSectionSize(need.width());
+        t->verticalHeader()->setMinimumSectionSize(need.height());
+    }
+}
+
 void FrameSelectionDelegate::paint(QPainter* p, const QStyleOptionViewItem& option, const QModelIndex& index) const {
     QStyleOptionViewItem o(option);
     const bool selected = o.state.testFlag(QStyle::State_Selected);
@@ -41,7 +112,7 @@ QColor OperabilityView::marginColor(const study::CellSummary& cell, const study:
     if (!cell.margin) return kNotRunColor;
     const double scale = std::max(std::abs(c.value), 1e-9);
     const double m = *cell.margin / scale;  // fraction of the limit
-    if (!cell.pass) return mix(mix(kLimitColor, kFailColor, 0.6), kFailColor, -m / 0.5);
+    if (!cell.pass) return mix(kJustFailsColor, kFailColor, -m / 0.5);
     return mix(kLimitColor, kPassColor, m / 0.5);
 }
 

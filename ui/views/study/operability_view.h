@@ -1,7 +1,8 @@
 // OperabilityView (the "Operability" tab): "up to which sea state can we drill within
 // the criterion, with and without the sub?" — an operability study (model/study/operability.h:
 // JONSWAP runs for every Hs x Tp x seed, seed j = the scenario's seed + j) of every lane, run in
-// the background (StudyJob, max(1, cores - 1) jobs) with progress and Cancel. One classic table
+// the background (StudyJob, on every core: QThread::idealThreadCount() jobs, as the CLI's default;
+// the live run shares them) with progress and Cancel. One classic table
 // per lane, side by side: rows Hs, columns Tp, each cell "mean / worst" of the KPI over the seeds,
 // coloured by the margin to the criterion (green: passes with room, yellow: at the limit, red:
 // fails; grey: not run) and headed PASS or FAIL; a selected cell keeps its colour inside a frame.
@@ -35,6 +36,7 @@ class QHBoxLayout;
 
 namespace heavelab::ui {
 
+class CellTextFitter;
 class StudyJob;
 
 class OperabilityView : public QWidget {
@@ -61,6 +63,8 @@ public:
 
     int studyCount() const { return static_cast<int>(lanes_.size()); }
     const study::OperabilityStudy& study(int lane) const { return lanes_[static_cast<std::size_t>(lane)].study; }
+    // The lane's scenario when the study started (before the t_end field).
+    const Scenario& scenario(int lane) const { return lanes_[static_cast<std::size_t>(lane)].scenario; }
     // Cells summarised from the cases finished so far (all of them once the study is done).
     std::vector<study::CellSummary> cells(int lane) const;
     std::size_t finishedCases(int lane) const;
@@ -120,6 +124,7 @@ private:
     QWidget* tables_ = nullptr;
     QHBoxLayout* tablesLayout_ = nullptr;
     StudyJob* job_ = nullptr;
+    CellTextFitter* fitter_ = nullptr;
 };
 
 }  // namespace heavelab::ui

@@ -1,6 +1,7 @@
 #include "ui/views/study/study_job.h"
 
 #include <QMetaObject>
+#include <QThread>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,8 @@ unsigned StudyJob::defaultJobs() {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     return std::max(1u, cores - 1);
 }
+
+unsigned StudyJob::allCoresJobs() { return static_cast<unsigned>(std::max(1, QThread::idealThreadCount())); }
 
 StudyJob::StudyJob(QObject* parent) : QObject(parent) {}
 

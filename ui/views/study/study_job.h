@@ -26,6 +26,8 @@ class StudyJob : public QObject {
 public:
     // max(1, cores - 1)
     static unsigned defaultJobs();
+    // QThread::idealThreadCount(), at least 1: every core, for a study that runs many cases
+    static unsigned allCoresJobs();
     // Runs on the job's thread; throws std::exception for a study that cannot run (reported by
     // finished()). `control` carries the job count, progress and cancel flag for the runner.
     using Work = std::function<void(const study::RunControl& control)>;

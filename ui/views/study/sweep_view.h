@@ -59,6 +59,7 @@ public:
     bool running() const;
 
     const study::Sweep& sweep() const { return sweep_; }
+    const Scenario& baseScenario() const { return base_; }  // lane A's scenario when the sweep started
     // Finished cases by case index (empty = not run, or cancelled before it started).
     const std::vector<std::optional<study::SweepCaseResult>>& results() const { return results_; }
     std::size_t finishedCount() const;
