@@ -1,13 +1,32 @@
 #include "ui/views/charts/chart_overlays.h"
 
 #include <QtCharts/QChart>
+#include <QtCharts/QLegend>
 
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsSimpleTextItem>
 #include <QPen>
 
+#include <algorithm>
+#include <vector>
+
 namespace heavelab::ui::charts {
+
+double legendRowsBottom(const QLegend& legend) {
+    double bottom = 0;
+    std::vector<const QGraphicsItem*> todo{&legend};
+    while (!todo.empty()) {
+        const QGraphicsItem* it = todo.back();
+        todo.pop_back();
+        if (!it->isVisible()) continue;
+        const QList<QGraphicsItem*> children = it->childItems();
+        if (children.isEmpty() && !it->boundingRect().isEmpty())
+            bottom = std::max(bottom, it->mapRectToItem(&legend, it->boundingRect()).bottom() + legend.geometry().top());
+        todo.insert(todo.end(), children.begin(), children.end());
+    }
+    return bottom;
+}
 
 void setFixedPlotArea(QChart* chart, const QSizeF& size, const QRectF& area) {
     chart->resize(size);

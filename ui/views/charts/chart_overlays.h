@@ -3,6 +3,7 @@
 //    out axes and legend only when its current geometry equals the fixed area, so a new area
 //    set while the chart still had the old one left them at the old size: automatic layout
 //    first, then the fixed area again.
+//  * legendRowsBottom: where the rows a legend wraps its markers into end.
 //  * VerticalMarkers: labelled vertical lines (edits and events; natural frequencies) kept as a
 //    pool of graphics items on the chart.
 // Thread: UI thread only.
@@ -17,12 +18,17 @@
 #include <vector>
 
 class QChart;
+class QLegend;
 class QGraphicsLineItem;
 class QGraphicsSimpleTextItem;
 
 namespace heavelab::ui::charts {
 
 void setFixedPlotArea(QChart* chart, const QSizeF& size, const QRectF& area);
+
+// The bottom of what the legend draws (its markers as laid out), in its parent's (the chart's)
+// coordinates; 0 for an empty legend.
+double legendRowsBottom(const QLegend& legend);
 
 class VerticalMarkers {
 public:

@@ -75,22 +75,7 @@ struct ChartWidget::Impl {
         return {static_cast<double>(kLeftMargin), top, std::max(10.0, s.width() - kLeftMargin - kRightMargin),
                 std::max(10.0, s.height() - top - bottom)};
     }
-    // The bottom of what the legend draws (its markers as laid out), in chart coordinates.
-    double legendContentBottom() const {
-        QLegend* legend = chart->legend();
-        double bottom = 0;
-        std::vector<QGraphicsItem*> todo{legend};
-        while (!todo.empty()) {
-            QGraphicsItem* it = todo.back();
-            todo.pop_back();
-            if (!it->isVisible()) continue;
-            const QList<QGraphicsItem*> children = it->childItems();
-            if (children.isEmpty() && !it->boundingRect().isEmpty())
-                bottom = std::max(bottom, it->mapRectToItem(legend, it->boundingRect()).bottom() + legend->geometry().top());
-            todo.insert(todo.end(), children.begin(), children.end());
-        }
-        return bottom;
-    }
+    double legendContentBottom() const { return charts::legendRowsBottom(*chart->legend()); }
     void placeOverlays() {
         const QRectF area = chart->plotArea();
         auto xOf = [&](double t) { return chart->mapToPosition(QPointF(toAxis(t), 0), anchor).x(); };
