@@ -4,8 +4,9 @@
 // the background (StudyJob, on every core: QThread::idealThreadCount() jobs, as the CLI's default;
 // the live run shares them) with progress and Cancel. One classic table
 // per lane, side by side: rows Hs, columns Tp, each cell "mean / worst" of the KPI over the seeds,
-// coloured by the margin to the criterion (green: passes with room, yellow: at the limit, red:
-// fails; grey: not run) and headed PASS or FAIL; a selected cell keeps its colour inside a frame.
+// coloured by the margin to the criterion (green: passes with room, yellow: at the limit, orange:
+// just fails, red: fails; grey: not run) and headed PASS or FAIL, its text sized to fit (the same
+// in every lane; operability_tables.cpp); a selected cell keeps its colour inside a frame.
 // With a scatter diagram the grid is the diagram's, only its cells with p > 0 run, and each lane
 // shows its operable fraction (model/study/operable_fraction.h) above its table. Double-clicking a cell puts every lane on that cell's sea (seed j = 0):
 // lane A takes its study's parameters of that cell, and lanes B, C take lane A's sea as always.
