@@ -35,6 +35,7 @@ add_library(heavelab_views STATIC
   chart_export.h chart_export.cpp
   main_window.h main_window.cpp
   main_window_actions.cpp
+  main_window_reports.cpp
   window/build_version.h window/build_version.cpp
   window/run_tool_bar.h window/run_tool_bar.cpp
   window/status_line.h window/status_line.cpp
@@ -43,6 +44,7 @@ add_library(heavelab_views STATIC
   window/instructor_station.h window/instructor_station.cpp
   window/training_station.h window/training_station.cpp
   window/session_dialogs.h window/session_dialogs.cpp
+  window/screen_fit.h window/screen_fit.cpp
   event_log_panel.h event_log_panel.cpp
   instructor_panel.h instructor_panel.cpp
   headless_run.h headless_run.cpp
@@ -65,6 +67,7 @@ add_library(heavelab_views STATIC
   study/sweep_plot.h study/sweep_plot.cpp
   study/sweep_view.h study/sweep_view.cpp
   study/operability_view.h study/operability_view.cpp
+  study/operability_tables.cpp
   study/operability_cells.h study/operability_cells.cpp
   study/study_tabs.h study/study_tabs.cpp
 )
