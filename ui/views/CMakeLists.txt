@@ -49,6 +49,7 @@ add_library(heavelab_views STATIC
   console/bar_gauge.h console/bar_gauge.cpp
   console/alarm_lamp.h console/alarm_lamp.cpp
   console/score_panel.h console/score_panel.cpp
+  console/score_rows.h console/score_rows.cpp
   console/console_panel.h console/console_panel.cpp
   console/debrief.h console/debrief.cpp
   console/debrief_bounds.h console/debrief_bounds.cpp

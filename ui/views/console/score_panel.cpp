@@ -6,7 +6,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include <cmath>
+#include "ui/views/console/score_rows.h"
 
 namespace heavelab::ui {
 
@@ -33,7 +33,7 @@ ScorePanel::ScorePanel(QWidget* parent) : QWidget(parent) {
     v->addLayout(top);
     table_ = new QTableWidget(0, 3, this);
     table_->setObjectName(QStringLiteral("scoreTable"));
-    table_->setHorizontalHeaderLabels({tr("Rule"), tr("Measured"), tr("Points")});
+    table_->setHorizontalHeaderLabels(scoreRowHeader());
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -74,9 +74,9 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
     else
         state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
                                 : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
-    table_->setRowCount(static_cast<int>(s.rules.size()));
-    for (int i = 0; i < static_cast<int>(s.rules.size()); ++i) {
-        const ScoreLine& l = s.rules[static_cast<std::size_t>(i)];
+    const std::vector<ScoreRowText> rows = scoreRowTexts(s);
+    table_->setRowCount(static_cast<int>(rows.size()));
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
         auto set = [&](int col, const QString& text, Qt::Alignment a) {
             QTableWidgetItem* it = table_->item(i, col);
             if (it == nullptr) {
@@ -86,12 +86,10 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
             it->setText(text);
             it->setTextAlignment(a | Qt::AlignVCenter);
         };
-        set(0, l.name, Qt::AlignLeft);
-        // a rule without data yet (nothing scored so far) has no value
-        set(1, std::isfinite(l.value) ? QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed()
-                                      : QStringLiteral("\u2013"),
-            Qt::AlignRight);
-        set(2, QStringLiteral("%1 / %2").arg(l.points, 0, 'f', 1).arg(l.maxPoints, 0, 'f', 0), Qt::AlignRight);
+        const ScoreRowText& r = rows[static_cast<std::size_t>(i)];
+        set(0, r.rule, Qt::AlignLeft);
+        set(1, r.measured, Qt::AlignRight);
+        set(2, r.points, Qt::AlignRight);
     }
 }
 
