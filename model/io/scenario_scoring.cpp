@@ -123,6 +123,10 @@ ScoringConfig readScoring(const Json& j, const std::string& source) {
                                      "rope_peaks)");
                 cfg.rules.push_back(readRule(*kind, rule.value(), at + "." + rk, source));
             }
+            // one order wherever the rules are listed (live, replay, debrief, CLI): a JSON object's
+            // keys have none, and a file written through a sorting writer comes back alphabetical
+            std::stable_sort(cfg.rules.begin(), cfg.rules.end(),
+                             [](const RuleConfig& a, const RuleConfig& b) { return a.kind < b.kind; });
         } else if (key == "reactions") {
             if (!v.is_array()) fail(source, q(at) + " must be an array");
             std::size_t n = 0;

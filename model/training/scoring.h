@@ -80,7 +80,7 @@ struct ExpectedReaction {
 struct ScoringConfig {
     double fromS = 0;                        // s
     std::optional<double> wobSetpoint;       // N; absent = follows the parameters
-    std::vector<RuleConfig> rules = defaultRules();
+    std::vector<RuleConfig> rules = defaultRules();  // in RuleKind order (read so from a file)
     std::vector<ExpectedReaction> reactions;
 
     static std::vector<RuleConfig> defaultRules();

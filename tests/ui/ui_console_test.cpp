@@ -494,8 +494,7 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
     QVERIFY(proc.waitForFinished(60000));
     QCOMPARE(proc.exitCode(), 0);
     const std::string cliScore = proc.readAllStandardOutput().toStdString();
-    // (the CLI lists the rules in the order the scenario file's "rules" object comes back from
-    // the scenario writer, alphabetical; the values are compared rule by rule, exactly)
+    // (the values are compared rule by rule, exactly)
     const auto liveJ = nlohmann::json::parse(s.scoreJson), cliJ = nlohmann::json::parse(cliScore);
     QCOMPARE(liveJ["score"].get<double>(), cliJ["score"].get<double>());
     QCOMPARE(liveJ["rules"].size(), cliJ["rules"].size());
