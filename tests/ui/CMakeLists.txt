@@ -49,6 +49,10 @@ heavelab_ui_test(ui_console_test 180)
 add_dependencies(ui_console_test heavelab-cli heavelab)  # heavelab: an exercise's --run-for --quit
 target_link_libraries(ui_console_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(ui_console_test PRIVATE HEAVELAB_GUI_PATH="$<TARGET_FILE:heavelab>")
+# a replayed session reads as the live run: the score table's rows, backtracks listed, the
+# re-run of a session with snapshots and backtracks bit for bit
+heavelab_ui_test(ui_replay_test 180)
+target_link_libraries(ui_replay_test PRIVATE nlohmann_json::nlohmann_json)
 # the instructor station: events live at exact times, trigger now, timeline, backtrack
 heavelab_ui_test(ui_instructor_test 180)
 add_dependencies(ui_instructor_test heavelab-cli)

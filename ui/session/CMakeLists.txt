@@ -29,6 +29,7 @@ add_library(heavelab_session STATIC
   session_compare.h session_compare.cpp
   console_feed.h console_feed.cpp
   session_replay.h session_replay.cpp
+  session_rerun.h session_rerun.cpp
   scenario_session.h scenario_session.cpp
   report_kpi_job.h report_kpi_job.cpp
 )

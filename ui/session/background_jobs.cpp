@@ -28,7 +28,8 @@ void startCsvExport(const LaneSet& lanes, QString path, std::shared_ptr<std::ato
 }
 
 SessionData assembleSession(const Scenario& meta, const std::optional<ScoringConfig>& scoring, const RunRecipe& recipe,
-                            double dt, long rows, const ConsoleLog& log, std::string scoreJson) {
+                            double dt, long rows, const ConsoleLog& log, std::string scoreJson,
+                            const std::vector<SessionBacktrack>& backtracks) {
     const double tLast = static_cast<double>(rows - 1) * dt;
     SessionData data;
     data.scenario = meta;
@@ -43,8 +44,9 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
         data.eventSources.push_back(mine || e.by == EventSource::kTrainee ? "trainee" : "scenario");
     }
     data.actions = log.actions;
-    // Anything applied between samples rather than as an event makes the re-run from the events
-    // close, not exact (a snapshot re-initialises CVODE); the log names each.
+    // Anything applied between samples rather than as an event is listed: a snapshot (the re-run
+    // restarts the solver there too, exactly), a re-scheduled timeline, a fault triggered now or
+    // a parameter edit (these make the re-run close, not exact); the log names each.
     std::vector<bool> used(log.edits.size(), false);
     for (const RecipeEdit& re : recipe.edits) {
         SessionEdit se{static_cast<double>(re.k) * dt, {}};
@@ -59,6 +61,8 @@ SessionData assembleSession(const Scenario& meta, const std::optional<ScoringCon
                                                   : kSessionEditTriggerNow)};
         data.edits.push_back(std::move(se));
     }
+    for (const SessionBacktrack& b : backtracks)
+        if (b.t <= tLast) data.backtracks.push_back(b);
     data.scoreJson = std::move(scoreJson);
     data.dt = dt;
     data.rows = rows;
@@ -70,7 +74,7 @@ void startSessionSave(const LaneSet& lanes, const ConsoleSession& console, const
     const Lane& a = lanes.a();
     auto data = std::make_shared<SessionData>(assembleSession(meta, console.scenario().scoring, a.recipe,
                                                               a.params[P::dt_out], a.samples, console.log(),
-                                                              console.scoreJson()));
+                                                              console.scoreJson(), console.backtracks()));
     data->trainee = people.trainee;
     data->instructor = people.instructor;
     RunRecipe recipe = a.recipe;

@@ -34,11 +34,11 @@ void startCsvExport(const LaneSet& lanes, QString path, std::shared_ptr<std::ato
 // The session of lane A's run of rows samples: meta's id, title and description; the scorer's
 // scoring section; the recipe's start parameters with t_end at the last sample; the events
 // reached (who made each); the trainee actions; and every change applied between samples — the
-// parameter panel's edits by their keys, a "trigger now", a timeline re-schedule, a snapshot.
-// The samples are left to the job (saveSessionJob).
+// parameter panel's edits by their keys, a "trigger now", a timeline re-schedule, a snapshot;
+// and the backtracks to a snapshot reached. The samples are left to the job (saveSessionJob).
 SessionData assembleSession(const Scenario& meta, const std::optional<ScoringConfig>& scoring,
                             const RunRecipe& recipe, double dt, long rows, const ConsoleLog& log,
-                            std::string scoreJson);
+                            std::string scoreJson, const std::vector<SessionBacktrack>& backtracks = {});
 
 // Lane A's run as a session file: the header assembled now, the record recomputed from the
 // recipe on the pool thread (float64, bit for bit the live run).

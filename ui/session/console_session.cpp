@@ -70,6 +70,11 @@ std::optional<ConsoleReport> ConsoleSession::report(std::uint64_t runId, bool fi
 
 ConsoleState ConsoleSession::capture() const { return {feed_ ? feed_->clone() : nullptr, log_}; }
 
+void ConsoleSession::noteBacktrack(double t, double from) {
+    std::erase_if(backtracks_, [&](const SessionBacktrack& b) { return b.t > t; });
+    backtracks_.push_back({t, from});
+}
+
 void ConsoleSession::restore(const ConsoleState& state) {
     feed_ = state.feed ? state.feed->clone() : nullptr;
     log_ = state.log;

@@ -2,6 +2,7 @@
 // instruments and scorer, console_feed.h), the scenario it scores against, and the session log:
 // the trainee's events added this run, the trainee actions applied so far and lane A's continued
 // live edits (what a saved session lists). A snapshot keeps a ConsoleState; backtrack restores it.
+// The backtracks themselves outlive that restore: they are what the instructor did to the run.
 // Thread: the worker's.
 #pragma once
 
@@ -55,7 +56,10 @@ public:
     // index refers to them). A bad scoring section leaves no feed: no console figures.
     void restart(const Params& paramsA, const std::vector<ScenarioEvent>& runEvents);
     void replayFirstSample();  // lane A's t = 0 sample into the new feed (a late restart)
-    void clearLog() { log_ = {}; }
+    void clearLog() {
+        log_ = {};
+        backtracks_.clear();
+    }
 
     void onSample(const Sample& s, long k);  // lane A's k-th sample of the run
     // A timed event the run applied at t (params from then on); trainee events join the actions.
@@ -69,6 +73,10 @@ public:
     void addEdit(SessionEdit e) { log_.edits.push_back(std::move(e)); }
     bool isTrainees(const ScenarioEvent& e) const;
     const ConsoleLog& log() const { return log_; }
+    // The run went back to the snapshot at t from the time `from`. Backtracks to later times
+    // than t are dropped: they were made in the future that is given up (as its snapshots are).
+    void noteBacktrack(double t, double from);
+    const std::vector<SessionBacktrack>& backtracks() const { return backtracks_; }
 
     bool due(std::int64_t nowNs) const { return nowNs - lastReportNs_ >= kReportPeriodNs; }
     // The report for the UI (none without a feed); the period starts again at nowNs.
@@ -82,6 +90,7 @@ private:
     std::unique_ptr<ConsoleFeed> feed_;
     Scenario scenario_;
     ConsoleLog log_;
+    std::vector<SessionBacktrack> backtracks_;
     Sample firstSample_;  // lane A's t = 0 sample
     std::int64_t lastReportNs_ = 0;
 };

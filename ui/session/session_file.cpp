@@ -74,6 +74,14 @@ const Header& field(const Header& o, const char* key, Header::value_t type, cons
 
 std::size_t SessionData::columns() { return kSignalCount; }
 
+bool SessionData::exactRerun() const {
+    return std::all_of(edits.begin(), edits.end(), [](const SessionEdit& e) { return e.isSnapshot(); });
+}
+
+std::size_t SessionData::snapshotCount() const {
+    return static_cast<std::size_t>(std::count_if(edits.begin(), edits.end(), [](const SessionEdit& e) { return e.isSnapshot(); }));
+}
+
 std::string sessionToBytes(const SessionData& s) {
     if (s.samples.size() != static_cast<std::size_t>(s.rows) * SessionData::columns())
         throw std::invalid_argument("session: the record has " + std::to_string(s.samples.size()) +
@@ -92,6 +100,9 @@ std::string sessionToBytes(const SessionData& s) {
     json edits = json::array();
     for (const SessionEdit& e : s.edits) edits.push_back({{"t", e.t}, {"keys", e.keys}});
     h["edits"] = edits;
+    json backtracks = json::array();
+    for (const SessionBacktrack& b : s.backtracks) backtracks.push_back({{"t", b.t}, {"from", b.from}});
+    h["backtracks"] = backtracks;
     h["score"] = s.scoreJson.empty() ? json(nullptr) : json::parse(s.scoreJson);
     h["trainee"] = s.trainee;
     h["instructor"] = s.instructor;
@@ -173,6 +184,18 @@ SessionData sessionFromBytes(std::string_view in, const std::string& src) {
         }
         s.edits.push_back(std::move(ed));
     }
+    // optional: files written before backtracks were recorded have none
+    if (h.contains("backtracks"))
+        for (const Header& b : field(h, "backtracks", Header::value_t::array, "an array", src)) {
+            if (!b.is_object()) refuse(src, "each backtrack must be an object");
+            SessionBacktrack bt;
+            bt.t = field(b, "t", Header::value_t::number_float, "a number", src, "backtrack").get<double>();
+            bt.from = field(b, "from", Header::value_t::number_float, "a number", src, "backtrack").get<double>();
+            if (!(bt.t >= 0 && bt.t <= bt.from))
+                refuse(src, "backtrack to t = " + formatValue(bt.t) + " s from " + formatValue(bt.from) +
+                                " s: t must be at least 0 and at most \"from\"");
+            s.backtracks.push_back(bt);
+        }
     if (const auto it = h.find("score"); it != h.end() && !it->is_null()) {
         if (!it->is_object()) refuse(src, "header field \"score\" must be an object or null");
         s.scoreJson = it->dump();

@@ -20,13 +20,20 @@
 //          (read with the scenario files' checks: nesting at most 32 deep, no key twice)
 //          "actions": [{"t": s, "key": "active_on", "value": 0, "label": "..."}, ...],
 //          "edits": [{"t": s, "keys": ["k6"]}, ...]   live parameter-panel edits (not events),
+//          "backtracks": [{"t": s, "from": s}, ...]  (optional; absent = none) the instructor went
+//                        back to the snapshot at t from the time "from"; the record after t is the
+//                        run continued from that snapshot,
 //          "score": {...} | null  (as `heavelab-cli run --score` prints it),
 //          "trainee": "name or ID", "instructor": "name"  (optional; absent = not recorded),
 //          "record": {"dt": s, "rows": N, "columns": ["heave", ...], "encoding": "float64le"}}
 // A session with no "edits" re-runs exactly: `heavelab-cli run` of its scenario reproduces the
-// record bit for bit (the trainee's actions are events of the run, Simulation::addEvent). Live
-// edits are applied between samples instead of as events; they are kept for the debrief, and
-// the file says the re-run is then only close.
+// record bit for bit (the trainee's actions are events of the run, Simulation::addEvent). One
+// whose edits are all snapshots re-runs exactly too, with the solver restarted at each snapshot
+// as the live run restarted it and each backtrack replayed as a restore of that snapshot
+// (session_rerun.h). Other live edits are applied between samples instead of as events; they are
+// kept for the debrief, and the file says the re-run is then only close. "backtracks" is
+// optional so that older files (without it) load as sessions without backtracks; a reader that
+// predates it ignores it, so the version stays 2.
 // Loading refuses, with one line naming what is wrong: a short or truncated file, a bad magic,
 // a newer version, a bad header (JSON, a missing or mistyped field, a bad scenario), columns that
 // are not this program's signal table, a record of the wrong length, a checksum mismatch, and
@@ -67,6 +74,14 @@ struct SessionEdit {
     double t = 0;
     std::vector<std::string> keys;
     bool operator==(const SessionEdit&) const = default;
+    bool isSnapshot() const { return keys.size() == 1 && keys.front() == kSessionEditSnapshot; }
+};
+
+// The instructor went back to the snapshot taken at t, from the run's time `from`.
+struct SessionBacktrack {
+    double t = 0;     // s: the snapshot's time, where the run continued from
+    double from = 0;  // s: the time the run had reached when it went back
+    bool operator==(const SessionBacktrack&) const = default;
 };
 
 // Who ran the exercise: asked at its start, written into the session's header.
@@ -80,6 +95,7 @@ struct SessionData {
     std::vector<std::string> eventSources;   // parallel to scenario.events
     std::vector<SessionAction> actions;
     std::vector<SessionEdit> edits;
+    std::vector<SessionBacktrack> backtracks;  // in the order they were made
     std::string scoreJson;                   // "" = no score
     std::string trainee;                     // name or ID; "" = not recorded
     std::string instructor;                  // "" = not recorded
@@ -90,7 +106,9 @@ struct SessionData {
     static std::size_t columns();
     const double* row(long k) const { return samples.data() + static_cast<std::size_t>(k) * columns(); }
     double time(long k) const { return static_cast<double>(k) * dt; }
-    bool exactRerun() const { return edits.empty(); }
+    // Snapshots and backtracks are replayed exactly (session_rerun.h); any other edit is not.
+    bool exactRerun() const;
+    std::size_t snapshotCount() const;
 };
 
 std::string sessionToBytes(const SessionData& s);

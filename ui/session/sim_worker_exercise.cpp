@@ -135,9 +135,11 @@ void SimWorker::backtrack(int snapshotId) {
     if (snap == nullptr || snap->lanes.size() != lanes_.size()) return;
     flushBatch();  // the old run's last extents go out under the old run id
     mailbox_->take();  // edits aimed at the future that is discarded
+    const double from = simTime();
     ++runId_;
     restoreLanes(lanes_, *snap, runId_, events_);
     console_.restore(snap->console);  // the console (instruments' filter, scorer) and the log as then
+    console_.noteBacktrack(snap->info.t, from);  // the session lists it
     snapshots_.backtrackTo(snapshotId);
     if (state_ == RunState::kFailed) state_ = RunState::kPaused;
     clock_.rearm(lanes_.simA().time(), wall_.nsecsElapsed());

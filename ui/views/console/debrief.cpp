@@ -9,6 +9,7 @@
 #include "model/physics/signal_table.h"
 #include "ui/session/session_replay.h"
 #include "ui/views/console/debrief_bounds.h"
+#include "ui/views/console/score_rows.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 
@@ -34,6 +35,32 @@ TimelineRow editRow(const SessionEdit& e) {
     QStringList k;
     for (const std::string& s : e.keys) k << QString::fromStdString(s);
     return {e.t, QStringLiteral("live edit"), QStringLiteral("parameter edit"), k.join(QStringLiteral(", "))};
+}
+
+// A backtrack as what it was: the run went back to a snapshot; it changes nothing to look at
+// (the record after it is the run continued from the snapshot).
+TimelineRow backtrackRow(const SessionBacktrack& b) {
+    return {b.t, QStringLiteral("instructor"), QStringLiteral("backtrack to t = %1 s").arg(num(b.t, 2)),
+            QStringLiteral("from t = %1 s").arg(num(b.from, 2)), false};
+}
+
+// Whether a re-run from the session reproduces its record, and why.
+QString rerunVerdict(const SessionData& d) {
+    if (!d.exactRerun()) {
+        const std::size_t n = d.edits.size() - d.snapshotCount();
+        return QStringLiteral("close, not exact: %1 change(s) were applied between samples (live edits, re-scheduled "
+                              "timelines, faults triggered now)")
+            .arg(n);
+    }
+    if (d.edits.empty() && d.backtracks.empty())
+        return QStringLiteral("exact (heavelab-cli run of the session's scenario reproduces the record bit for bit)");
+    const QString restores = d.backtracks.empty()
+                                 ? QString()
+                                 : QStringLiteral(" and %1 backtrack(s) to them as restores of the state taken there").arg(d.backtracks.size());
+    return QStringLiteral("exact (its events re-run with the solver restarted at its %1 snapshot(s)%2 reproduce the "
+                          "record bit for bit)")
+        .arg(d.snapshotCount())
+        .arg(restores);
 }
 
 }  // namespace
@@ -82,8 +109,7 @@ ReportDocument buildDebrief(const SessionReplay& r) {
                           {QStringLiteral("Length"), QStringLiteral("%1 s (%2 samples, dt %3 s)").arg(num(r.duration(), 1)).arg(d.rows).arg(d.dt)},
                           {QStringLiteral("Events"), QString::number(sc.events.size())},
                           {QStringLiteral("Trainee actions"), QString::number(d.actions.size())},
-                          {QStringLiteral("Re-run"), d.exactRerun() ? QStringLiteral("exact (heavelab-cli run of the session's scenario reproduces the record bit for bit)")
-                                                                    : QStringLiteral("close, not exact: %1 change(s) were applied between samples (live edits, snapshots, faults triggered now)").arg(d.edits.size())}});
+                          {QStringLiteral("Re-run"), rerunVerdict(d)}});
 
     // score: the scorer over the whole record (the replay's last console report)
     doc.addHeading(QStringLiteral("Score"), 1);
@@ -91,12 +117,10 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     const ScoreSnapshot sc0 = tl.empty() ? ScoreSnapshot{} : tl.back().score;
     if (sc0.valid) {
         doc.addParagraph(QStringLiteral("Score: %1 / 100").arg(num(sc0.score, 1)));
+        // the score panel's own rows: the debrief reads as the console did
         std::vector<QStringList> rows;
-        for (const ScoreLine& l : sc0.rules)
-            rows.push_back({l.name, QStringLiteral("%1 %2").arg(l.value, 0, 'g', 4).arg(l.unit).trimmed(),
-                            num(l.points, 1), num(l.maxPoints, 0)});
-        doc.addTable({QStringLiteral("Rule"), QStringLiteral("Measured"), QStringLiteral("Points"), QStringLiteral("Weight")},
-                     std::move(rows), QStringLiteral("Score breakdown"), {false, true, true, true});
+        for (const ScoreRowText& l : scoreRowTexts(sc0)) rows.push_back({l.rule, l.measured, l.points});
+        doc.addTable(scoreRowHeader(), std::move(rows), QStringLiteral("Score breakdown"), {false, true, true});
     } else {
         doc.addParagraph(QStringLiteral("This session has no score (no scoring rules)."));
     }
@@ -111,6 +135,7 @@ ReportDocument buildDebrief(const SessionReplay& r) {
         row.detail = debriefLabel(row.detail);
         rows.push_back(row);
     }
+    for (const SessionBacktrack& b : d.backtracks) rows.push_back(backtrackRow(b));
     std::stable_sort(rows.begin(), rows.end(), [](const TimelineRow& a, const TimelineRow& b) { return a.t < b.t; });
     doc.addHeading(QStringLiteral("Event timeline"), 1);
     if (rows.empty()) {
@@ -134,7 +159,8 @@ ReportDocument buildDebrief(const SessionReplay& r) {
     opt.markEdits = true;
     opt.columns = 900;
     const RunStore& store = r.store();
-    // only what changed the run gets charts (a snapshot or a re-scheduled timeline does not)
+    // only what changed the run gets charts (a snapshot, a backtrack or a re-scheduled timeline
+    // does not)
     std::vector<TimelineRow> charted;
     for (const TimelineRow& row : rows)
         if (row.charts) charted.push_back(row);
@@ -159,7 +185,7 @@ ReportDocument buildDebrief(const SessionReplay& r) {
         doc.addChart(timeChartOfStore(store, {Sig::stroke, Sig::rope_load}, g.t0, g.t1, opt),
                      QStringLiteral("Stroke and rope load around \u201c%1\u201d").arg(what), 55);
     }
-    if (rows.empty() && r.duration() > 0) {
+    if (charted.empty() && r.duration() > 0) {
         doc.addHeading(QStringLiteral("The whole session"), 2);
         doc.addChart(debriefLoadChart(store, 0, r.duration(), opt), QStringLiteral("Bit load and hook load"), 60);
     }

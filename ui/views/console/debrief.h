@@ -3,7 +3,7 @@
 // instructor, length, whether
 // the record re-runs exactly), the score 0-100 with its breakdown (the model's scorer over the
 // whole record), the event timeline (every event of the run — scenario, instructor, trainee —
-// and the trainee's actions and live edits, in time order), then per group of events close in
+// and the trainee's actions, live edits, snapshots and backtracks, in time order), then per group of events close in
 // time the charts around it (+-30 s: bit load with the WOB indicator's inputs, rope and hook
 // load, stroke) with the events marked; bounded in size however many events (debrief_bounds.h). Written with the report writer of ui/views/report/ (ReportDocument, vector charts,
 // atomic write). Thread: UI thread.
