@@ -292,6 +292,17 @@ TEST(ScoringSection, ParsesRoundTripsAndKeepsV1Unchanged) {
     }
 }
 
+TEST(ScoringSection, RulesInOneOrderHoweverTheFileListsThem) {
+    // alphabetical, as a sorting JSON writer (the session file's header) gives them back
+    const Scenario sc = parseScenario(withScoring(R"({"rules": {"liftoffs": {}, "off_bottom": {}, "rope_peaks": {},
+        "stroke_hits": {}, "wob_band": {}}})"));
+    ASSERT_TRUE(sc.scoring.has_value());
+    std::vector<RuleKind> kinds;
+    for (const RuleConfig& r : sc.scoring->rules) kinds.push_back(r.kind);
+    EXPECT_EQ(kinds, (std::vector<RuleKind>{RuleKind::kWobBand, RuleKind::kLiftOffs, RuleKind::kOffBottom,
+                                            RuleKind::kStrokeHits, RuleKind::kRopePeaks}));
+}
+
 TEST(ScoringSection, ErrorsNameTheKey) {
     struct Case {
         const char* scoring;
