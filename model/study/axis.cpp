@@ -22,18 +22,42 @@ std::invalid_argument bad(const std::string& field, const std::string& text,
 
 }  // namespace
 
+double spacedValue(double a, double b, long n, bool log, long i) {
+    // end points exactly as typed, not as rounded by pow
+    if (i == 0) return a;
+    if (i == n - 1) return b;
+    const double f = static_cast<double>(i) / static_cast<double>(n - 1);
+    // a (b/a)^f: one rounding in b/a, pow correctly rounded, so the decades of a decade
+    // sweep come out exact (1e3:1e5:3 gives 1e4, not 9999.999999999995)
+    return log ? a * std::pow(b / a, f) : a + f * (b - a);
+}
+
 std::vector<double> spacedValues(double a, double b, long n, bool log) {
     std::vector<double> v;
-    for (long i = 0; i < n; ++i) {
-        const double f = n == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(n - 1);
-        // a (b/a)^f: one rounding in b/a, pow correctly rounded, so the decades of a decade
-        // sweep come out exact (1e3:1e5:3 gives 1e4, not 9999.999999999995)
-        v.push_back(log ? a * std::pow(b / a, f) : a + f * (b - a));
-    }
-    // end points exactly as typed, not as rounded by pow
-    if (!v.empty()) v.front() = a;
-    if (n > 1) v.back() = b;
+    for (long i = 0; i < n; ++i) v.push_back(spacedValue(a, b, n, log, i));
     return v;
+}
+
+SweepAxis::SweepAxis(const ParamSpec& s, std::vector<std::string> texts)
+    : spec(&s), listed_(std::move(texts)) {}
+
+SweepAxis::SweepAxis(const ParamSpec& s, double a, double b, long n, bool log)
+    : spec(&s), a_(a), b_(b), n_(n), log_(log) {}
+
+std::size_t SweepAxis::size() const {
+    return n_ > 0 ? static_cast<std::size_t>(n_) : listed_.size();
+}
+
+std::string SweepAxis::text(std::size_t i) const {
+    if (n_ <= 0) return listed_[i];
+    return formatValue(spacedValue(a_, b_, n_, log_, static_cast<long>(i)));
+}
+
+std::vector<std::string> SweepAxis::texts() const {
+    std::vector<std::string> t;
+    t.reserve(size());
+    for (std::size_t i = 0; i < size(); ++i) t.push_back(text(i));
+    return t;
 }
 
 SweepAxis parseSweepAxis(const std::string& text, const std::string& field) {
@@ -43,9 +67,8 @@ SweepAxis parseSweepAxis(const std::string& text, const std::string& field) {
                                     shortenForMessage(text, kMessageFieldChars) + "'");
     const std::string key = text.substr(0, eq);
     const std::string spec = text.substr(eq + 1);
-    SweepAxis axis;
-    axis.spec = findParam(key);
-    if (axis.spec == nullptr)
+    const ParamSpec* param = findParam(key);
+    if (param == nullptr)
         throw bad(field, text, "unknown parameter '" + key + "' (heavelab-cli params lists them)");
     if (spec.find(':') != std::string::npos) {
         const auto parts = split(spec, ':');
@@ -66,15 +89,15 @@ SweepAxis parseSweepAxis(const std::string& text, const std::string& field) {
         const bool log = parts.size() == 4 && trim(parts[3]) == "log";
         if (log && (a <= 0 || b <= 0))
             throw bad(field, text, "log spacing needs positive end points");
-        for (double v : spacedValues(a, b, n, log)) axis.values.push_back(formatValue(v));
-        return axis;
+        return SweepAxis(*param, a, b, n, log);
     }
+    std::vector<std::string> values;
     for (const auto& part : split(spec, ',')) {
         const auto v = trim(part);
         if (v.empty()) throw bad(field, text, "empty value in the list");
-        axis.values.push_back(v);
+        values.push_back(v);
     }
-    return axis;
+    return SweepAxis(*param, std::move(values));
 }
 
 SweepAxis rangeAxis(const ParamSpec& spec, double a, double b, long n, bool log) {
@@ -86,17 +109,15 @@ SweepAxis rangeAxis(const ParamSpec& spec, double a, double b, long n, bool log)
         throw std::invalid_argument(what + ": the end points must be finite numbers");
     if (log && (a <= 0 || b <= 0))
         throw std::invalid_argument(what + ": log spacing needs positive end points");
-    SweepAxis axis{&spec, {}};
-    for (double v : spacedValues(a, b, n, log)) axis.values.push_back(formatValue(v));
-    return axis;
+    return SweepAxis(spec, a, b, n, log);
 }
 
 void checkAxisValues(const SweepAxis& axis, const Params& base, const std::string& field,
                      const std::string& text) {
-    for (const auto& v : axis.values) {
-        Params p = base;
+    Params p = base;  // each value replaces the one before: one key, checked alone
+    for (std::size_t i = 0; i < axis.size(); ++i) {
         try {
-            p.setFromString(axis.spec->key, v);
+            p.setFromString(axis.spec->key, axis.text(i));
         } catch (const std::invalid_argument& e) {
             throw bad(field, text, e.what());
         }

@@ -18,12 +18,29 @@ namespace heavelab::study {
 // for ever.
 inline constexpr std::size_t kMaxSweepCases = 10'000'000;
 
-// One swept parameter. Values are kept as text and applied with Params::setFromString, so a
-// sweep accepts exactly what --set accepts; numbers are written shortest round-trip
-// (formatValue), so the text gives back the double exactly.
-struct SweepAxis {
+// One swept parameter. Values are text, applied with Params::setFromString, so a sweep accepts
+// exactly what --set accepts; a spaced axis makes its i-th text when asked (shortest round-trip,
+// formatValue, so the text gives back the double exactly) and holds no list, so an axis of
+// kMaxSweepCases values costs no memory.
+class SweepAxis {
+public:
+    SweepAxis() = default;
+    // the values as typed (a list axis)
+    SweepAxis(const ParamSpec& spec, std::vector<std::string> texts);
+    // n values from a to b (n >= 1; log needs a, b > 0: the parsers check)
+    SweepAxis(const ParamSpec& spec, double a, double b, long n, bool log);
+
     const ParamSpec* spec = nullptr;
-    std::vector<std::string> values;
+
+    std::size_t size() const;
+    std::string text(std::size_t i) const;  // i < size()
+    std::vector<std::string> texts() const;  // every text (for short axes: a GUI, a test)
+
+private:
+    std::vector<std::string> listed_;  // a list axis
+    double a_ = 0, b_ = 0;             // a spaced axis: n_ values from a_ to b_
+    long n_ = 0;
+    bool log_ = false;
 };
 
 // "key=a:b:n", "key=a:b:n:log" (also ":lin") or "key=v1,v2,...". Throws std::invalid_argument
@@ -33,7 +50,9 @@ SweepAxis parseSweepAxis(const std::string& text, const std::string& field = "--
 // The same from numbers (a GUI's range editor): n values from a to b, linear or log. Throws
 // std::invalid_argument naming the key for n outside [1, kMaxSweepCases] or log with a <= 0.
 SweepAxis rangeAxis(const ParamSpec& spec, double a, double b, long n, bool log);
-// Linear or geometric spacing with the end points exact (n >= 1).
+// Value i of n from a to b, linear or geometric, with the end points exact (n >= 1, i < n).
+double spacedValue(double a, double b, long n, bool log, long i);
+// All n of them.
 std::vector<double> spacedValues(double a, double b, long n, bool log);
 // Every value of the axis accepted by the parameter's range on top of `base`; throws
 // std::invalid_argument "<field> '<text>': parameter 'k6' = -1 is outside ...".

@@ -27,10 +27,10 @@ std::string columnText(const Params& p, const ParamSpec& spec) {
 std::size_t caseCount(const std::vector<SweepAxis>& axes) {
     std::size_t n = axes.empty() ? 0 : 1;
     for (const auto& a : axes) {
-        if (a.values.empty() || n > kMaxSweepCases / a.values.size())
+        if (a.size() == 0 || n > kMaxSweepCases / a.size())
             throw std::invalid_argument("the sweep has more than " +
                                         std::to_string(kMaxSweepCases) + " cases");
-        n *= a.values.size();
+        n *= a.size();
     }
     return n;
 }
@@ -38,8 +38,8 @@ std::size_t caseCount(const std::vector<SweepAxis>& axes) {
 std::vector<std::size_t> caseCoordinates(const std::vector<SweepAxis>& axes, std::size_t index) {
     std::vector<std::size_t> c(axes.size());
     for (std::size_t k = axes.size(); k-- > 0;) {
-        c[k] = index % axes[k].values.size();
-        index /= axes[k].values.size();
+        c[k] = index % axes[k].size();
+        index /= axes[k].size();
     }
     return c;
 }
@@ -48,7 +48,7 @@ Params Sweep::paramsFor(std::size_t index) const {
     Params p = base;
     const auto c = coordinates(index);
     for (std::size_t k = 0; k < axes.size(); ++k)
-        p.setFromString(axes[k].spec->key, axes[k].values[c[k]]);
+        p.setFromString(axes[k].spec->key, axes[k].text(c[k]));
     return p;
 }
 
@@ -57,7 +57,7 @@ std::string Sweep::label(std::size_t index) const {
     const auto c = coordinates(index);
     for (std::size_t k = 0; k < axes.size(); ++k) {
         if (k != 0) s += ' ';
-        s.append(axes[k].spec->key).append("=").append(axes[k].values[c[k]]);
+        s.append(axes[k].spec->key).append("=").append(axes[k].text(c[k]));
     }
     return s;
 }
@@ -72,8 +72,9 @@ std::string Sweep::definitionLine() const {
     for (const auto& a : axes) {
         // canonical text (3.6e5 and 360000 are the same case), as typed if refused
         std::vector<std::string> values;
-        for (const auto& v : a.values) {
-            Params p = base;
+        Params p = base;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string v = a.text(i);
             try {
                 p.setFromString(a.spec->key, v);
                 values.push_back(columnText(p, *a.spec));
@@ -138,7 +139,7 @@ SweepCaseResult runSweepCase(const Sweep& sweep, std::size_t index) {
     try {
         for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
             const auto& a = sweep.axes[k];
-            p.setFromString(a.spec->key, a.values[r.coordinates[k]]);
+            p.setFromString(a.spec->key, a.text(r.coordinates[k]));
             r.values.push_back(p[a.spec->id]);
             r.valueTexts.push_back(columnText(p, *a.spec));
         }

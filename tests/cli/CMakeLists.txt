@@ -2,7 +2,7 @@
 # and its files and messages are checked.
 include(GoogleTest)
 
-add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_test.cpp cli_sweep_shard_test.cpp
+add_executable(heavelab_cli_tests cli_test_util.cpp cli_run_test.cpp cli_sweep_test.cpp cli_sweep_shard_test.cpp cli_sweep_stream_test.cpp
                cli_info_test.cpp cli_freq_test.cpp cli_compare_test.cpp
                cli_operability_test.cpp cli_scatter_test.cpp cli_hostile_test.cpp cli_hostile_input_test.cpp
                cli_score_test.cpp cli_spectra_test.cpp cli_vessel_test.cpp)

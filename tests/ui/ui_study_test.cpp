@@ -203,7 +203,7 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
     // the first and last cases' dots (6 px) lie inside the frame, not on its edge
     {
         ChartWidget* c = v->lineChart();
-        const double first = std::stod(v->sweep().axes[0].values.front()), last = std::stod(v->sweep().axes[0].values.back());
+        const double first = std::stod(v->sweep().axes[0].texts().front()), last = std::stod(v->sweep().axes[0].texts().back());
         QVERIFY2(c->xOfTime(first) - c->plotArea().left() >= 3.0 && c->plotArea().right() - c->xOfTime(last) >= 3.0,
                  qPrintable(QStringLiteral("%1 .. %2 in %3 .. %4").arg(c->xOfTime(first)).arg(c->xOfTime(last))
                                 .arg(c->plotArea().left()).arg(c->plotArea().right())));
@@ -222,7 +222,7 @@ void UiStudyTest::cancelStopsAndShowsThePart() {
     // values sits halfway between them
     ChartWidget* chart = v->lineChart();
     QVERIFY(chart->timeAxisLog());
-    const double v0 = std::stod(v->sweep().axes[0].values[0]), v1 = std::stod(v->sweep().axes[0].values[1]);
+    const double v0 = std::stod(v->sweep().axes[0].text(0)), v1 = std::stod(v->sweep().axes[0].text(1));
     const double x0 = chart->xOfTime(v0), x1 = chart->xOfTime(v1), xm = chart->xOfTime(std::sqrt(v0 * v1));
     QVERIFY2(x1 - x0 > 5.0, qPrintable(QStringLiteral("%1 %2").arg(x0).arg(x1)));
     QVERIFY2(std::abs(xm - 0.5 * (x0 + x1)) < 0.5, qPrintable(QStringLiteral("%1 %2 %3").arg(x0).arg(xm).arg(x1)));

@@ -15,17 +15,17 @@ TEST(SweepGrid, LinearLogAndListSpecs) {
     auto a = parseSweepAxis("k6=1e6:2e6:5");
     EXPECT_EQ(a.spec->key, "k6");
     // shortest round-trip text (std::to_chars)
-    EXPECT_EQ(a.values, (std::vector<std::string>{"1e+06", "1250000", "1500000", "1750000",
+    EXPECT_EQ(a.texts(), (std::vector<std::string>{"1e+06", "1250000", "1500000", "1750000",
                                                   "2e+06"}));
     a = parseSweepAxis("k_bs=1e3:1e5:3:log");
-    ASSERT_EQ(a.values.size(), 3u);
-    EXPECT_EQ(a.values.front(), "1000");
-    EXPECT_EQ(a.values[1], "10000");  // a decade sweep hits the decades exactly
-    EXPECT_EQ(a.values.back(), "1e+05");
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a.text(0), "1000");
+    EXPECT_EQ(a.text(1), "10000");  // a decade sweep hits the decades exactly
+    EXPECT_EQ(a.text(2), "1e+05");
     a = parseSweepAxis("heave_type=regular, jonswap");
-    EXPECT_EQ(a.values, (std::vector<std::string>{"regular", "jonswap"}));
+    EXPECT_EQ(a.texts(), (std::vector<std::string>{"regular", "jonswap"}));
     a = parseSweepAxis("k6=7e5:9e5:1");
-    EXPECT_EQ(a.values, (std::vector<std::string>{"7e+05"}));
+    EXPECT_EQ(a.texts(), (std::vector<std::string>{"7e+05"}));
 }
 
 TEST(SweepGrid, RejectsMalformedSpecs) {
@@ -304,10 +304,10 @@ TEST(StudySweep, CaseValuesAndChecks) {
               0u);
     // a GUI's range editor builds the same axis from numbers
     const auto a = rangeAxis(paramSpec(P::k6), 1e6, 1e8, 3, true);
-    ASSERT_EQ(a.values.size(), 3u);
-    EXPECT_EQ(a.values[0], "1e+06");  // end points exact
-    EXPECT_NEAR(std::stod(a.values[1]), 1e7, 1e7 * 1e-14);  // geometric mean of the ends
-    EXPECT_EQ(a.values[2], "1e+08");
+    ASSERT_EQ(a.size(), 3u);
+    EXPECT_EQ(a.text(0), "1e+06");  // end points exact
+    EXPECT_NEAR(std::stod(a.text(1)), 1e7, 1e7 * 1e-14);  // geometric mean of the ends
+    EXPECT_EQ(a.text(2), "1e+08");
     EXPECT_THROW(rangeAxis(paramSpec(P::k6), 0, 1e8, 3, true), std::invalid_argument);
     EXPECT_THROW(rangeAxis(paramSpec(P::k6), 1e6, 1e8, 0, false), std::invalid_argument);
 }

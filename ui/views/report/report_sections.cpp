@@ -116,7 +116,7 @@ void addSweepSection(ReportDocument& doc, SweepView* sweep) {
     doc.addHeading(QStringLiteral("Sweep"), 1);
     QStringList axes;
     for (const study::SweepAxis& a : s.axes)
-        axes << QStringLiteral("%1 [%2], %3 values").arg(qstr(a.spec->key), qstr(a.spec->unit)).arg(a.values.size());
+        axes << QStringLiteral("%1 [%2], %3 values").arg(qstr(a.spec->key), qstr(a.spec->unit)).arg(a.size());
     doc.addParagraph(QStringLiteral("On lane A's scenario: %1; %2 of %3 cases ran. Shown: %4.")
                          .arg(axes.join(QStringLiteral(" by ")))
                          .arg(sweep->finishedCount())

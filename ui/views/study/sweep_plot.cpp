@@ -33,11 +33,12 @@ QStringList axisValueTexts(const study::SweepAxis& axis) {
     QStringList texts;
     const bool numeric = axis.spec->kind != ParamKind::kChoice && axis.spec->kind != ParamKind::kBool;
     std::vector<double> v;
-    for (const std::string& t : axis.values) {
+    const std::vector<std::string> all = axis.texts();
+    for (const std::string& t : all) {
         char* end = nullptr;
         const double x = std::strtod(t.c_str(), &end);
         if (!numeric || end == t.c_str() || *end != '\0') {
-            for (const std::string& u : axis.values) texts << qstr(u);
+            for (const std::string& u : all) texts << qstr(u);
             return texts;
         }
         v.push_back(x);
@@ -84,8 +85,8 @@ void SweepPlot::rebuild(const study::Sweep& sweep, bool logX, const QString& kpi
         stack_->setCurrentWidget(heat_);
     } else if (!sweep.axes.empty()) {
         nameSeries(kpi);
-        const auto& vals = sweep.axes[0].values;
-        const double a = std::stod(vals.front()), b = std::stod(vals.back());
+        const study::SweepAxis& x = sweep.axes[0];
+        const double a = std::stod(x.text(0)), b = std::stod(x.text(x.size() - 1));
         double lo = std::min(a, b), hi = std::max(a, b);
         const bool log = logX && lo > 0.0;
         // the first and last cases' dots inside the frame
@@ -114,7 +115,7 @@ void SweepPlot::show(const study::Sweep& sweep, const std::vector<double>& kpis,
     for (std::size_t i = 0; i < shown.size(); ++i) {
         const double k = shown[i];
         if (!std::isfinite(k)) continue;
-        pts.append(QPointF(std::stod(sweep.axes[0].values[i]), k));
+        pts.append(QPointF(std::stod(sweep.axes[0].text(i)), k));
         lo = std::min(lo, k);
         hi = std::max(hi, k);
     }
@@ -142,8 +143,8 @@ std::optional<std::size_t> SweepPlot::caseNear(const study::Sweep& sweep, bool l
     std::size_t best = 0;
     double d = 1e300;
     const bool logDistance = logX && x > 0.0;  // nearest as the axis shows it
-    for (std::size_t i = 0; i < sweep.axes[0].values.size(); ++i) {
-        const double v = std::stod(sweep.axes[0].values[i]);
+    for (std::size_t i = 0; i < sweep.axes[0].size(); ++i) {
+        const double v = std::stod(sweep.axes[0].text(i));
         const double di = logDistance && v > 0.0 ? std::abs(std::log(v / x)) : std::abs(v - x);
         if (di < d) d = di, best = i;
     }

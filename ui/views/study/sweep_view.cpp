@@ -107,11 +107,11 @@ SweepView::SweepView(Source source, QWidget* parent)
     });
     connect(plot_->heat(), &HeatMap::hovered, this, [this](int r, int c) {
         if (r < 0 || sweep_.axes.size() < 2) return;
-        setStatus(caseText(static_cast<std::size_t>(r) * sweep_.axes[1].values.size() + static_cast<std::size_t>(c)));
+        setStatus(caseText(static_cast<std::size_t>(r) * sweep_.axes[1].size() + static_cast<std::size_t>(c)));
     });
     connect(plot_->heat(), &HeatMap::clicked, this, [this](int r, int c) {
         if (sweep_.axes.size() == 2)
-            loadCase(static_cast<std::size_t>(r) * sweep_.axes[1].values.size() + static_cast<std::size_t>(c));
+            loadCase(static_cast<std::size_t>(r) * sweep_.axes[1].size() + static_cast<std::size_t>(c));
     });
     connect(&UnitChoice::instance(), &UnitChoice::changed, this, [this] {
         if (!results_.empty()) updatePlot();
