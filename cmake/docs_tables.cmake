@@ -1,6 +1,7 @@
 # The generated documentation tables: docs/parameters.md (parameters and presets) and
 # docs/signals-and-faults.md (output signals and named faults), made of the markdown that
-# heavelab-cli prints from the model's own tables. MODE=write rewrites the files (the build
+# heavelab-cli prints from the model's own tables, and the --help blocks of
+# docs/command-line.md (docs_help.cmake). MODE=write rewrites the files (the build
 # target docs_tables); MODE=check fails when a committed file differs (ctest
 # cli_docs_tables_current).
 #   cmake -DCLI=path/to/heavelab-cli -DDOCS=path/to/docs -DMODE=write|check -P docs_tables.cmake
@@ -72,3 +73,5 @@ foreach(doc IN ITEMS "parameters.md;parameters" "signals-and-faults.md;signals_f
     endif()
   endif()
 endforeach()
+
+include(${CMAKE_CURRENT_LIST_DIR}/docs_help.cmake)
