@@ -19,4 +19,18 @@ Params onTheSeaOf(const Params& lane, const Params& laneA) {
     return p;
 }
 
+Params runStartBesideA(const Params& live, const Params& start, const Params& laneA,
+                       const std::vector<ScenarioEvent>& eventsOfA) {
+    Params p = onTheSeaOf(live, laneA);
+    const Params from = onTheSeaOf(start, laneA);
+    for (const ScenarioEvent& e : eventsOfA)
+        for (const auto& kv : e.set) {
+            if (from.isSet(kv.first) || !paramSpec(kv.first).derivable)
+                p.setRaw(kv.first, from[kv.first]);
+            else
+                p.unset(kv.first);
+        }
+    return p;
+}
+
 }  // namespace heavelab

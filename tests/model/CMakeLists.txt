@@ -27,6 +27,7 @@ add_executable(heavelab_model_tests
   physics/vessel_rao_test.cpp
   physics/heave_record_test.cpp
   run/quiet_events_test.cpp
+  run/lanes_test.cpp
   study/study_test.cpp
   study/scatter_test.cpp
   run/snapshot_test.cpp

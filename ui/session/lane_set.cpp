@@ -100,18 +100,21 @@ void LaneSet::remove(int lane) {
 
 void LaneSet::load(int lane, const Params& params, const std::vector<ScenarioEvent>* events) {
     const Params p = lane == 0 ? params : onTheSeaOf(params, a().base);
+    std::vector<Params> besideA;  // lane A's new sea and events reach every lane
     if (lane == 0) {
         validateEvents(p, *events);  // throws "event N (t = ...): ..." before touching the run
-        for (std::size_t i = 1; i < lanes_.size(); ++i) validateEvents(onTheSeaOf(lanes_[i]->base, p), *events);
+        for (std::size_t i = 1; i < lanes_.size(); ++i) {
+            besideA.push_back(runStartBesideA(lanes_[i]->base, lanes_[i]->base, p, *events));
+            validateEvents(besideA.back(), *events);
+        }
     }
     Lane& target = *lanes_[static_cast<std::size_t>(lane)];
     target.sim->reset(runParams(p));
     target.params = target.base = p;
     if (lane != 0) return;
-    // the new sea applies to every lane
     for (std::size_t i = 1; i < lanes_.size(); ++i) {
         Lane& l = *lanes_[i];
-        l.base = l.params = onTheSeaOf(l.base, p);
+        l.base = l.params = besideA[i - 1];
         l.sim->reset(runParams(l.params));
     }
     for (const auto& l : lanes_) l->sim->setEventSchedule(EventSchedule(*events));

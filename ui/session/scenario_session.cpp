@@ -89,13 +89,7 @@ Scenario ScenarioSession::laneScenario(int lane) const {
         return s;
     }
     Scenario s = lanes_[static_cast<std::size_t>(lane)].base();
-    Params p = controller_.params(lane);
-    // the window runs lane A's events on every lane: the keys they set go back to the lane's own
-    // start values (on lane A's sea), and the re-run gets the same events
-    const Params start = onTheSeaOf(s.params, document().params());
-    for (const ScenarioEvent& e : document().events())
-        for (const auto& [key, value] : e.set) p.set(key, start[key]);
-    s.params = p;
+    s.params = runStartBesideA(controller_.params(lane), s.params, document().params(), document().events());
     s.events = document().events();
     return s;
 }
