@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -15,6 +14,7 @@
 #include "model/io/scenario.h"
 #include "model/physics/heave_record.h"
 #include "model/run/simulation.h"
+#include "tests/model/test_files.h"
 
 using namespace heavelab;
 
@@ -39,19 +39,10 @@ std::string sineCsv(double a, double period, double dt, double tEnd, bool rates)
     return out;
 }
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-    const std::string path = ::testing::TempDir() + name;
-    std::ofstream(path) << text;
-    return path;
-}
+using test::writeTemp;
 
 std::string refusal(const std::string& text) {
-    try {
-        parseHeaveRecord(text, "mru.csv");
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "";
+    return test::refusalOf([&] { parseHeaveRecord(text, "mru.csv"); });
 }
 
 MetricList metricsOf(const Params& p) {
@@ -129,15 +120,10 @@ TEST(HeaveRecord, RunTimeStartsAtTheFirstRowAndTEndMustBeInside) {
     p.set(P::t_win0, 20.0);
     EXPECT_NO_THROW(p.validate());
     p.set(P::t_end, 60.0);
-    try {
-        p.validate();
-        FAIL();
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("'t_end' = 60 s is beyond the heave file's last time, "
-                                             "50 s"),
-                  std::string::npos)
-            << e.what();
-    }
+    const std::string why = test::refusalOf([&] { p.validate(); }, "no error");
+    EXPECT_NE(why.find("'t_end' = 60 s is beyond the heave file's last time, 50 s"),
+              std::string::npos)
+        << why;
     p.set(P::t_end, 50.0);
     p.setFromString("vessel", "semisub");
     EXPECT_THROW(p.validate(), std::invalid_argument);  // a measured heave has no vessel

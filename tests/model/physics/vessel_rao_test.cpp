@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -17,6 +16,7 @@
 #include "model/physics/model_setup.h"
 #include "model/physics/vessel_rao.h"
 #include "model/run/simulation.h"
+#include "tests/model/test_files.h"
 
 using namespace heavelab;
 
@@ -24,19 +24,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-    const std::string path = ::testing::TempDir() + name;
-    std::ofstream(path) << text;
-    return path;
-}
+using test::writeTemp;
 
 std::string refusal(const std::string& text) {
-    try {
-        parseVesselRao(text, "rao.csv");
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "";
+    return test::refusalOf([&] { parseVesselRao(text, "rao.csv"); });
 }
 
 struct Collect : SampleSink {
@@ -250,12 +241,8 @@ TEST(VesselRao, RangeWarningAboveOnePercentOfTheEnergyOutsideTheTable) {
 TEST(VesselRao, FileVesselNeedsItsTable) {
     Params p;
     p.setFromString("vessel", "file");
-    try {
-        p.validate();
-        FAIL();
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("needs 'vessel_rao'"), std::string::npos);
-    }
+    const std::string why = test::refusalOf([&] { p.validate(); }, "no error");
+    EXPECT_NE(why.find("needs 'vessel_rao'"), std::string::npos) << why;
     EXPECT_THROW(p.setFromString("vessel_rao", ::testing::TempDir() + "no_such.csv"),
                  std::invalid_argument);
 }

@@ -16,6 +16,7 @@
 #include "model/study/operability.h"
 #include "model/study/operable_fraction.h"
 #include "model/study/scatter_diagram.h"
+#include "tests/model/test_files.h"
 
 namespace heavelab::study {
 namespace {
@@ -29,12 +30,7 @@ const char* kCounts =
     "3,0,15,5\n";
 
 std::string errorOf(const std::string& text) {
-    try {
-        parseScatterDiagram(text, "site.csv");
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "(no error)";
+    return test::refusalOf([&] { parseScatterDiagram(text, "site.csv"); }, "(no error)");
 }
 
 TEST(ScatterDiagram, CountsAreNormalisedAndSaySo) {
@@ -141,12 +137,8 @@ TEST(ScatterStudy, DurationSetsTheEndOfTheRunAfterTheWindowStart) {
     EXPECT_THROW(makeOperabilityStudy(j1, {}, rq), std::invalid_argument);
     rq.duration = 0;
     rq.minProbability = 0.5;  // no cell is that likely
-    try {
-        makeOperabilityStudy(j1, {}, rq);
-        ADD_FAILURE() << "no error";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_STREQ(e.what(), "--min-probability 0.5: no cell of the scatter diagram is left to run");
-    }
+    EXPECT_EQ(test::refusalOf([&] { makeOperabilityStudy(j1, {}, rq); }, "no error"),
+              "--min-probability 0.5: no cell of the scatter diagram is left to run");
 }
 
 TEST(ScatterStudy, CellSpreadAndPassingSeedsOverTheSeeds) {

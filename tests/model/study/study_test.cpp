@@ -7,6 +7,7 @@
 #include "model/study/axis.h"
 #include "model/study/shard.h"
 #include "model/study/sweep.h"
+#include "tests/model/test_files.h"
 
 namespace heavelab::study {
 namespace {
@@ -289,12 +290,7 @@ TEST(StudySweep, CaseValuesAndChecks) {
     EXPECT_EQ(s.id(), fnv1a64Hex(s.definitionLine()));
     // one-line messages naming the field and the range
     auto message = [&](const std::vector<std::string>& axes) {
-        try {
-            makeSweep(base, {}, axes);
-        } catch (const std::invalid_argument& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
+        return test::refusalOf([&] { makeSweep(base, {}, axes); }, "no error");
     };
     EXPECT_EQ(message({"k6=1", "k_bs=1", "c6=1"}), "--param: at most two parameters can be swept");
     EXPECT_EQ(message({"k6=1e6", "k6=2e6"}), "--param: 'k6' is swept twice");
@@ -358,13 +354,8 @@ TEST(StudyOperability, CaseOrderSeedsAndChecks) {
     EXPECT_EQ(c.seed, st.baseSeed() + 1);
     EXPECT_EQ(st.at(0).seed, static_cast<std::uint64_t>(j1.params[P::seed]));
     EXPECT_EQ(st.base[P::heave_type], static_cast<double>(HeaveType::kJonswap));
-    auto message = [&](OperabilityRequest r) {
-        try {
-            makeOperabilityStudy(j1.params, j1.events, r);
-        } catch (const std::invalid_argument& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
+    auto message = [&](const OperabilityRequest& r) {
+        return test::refusalOf([&] { makeOperabilityStudy(j1.params, j1.events, r); }, "no error");
     };
     rq.hs = "0:20:3";
     EXPECT_EQ(message(rq), "--hs '0:20:3': value 20 is outside the allowed range [0, 10] m");
@@ -377,12 +368,10 @@ TEST(StudyOperability, CaseOrderSeedsAndChecks) {
     // a GUI passes its own field names
     rq.criterion = "bit_pp_kN<=10";
     rq.tp = "40";
-    try {
-        makeOperabilityStudy(j1.params, {}, rq, {"Hs", "Tp", "Seeds", "Criterion"});
-        ADD_FAILURE() << "no error";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_EQ(std::string(e.what()).rfind("Tp '40': value 40 is outside", 0), 0u) << e.what();
-    }
+    const std::string why = test::refusalOf(
+        [&] { makeOperabilityStudy(j1.params, {}, rq, {"Hs", "Tp", "Seeds", "Criterion"}); },
+        "no error");
+    EXPECT_EQ(why.rfind("Tp '40': value 40 is outside", 0), 0u) << why;
 }
 
 }  // namespace
