@@ -16,6 +16,7 @@
 #include "ui/session/messages.h"
 #include "ui/session/session_types.h"
 #include "ui/views/charts/bode_chart.h"
+#include "ui/views/message_label.h"
 #include "ui/views/trace_catalog.h"
 
 namespace heavelab::ui {
@@ -46,11 +47,7 @@ BodePanel::BodePanel(QWidget* parent) : QWidget(parent) {
                           "spikes at each stroke reversal reach it."));
     row->addWidget(input_, 1);
     col->addLayout(row);
-    info_ = new QLabel(this);
-    info_->setWordWrap(true);
-    QFont f = info_->font();
-    f.setPointSizeF(8);
-    info_->setFont(f);
+    info_ = makeInfoLabel(this);
     col->addWidget(info_);
     mag_ = new BodeChart(this);
     phase_ = new BodeChart(this);

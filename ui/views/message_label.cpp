@@ -1,5 +1,6 @@
 #include "ui/views/message_label.h"
 
+#include <QFont>
 #include <QLabel>
 #include <QSizePolicy>
 
@@ -13,6 +14,15 @@ void makeMessageLabel(QLabel& label) {
     policy.setHeightForWidth(true);
     label.setSizePolicy(policy);
     label.setMinimumWidth(0);
+}
+
+QLabel* makeInfoLabel(QWidget* parent) {
+    auto* label = new QLabel(parent);
+    label->setWordWrap(true);
+    QFont f = label->font();
+    f.setPointSizeF(8);
+    label->setFont(f);
+    return label;
 }
 
 void setMessage(QLabel& label, const QString& text) {

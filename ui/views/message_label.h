@@ -6,6 +6,7 @@
 
 class QLabel;
 class QString;
+class QWidget;
 
 namespace heavelab::ui {
 
@@ -13,5 +14,7 @@ namespace heavelab::ui {
 void makeMessageLabel(QLabel& label);
 // Sets a message label's text and tooltip.
 void setMessage(QLabel& label, const QString& text);
+// A panel's small note under its chooser (what is shown, from which samples): wrapped, 8 pt.
+QLabel* makeInfoLabel(QWidget* parent);
 
 }  // namespace heavelab::ui

@@ -19,6 +19,7 @@
 #include "ui/session/messages.h"
 #include "ui/session/run_store.h"
 #include "ui/views/charts/bode_chart.h"
+#include "ui/views/message_label.h"
 #include "ui/views/trace_catalog.h"
 
 namespace heavelab::ui {
@@ -84,17 +85,11 @@ SpectrumPanel::SpectrumPanel(QWidget* parent) : QWidget(parent) {
     update->setToolTip(tr("Recompute from the samples recorded so far"));
     row->addWidget(update);
     col->addLayout(row);
-    info_ = new QLabel(this);
-    info_->setWordWrap(true);
-    QFont f = info_->font();
-    f.setPointSizeF(8);
-    info_->setFont(f);
+    info_ = makeInfoLabel(this);
     col->addWidget(info_);
     chart_ = new BodeChart(this);
     col->addWidget(chart_, 1);
-    peaks_ = new QLabel(this);
-    peaks_->setWordWrap(true);
-    peaks_->setFont(f);
+    peaks_ = makeInfoLabel(this);
     peaks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     col->addWidget(peaks_);
     rebuildCurves();
