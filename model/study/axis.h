@@ -23,7 +23,7 @@ inline constexpr std::size_t kMaxSweepCases = 10'000'000;
 // formatValue, so the text gives back the double exactly) and holds no list, so an axis of
 // kMaxSweepCases values costs no memory.
 class SweepAxis {
-public:
+  public:
     SweepAxis() = default;
     // the values as typed (a list axis)
     SweepAxis(const ParamSpec& spec, std::vector<std::string> texts);
@@ -33,10 +33,10 @@ public:
     const ParamSpec* spec = nullptr;
 
     std::size_t size() const;
-    std::string text(std::size_t i) const;  // i < size()
+    std::string text(std::size_t i) const;   // i < size()
     std::vector<std::string> texts() const;  // every text (for short axes: a GUI, a test)
 
-private:
+  private:
     std::vector<std::string> listed_;  // a list axis
     double a_ = 0, b_ = 0;             // a spaced axis: n_ values from a_ to b_
     long n_ = 0;

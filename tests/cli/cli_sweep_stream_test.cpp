@@ -4,12 +4,12 @@
 // value texts made on demand are those the tables have always had.
 #include <gtest/gtest.h>
 
-#include <csignal>
-#include <fstream>
 #include <spawn.h>
-#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "cli_test_util.h"
@@ -20,7 +20,7 @@ namespace heavelab::cli::test {
 namespace {
 
 struct FirstRow {
-    std::string text;  // the column line and the first row
+    std::string text;   // the column line and the first row
     long peakKiB = -1;  // VmHWM when the first row had been written
 };
 
@@ -102,10 +102,11 @@ TEST(CliSweepStream, ValueTextsAreTheTablesOwn) {
                            "k_bs=1e3:1e5:7:log", "--param", "k6=3.6e5,1.2e6", "--shard", "1/1"},
                           tmp);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("\"axes\":[{\"key\":\"k_bs\",\"values\":[\"1000\",\"2154.4346900318837\","
-                         "\"4641.588833612778\",\"10000\",\"21544.346900318833\",\"46415.8883361278\","
-                         "\"1e+05\"]},{\"key\":\"k6\",\"values\":[\"360000\",\"1200000\"]}]"),
-              std::string::npos)
+    EXPECT_NE(
+        r.out.find("\"axes\":[{\"key\":\"k_bs\",\"values\":[\"1000\",\"2154.4346900318837\","
+                   "\"4641.588833612778\",\"10000\",\"21544.346900318833\",\"46415.8883361278\","
+                   "\"1e+05\"]},{\"key\":\"k6\",\"values\":[\"360000\",\"1200000\"]}]"),
+        std::string::npos)
         << r.out;
     const auto lines = splitLines(r.out);
     ASSERT_EQ(lines.size(), 5u + 14u) << r.out;
