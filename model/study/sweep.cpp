@@ -68,25 +68,37 @@ std::string Sweep::definitionLine() const {
     sc.events = events;
     Json j;
     j["scenario"] = Json::parse(scenarioToJson(sc));
+    // the axes' values are spliced into the dump one by one: a JSON array of 10^7 strings would
+    // take gigabytes where their text takes ~100 MB
     Json ax = Json::array();
+    for (const auto& a : axes)
+        ax.push_back({{"key", std::string(a.spec->key)}, {"values", Json::array()}});
+    j["axes"] = ax;
+    j["case_order"] = "first axis outer, last axis inner";
+    const std::string dumped = j.dump();
+    const std::string empty = "\"values\":[]";
+    std::string line;
+    std::size_t from = dumped.find("\"axes\":[");
+    line.append(dumped, 0, from);
     for (const auto& a : axes) {
+        const std::size_t at = dumped.find(empty, from) + empty.size() - 1;
+        line.append(dumped, from, at - from);
         // canonical text (3.6e5 and 360000 are the same case), as typed if refused
-        std::vector<std::string> values;
         Params p = base;
         for (std::size_t i = 0; i < a.size(); ++i) {
             const std::string v = a.text(i);
+            if (i != 0) line += ',';
             try {
                 p.setFromString(a.spec->key, v);
-                values.push_back(columnText(p, *a.spec));
+                line += Json(columnText(p, *a.spec)).dump();
             } catch (const std::invalid_argument&) {
-                values.push_back(v);
+                line += Json(v).dump();
             }
         }
-        ax.push_back({{"key", std::string(a.spec->key)}, {"values", values}});
+        from = at;
     }
-    j["axes"] = ax;
-    j["case_order"] = "first axis outer, last axis inner";
-    return j.dump();
+    line.append(dumped, from);
+    return line;
 }
 
 std::string Sweep::id() const {
