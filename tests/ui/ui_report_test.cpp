@@ -296,7 +296,10 @@ void UiReportTest::reportReadsAsOneForAClient() {
     QVERIFY2(QRegularExpression(QStringLiteral("^[-+][0-9.]+ kN \\([-+][0-9.]+ %\\)$")).match(pp[2]).hasMatch(), qPrintable(pp[2]));
     QVERIFY(!table.contains(QStringLiteral("bit_pp_kN")));
     // the charts: by default the metric window, within what was recorded (t_win0 = 100 s .. 130 s)
-    QVERIFY(text.contains(QStringLiteral("The live charts, 100.0 \u2013 130.0 s")));
+    QVERIFY(text.contains(QStringLiteral("The live charts, 100.0 \u2013 130.0 s (A solid, B dashed)")));
+    QVERIFY(!text.contains(QStringLiteral("C dotted")));            // two lanes
+    QVERIFY(!text.contains(QStringLiteral("timed events")));        // A3 has none
+    QVERIFY(!text.contains(QStringLiteral("I1: I1")));              // the title names its preset once
     // the notes block, paragraph by paragraph
     const qsizetype notes = text.indexOf(QStringLiteral("Notes"));
     QVERIFY(notes > 0);

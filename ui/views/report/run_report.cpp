@@ -141,16 +141,19 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
         about.emplace_back(QStringLiteral("Lane %1").arg(laneName(l)),
                            s.title.empty() || qstr(s.title) == titles[static_cast<std::size_t>(l)]
                                ? titles[static_cast<std::size_t>(l)]
+                           : qstr(s.title).startsWith(titles[static_cast<std::size_t>(l)])  // "I1 — ..." names itself
+                               ? qstr(s.title)
                                : QStringLiteral("%1: %2").arg(titles[static_cast<std::size_t>(l)], qstr(s.title)));
     }
     doc.addKeyValueTable(about);
     if (lanes > 1) {
         QStringList others;
         for (int l = 1; l < lanes; ++l) others << laneName(l);
-        doc.addParagraph(QStringLiteral("%1 %2 on lane A's sea (heave input, t_end, metric window, dt_out), with "
-                                        "lane A's timed events, as heavelab-cli compare.")
+        doc.addParagraph(QStringLiteral("%1 %2 on lane A's sea (heave input, t_end, metric window, dt_out)%3, as "
+                                        "heavelab-cli compare.")
                              .arg(lanes == 2 ? QStringLiteral("Lane B") : QStringLiteral("Lanes ") + others.join(QStringLiteral(" and ")),
-                                  lanes == 2 ? QStringLiteral("runs") : QStringLiteral("run")));
+                                  lanes == 2 ? QStringLiteral("runs") : QStringLiteral("run"),
+                                  sc[0].events.empty() ? QString() : QStringLiteral(", with lane A's timed events")));
     }
     addNotes(doc, options.notes);
 
@@ -201,7 +204,8 @@ ReportDocument buildRunReport(MainWindow& window, const std::vector<Scenario>& s
             },
             heightMm,
             QStringLiteral("The live charts, %1 \u2013 %2 s%3").arg(reportNumber(t0), reportNumber(t1),
-                                                                    lanes > 1 ? QStringLiteral(" (A solid, B dashed, C dotted)")
+                                                                    lanes > 2 ? QStringLiteral(" (A solid, B dashed, C dotted)")
+                                                                    : lanes > 1 ? QStringLiteral(" (A solid, B dashed)")
                                                                               : QString()));
     }
 
