@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# CI stage: one clang build (preset sanitize -> build-sanitize/) of the model, the CLI and their
-# tests, instrumented for libFuzzer and checked by AddressSanitizer (leak detection on) and
-# UBSan. It runs the model and CLI tests (labels unit and cli; no GUI: UI tests and their timing
-# assertions are never run under sanitizers), then a short deterministic libFuzzer run of both
-# fuzz targets (the long runs are manual, see docs/building.md). Each stage prints its time.
+# CI stage: one clang build (preset sanitize -> build-sanitize/) of the model, the CLI and the
+# model tests, instrumented for libFuzzer and checked by AddressSanitizer (leak detection on) and
+# UBSan. It runs the model tests (label unit) and the CLI's smoke and docs tests in that build,
+# then the release build's CLI tests (build/, label cli) against the instrumented heavelab-cli
+# (test preset sanitize-cli): those tests only start the CLI and read its output, so the
+# process worth checking is the CLI, and the tests need not be compiled a second time (their
+# few in-process calls of the CLI's table helpers run uninstrumented). Then a short
+# deterministic libFuzzer run of both fuzz targets (the long runs are manual, see
+# docs/building.md). No GUI: UI tests and their timing assertions are never run under
+# sanitizers. Each stage prints its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"
@@ -24,8 +29,16 @@ fuzzSmoke() {
   rm -rf "$corpus"
 }
 cmake --preset sanitize >/dev/null
-# only what runs here: the model and CLI tests, the CLI they call, the fuzz targets
+# only what runs here: the model tests, the CLI, the fuzz targets
 timed "sanitize build" cmake --build --preset sanitize -j "$jobs" --target heavelab_model_tests \
-  heavelab_cli_tests heavelab-cli fuzz_scenario fuzz_set
+  heavelab-cli fuzz_scenario fuzz_set
 timed "sanitize tests" ctest --preset sanitize -j "$jobs"
+# the CLI tests of the release build: in CI tools/test.sh built them (and the package test may
+# be running in build/ beside this); run alone, this builds them
+if [ ! -x build/tests/cli/heavelab_cli_tests ]; then
+  [ -f build/build.ninja ] || cmake --preset release -DHEAVELAB_BUILD_BENCHMARKS=OFF >/dev/null
+  timed "release CLI tests build" cmake --build --preset release -j "$jobs" \
+    --target heavelab_cli_tests
+fi
+timed "sanitize CLI tests" ctest --preset sanitize-cli -j "$jobs"
 timed "fuzz smoke" fuzzSmoke

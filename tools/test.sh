@@ -2,7 +2,8 @@
 # CI (.ci/run): fresh Debian 12 -> test dependencies installed, then two builds, each stage timed:
 #   release (gcc): everything but the benchmarks and performance probes; every ctest label
 #     (unit, behaviour, cli, ui, slow; cluster and package beside the sanitizer build)
-#   sanitize (clang, ASan + UBSan + libFuzzer instrumentation, no GUI): tools/sanitizers.sh
+#   sanitize (clang, ASan + UBSan + libFuzzer instrumentation, no GUI): tools/sanitizers.sh, which
+#     also runs the release build's CLI tests against the instrumented heavelab-cli
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="$(nproc)"

@@ -230,7 +230,7 @@ TEST(CliHostileInput, SighupAndSigpipeRemoveTheTemporaryOutputs) {
         TempDir tmp;
         const auto dir = tmp.path("sweep");
         fs::create_directories(dir);
-        std::vector<std::string> all{HEAVELAB_CLI_PATH, "sweep", "--preset", "A1", "--t-end", "100000", "--set",
+        std::vector<std::string> all{cliPath(), "sweep", "--preset", "A1", "--t-end", "100000", "--set",
                                      "t_win0=99000", "-q", "--param", "k6=1e6,2e6", "-j", "2", "--out",
                                      (dir / "grid.csv").string()};
         std::vector<char*> argv;

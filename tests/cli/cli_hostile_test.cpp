@@ -38,7 +38,7 @@ bool anyTempFile(const fs::path& dir) {
 
 // Starts heavelab-cli without a shell (so a signal reaches it, not sh); stdout/stderr to files.
 pid_t spawnCli(const std::vector<std::string>& args, const TempDir& tmp) {
-    std::vector<std::string> all{HEAVELAB_CLI_PATH};
+    std::vector<std::string> all{cliPath()};
     all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& a : all) argv.push_back(a.data());

@@ -176,9 +176,9 @@ TEST(CliOperability, ShardsThroughGnuParallelMergeToTheUnshardedFile) {
     for (const auto& a : kStudy) args += " '" + a + "'";
     const std::string dir = tmp.dir().string();
     const std::string cmd = "cd '" + dir + "' && parallel --will-cite --halt now,fail=1 -j 2 '" +
-                            std::string(HEAVELAB_CLI_PATH) + "'" + args +
+                            cliPath() + "'" + args +
                             " --shard {}/4 --out part{}.csv ::: 1 2 3 4 >parallel.log 2>&1 && '" +
-                            std::string(HEAVELAB_CLI_PATH) +
+                            cliPath() +
                             "' merge part1.csv part2.csv part3.csv part4.csv -o all.csv "
                             ">>parallel.log 2>&1";
     ASSERT_EQ(shell(cmd), 0) << readFile(tmp.path("parallel.log"));

@@ -96,7 +96,7 @@ TEST(CliSweepShard, ShardsThroughGnuParallelMergeToTheUnshardedTable) {
     std::string args;
     for (const auto& a : kSweep) args.append(" '").append(a).append("'");
     std::string cli("'");
-    cli.append(HEAVELAB_CLI_PATH).append("'");
+    cli.append(cliPath()).append("'");
     // 4 shards, 2 at a time, 1 thread each; shard 4 first so completion order is not case order
     std::string cmd("cd '");
     cmd.append(tmp.dir().string()).append("' && parallel --will-cite --halt now,fail=1 -j 2 ");

@@ -25,6 +25,18 @@ std::string shellQuote(const std::string& s) {
 
 }  // namespace
 
+const std::string& cliPath() {
+    static const std::string path = [] {
+        const char* env = std::getenv("HEAVELAB_CLI");
+        if (env == nullptr || *env == '\0') return std::string(HEAVELAB_CLI_PATH);
+        // a wrong name must not fall back to the uninstrumented build silently
+        if (access(env, X_OK) != 0)
+            throw std::runtime_error(std::string("HEAVELAB_CLI: not an executable: ") + env);
+        return std::string(env);
+    }();
+    return path;
+}
+
 TempDir::TempDir() {
     static std::atomic<int> counter{0};
     dir_ = std::filesystem::temp_directory_path() /
@@ -39,7 +51,7 @@ TempDir::~TempDir() {
 }
 
 CliResult runCli(const std::vector<std::string>& args, const TempDir& tmp) {
-    std::string cmd = shellQuote(HEAVELAB_CLI_PATH);
+    std::string cmd = shellQuote(cliPath());
     for (const auto& a : args) cmd.append(" ").append(shellQuote(a));
     const auto outPath = tmp.path("stdout.txt");
     const auto errPath = tmp.path("stderr.txt");

@@ -26,6 +26,10 @@ private:
     std::filesystem::path dir_;
 };
 
+// The heavelab-cli under test: $HEAVELAB_CLI when set (tools/sanitizers.sh names the
+// instrumented build's), else the one built beside these tests.
+const std::string& cliPath();
+
 // args are shell-quoted; stdout and stderr go to files in tmp.
 CliResult runCli(const std::vector<std::string>& args, const TempDir& tmp);
 
