@@ -22,6 +22,28 @@ add_library(heavelab_cli_core STATIC
 target_include_directories(heavelab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(heavelab_cli_core PUBLIC heavelab_model CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 heavelab_warnings(heavelab_cli_core)
+# CLI11 (Debian's, header-only) costs ~7 s of compiling in every file that includes it, more
+# than most of the CLI's files themselves, and every file instantiates the same CLI11 and
+# ordered_json templates again: the CLI's files are compiled in three unity groups instead
+# (measured: a third of the CPU time). Names in the anonymous namespaces of one group must be
+# distinct, or overloads of distinct types (merge_command and merge_shard both have a refuse());
+# a file in no group compiles alone.
+option(HEAVELAB_CLI_UNITY "Compile the CLI's files in three unity groups (faster full builds)" ON)
+if(HEAVELAB_CLI_UNITY)
+  set_target_properties(heavelab_cli_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(_heavelab_cli_groups
+    "cli_common catalog_commands cell_table compare_command freq_command info_commands"
+    "markdown_table merge_command operability_command operability_output progress text_table"
+    "merge_shard run_command shard_options spectra_output sweep_command")
+  set(_g 0)
+  foreach(_files IN LISTS _heavelab_cli_groups)
+    separate_arguments(_files)
+    list(TRANSFORM _files PREPEND cli/)
+    list(TRANSFORM _files APPEND .cpp)
+    set_source_files_properties(${_files} PROPERTIES UNITY_GROUP cli_${_g})
+    math(EXPR _g "${_g} + 1")
+  endforeach()
+endif()
 add_executable(heavelab-cli cli_main.cpp)
 target_compile_definitions(heavelab-cli PRIVATE HEAVELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(heavelab-cli PRIVATE heavelab_cli_core heavelab_model CLI11::CLI11 nlohmann_json::nlohmann_json)
