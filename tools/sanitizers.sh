@@ -5,7 +5,8 @@
 # then the release build's CLI tests (build/, label cli) against the instrumented heavelab-cli
 # (test preset sanitize-cli): those tests only start the CLI and read its output, so the
 # process worth checking is the CLI, and the tests need not be compiled a second time (their
-# few in-process calls of the CLI's table helpers run uninstrumented). Then a short
+# few in-process calls, the --f parser and the model's frequency response, run uninstrumented
+# there; both also run instrumented, through the CLI and in the model tests). Then a short
 # deterministic libFuzzer run of both fuzz targets (the long runs are manual, see
 # docs/building.md). No GUI: UI tests and their timing assertions are never run under
 # sanitizers. Each stage prints its time.
