@@ -33,7 +33,8 @@ long peakResidentKiB(pid_t pid) {
 }
 
 // Starts heavelab-cli with stdout on a pipe, reads the column line and the first row, reads the
-// process's peak RSS, then stops it.
+// process's peak RSS, then stops it. Always the release CLI, also in the sanitizer stage
+// ($HEAVELAB_CLI): the bound is on the program users run, and ASan's shadow memory would swamp it.
 FirstRow firstRow(const std::vector<std::string>& args) {
     std::vector<std::string> all{HEAVELAB_CLI_PATH};
     all.insert(all.end(), args.begin(), args.end());
