@@ -21,11 +21,14 @@ ScenarioEvent consoleActionEvent(const Params& p, const ConsoleAction& action, d
     e.t = t;
     e.by = EventSource::kTrainee;
     switch (action.kind) {
-        case ConsoleActionKind::kSetWobSetpoint:
-            e.set = {{P::y_ref_offset, trimForWob(p, buildModelConstants(p), action.value)}};
+        case ConsoleActionKind::kSetWobSetpoint: {
+            const ModelConstants c = buildModelConstants(p);
+            if (c.active) e.set = {{P::y_ref_offset, trimForWob(p, c, action.value)}};
+            else e.set = {{P::p0, pressureForWob(p, c, action.value)}};
             // kN with one decimal
             e.label = "trainee: WOB setpoint " + formatValue(std::round(action.value * 10e-3) / 10.0) + " kN";
             break;
+        }
         case ConsoleActionKind::kSetActive: {
             const bool on = action.value != 0.0;
             const ModelConstants c = buildModelConstants(p);

@@ -2,10 +2,13 @@
 // at a quiet output time t (Simulation::nextQuietEventTime), so the run with the action is the
 // run of the same scenario with that event written into it ("by": "trainee"):
 //
-//   WOB setpoint W (N)   y_ref_offset <- trimForWob(p, W): the drill line slacked off or picked
-//                        up until the static bit load is W (wob_setpoint.h; W_bit itself would
-//                        re-balance the string)
-//   active on / off      active_on <- 1 / 0
+//   WOB setpoint W (N)   active: y_ref_offset <- trimForWob(p, W), the drill line slacked off or
+//                        picked up until the static bit load is W; passive: p0 <- pressureForWob(p,
+//                        W), the compensator's air pressure set for it (wob_setpoint.h; W_bit
+//                        itself would re-balance the string)
+//   active on / off      active_on <- 1 / 0, keeping the static stroke and bit load
+//                        (wob_setpoint.h): on, stroke_hold <- heldStrokeOnEngage(p); off,
+//                        p0 <- takeOverPressure(p), the air takes over the linkage's load
 //   retune               ks2, ks3 <- designFeedForward(p): the feed-forward design rule for the
 //                        present delay and sea (feedforward.h)
 //

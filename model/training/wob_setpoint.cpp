@@ -83,6 +83,16 @@ double trimForWob(const Params& p, const ModelConstants& c, double wob) {
     return u + dF / kc;
 }
 
+double pressureForWob(const Params& p, const ModelConstants& c, double wob) {
+    const double dF = wob - c.W;
+    const double u = p[P::y_ref_offset] - dF / stringStiffness(c);
+    const double vr = 1.0 + c.A1 * u / c.V0;
+    if (!(dF < c.bal.airForce0) || !(vr > 0.0))
+        throw std::invalid_argument("a bit load of " + formatValue(wob * 1e-3) +
+                                    " kN needs more than the whole hook load");
+    return (c.bal.airForce0 - dF) / (c.A1 * std::pow(vr, -c.kappa));
+}
+
 double heldStrokeOnEngage(const Params& p, const ModelConstants& c) {
     if (c.active) return p[P::stroke_hold];
     return staticCompensator(p, c).stroke;

@@ -23,8 +23,9 @@
 //   active -> passive: the air takes over the linkage's static force kh (s_h - u): p0 is set
 //                      so that the air spring alone carries it at u (takeOverPressure), as a
 //                      driller sets the compensator pressure for the weight before going passive.
-// wobSetpoint() is W_static: what a slack-off / pick-up control sets, and the centre of the
-// scoring band (scoring.h) unless the exercise fixes one.
+// wobSetpoint() is W_static: what a slack-off / pick-up control sets (the drill line when active,
+// the compensator's air pressure when passive, as on a rig: the soft air spring takes up any
+// drill line fed off), and the centre of the scoring band (scoring.h) unless the exercise fixes one.
 #pragma once
 
 #include "model/physics/model_setup.h"
@@ -49,6 +50,11 @@ double wobSetpoint(const Params& p, const ModelConstants& c);
 // The y_ref_offset (m) that sets the static bit load to wob (N), others unchanged.
 // Throws std::invalid_argument if no stroke carries it (a slack-off beyond the hook load).
 double trimForWob(const Params& p, const ModelConstants& c, double wob);
+// Pa: the mid-stroke pressure p0 that sets the static bit load to wob (N) with the passive
+// compensator, the drill line unchanged: the bit load W_bit + k_c (y - u) = wob fixes the stroke
+// u, and the air then carries the rest, p0' A1 (1 + A1 u/V0)^-kappa = F_air0 - (wob - W_bit).
+// Throws std::invalid_argument if the air cannot (a bit load beyond the hook load).
+double pressureForWob(const Params& p, const ModelConstants& c, double wob);
 // m: the stroke_hold that engages the active system where the passive compensator stands.
 double heldStrokeOnEngage(const Params& p, const ModelConstants& c);
 // Pa: the mid-stroke pressure p0 with which the air alone carries the active static load.

@@ -3,6 +3,7 @@
 // gains), labels, pending actions building on each other, and the no-re-balance rule.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -36,15 +37,20 @@ TEST(ConsoleActions, WobSetpointTrimsTheDrillLineByTheLoadChangeOverTheStaticSti
     EXPECT_EQ(e.label, "trainee: WOB setpoint 81.2 kN");  // kN, one decimal
 }
 
-TEST(ConsoleActions, WobSetpointWithPassiveCompensationUsesTheAirSpringAlone) {
+TEST(ConsoleActions, WobSetpointWithPassiveCompensationSetsTheAirPressure) {
+    // passive: the drill line stays, the string's load changes by -10 kN, so it stretches less by
+    // 10 kN / k_c and the compensator stands that much higher; the air carries the hook load + 10 kN
     Params p;
     p.set(P::active_on, 0.0);
     const ModelConstants c = buildModelConstants(p);
-    const double kStatic =
-        1.0 / (1.0 / c.bal.kAir + 1.0 / c.k2 + 1.0 / c.depth.k3 + 1.0 / c.depth.k4 + 1.0 / c.k6);
+    const double kc = 1.0 / (1.0 / c.k2 + 1.0 / c.depth.k3 + 1.0 / c.depth.k4 + 1.0 / c.k6);
+    const double u = 10000.0 / kc;
+    const double p0 = (c.bal.airForce0 + 10000.0) / (c.A1 * std::pow(1.0 + c.A1 * u / c.V0, -c.kappa));
     const ScenarioEvent e = consoleActionEvent(p, {ConsoleActionKind::kSetWobSetpoint, 50000.0}, 1.0);
     ASSERT_EQ(e.set.size(), 1u);
-    EXPECT_NEAR(e.set[0].second, -10000.0 / kStatic, 1e-2 * 10000.0 / kStatic);
+    EXPECT_EQ(e.set[0].first, P::p0);
+    EXPECT_NEAR(e.set[0].second, p0, 1e-9 * p0);
+    EXPECT_GT(e.set[0].second, c.p0);  // less weight on the bit: more on the air
     EXPECT_EQ(e.label, "trainee: WOB setpoint 50 kN");
 }
 

@@ -210,3 +210,24 @@ TEST(ModeSwitchSetpoint, ARepairOfTheActuatorEngagesItWhereTheCompensatorStands)
     EXPECT_EQ(after[P::stroke_hold], staticCompensator(s.now, buildModelConstants(s.now)).stroke);
     EXPECT_NEAR(wobSetpoint(after, buildModelConstants(after)), 50000.0, 1e-6);
 }
+
+TEST(ModeSwitchSetpoint, PausedPickUpsThenActiveOnInTheExercisesSeaKeepTheBitOnBottom) {
+    // as an instructor tried it: the run frozen after the failure, two pick-ups and active
+    // compensation on in the same output step; passive, the pick-ups set the air pressure, so
+    // nothing jumps and the active system engages near where it will hold
+    Params start = presetById("A3").params;
+    start.set(P::D_sea, 1200.0);
+    start.set(P::k6, 3.6e6);
+    Script s{start, {}};
+    s.fault(120.0, P::active_on, 0.0);
+    s.act(130.0, {ConsoleActionKind::kSetWobSetpoint, 55000.0});
+    s.act(130.0, {ConsoleActionKind::kSetWobSetpoint, 50000.0});
+    s.act(130.02, {ConsoleActionKind::kSetActive, 1.0});
+    EXPECT_EQ(s.events[1].set[0].first, P::p0);  // passive: the compensator pressure
+    const std::vector<Sample> v = run(start, s, 300.0);
+    EXPECT_NEAR(meanBitLoad(v, 250.0, 300.0), 50000.0, 500.0);  // by the exercise's end
+    double lowest = 1e300;
+    for (const Sample& x : v)
+        if (x.t >= 150.0) lowest = std::min(lowest, x.s.bitLoad);
+    EXPECT_GT(lowest, 40000.0);  // within the scoring band from 20 s after the switch
+}
