@@ -695,6 +695,8 @@ void UiConsoleTest::exerciseEndsAtItsEndTime() {
     QVERIFY(w->controller().lastConsole().score.exerciseOver);
     QVERIFY2(w->consolePanel()->scorePanel()->stateText().contains(QStringLiteral("exercise over")),
              qPrintable(w->consolePanel()->scorePanel()->stateText()));
+    QVERIFY(waitUntil([&] { return !w->consolePanel()->pickUpButton()->isEnabled(); }));  // no actions after the end
+    QVERIFY(!w->consolePanel()->activeButton()->isEnabled());
     w->start();  // over: Start does not run it on
     QTest::qWait(300);
     QVERIFY(pausedAtEnd());
@@ -737,6 +739,16 @@ void UiConsoleTest::scoreTableShowsADashForARuleWithoutData() {
     QCOMPARE(p.table()->item(0, 1)->text(), QStringLiteral("\u2013"));  // not "nan"
     QCOMPARE(p.table()->item(1, 1)->text(), QStringLiteral("3"));
     QCOMPARE(p.table()->item(1, 2)->text(), QStringLiteral("7.0 / 10"));
+    // stopped before the exercise's end (a stop time): not final, the exercise goes on
+    s.t = 130.0;
+    s.final = true;
+    p.setScore(s);
+    QVERIFY2(!p.stateText().contains(QStringLiteral("final")), qPrintable(p.stateText()));
+    QVERIFY2(p.stateText().contains(QStringLiteral("paused")), qPrintable(p.stateText()));
+    s.t = 300.0;
+    s.exerciseOver = true;
+    p.setScore(s);
+    QVERIFY2(p.stateText().contains(QStringLiteral("final score")), qPrintable(p.stateText()));
 }
 
 // After an exercise's timed event (EX1's actuator failure at 120 s) the model runs on without

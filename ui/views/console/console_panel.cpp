@@ -301,7 +301,8 @@ void ConsolePanel::updateLamps() {
 }
 
 void ConsolePanel::updateControls() {
-    const bool live = !replay_ && last_.runId != 0;
+    // an exercise over takes no more actions: they would fall after its end
+    const bool live = !replay_ && last_.runId != 0 && !last_.score.exerciseOver;
     const ConsoleSetup& su = last_.setup;
     const UnitScale f = shownScale(Quantity::kForce);
     setpoint_->setText(tr("%1 %2").arg(f.toShown(su.wobSetpoint), 0, 'f', wob_->decimals()).arg(f.unit));

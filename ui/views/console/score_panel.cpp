@@ -72,7 +72,8 @@ void ScorePanel::setScore(const ScoreSnapshot& s) {
     if (s.exerciseOver)
         state_->setText(tr("<b>exercise over</b> at t = %1 s: final score").arg(s.t, 0, 'f', 1));
     else
-        state_->setText(s.final ? tr("<b>final</b> at t = %1 s").arg(s.t, 0, 'f', 1)
+        // stopped before the exercise's end: the score is not final, the exercise goes on
+        state_->setText(s.final ? tr("<b>paused</b> at t = %1 s").arg(s.t, 0, 'f', 1)
                                 : tr("live, t = %1 s").arg(s.t, 0, 'f', 1));
     const std::vector<ScoreRowText> rows = scoreRowTexts(s);
     table_->setRowCount(static_cast<int>(rows.size()));
