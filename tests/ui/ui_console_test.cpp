@@ -586,6 +586,9 @@ void UiConsoleTest::liveScoreSessionReplayAndRerun() {
         QVERIFY2(words.contains(QString::fromStdString(e.label)), e.label.c_str());
     for (const ScoreLine& l : end.score.rules) QVERIFY2(words.contains(l.name), qPrintable(l.name));
     QVERIFY(words.contains(QStringLiteral("Event timeline")));
+    // the values set read at the report's precision, with their units (no 16-digit numbers)
+    const QRegularExpressionMatch longNumber = QRegularExpression(QStringLiteral("[0-9]\\.[0-9]{7,}|[0-9]{8,}")).match(words);
+    QVERIFY2(!longNumber.hasMatch(), qPrintable(longNumber.captured()));
 
     w->leaveReplay();
     QVERIFY(w->replay() == nullptr);

@@ -10,6 +10,7 @@
 #include "ui/session/session_replay.h"
 #include "ui/views/console/debrief_bounds.h"
 #include "ui/views/console/score_rows.h"
+#include "ui/views/kpi_catalog.h"
 #include "ui/views/report/report_charts.h"
 #include "ui/views/report/report_document.h"
 
@@ -86,9 +87,25 @@ TimeChartSpec debriefLoadChart(const RunStore& store, double t0, double t1, cons
 
 namespace {
 
+// "key = value unit" at the report's precision (4 significant digits), switches and choices by name
 QString setText(const ScenarioEvent& e) {
     QStringList parts;
-    for (const auto& [id, v] : e.set) parts << QStringLiteral("%1 = %2").arg(QString::fromUtf8(paramSpec(id).key.data(), static_cast<int>(paramSpec(id).key.size())), QString::fromStdString(formatValue(v)));
+    for (const auto& [id, v] : e.set) {
+        const ParamSpec& spec = paramSpec(id);
+        const QString key = QString::fromUtf8(spec.key.data(), static_cast<int>(spec.key.size()));
+        const QString unit = QString::fromUtf8(spec.unit.data(), static_cast<int>(spec.unit.size()));
+        QString value;
+        if (spec.kind == ParamKind::kBool) {
+            value = v != 0.0 ? QStringLiteral("true") : QStringLiteral("false");
+        } else if (spec.kind == ParamKind::kChoice) {
+            const auto choices = paramChoices(id);
+            const auto i = static_cast<std::size_t>(v);
+            value = i < choices.size() ? QString::fromUtf8(choices[i].data(), static_cast<int>(choices[i].size())) : significantText(v, 4);
+        } else {
+            value = significantText(v, 4) + (unit == QStringLiteral("-") ? QString() : QStringLiteral(" ") + unit);
+        }
+        parts << QStringLiteral("%1 = %2").arg(key, value);
+    }
     return parts.join(QStringLiteral(", "));
 }
 
@@ -108,7 +125,8 @@ ReportDocument buildDebrief(const SessionReplay& r) {
                           {QStringLiteral("Instructor"), person(d.instructor)},
                           {QStringLiteral("Length"), QStringLiteral("%1 s (%2 samples, dt %3 s)").arg(num(r.duration(), 1)).arg(d.rows).arg(d.dt)},
                           {QStringLiteral("Events"), QString::number(sc.events.size())},
-                          {QStringLiteral("Trainee actions"), QString::number(d.actions.size())},
+                          {QStringLiteral("Trainee actions"),
+                           QString::number(std::count(d.eventSources.begin(), d.eventSources.end(), std::string("trainee")))},
                           {QStringLiteral("Re-run"), rerunVerdict(d)}});
 
     // score: the scorer over the whole record (the replay's last console report)
