@@ -153,6 +153,8 @@ void UiReplayTest::replayScoreTableReadsAsTheLiveOne() {
     QVERIFY(w->openSession(path));
     SessionReplay* r = w->replay();
     QVERIFY(r != nullptr);
+    // the title names the session replayed, not the live scenario underneath
+    QVERIFY2(w->windowTitle().startsWith(QStringLiteral("HeaveLab \u2014 replay of run.hlsession: EX1")), qPrintable(w->windowTitle()));
     r->seek(75.0);
     QCOMPARE(tableText(table), live75);
     r->seek(150.0);
@@ -161,6 +163,7 @@ void UiReplayTest::replayScoreTableReadsAsTheLiveOne() {
     const QStringList debrief = debriefScoreTable(debriefPlainText(*r), 6);
     QCOMPARE(debrief, live150);
     w->leaveReplay();
+    QVERIFY2(!w->windowTitle().contains(QStringLiteral("replay")), qPrintable(w->windowTitle()));
 }
 
 void UiReplayTest::backtrackIsRecordedListedAndRerunsExactly() {

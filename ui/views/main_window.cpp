@@ -17,6 +17,7 @@
 
 #include "ui/session/messages.h"
 #include "ui/session/scenario_session.h"
+#include "ui/session/session_replay.h"
 #include "ui/session/sim_controller.h"
 #include "ui/views/bode_panel.h"
 #include "ui/views/spectrum_panel.h"
@@ -277,6 +278,14 @@ void MainWindow::showInfo(const QString& text) {
 }
 
 void MainWindow::updateTitle() {
+    // a replay shows the saved session, not the live scenario underneath it
+    if (const SessionReplay* r = replay()) {
+        const Scenario& sc = r->data().scenario;
+        setWindowTitle(tr("HeaveLab \u2014 replay of %1: %2")
+                           .arg(training_->replayFileName(), QString::fromStdString(sc.title.empty() ? sc.id : sc.title)));
+        setWindowModified(false);
+        return;
+    }
     setWindowTitle(document().windowTitle());
     setWindowModified(document().isModified());
 }

@@ -252,8 +252,8 @@ bool TrainingStation::openSession(const QString& path) {
                          .arg(r->data().exactRerun()
                                   ? QString()
                                   : tr(" (with live edits: a re-run is close, not exact)")));
-    window_.setWindowTitle(tr("%1 \u2014 replay of %2")
-                               .arg(window_.document().windowTitle(), QFileInfo(path).fileName()));
+    replayFile_ = QFileInfo(path).fileName();
+    window_.updateTitle();  // names the replayed session (MainWindow::updateTitle)
     return true;
 }
 

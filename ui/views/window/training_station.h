@@ -39,6 +39,8 @@ class TrainingStation : public QObject {
     ConsolePanel* consolePanel() const { return console_; }
     QWidget* consoleWindow() const { return consoleWindow_; }
     SessionReplay* replay() const { return replay_.get(); }
+    // the replayed session's file name ("" when not replaying)
+    QString replayFileName() const { return replay_ ? replayFile_ : QString(); }
 
     void showConsole();
     // Asynchronous for the live run (the record is recomputed): the window's sessionSaveFinished().
@@ -77,6 +79,7 @@ class TrainingStation : public QObject {
     QString replayPath_;
     SessionPeople people_;
     int replayCount_ = 0;
+    QString replayFile_;
     bool asksOffscreen_ = false;
     QToolBar* replayBar_ = nullptr;
     QSlider* replaySlider_ = nullptr;
