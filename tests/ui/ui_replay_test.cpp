@@ -190,6 +190,9 @@ void UiReplayTest::backtrackIsRecordedListedAndRerunsExactly() {
     QVERIFY(waitUntil([&] { return ctl.status().runId > run2 && ctl.status().simTime == 35.0; }));
     QVERIFY(runTo(*w, 125.0));
     QVERIFY(!ctl.params().flag(P::active_on));
+    // the console has the report of the restored run at 125 s before the trainee acts on it
+    QVERIFY(waitUntil([&] { return std::abs(ctl.lastConsole().now.t - 125.0) < 1e-9; }, 20000));
+    QVERIFY(waitUntil([&] { return w->consolePanel()->activeButton()->isEnabled(); }));
     w->consolePanel()->activeButton()->click();
     QVERIFY(waitUntil([&] { return ctl.params().flag(P::active_on); }));
     QVERIFY(runTo(*w, 150.0));
