@@ -61,6 +61,7 @@
 #include "ui/views/trace_catalog.h"
 #include "ui/views/window/screen_fit.h"
 #include "ui/views/window/training_station.h"
+#include "session_bytes.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -215,27 +216,11 @@ void UiConsoleTest::sessionFileRoundTripAndRefusals() {
     QVERIFY(w->replay() == nullptr);
 }
 
-// The header's JSON replaced by edit(header): the preamble's length follows, the record and its
-// checksum are kept.
+// The header's JSON replaced by edit(header) (session_bytes.h).
 std::string withHeader(const std::string& bytes, const std::function<void(nlohmann::json&)>& edit) {
-    std::uint64_t n = 0;
-    std::memcpy(&n, bytes.data() + 24, 8);
-    auto h = nlohmann::json::parse(bytes.substr(kSessionPreambleBytes, n));
+    nlohmann::json h = sessionHeaderOf(bytes);
     edit(h);
-    const std::string text = h.dump();
-    std::string out = bytes.substr(0, 24);
-    const std::uint64_t len = text.size();
-    out.append(reinterpret_cast<const char*>(&len), 8);
-    out += text + bytes.substr(kSessionPreambleBytes + n);
-    // the format's checksum over header and record (the last 8 bytes), recomputed for the new
-    // header: FNV-1a, 64-bit, offset basis 1469598103934665603 as the files have always used
-    std::uint64_t sum = 1469598103934665603ull;
-    for (std::size_t i = kSessionPreambleBytes; i + 8 < out.size(); ++i) {
-        sum ^= static_cast<unsigned char>(out[i]);
-        sum *= 1099511628211ull;
-    }
-    std::memcpy(out.data() + out.size() - 8, &sum, 8);
-    return out;
+    return sessionWithHeader(bytes, h);
 }
 
 void UiConsoleTest::sessionCarriesWhoAndComparesSideBySide() {

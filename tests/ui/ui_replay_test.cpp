@@ -35,6 +35,7 @@
 #include "ui/views/console/score_panel.h"
 #include "ui/views/console/score_rows.h"
 #include "ui/views/window/training_station.h"
+#include "session_bytes.h"
 #include "ui_test_util.h"
 
 using namespace heavelab;
@@ -96,24 +97,6 @@ bool saveSession(MainWindow& w, const QString& path) {
     return saved.wait(60000) && saved.front().at(0).toBool();
 }
 
-// The session's bytes with header h, the record kept and the checksum (FNV-1a 64 over header
-// and record, the format's) computed for the new header.
-std::string withHeader(const std::string& bytes, const nlohmann::json& h) {
-    std::uint64_t n = 0;
-    std::memcpy(&n, bytes.data() + 24, 8);
-    const std::string header = h.dump();
-    std::string out = bytes.substr(0, 24);
-    const std::uint64_t len = header.size();
-    out.append(reinterpret_cast<const char*>(&len), 8);
-    out += header + bytes.substr(kSessionPreambleBytes + n);
-    std::uint64_t sum = 1469598103934665603ull;
-    for (std::size_t i = kSessionPreambleBytes; i + 8 < out.size(); ++i) {
-        sum ^= static_cast<unsigned char>(out[i]);
-        sum *= 1099511628211ull;
-    }
-    std::memcpy(out.data() + out.size() - 8, &sum, 8);
-    return out;
-}
 
 bool bitEqual(const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
@@ -266,12 +249,10 @@ void UiReplayTest::sessionWithoutBacktracksStillLoads() {
     QVERIFY(bitEqual(rerunSessionRecord(back), d.samples));
 
     // the same file as written before backtracks were recorded: no "backtracks" in its header
-    std::uint64_t n = 0;
-    std::memcpy(&n, bytes.data() + 24, 8);
-    auto h = nlohmann::json::parse(bytes.substr(kSessionPreambleBytes, n));
+    nlohmann::json h = sessionHeaderOf(bytes);
     QVERIFY(h.contains("backtracks"));
     h.erase("backtracks");
-    const SessionData older = sessionFromBytes(withHeader(bytes, h), "old.hlsession");
+    const SessionData older = sessionFromBytes(sessionWithHeader(bytes, h), "old.hlsession");
     QVERIFY(older.backtracks.empty());
     QVERIFY(older.edits == d.edits);
     QVERIFY(bitEqual(older.samples, d.samples));
@@ -280,7 +261,7 @@ void UiReplayTest::sessionWithoutBacktracksStillLoads() {
     h["backtracks"] = nlohmann::json::array({{{"t", 0.9}, {"from", 0.8}}});
     std::string message;
     try {
-        sessionFromBytes(withHeader(bytes, h), "bad.hlsession");
+        sessionFromBytes(sessionWithHeader(bytes, h), "bad.hlsession");
     } catch (const std::invalid_argument& e) {
         message = e.what();
     }
